@@ -1,0 +1,70 @@
+#pragma once
+/// \file Problem.h
+/// \brief A box-bounded minimisation problem (pagmo2's split: a problem is bounds plus a
+/// fitness; algorithms live elsewhere).
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace ompl_mcoa::optim
+{
+    /// A minimisation problem over the box [lower, upper] in R^D.
+    ///
+    /// fitness() must be pure and thread-safe: the core may call it from several threads at
+    /// once (Algorithm::setThreads) and relies on the same point giving the same value. The
+    /// core only ever evaluates points inside the bounds. A NaN or infinite value is allowed
+    /// and ranks worst.
+    class Problem
+    {
+    public:
+        virtual ~Problem() = default;
+
+        virtual std::size_t dimension() const = 0;
+        virtual const std::vector<double> &lowerBounds() const = 0;
+        virtual const std::vector<double> &upperBounds() const = 0;
+
+        /// Fitness of one point x[0..dimension()).
+        virtual double fitness(const double *x) const = 0;
+
+        /// True when batchFitness() is worth calling instead of fitness() point by point
+        /// (for example a problem that vectorises or parallelises internally).
+        virtual bool hasBatchFitness() const { return false; }
+
+        /// Fitness of n points stored row by row in X (n * dimension() doubles) into out[0..n).
+        /// The default calls fitness() on each row.
+        virtual void batchFitness(const double *X, std::size_t n, double *out) const;
+
+        /// A short name for messages.
+        virtual std::string name() const { return "problem"; }
+
+        /// Throws std::invalid_argument naming the defect: dimension 0, bounds of the wrong
+        /// size, a non-finite bound, or lower > upper in some dimension.
+        void validate() const;
+    };
+
+    /// A Problem built from bounds and a callable; the usual way to pose a test function.
+    class FunctionProblem : public Problem
+    {
+    public:
+        using Function = std::function<double(const double *x, std::size_t dim)>;
+
+        FunctionProblem(std::vector<double> lower, std::vector<double> upper, Function f,
+                        std::string name = "function");
+
+        /// Same bounds [lo, hi] in each of dim dimensions.
+        FunctionProblem(std::size_t dim, double lo, double hi, Function f, std::string name = "function");
+
+        std::size_t dimension() const override { return lower_.size(); }
+        const std::vector<double> &lowerBounds() const override { return lower_; }
+        const std::vector<double> &upperBounds() const override { return upper_; }
+        double fitness(const double *x) const override { return f_(x, lower_.size()); }
+        std::string name() const override { return name_; }
+
+    private:
+        std::vector<double> lower_, upper_;
+        Function f_;
+        std::string name_;
+    };
+}  // namespace ompl_mcoa::optim

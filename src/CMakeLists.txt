@@ -1,0 +1,4 @@
+# One folder per layer; each folder's CMakeLists.txt lists its sources explicitly.
+add_subdirectory(optim)
+add_subdirectory(planners)
+add_subdirectory(worlds)

@@ -1,0 +1,1 @@
+# Install/consumer test is added with the install work.

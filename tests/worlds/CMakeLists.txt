@@ -1,0 +1,2 @@
+add_subdirectory(uav)
+add_subdirectory(grid)

@@ -1,0 +1,1 @@
+# Grid world tests.
