@@ -1,0 +1,63 @@
+#pragma once
+/// \file Scenario.h
+/// \brief A ready-to-solve world: an OMPL SimpleSetup (space, validity checker, motion
+/// validator, start, goal, objective) plus what the command line and the benchmark need to
+/// report and draw a result. The planner never sees this type: a world is data plus OMPL objects.
+
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/SimpleSetup.h>
+
+namespace ompl_mcoa::worlds
+{
+    /// Options that apply to every world; a world ignores what it has no use for.
+    struct ScenarioOptions
+    {
+        std::optional<std::vector<double>> start;  ///< world coordinates (grid: cell "c,r")
+        std::optional<std::vector<double>> goal;
+    };
+
+    class Scenario
+    {
+    public:
+        virtual ~Scenario() = default;
+
+        /// "uav", "grid20", or the file it was read from.
+        virtual std::string name() const = 0;
+        /// "uav" or "grid": selects the plot script and the report's fields.
+        virtual std::string kind() const = 0;
+
+        /// A fresh SimpleSetup with start, goal and objective set; no planner chosen.
+        virtual ompl::geometric::SimpleSetupPtr makeSetup() const = 0;
+
+        /// World coordinates of a state, as the JSON output reports them.
+        virtual std::vector<double> toWorld(const ompl::base::State *state) const = 0;
+
+        /// Length of a path in world units.
+        virtual double pathLength(const ompl::geometric::PathGeometric &path) const { return path.length(); }
+
+        /// The true optimal path length when the world knows it (grids), NaN otherwise.
+        virtual double optimum() const { return std::numeric_limits<double>::quiet_NaN(); }
+
+        /// Everything a plot needs about the world (map cells or terrain and threats, the
+        /// optimal path when known), as JSON.
+        virtual nlohmann::json describe() const = 0;
+    };
+
+    using ScenarioPtr = std::shared_ptr<Scenario>;
+
+    /// Builds a scenario from a name or a file: "uav" (the paper's world, default), a UAV world
+    /// file (.yaml/.yml/.json), "grid20"/"grid40"/"grid60", a MovingAI .map or a .ppm/.pgm image.
+    /// Throws std::invalid_argument (unknown name) or std::runtime_error (a malformed file; the
+    /// message names the file, the line and the problem).
+    ScenarioPtr makeScenario(const std::string &spec, const ScenarioOptions &options = {});
+
+    /// The names makeScenario() knows without a file.
+    std::vector<std::string> builtinScenarios();
+}  // namespace ompl_mcoa::worlds
