@@ -106,4 +106,17 @@ namespace ompl_mcoa::optim
             out[j] = u / std::pow(std::fabs(v), 1.0 / beta);
         }
     }
+
+    void resampleOutOfBounds(double *x, const std::vector<double> &lo, const std::vector<double> &hi, Rng &rng)
+    {
+        for (std::size_t j = 0; j < lo.size(); ++j)
+            if (!(x[j] >= lo[j] && x[j] <= hi[j]))
+                x[j] = lo[j] + rng.uniform() * (hi[j] - lo[j]);
+    }
+
+    double cauchy(Rng &rng)
+    {
+        const double pi = 3.14159265358979323846;
+        return std::tan(pi * (rng.uniform() - 0.5));
+    }
 }  // namespace ompl_mcoa::optim

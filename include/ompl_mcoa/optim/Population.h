@@ -74,4 +74,12 @@ namespace ompl_mcoa::optim
 
     /// a + s * (b - a), coordinate-wise.
     inline double lerp(double a, double b, double s) { return a + s * (b - a); }
+
+    /// Replaces every coordinate of x[0..d) outside [lo, hi] (or NaN) by a uniform draw in
+    /// [lo_j, hi_j] (CPO's bound handling); coordinates inside are left alone. One draw per
+    /// replaced coordinate, in coordinate order.
+    void resampleOutOfBounds(double *x, const std::vector<double> &lo, const std::vector<double> &hi, Rng &rng);
+
+    /// A standard Cauchy draw, tan(pi (u - 1/2)) with u ~ U[0, 1) (one uniform).
+    double cauchy(Rng &rng);
 }  // namespace ompl_mcoa::optim
