@@ -1,1 +1,13 @@
 find_package(benchmark REQUIRED)
+find_package(pagmo QUIET)  # libpagmo-dev: pagmo's PSO as the overhead yardstick, and CEC2014
+
+# --- optimizer core overhead (lead) ---
+add_executable(bench_core bench_core.cpp)
+target_link_libraries(bench_core PRIVATE ompl_mcoa_optim benchmark::benchmark ompl_mcoa_warnings)
+if(pagmo_FOUND)
+  target_link_libraries(bench_core PRIVATE Pagmo::pagmo)
+  target_compile_definitions(bench_core PRIVATE OMPL_MCOA_HAVE_PAGMO=1)
+  # MCOA vs COA on CEC2014 (pagmo ships the suite): raw errors to CSV, statistics in Python.
+  add_executable(mcoa_cec2014 cec2014.cpp)
+  target_link_libraries(mcoa_cec2014 PRIVATE ompl_mcoa_optim Pagmo::pagmo Boost::program_options ompl_mcoa_warnings)
+endif()
