@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.16)
+project(ompl_mcoa_consumer CXX)
+find_package(ompl_mcoa REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE ompl_mcoa::ompl_mcoa)
