@@ -10,5 +10,11 @@ ompl_mcoa_layer(ompl_mcoa_optim
   TestFunctions.cpp
   algorithms/MCOA.cpp
   algorithms/COA.cpp
+  algorithms/GOOSE.cpp
+  algorithms/CPO.cpp
+  algorithms/GWO.cpp
+  algorithms/BKA.cpp
+  algorithms/PSO.cpp
+  algorithms/DE.cpp
 )
 target_link_libraries(ompl_mcoa_optim PUBLIC Threads::Threads)

@@ -8,6 +8,12 @@
 // One include per algorithm file; keep the table below in the same order.
 #include "ompl_mcoa/optim/algorithms/COA.h"
 #include "ompl_mcoa/optim/algorithms/MCOA.h"
+#include "ompl_mcoa/optim/algorithms/GOOSE.h"
+#include "ompl_mcoa/optim/algorithms/CPO.h"
+#include "ompl_mcoa/optim/algorithms/GWO.h"
+#include "ompl_mcoa/optim/algorithms/BKA.h"
+#include "ompl_mcoa/optim/algorithms/PSO.h"
+#include "ompl_mcoa/optim/algorithms/DE.h"
 
 namespace ompl_mcoa::optim
 {
@@ -31,6 +37,12 @@ namespace ompl_mcoa::optim
             static const std::vector<Entry> t = {
                 entry<MCOA>("MCOA", "Multi-strategy enhanced Crayfish Optimization (Wang et al. 2025)"),
                 entry<COA>("COA", "Crayfish Optimization Algorithm (Jia et al. 2023)"),
+                entry<GOOSE>("GOOSE", "GOOSE algorithm (Hamad & Rashid 2024)"),
+                entry<CPO>("CPO", "Crested Porcupine Optimizer (Abdel-Basset et al. 2024)"),
+                entry<GWO>("GWO", "Grey Wolf Optimizer, standard (Mirjalili et al. 2014)"),
+                entry<BKA>("BKA", "Black-winged Kite Algorithm (Wang et al. 2024)"),
+                entry<PSO>("PSO", "Particle Swarm Optimization, inertia weight 0.9 -> 0.4 (Shi & Eberhart 1998)"),
+                entry<DE>("DE", "Differential Evolution DE/rand/1/bin (Storn & Price 1997)"),
             };
             return t;
         }
