@@ -1,1 +1,13 @@
 # Layer 3: the UAV world (terrain, FCL threats, J1..J4, the paper's cost).
+find_package(PNG REQUIRED)        # libpng-dev: height maps
+find_package(yaml-cpp REQUIRED)   # libyaml-cpp-dev: world files (line numbers in errors)
+
+ompl_mcoa_layer(ompl_mcoa_uav
+  Terrain.cpp
+  World.cpp
+  PaperCost.cpp
+)
+# TODO(uav): link PUBLIC ompl_mcoa_planners once that layer compiles (the world only uses its
+# header-only PathCostObjective interface so far).
+target_link_libraries(ompl_mcoa_uav PUBLIC ompl_mcoa_optim ompl_mcoa_ompl fcl Eigen3::Eigen nlohmann_json::nlohmann_json
+                      PRIVATE PNG::PNG yaml-cpp)

@@ -1,1 +1,2 @@
 # UAV world tests.
+ompl_mcoa_test(test_uav_paper_cost test_paper_cost.cpp LIBS ompl_mcoa_uav)

@@ -1,0 +1,95 @@
+#pragma once
+/// \file PaperCost.h
+/// \brief The paper's UAV cost (Exp1 of arXiv 2503.02700, as its MATLAB code computes it) as
+/// a problem for the optimizer core, so every optimizer of the registry can reproduce the
+/// paper's table on the same objective.
+///
+/// Per UAV, 3n variables (n = waypoints, 8 in the paper): r_1..r_n, psi_1..psi_n, phi_1..phi_n.
+/// Decoding (spherical steps from SPSO, Phung & Ha 2021): from P_0 = start,
+///   x_i = clamp(x_{i-1} + r cos(psi) sin(phi), xmin, xmax)
+///   y_i = clamp(y_{i-1} + r cos(psi) cos(phi), ymin, ymax)
+///   z_i = clamp(z_{i-1} + r sin(psi), altitudeMin, altitudeMax)   (z above the terrain)
+/// path = start, P_1..P_n, goal; z_abs = z + H.nearest(x, y) (the reference's round/clamp).
+/// J1 = 3-D length; J2 = per (threat, segment): 0 beyond R + drone + danger, jInf inside
+/// R + drone, the band depth in between (x-y distance only: the paper's cylinders are
+/// infinite and this cost ignores a threat's z range); J3 = sum |z_i - (zmin+zmax)/2| over the
+/// waypoints; J4 = turn and climb-angle changes above 45 degrees (the reference's zero-segment
+/// fallback included). cost = w1 J1 + w2 J2 + w3 J3 + w4 J4; the UAVs' costs are summed.
+///
+/// The bounds are the reference's: r in [0, 2|goal - start|/n] (3-D, relative z), psi in
+/// [-pi/4, pi/4], phi in [phi0 - pi/4, phi0 + pi/4], phi0 = atan2(dy, dx) (an angle from +x
+/// although phi is a heading from +y: the reference's quirk, kept).
+///
+/// Departures from the reference: a NaN coordinate reads terrain index 1 instead of a random
+/// one (only reachable with NaN input). Everything else is bit-for-bit the same formula; the
+/// golden tests check 61 vectors from the reference under Octave to 1e-9.
+///
+/// fitness() allocates nothing and is thread-safe: the terrain table is shared and immutable.
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "ompl_mcoa/optim/Problem.h"
+#include "ompl_mcoa/worlds/uav/World.h"
+
+namespace ompl_mcoa::worlds::uav
+{
+    /// J1..J4 and the weighted cost of one UAV (or their sums over UAVs).
+    struct PaperCostTerms
+    {
+        double J1{0}, J2{0}, J3{0}, J4{0}, cost{0};
+        unsigned collisions{0};  ///< (threat, segment) pairs inside R + drone (each adds jInf)
+    };
+
+    /// One decoded path point: x, y, altitude above the terrain and absolute altitude.
+    struct PaperPathPoint
+    {
+        double x, y, zrel, zabs;
+    };
+
+    class PaperCost : public optim::Problem
+    {
+    public:
+        static constexpr unsigned maxWaypoints = 64;
+
+        /// uavs = 0 takes world.uavs (5 for the paper: dimension 120); 1 gives dimension 24.
+        explicit PaperCost(const World &world, unsigned uavs = 0);
+
+        std::size_t dimension() const override { return lower_.size(); }
+        const std::vector<double> &lowerBounds() const override { return lower_; }
+        const std::vector<double> &upperBounds() const override { return upper_; }
+        double fitness(const double *x) const override;
+        std::string name() const override;
+
+        unsigned uavs() const { return uavs_; }
+        unsigned waypoints() const { return n_; }
+        std::size_t blockSize() const { return 3 * static_cast<std::size_t>(n_); }
+        const World &world() const { return world_; }
+
+        /// Terms of one UAV from its block of 3n variables.
+        PaperCostTerms evaluateUav(const double *block) const;
+        /// Terms of every UAV of x.
+        std::vector<PaperCostTerms> evaluateAll(const double *x) const;
+        /// Sums of the terms over the UAVs of x (cost = fitness(x)).
+        PaperCostTerms evaluate(const double *x) const;
+
+        /// The n + 2 decoded points of one UAV (start, waypoints, goal).
+        std::vector<PaperPathPoint> decode(const double *block) const;
+
+    private:
+        /// Decodes into px..pa (n + 2 entries each); returns the number of points.
+        std::size_t decodeInto(const double *block, double *px, double *py, double *pz, double *pa) const;
+
+        World world_;
+        const Terrain *terrain_;
+        unsigned uavs_, n_;
+        struct Threat
+        {
+            double x, y, collide, band;  // R + drone, R + drone + danger
+        };
+        std::vector<Threat> threats_;
+        std::vector<double> lower_, upper_;
+    };
+}  // namespace ompl_mcoa::worlds::uav

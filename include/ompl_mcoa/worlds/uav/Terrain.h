@@ -1,0 +1,81 @@
+#pragma once
+/// \file Terrain.h
+/// \brief Ground height over the map: the paper's 30*|peaks| surface or a height map image.
+///
+/// Convention (one grid for both queries). The terrain is a grid of rows x cols heights.
+/// Grid point (row i, col j), 0-based, sits at world x = x0 + j*dx, y = y0 + i*dy: rows run
+/// along y, columns along x, as the reference MATLAB's H(row = y, col = x). Two queries:
+///  - nearest(): the paper's lookup. The point reads the grid point with 1-based index
+///    clamp(|round(u)|, 1, n), u = (coordinate - origin)/spacing + 1, round half away from zero.
+///    For the paper's grid (origin 1, spacing 1) u is the coordinate itself, so this is exactly
+///    the reference's H(clamp(|round(y)|), clamp(|round(x)|)). The paper's cost uses it.
+///  - height(): bilinear between the four surrounding grid points, coordinates clamped to the
+///    grid first (the surface is extended flat-wise beyond its edge). Continuous, so OMPL's
+///    validity checks see no steps. It equals nearest() on grid points.
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ompl_mcoa::worlds::uav
+{
+    class Terrain
+    {
+    public:
+        /// heights row by row (rows * cols values); throws std::invalid_argument on a size
+        /// mismatch, an empty grid, a non-positive spacing or a non-finite height.
+        Terrain(std::size_t rows, std::size_t cols, std::vector<double> heights, double x0, double y0,
+                double dx, double dy);
+
+        /// The paper's surface: 30*|peaks(1000)| with Octave's symmetric linspace(-3, 3, 1000),
+        /// H(row = y, col = x) on integer map coordinates 1..1000. Built once (about 3 M exp
+        /// calls) and shared: every caller gets the same immutable table.
+        static std::shared_ptr<const Terrain> paperPeaks();
+
+        /// A flat terrain of the given height over [xmin, xmax] x [ymin, ymax] (2 x 2 grid).
+        static std::shared_ptr<const Terrain> flat(double height, double xmin, double xmax, double ymin, double ymax);
+
+        /// A height map from a PNG (libpng; grey or colour, 8 or 16 bit; libpng turns colour into
+        /// grey luminance) or
+        /// a binary/ASCII PGM (P5/P2) image. Pixel value v in [0, maxval] becomes the height
+        /// scale * v / maxval. The image's top row is the map's largest y (as a picture is
+        /// seen from above); its pixels are spread evenly over [xmin, xmax] x [ymin, ymax].
+        /// Throws std::runtime_error naming the file and the problem.
+        static std::shared_ptr<const Terrain> fromImage(const std::string &path, double scale, double xmin,
+                                                        double xmax, double ymin, double ymax);
+
+        std::size_t rows() const { return rows_; }
+        std::size_t cols() const { return cols_; }
+        double x0() const { return x0_; }
+        double y0() const { return y0_; }
+        double dx() const { return dx_; }
+        double dy() const { return dy_; }
+        double minHeight() const { return min_; }
+        double maxHeight() const { return max_; }
+
+        /// Height of grid point (row, col), 0-based, unchecked.
+        double at(std::size_t row, std::size_t col) const { return h_[row * cols_ + col]; }
+        const std::vector<double> &data() const { return h_; }
+
+        /// The paper's nearest-grid-point lookup (see the file comment). NaN reads index 1.
+        double nearest(double x, double y) const
+        {
+            return at(nearestIndex((y - y0_) / dy_ + 1.0, rows_), nearestIndex((x - x0_) / dx_ + 1.0, cols_));
+        }
+
+        /// Bilinear height (see the file comment).
+        double height(double x, double y) const;
+
+        /// 0-based grid index of the reference's clamp(|round(u)|, 1, n).
+        static std::size_t nearestIndex(double u, std::size_t n);
+
+    private:
+        std::size_t rows_, cols_;
+        std::vector<double> h_;
+        double x0_, y0_, dx_, dy_;
+        double min_{0}, max_{0};
+    };
+
+    using TerrainPtr = std::shared_ptr<const Terrain>;
+}  // namespace ompl_mcoa::worlds::uav

@@ -1,0 +1,249 @@
+#include "ompl_mcoa/worlds/uav/Terrain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <png.h>
+
+namespace ompl_mcoa::worlds::uav
+{
+    Terrain::Terrain(std::size_t rows, std::size_t cols, std::vector<double> heights, double x0, double y0,
+                     double dx, double dy)
+      : rows_(rows), cols_(cols), h_(std::move(heights)), x0_(x0), y0_(y0), dx_(dx), dy_(dy)
+    {
+        if (rows_ == 0 || cols_ == 0)
+            throw std::invalid_argument("terrain: empty grid");
+        if (h_.size() != rows_ * cols_)
+            throw std::invalid_argument("terrain: " + std::to_string(h_.size()) + " heights for a " +
+                                        std::to_string(rows_) + " x " + std::to_string(cols_) + " grid");
+        if (!(dx_ > 0) || !(dy_ > 0) || !std::isfinite(dx_) || !std::isfinite(dy_) || !std::isfinite(x0_) ||
+            !std::isfinite(y0_))
+            throw std::invalid_argument("terrain: grid spacing must be positive and finite");
+        for (double v : h_)
+            if (!std::isfinite(v))
+                throw std::invalid_argument("terrain: non-finite height");
+        auto mm = std::minmax_element(h_.begin(), h_.end());
+        min_ = *mm.first;
+        max_ = *mm.second;
+    }
+
+    std::size_t Terrain::nearestIndex(double u, std::size_t n)
+    {
+        if (std::isnan(u))
+            return 0;  // the reference draws a random index here; we read the first one
+        const double r = std::fabs(std::round(u));
+        if (r < 1.0)
+            return 0;
+        if (r >= static_cast<double>(n))
+            return n - 1;
+        return static_cast<std::size_t>(r) - 1;
+    }
+
+    double Terrain::height(double x, double y) const
+    {
+        double u = (x - x0_) / dx_, v = (y - y0_) / dy_;
+        u = std::clamp(std::isnan(u) ? 0.0 : u, 0.0, static_cast<double>(cols_ - 1));
+        v = std::clamp(std::isnan(v) ? 0.0 : v, 0.0, static_cast<double>(rows_ - 1));
+        std::size_t j = static_cast<std::size_t>(u), i = static_cast<std::size_t>(v);
+        if (j + 1 >= cols_)
+            j = cols_ >= 2 ? cols_ - 2 : 0;
+        if (i + 1 >= rows_)
+            i = rows_ >= 2 ? rows_ - 2 : 0;
+        const double tu = cols_ >= 2 ? u - static_cast<double>(j) : 0.0;
+        const double tv = rows_ >= 2 ? v - static_cast<double>(i) : 0.0;
+        const std::size_t j1 = cols_ >= 2 ? j + 1 : j, i1 = rows_ >= 2 ? i + 1 : i;
+        const double h00 = at(i, j), h01 = at(i, j1), h10 = at(i1, j), h11 = at(i1, j1);
+        return (1 - tv) * ((1 - tu) * h00 + tu * h01) + tv * ((1 - tu) * h10 + tu * h11);
+    }
+
+    namespace
+    {
+        /// Octave's linspace(-3, 3, n), built symmetrically from both ends (liboctave does
+        /// x1 + i*d for the first half and x2 - i*d for the second), so the grid ends exactly
+        /// at +-3 and the golden vectors' terrain is reproduced to the last bit.
+        std::vector<double> octaveLinspace(double a, double b, std::size_t n)
+        {
+            std::vector<double> g(n);
+            const double d = (b - a) / static_cast<double>(n - 1);
+            g[0] = a;
+            g[n - 1] = b;
+            for (std::size_t i = 1; i < n / 2; ++i)
+            {
+                g[i] = a + static_cast<double>(i) * d;
+                g[n - 1 - i] = b - static_cast<double>(i) * d;
+            }
+            if (n % 2 == 1)
+                g[n / 2] = (a + b) / 2;
+            return g;
+        }
+
+        TerrainPtr buildPeaks()
+        {
+            constexpr std::size_t n = 1000;
+            const std::vector<double> g = octaveLinspace(-3.0, 3.0, n);
+            std::vector<double> h(n * n);
+            for (std::size_t r = 0; r < n; ++r)
+            {
+                const double v = g[r];
+                for (std::size_t c = 0; c < n; ++c)
+                {
+                    const double u = g[c];
+                    const double z = 3 * (1 - u) * (1 - u) * std::exp(-u * u - (v + 1) * (v + 1)) -
+                                     10 * (u / 5 - u * u * u - v * v * v * v * v) * std::exp(-u * u - v * v) -
+                                     1.0 / 3.0 * std::exp(-(u + 1) * (u + 1) - v * v);
+                    h[r * n + c] = 30 * std::fabs(z);
+                }
+            }
+            return std::make_shared<const Terrain>(n, n, std::move(h), 1.0, 1.0, 1.0, 1.0);
+        }
+
+        [[noreturn]] void imageError(const std::string &path, const std::string &what)
+        {
+            throw std::runtime_error("height map '" + path + "': " + what);
+        }
+
+        /// Grey values row by row, top row first; maxval set.
+        void readPng(const std::string &path, std::size_t &w, std::size_t &h, std::vector<double> &grey,
+                     double &maxval)
+        {
+            png_image image{};
+            image.version = PNG_IMAGE_VERSION;
+            if (!png_image_begin_read_from_file(&image, path.c_str()))
+                imageError(path, std::string("cannot read PNG: ") + image.message);
+            // 16-bit files are read as 16-bit grey (libpng treats their samples as linear), 8-bit
+            // files as 8-bit grey, so a grey height map's values come through unchanged. libpng
+            // converts colour to grey (luminance) and drops alpha.
+            const bool wide = (image.format & PNG_FORMAT_FLAG_LINEAR) != 0;
+            image.format = wide ? PNG_FORMAT_LINEAR_Y : PNG_FORMAT_GRAY;
+            w = image.width;
+            h = image.height;
+            std::vector<unsigned char> buf(PNG_IMAGE_SIZE(image));
+            if (!png_image_finish_read(&image, nullptr, buf.data(), 0, nullptr))
+            {
+                const std::string msg = image.message;
+                png_image_free(&image);
+                imageError(path, "cannot decode PNG: " + msg);
+            }
+            grey.resize(w * h);
+            for (std::size_t i = 0; i < w * h; ++i)
+                grey[i] = wide ? reinterpret_cast<const png_uint_16 *>(buf.data())[i] : buf[i];
+            maxval = wide ? 65535.0 : 255.0;
+        }
+
+        void readPgm(const std::string &path, std::size_t &w, std::size_t &h, std::vector<double> &grey,
+                     double &maxval)
+        {
+            std::ifstream in(path, std::ios::binary);
+            if (!in)
+                imageError(path, "cannot open");
+            auto token = [&]() {
+                std::string t;
+                char c;
+                while (in.get(c))
+                {
+                    if (c == '#')
+                    {
+                        std::string rest;
+                        std::getline(in, rest);
+                        continue;
+                    }
+                    if (std::isspace(static_cast<unsigned char>(c)))
+                    {
+                        if (!t.empty())
+                            break;
+                        continue;
+                    }
+                    t += c;
+                }
+                return t;
+            };
+            const std::string magic = token();
+            if (magic != "P5" && magic != "P2")
+                imageError(path, "not a PGM image (magic '" + magic + "', expected P5 or P2)");
+            long W = 0, H = 0, M = 0;
+            try
+            {
+                W = std::stol(token());
+                H = std::stol(token());
+                M = std::stol(token());
+            }
+            catch (const std::exception &)
+            {
+                imageError(path, "malformed PGM header");
+            }
+            if (W <= 0 || H <= 0 || M <= 0 || M > 65535)
+                imageError(path, "bad PGM size or maxval");
+            w = static_cast<std::size_t>(W);
+            h = static_cast<std::size_t>(H);
+            maxval = static_cast<double>(M);
+            grey.resize(w * h);
+            if (magic == "P2")
+            {
+                for (auto &g : grey)
+                {
+                    long v;
+                    if (!(in >> v))
+                        imageError(path, "truncated PGM data");
+                    g = static_cast<double>(v);
+                }
+            }
+            else
+            {
+                const std::size_t bytes = M > 255 ? 2 : 1;
+                std::vector<unsigned char> raw(w * h * bytes);
+                if (!in.read(reinterpret_cast<char *>(raw.data()), static_cast<std::streamsize>(raw.size())))
+                    imageError(path, "truncated PGM data");
+                for (std::size_t i = 0; i < w * h; ++i)
+                    grey[i] = bytes == 1 ? raw[i] : raw[2 * i] * 256.0 + raw[2 * i + 1];
+            }
+        }
+    }  // namespace
+
+    TerrainPtr Terrain::paperPeaks()
+    {
+        static const TerrainPtr peaks = buildPeaks();  // thread-safe one-time initialisation
+        return peaks;
+    }
+
+    TerrainPtr Terrain::flat(double height, double xmin, double xmax, double ymin, double ymax)
+    {
+        if (!(xmax > xmin) || !(ymax > ymin))
+            throw std::invalid_argument("terrain: empty map bounds");
+        return std::make_shared<const Terrain>(2, 2, std::vector<double>(4, height), xmin, ymin, xmax - xmin,
+                                               ymax - ymin);
+    }
+
+    TerrainPtr Terrain::fromImage(const std::string &path, double scale, double xmin, double xmax, double ymin,
+                                  double ymax)
+    {
+        if (!std::isfinite(scale) || scale < 0)
+            imageError(path, "scale must be finite and >= 0");
+        if (!(xmax > xmin) || !(ymax > ymin))
+            imageError(path, "empty map bounds");
+        std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+        std::size_t w = 0, h = 0;
+        std::vector<double> grey;
+        double maxval = 1;
+        if (ext == ".png")
+            readPng(path, w, h, grey, maxval);
+        else if (ext == ".pgm")
+            readPgm(path, w, h, grey, maxval);
+        else
+            imageError(path, "unknown image type (expected .png or .pgm)");
+        if (w < 2 || h < 2)
+            imageError(path, "image must be at least 2 x 2 pixels");
+        // Row 0 of the terrain is the smallest y, i.e. the image's bottom row.
+        std::vector<double> heights(w * h);
+        for (std::size_t r = 0; r < h; ++r)
+            for (std::size_t c = 0; c < w; ++c)
+                heights[r * w + c] = scale * grey[(h - 1 - r) * w + c] / maxval;
+        return std::make_shared<const Terrain>(h, w, std::move(heights), xmin, ymin,
+                                               (xmax - xmin) / static_cast<double>(w - 1),
+                                               (ymax - ymin) / static_cast<double>(h - 1));
+    }
+}  // namespace ompl_mcoa::worlds::uav
