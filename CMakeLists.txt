@@ -32,7 +32,17 @@ find_package(nlohmann_json 3.10 REQUIRED) # nlohmann-json3-dev: JSON output and 
 # code, not OMPL's headers.
 add_library(ompl_mcoa_ompl INTERFACE)
 target_include_directories(ompl_mcoa_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(ompl_mcoa_ompl INTERFACE ${OMPL_LIBRARIES})
+# Bookworm's omplConfig.cmake lists libboost_filesystem.so and libboost_system.so, dev links that
+# libompl-dev does not pull in (libompl.so already depends on the versioned Boost libraries): drop
+# listed absolute paths that do not exist instead of failing every link.
+set(_ompl_mcoa_ompl_libs "")
+foreach(_lib IN LISTS OMPL_LIBRARIES)
+  if(IS_ABSOLUTE "${_lib}" AND NOT EXISTS "${_lib}")
+    continue()
+  endif()
+  list(APPEND _ompl_mcoa_ompl_libs "${_lib}")
+endforeach()
+target_link_libraries(ompl_mcoa_ompl INTERFACE ${_ompl_mcoa_ompl_libs})
 set_target_properties(ompl_mcoa_ompl PROPERTIES EXPORT_NAME ompl)
 
 # Warnings for our own targets only.
