@@ -1,0 +1,333 @@
+/// \file GridMap.cpp
+/// \brief MovingAI .map and PPM/PGM readers with errors that name the file, the line and the problem.
+
+#include "ompl_mcoa/worlds/grid/GridMap.h"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <ompl/util/Exception.h>
+#include <ompl/util/PPM.h>
+
+namespace ompl_mcoa::worlds::grid
+{
+    GridMap::GridMap(int width, int height, std::vector<std::uint8_t> blocked, std::string source,
+                     int firstRowLine)
+      : width_(width), height_(height), blocked_(std::move(blocked)), source_(std::move(source)),
+        firstRowLine_(firstRowLine)
+    {
+        if (width_ <= 0 || height_ <= 0)
+            throw std::invalid_argument(source_ + ": map dimensions must be positive (got " +
+                                        std::to_string(width_) + "x" + std::to_string(height_) + ")");
+        if (blocked_.size() != static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_))
+            throw std::invalid_argument(source_ + ": " + std::to_string(blocked_.size()) + " cells for a " +
+                                        std::to_string(width_) + "x" + std::to_string(height_) + " map");
+    }
+
+    GridMap GridMap::fromRows(const std::vector<std::string> &rows, const std::string &source)
+    {
+        if (rows.empty())
+            throw std::invalid_argument(source + ": no rows");
+        const std::size_t w = rows.front().size();
+        std::vector<std::uint8_t> cells;
+        cells.reserve(w * rows.size());
+        for (std::size_t r = 0; r < rows.size(); ++r)
+        {
+            if (rows[r].size() != w)
+                throw std::invalid_argument(source + ": row " + std::to_string(r) + " has " +
+                                            std::to_string(rows[r].size()) + " cells, expected " +
+                                            std::to_string(w));
+            for (char ch : rows[r])
+            {
+                if (ch != '.' && ch != '@')
+                    throw std::invalid_argument(source + ": row " + std::to_string(r) + ": character '" +
+                                                std::string(1, ch) + "' is neither '.' nor '@'");
+                cells.push_back(ch == '@' ? 1 : 0);
+            }
+        }
+        return GridMap(static_cast<int>(w), static_cast<int>(rows.size()), std::move(cells), source);
+    }
+
+    std::vector<std::string> GridMap::rows() const
+    {
+        std::vector<std::string> out(static_cast<std::size_t>(height_), std::string(static_cast<std::size_t>(width_), '.'));
+        for (int r = 0; r < height_; ++r)
+            for (int c = 0; c < width_; ++c)
+                if (blocked(c, r))
+                    out[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = '@';
+        return out;
+    }
+
+    std::size_t GridMap::freeCount() const
+    {
+        return static_cast<std::size_t>(std::count(blocked_.begin(), blocked_.end(), std::uint8_t{0}));
+    }
+
+    namespace
+    {
+        [[noreturn]] void fail(const std::string &name, int line, const std::string &problem)
+        {
+            throw std::runtime_error(name + ":" + std::to_string(line) + ": " + problem);
+        }
+
+        std::string trimRight(std::string s)
+        {
+            while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t'))
+                s.pop_back();
+            return s;
+        }
+
+        // "key value" header line; returns the value as a positive integer.
+        int headerInt(const std::string &name, int lineNo, const std::string &line, const std::string &key)
+        {
+            std::istringstream ss(line);
+            std::string k, extra;
+            long long v = 0;
+            if (!(ss >> k) || k != key)
+                fail(name, lineNo, "bad header: expected \"" + key + " <N>\", got \"" + line + "\"");
+            if (!(ss >> v) || (ss >> extra))
+                fail(name, lineNo, "bad header: \"" + key + "\" needs one integer, got \"" + line + "\"");
+            if (v <= 0 || v > 100000)
+                fail(name, lineNo, "bad header: " + key + " " + std::to_string(v) + " is out of range 1..100000");
+            return static_cast<int>(v);
+        }
+
+        std::string lower(std::string s)
+        {
+            std::transform(s.begin(), s.end(), s.begin(), [](unsigned char ch) { return std::tolower(ch); });
+            return s;
+        }
+
+        std::string extension(const std::string &path)
+        {
+            const auto dot = path.find_last_of('.');
+            const auto slash = path.find_last_of("/\\");
+            if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+                return "";
+            return lower(path.substr(dot));
+        }
+    }  // namespace
+
+    GridMap parseMovingAIMap(std::istream &in, const std::string &name, const MapReadOptions &options)
+    {
+        static const std::string known = ".G@OTSW";
+        for (char ch : options.passable)
+            if (known.find(ch) == std::string::npos)
+                throw std::invalid_argument("MapReadOptions::passable: '" + std::string(1, ch) +
+                                            "' is not a MovingAI map character (.G@OTSW)");
+        std::string line;
+        int lineNo = 0;
+        auto next = [&](const char *what) {
+            if (!std::getline(in, line))
+                fail(name, lineNo + 1, std::string("unexpected end of file: expected ") + what);
+            ++lineNo;
+            line = trimRight(line);
+        };
+        next("\"type octile\"");
+        {
+            std::istringstream ss(line);
+            std::string k, v, extra;
+            ss >> k >> v;
+            if (k != "type" || v != "octile" || (ss >> extra))
+                fail(name, lineNo, "bad header: expected \"type octile\", got \"" + line + "\"");
+        }
+        next("\"height <N>\"");
+        const int height = headerInt(name, lineNo, line, "height");
+        next("\"width <N>\"");
+        const int width = headerInt(name, lineNo, line, "width");
+        next("\"map\"");
+        if (line != "map")
+            fail(name, lineNo, "bad header: expected \"map\", got \"" + line + "\"");
+        const int firstRowLine = lineNo + 1;
+        std::vector<std::uint8_t> cells;
+        cells.reserve(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+        for (int r = 0; r < height; ++r)
+        {
+            if (!std::getline(in, line))
+                fail(name, lineNo + 1, "wrong row count: the header says height " + std::to_string(height) +
+                                           " but the file ends after " + std::to_string(r) + " rows");
+            ++lineNo;
+            line = trimRight(line);
+            if (static_cast<int>(line.size()) != width)
+                fail(name, lineNo, "wrong width: row " + std::to_string(r) + " has " + std::to_string(line.size()) +
+                                       " cells, the header says width " + std::to_string(width));
+            for (int c = 0; c < width; ++c)
+            {
+                const char ch = line[static_cast<std::size_t>(c)];
+                if (known.find(ch) == std::string::npos)
+                    fail(name, lineNo, "unknown character '" + std::string(1, ch) + "' (code " +
+                                           std::to_string(static_cast<unsigned char>(ch)) + ") in column " +
+                                           std::to_string(c + 1) + "; a MovingAI map uses . G @ O T S W");
+                cells.push_back(options.passable.find(ch) == std::string::npos ? 1 : 0);
+            }
+        }
+        while (std::getline(in, line))
+        {
+            ++lineNo;
+            if (!trimRight(line).empty())
+                fail(name, lineNo, "wrong row count: more rows than the header's height " + std::to_string(height));
+        }
+        return GridMap(width, height, std::move(cells), name, firstRowLine);
+    }
+
+    GridMap readMovingAIMap(const std::string &path, const MapReadOptions &options)
+    {
+        std::ifstream in(path);
+        if (!in)
+            throw std::runtime_error(path + ": cannot open the map file");
+        return parseMovingAIMap(in, path, options);
+    }
+
+    namespace
+    {
+        // One whitespace-separated token of a PNM header, skipping '#' comments.
+        bool pnmToken(std::istream &in, std::string &tok)
+        {
+            tok.clear();
+            int ch;
+            while ((ch = in.get()) != EOF)
+            {
+                if (ch == '#')
+                {
+                    while ((ch = in.get()) != EOF && ch != '\n')
+                    {
+                    }
+                    continue;
+                }
+                if (std::isspace(ch))
+                {
+                    if (!tok.empty())
+                        return true;
+                    continue;
+                }
+                tok.push_back(static_cast<char>(ch));
+            }
+            return !tok.empty();
+        }
+
+        int pnmInt(std::istream &in, const std::string &path, const char *what)
+        {
+            std::string tok;
+            if (!pnmToken(in, tok))
+                throw std::runtime_error(path + ": PGM header: missing " + std::string(what));
+            try
+            {
+                std::size_t used = 0;
+                const long v = std::stol(tok, &used);
+                if (used != tok.size() || v <= 0 || v > 100000)
+                    throw std::out_of_range("");
+                return static_cast<int>(v);
+            }
+            catch (const std::exception &)
+            {
+                throw std::runtime_error(path + ": PGM header: bad " + std::string(what) + " \"" + tok + "\"");
+            }
+        }
+
+        GridMap readPGM(const std::string &path, const MapReadOptions &options)
+        {
+            std::ifstream in(path, std::ios::binary);
+            if (!in)
+                throw std::runtime_error(path + ": cannot open the image file");
+            std::string magic;
+            if (!pnmToken(in, magic) || (magic != "P5" && magic != "P2"))
+                throw std::runtime_error(path + ": not a PGM image (expected magic P5 or P2, got \"" + magic + "\")");
+            const int width = pnmInt(in, path, "width");
+            const int height = pnmInt(in, path, "height");
+            const int maxval = pnmInt(in, path, "maximum value");
+            if (maxval > 65535)
+                throw std::runtime_error(path + ": PGM maximum value " + std::to_string(maxval) + " exceeds 65535");
+            const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+            std::vector<std::uint8_t> cells(n);
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                long v = 0;
+                if (magic == "P5")
+                {
+                    const int hi = in.get();
+                    if (hi == EOF)
+                        throw std::runtime_error(path + ": image data ends after " + std::to_string(i) + " of " +
+                                                 std::to_string(n) + " pixels");
+                    v = hi;
+                    if (maxval > 255)
+                    {
+                        const int lo = in.get();
+                        if (lo == EOF)
+                            throw std::runtime_error(path + ": image data ends early");
+                        v = (v << 8) | lo;
+                    }
+                }
+                else
+                {
+                    std::string tok;
+                    if (!pnmToken(in, tok))
+                        throw std::runtime_error(path + ": image data ends after " + std::to_string(i) + " of " +
+                                                 std::to_string(n) + " pixels");
+                    try
+                    {
+                        v = std::stol(tok);
+                    }
+                    catch (const std::exception &)
+                    {
+                        throw std::runtime_error(path + ": bad pixel value \"" + tok + "\"");
+                    }
+                }
+                const double scaled = 255.0 * static_cast<double>(v) / static_cast<double>(maxval);
+                cells[i] = scaled >= options.threshold ? 0 : 1;
+            }
+            return GridMap(width, height, std::move(cells), path);
+        }
+
+        GridMap readPPM(const std::string &path, const MapReadOptions &options)
+        {
+            ompl::PPM ppm;
+            try
+            {
+                ppm.loadFile(path.c_str());
+            }
+            catch (const std::exception &e)
+            {
+                throw std::runtime_error(path + ": cannot read the PPM image (ompl::PPM: " + e.what() + ")");
+            }
+            const int width = static_cast<int>(ppm.getWidth());
+            const int height = static_cast<int>(ppm.getHeight());
+            std::vector<std::uint8_t> cells(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+            for (int r = 0; r < height; ++r)
+                for (int c = 0; c < width; ++c)
+                {
+                    const auto &px = ppm.getPixel(r, c);
+                    const int sum = px.red + px.green + px.blue;
+                    cells[static_cast<std::size_t>(r) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c)] =
+                        sum >= 3 * options.threshold ? 0 : 1;
+                }
+            return GridMap(width, height, std::move(cells), path);
+        }
+    }  // namespace
+
+    GridMap readImageMap(const std::string &path, const MapReadOptions &options)
+    {
+        const std::string ext = extension(path);
+        if (ext == ".pgm")
+            return readPGM(path, options);
+        return readPPM(path, options);
+    }
+
+    bool isMapFile(const std::string &path)
+    {
+        const std::string ext = extension(path);
+        return ext == ".map" || ext == ".ppm" || ext == ".pgm";
+    }
+
+    GridMap readMap(const std::string &path, const MapReadOptions &options)
+    {
+        const std::string ext = extension(path);
+        if (ext == ".map")
+            return readMovingAIMap(path, options);
+        if (ext == ".ppm" || ext == ".pgm")
+            return readImageMap(path, options);
+        throw std::invalid_argument(path + ": unknown map format '" + ext + "' (expected .map, .ppm or .pgm)");
+    }
+}  // namespace ompl_mcoa::worlds::grid

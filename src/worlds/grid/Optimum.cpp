@@ -1,0 +1,202 @@
+/// \file Optimum.cpp
+/// \brief Visibility-graph any-angle optimum and 8-connected A* on grid maps.
+
+#include "ompl_mcoa/worlds/grid/Optimum.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <queue>
+#include <stdexcept>
+
+namespace ompl_mcoa::worlds::grid
+{
+    double polylineLength(const std::vector<Point> &points)
+    {
+        double len = 0.0;
+        for (std::size_t i = 1; i < points.size(); ++i)
+            len += std::hypot(points[i][0] - points[i - 1][0], points[i][1] - points[i - 1][1]);
+        return len;
+    }
+
+    namespace
+    {
+        struct Corner
+        {
+            Point p;
+            int qx{0}, qy{0};  // direction of the blocked cell from the vertex (0 for start/goal)
+        };
+
+        std::vector<Corner> cornerNodes(const GridMap &g)
+        {
+            std::vector<Corner> out;
+            for (long m = 0; m <= g.height(); ++m)
+                for (long k = 0; k <= g.width(); ++k)
+                {
+                    const bool a = g.blocked(k - 1, m - 1), b = g.blocked(k, m - 1);
+                    const bool c = g.blocked(k - 1, m), d = g.blocked(k, m);
+                    if (int(a) + int(b) + int(c) + int(d) != 1)
+                        continue;
+                    Corner cn;
+                    cn.p = {static_cast<double>(k), static_cast<double>(m)};
+                    cn.qx = (a || c) ? -1 : 1;
+                    cn.qy = (a || b) ? -1 : 1;
+                    out.push_back(cn);
+                }
+            return out;
+        }
+
+        inline int sgn(double v) { return v > 0 ? 1 : (v < 0 ? -1 : 0); }
+
+        // The line through a corner in direction (dx, dy) is tangent to the corner's blocked cell
+        // unless the direction points strictly into that cell's quadrant or its opposite.
+        inline bool tangent(const Corner &cn, double dx, double dy)
+        {
+            if (cn.qx == 0)
+                return true;
+            const int sx = sgn(dx), sy = sgn(dy);
+            if (sx == 0 || sy == 0)
+                return true;
+            return !((sx == cn.qx && sy == cn.qy) || (sx == -cn.qx && sy == -cn.qy));
+        }
+    }  // namespace
+
+    std::vector<Point> convexCorners(const GridMap &map)
+    {
+        std::vector<Point> out;
+        for (const auto &c : cornerNodes(map))
+            out.push_back(c.p);
+        return out;
+    }
+
+    GridPath anyAngleShortestPath(const GridValidity &validity, const Point &start, const Point &goal)
+    {
+        GridPath result;
+        if (!validity.pointValid(start[0], start[1]) || !validity.pointValid(goal[0], goal[1]))
+            return result;
+        if (validity.segmentValid(start[0], start[1], goal[0], goal[1]))
+        {
+            result.points = {start, goal};
+            result.length = polylineLength(result.points);
+            return result;
+        }
+        std::vector<Corner> nodes;
+        nodes.push_back(Corner{start, 0, 0});
+        nodes.push_back(Corner{goal, 0, 0});
+        for (const auto &c : cornerNodes(validity.map()))
+            nodes.push_back(c);
+        const std::size_t n = nodes.size();
+        const double inf = std::numeric_limits<double>::infinity();
+        std::vector<double> g(n, inf);
+        std::vector<long> parent(n, -1);
+        std::vector<char> closed(n, 0);
+        auto h = [&](std::size_t i) { return std::hypot(nodes[i].p[0] - goal[0], nodes[i].p[1] - goal[1]); };
+        using Item = std::pair<double, std::size_t>;
+        std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+        g[0] = 0.0;
+        open.push({h(0), 0});
+        while (!open.empty())
+        {
+            const auto [f, u] = open.top();
+            open.pop();
+            if (closed[u])
+                continue;
+            closed[u] = 1;
+            if (u == 1)
+                break;
+            const Point &pu = nodes[u].p;
+            for (std::size_t v = 0; v < n; ++v)
+            {
+                if (closed[v] || v == u)
+                    continue;
+                const Point &pv = nodes[v].p;
+                const double dx = pv[0] - pu[0], dy = pv[1] - pu[1];
+                const double w = std::hypot(dx, dy);
+                if (!(g[u] + w < g[v]))
+                    continue;
+                if (!tangent(nodes[u], dx, dy) || !tangent(nodes[v], dx, dy))
+                    continue;
+                if (!validity.segmentValid(pu[0], pu[1], pv[0], pv[1]))
+                    continue;
+                g[v] = g[u] + w;
+                parent[v] = static_cast<long>(u);
+                open.push({g[v] + h(v), v});
+            }
+        }
+        if (!closed[1])
+            return result;
+        for (long i = 1; i >= 0; i = parent[static_cast<std::size_t>(i)])
+            result.points.push_back(nodes[static_cast<std::size_t>(i)].p);
+        std::reverse(result.points.begin(), result.points.end());
+        result.length = polylineLength(result.points);
+        return result;
+    }
+
+    GridPath octileShortestPath(const GridMap &map, int startCol, int startRow, int goalCol, int goalRow)
+    {
+        GridPath result;
+        if (!map.inside(startCol, startRow) || !map.inside(goalCol, goalRow) || map.blocked(startCol, startRow) ||
+            map.blocked(goalCol, goalRow))
+            return result;
+        const int W = map.width(), H = map.height();
+        const std::size_t n = static_cast<std::size_t>(W) * static_cast<std::size_t>(H);
+        auto id = [W](int c, int r) { return static_cast<std::size_t>(r) * static_cast<std::size_t>(W) + static_cast<std::size_t>(c); };
+        const double inf = std::numeric_limits<double>::infinity();
+        const double sqrt2 = std::sqrt(2.0);
+        std::vector<double> g(n, inf);
+        std::vector<long> parent(n, -1);
+        std::vector<char> closed(n, 0);
+        auto h = [&](int c, int r) {
+            const double dx = std::abs(c - goalCol), dy = std::abs(r - goalRow);
+            return std::max(dx, dy) + (sqrt2 - 1.0) * std::min(dx, dy);
+        };
+        using Item = std::pair<double, std::size_t>;
+        std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+        const std::size_t s = id(startCol, startRow), t = id(goalCol, goalRow);
+        g[s] = 0.0;
+        open.push({h(startCol, startRow), s});
+        while (!open.empty())
+        {
+            const std::size_t u = open.top().second;
+            open.pop();
+            if (closed[u])
+                continue;
+            closed[u] = 1;
+            if (u == t)
+                break;
+            const int uc = static_cast<int>(u % static_cast<std::size_t>(W)), ur = static_cast<int>(u / static_cast<std::size_t>(W));
+            for (int dr = -1; dr <= 1; ++dr)
+                for (int dc = -1; dc <= 1; ++dc)
+                {
+                    if (dr == 0 && dc == 0)
+                        continue;
+                    const int vc = uc + dc, vr = ur + dr;
+                    if (map.blocked(vc, vr))
+                        continue;
+                    if (dr != 0 && dc != 0 && (map.blocked(uc + dc, ur) || map.blocked(uc, ur + dr)))
+                        continue;  // no corner cutting
+                    const std::size_t v = id(vc, vr);
+                    if (closed[v])
+                        continue;
+                    const double w = (dr != 0 && dc != 0) ? sqrt2 : 1.0;
+                    if (g[u] + w < g[v])
+                    {
+                        g[v] = g[u] + w;
+                        parent[v] = static_cast<long>(u);
+                        open.push({g[v] + h(vc, vr), v});
+                    }
+                }
+        }
+        if (!closed[t])
+            return result;
+        for (long i = static_cast<long>(t); i >= 0; i = parent[static_cast<std::size_t>(i)])
+        {
+            const auto u = static_cast<std::size_t>(i);
+            result.points.push_back({static_cast<double>(u % static_cast<std::size_t>(W)) + 0.5,
+                                     static_cast<double>(u / static_cast<std::size_t>(W)) + 0.5});
+        }
+        std::reverse(result.points.begin(), result.points.end());
+        result.length = g[t];
+        return result;
+    }
+}  // namespace ompl_mcoa::worlds::grid
