@@ -1,1 +1,6 @@
-# Layer 2: OMPL planners built on the optimizer core. (Sources are added by the planner work.)
+# Layer 2: OMPL planners built on the optimizer core.
+ompl_mcoa_layer(ompl_mcoa_planners
+  StateEncoder.cpp
+  WaypointProblem.cpp
+)
+target_link_libraries(ompl_mcoa_planners PUBLIC ompl_mcoa_optim ompl_mcoa_ompl)

@@ -1,1 +1,2 @@
 # Tests of layer planners.
+ompl_mcoa_test(test_planners_waypoint_problem test_waypoint_problem.cpp LIBS ompl_mcoa_planners)

@@ -1,0 +1,128 @@
+#pragma once
+/// \file WaypointProblem.h
+/// \brief A path between two fixed states through `waypoints` free states, posed as a
+/// box-bounded minimisation problem for any optimizer of the core.
+///
+/// Decision vector: the StateEncoder coordinates of waypoints w1..wk, concatenated. The path is
+/// start -> w1 -> ... -> wk -> goal. fitness() is pure and thread-safe (OMPL states are
+/// allocated per call; the objective, the validity checker and the motion validator must be
+/// const-safe, which OMPL's own are, except for DiscreteMotionValidator's check counters).
+///
+/// Fitness (a single double, smaller is better, compared with `<` by the core):
+/// - feasible path (MotionValidator accepts every segment): the objective's cost c, mapped by a
+///   strictly monotone scalarisation s(c) = +c.value() when the objective prefers smaller
+///   values, -c.value() when it prefers larger ones (MaximizeMinClearanceObjective). The
+///   direction is read from the objective itself (isCostBetterThan on probe costs, then
+///   identityCost vs infiniteCost). s is clamped to [-L, L], L = feasibleLimit() = 1e12.
+/// - infeasible path: 2L + L * m, with m in [0, 1] the invalid-length fraction (see
+///   invalidFraction()). So every feasible candidate ranks above every infeasible one, and
+///   infeasible candidates are ordered by how much of their path is invalid.
+/// The cost of a path is the objective's own: initialCost(start), combineCosts over
+/// motionCost(si, si+1), terminalCost(goal) (as PathGeometric::cost does), or
+/// PathCostObjective::pathCost() on the whole path when the objective implements it.
+
+#include <atomic>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include "ompl_mcoa/optim/Problem.h"
+#include "ompl_mcoa/planners/PathCostObjective.h"
+#include "ompl_mcoa/planners/StateEncoder.h"
+
+namespace ompl_mcoa
+{
+    class WaypointProblem : public optim::Problem
+    {
+    public:
+        /// Everything known about one candidate.
+        struct Evaluation
+        {
+            bool valid{false};              ///< every segment passes the MotionValidator
+            ompl::base::Cost cost;          ///< objective cost (computed for valid paths only)
+            double invalidFraction{1.0};    ///< m in [0, 1]; 0 for a valid path
+            double fitness{0.0};            ///< what fitness() returns
+        };
+
+        /// `start` and `goal` are copied. Throws std::invalid_argument when the space is not
+        /// supported (see StateEncoder) or waypoints == 0. The space information must be set up.
+        WaypointProblem(ompl::base::SpaceInformationPtr si, ompl::base::OptimizationObjectivePtr objective,
+                        const ompl::base::State *start, const ompl::base::State *goal, std::size_t waypoints);
+        /// Same, reusing an existing encoder (the planner builds it once in setup()).
+        WaypointProblem(ompl::base::SpaceInformationPtr si, ompl::base::OptimizationObjectivePtr objective,
+                        std::shared_ptr<const StateEncoder> encoder, const ompl::base::State *start,
+                        const ompl::base::State *goal, std::size_t waypoints);
+        ~WaypointProblem() override;
+        WaypointProblem(const WaypointProblem &) = delete;
+        WaypointProblem &operator=(const WaypointProblem &) = delete;
+
+        std::size_t dimension() const override { return lower_.size(); }
+        const std::vector<double> &lowerBounds() const override { return lower_; }
+        const std::vector<double> &upperBounds() const override { return upper_; }
+        double fitness(const double *x) const override;
+        std::string name() const override { return "waypoints(" + std::to_string(waypoints_) + ")"; }
+
+        /// Full evaluation of a candidate (does not count as an evaluation).
+        Evaluation evaluate(const double *x) const;
+
+        /// The candidate's path start -> waypoints -> goal.
+        ompl::geometric::PathGeometric decode(const double *x) const;
+
+        /// Encodes a path from start to goal as a decision vector: the path is resampled to
+        /// `waypoints` interior states. When it has at most waypoints + 2 states, its longest
+        /// segments are split (the geometry, hence validity, is unchanged); otherwise states are
+        /// placed at equal arc-length fractions (corners may be cut).
+        std::vector<double> encode(const ompl::geometric::PathGeometric &path) const;
+
+        /// The straight line start -> goal with the waypoints evenly spaced on it.
+        std::vector<double> straightLine() const;
+
+        /// The objective's cost of a path (PathCostObjective when implemented).
+        ompl::base::Cost pathCost(const std::vector<const ompl::base::State *> &states) const;
+        ompl::base::Cost pathCost(const ompl::geometric::PathGeometric &path) const;
+
+        /// The scalarisation s(c) (before clamping): monotone in the objective's order.
+        double scalarise(ompl::base::Cost c) const { return ascending_ ? c.value() : -c.value(); }
+
+        /// Invalid-length fraction of a path: segments the MotionValidator rejects are sampled
+        /// at the space's longest-valid-segment length; each sample stands for 1/n of its
+        /// segment's length (at least one sample counts per rejected segment); m = invalid
+        /// length / total length (the fraction of rejected segments if the path has length 0).
+        double invalidFraction(const std::vector<const ompl::base::State *> &states,
+                               std::vector<bool> *segmentValid = nullptr) const;
+
+        static constexpr double feasibleLimit() { return 1e12; }
+        /// True when a fitness value belongs to a feasible candidate.
+        static bool isFeasibleFitness(double f) { return f <= feasibleLimit(); }
+
+        std::size_t waypoints() const { return waypoints_; }
+        const StateEncoder &encoder() const { return *encoder_; }
+        const ompl::base::State *start() const { return start_; }
+        const ompl::base::State *goal() const { return goal_; }
+        const ompl::base::OptimizationObjectivePtr &objective() const { return opt_; }
+        const ompl::base::SpaceInformationPtr &spaceInformation() const { return si_; }
+        /// Whether the objective prefers smaller values (path length) or larger (clearance).
+        bool ascending() const { return ascending_; }
+        /// Calls of fitness() so far (atomic; readable from any thread).
+        std::size_t fitnessCalls() const { return calls_.load(std::memory_order_relaxed); }
+
+    private:
+        Evaluation evaluateStates(const std::vector<const ompl::base::State *> &states) const;
+        void fill(const double *x, std::vector<ompl::base::State *> &wps) const;
+
+        ompl::base::SpaceInformationPtr si_;
+        ompl::base::OptimizationObjectivePtr opt_;
+        const PathCostObjective *pathObjective_{nullptr};
+        std::shared_ptr<const StateEncoder> encoder_;
+        ompl::base::State *start_{nullptr};
+        ompl::base::State *goal_{nullptr};
+        std::size_t waypoints_;
+        std::vector<double> lower_, upper_;
+        bool ascending_{true};
+        mutable std::atomic<std::size_t> calls_{0};
+    };
+}  // namespace ompl_mcoa
