@@ -10,6 +10,12 @@ ompl_mcoa_layer(ompl_mcoa_optim
   TestFunctions.cpp
   algorithms/MCOA.cpp
   algorithms/COA.cpp
+  algorithms/DBO.cpp
+  algorithms/WOA.cpp
+  algorithms/NRBO.cpp
+  algorithms/LEA.cpp
+  algorithms/HLOA.cpp
+  algorithms/HEOA.cpp
   algorithms/GOOSE.cpp
   algorithms/CPO.cpp
   algorithms/GWO.cpp

@@ -119,4 +119,22 @@ namespace ompl_mcoa::optim
         const double pi = 3.14159265358979323846;
         return std::tan(pi * (rng.uniform() - 0.5));
     }
+
+    std::size_t worstIndex(const Population &pop)
+    {
+        std::size_t w = 0;
+        for (std::size_t i = 1; i < pop.size(); ++i)
+            if (pop.f[i] > pop.f[w])
+                w = i;
+        return w;
+    }
+
+    void sortByFitness(Population &pop)
+    {
+        const auto order = rankByFitness(pop.f);
+        Population sorted(pop.size(), pop.dim);
+        for (std::size_t k = 0; k < order.size(); ++k)
+            sorted.setRow(k, pop.row(order[k]), pop.f[order[k]]);
+        pop = std::move(sorted);
+    }
 }  // namespace ompl_mcoa::optim

@@ -8,6 +8,12 @@
 // One include per algorithm file; keep the table below in the same order.
 #include "ompl_mcoa/optim/algorithms/COA.h"
 #include "ompl_mcoa/optim/algorithms/MCOA.h"
+#include "ompl_mcoa/optim/algorithms/DBO.h"
+#include "ompl_mcoa/optim/algorithms/WOA.h"
+#include "ompl_mcoa/optim/algorithms/NRBO.h"
+#include "ompl_mcoa/optim/algorithms/LEA.h"
+#include "ompl_mcoa/optim/algorithms/HLOA.h"
+#include "ompl_mcoa/optim/algorithms/HEOA.h"
 #include "ompl_mcoa/optim/algorithms/GOOSE.h"
 #include "ompl_mcoa/optim/algorithms/CPO.h"
 #include "ompl_mcoa/optim/algorithms/GWO.h"
@@ -37,6 +43,12 @@ namespace ompl_mcoa::optim
             static const std::vector<Entry> t = {
                 entry<MCOA>("MCOA", "Multi-strategy enhanced Crayfish Optimization (Wang et al. 2025)"),
                 entry<COA>("COA", "Crayfish Optimization Algorithm (Jia et al. 2023)"),
+                entry<DBO>("DBO", "Dung Beetle Optimizer (Xue & Shen 2023)"),
+                entry<WOA>("WOA", "Whale Optimization Algorithm (Mirjalili & Lewis 2016)"),
+                entry<NRBO>("NRBO", "Newton-Raphson-Based Optimizer (Sowmya et al. 2024)"),
+                entry<LEA>("LEA", "Love Evolution Algorithm (Gao et al. 2024); T = evaluation budget by default"),
+                entry<HLOA>("HLOA", "Horned Lizard Optimization Algorithm (Peraza-Vazquez et al. 2024)"),
+                entry<HEOA>("HEOA", "Human Evolutionary Optimization Algorithm (Lian & Hui 2024); N^2 evaluations per iteration by default"),
                 entry<GOOSE>("GOOSE", "GOOSE algorithm (Hamad & Rashid 2024)"),
                 entry<CPO>("CPO", "Crested Porcupine Optimizer (Abdel-Basset et al. 2024)"),
                 entry<GWO>("GWO", "Grey Wolf Optimizer, standard (Mirjalili et al. 2014)"),

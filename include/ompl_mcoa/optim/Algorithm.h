@@ -6,6 +6,7 @@
 /// iterations until the budget is spent, and may be called again to continue from the same
 /// population (the OMPL planner's repeated solve()). run() is start() + resume().
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -106,6 +107,10 @@ namespace ompl_mcoa::optim
         /// Fills pop_ (size populationSize()) with the initial points then uniform points,
         /// without evaluating. Used by initialise() overrides that evaluate differently.
         void fillInitial(Context &ctx);
+
+        /// How many rows fillInitial() takes from the warm-start points (the rest are random):
+        /// lets an override redistribute only the random rows (HEOA's logistic map).
+        std::size_t initialPointCount() const { return std::min(initialPoints_.size(), populationSize_); }
 
         Population pop_;
         Rng rng_;

@@ -82,4 +82,11 @@ namespace ompl_mcoa::optim
 
     /// A standard Cauchy draw, tan(pi (u - 1/2)) with u ~ U[0, 1) (one uniform).
     double cauchy(Rng &rng);
+
+    /// Index of the largest fitness (first one on ties), the "worst" individual.
+    std::size_t worstIndex(const Population &pop);
+
+    /// Reorders the rows of pop by fitness, best first (stable: ties keep their order), as
+    /// MATLAB's [f, idx] = sort(f); X = X(idx, :).
+    void sortByFitness(Population &pop);
 }  // namespace ompl_mcoa::optim
