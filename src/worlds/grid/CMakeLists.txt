@@ -3,5 +3,9 @@ ompl_mcoa_layer(ompl_mcoa_grid
   GridMap.cpp
   GridValidity.cpp
   Optimum.cpp
+  GridScenario.cpp
+  Scen.cpp
 )
-target_link_libraries(ompl_mcoa_grid PUBLIC ompl_mcoa_ompl)
+target_link_libraries(ompl_mcoa_grid PUBLIC ompl_mcoa_ompl nlohmann_json::nlohmann_json)
+# Built-in maps (grid20/40/60) are read from the source tree's data/ (override: $OMPL_MCOA_DATA_DIR).
+target_compile_definitions(ompl_mcoa_grid PRIVATE OMPL_MCOA_GRID_DATA_DIR="${OMPL_MCOA_DATA_DIR}")

@@ -1,0 +1,45 @@
+#pragma once
+/// \file Scen.h
+/// \brief MovingAI scenario (.scen) files: a list of start/goal queries on a map with each
+/// query's stored optimal length. That stored length is an OCTILE length (8-connected moves of
+/// 1 and sqrt(2) between cell centres, no corner cutting), not an any-angle optimum, so a ratio
+/// to it below 1 is expected for any-angle planners.
+
+#include <string>
+#include <vector>
+
+#include "ompl_mcoa/worlds/grid/GridScenario.h"
+
+namespace ompl_mcoa::worlds::grid
+{
+    struct ScenQuery
+    {
+        int bucket{0};
+        std::string map;         ///< the map path as written in the file
+        int mapWidth{0}, mapHeight{0};
+        int startCol{0}, startRow{0}, goalCol{0}, goalRow{0};  ///< cells; rows from the top
+        double octileOptimum{0.0};  ///< the file's stored (8-connected) optimal length
+        int line{0};             ///< 1-based line in the .scen file
+    };
+
+    struct ScenFile
+    {
+        std::string path;
+        std::vector<ScenQuery> queries;
+    };
+
+    /// Reads a .scen file ("version 1" or "version 1.0" header optional). Throws
+    /// std::runtime_error "FILE:LINE: problem" on a malformed line.
+    ScenFile readScen(const std::string &path);
+
+    /// The map file of a query: \p mapOverride when not empty; else the query's map path taken
+    /// relative to the .scen file's directory, or, if that does not exist, its file name in that
+    /// directory. Throws std::runtime_error (naming the .scen file and line) when none exists.
+    std::string resolveScenMap(const ScenFile &scen, const ScenQuery &query, const std::string &mapOverride = "");
+
+    /// A scenario for one query: start and goal are the query's cell centres. Throws
+    /// std::runtime_error naming the .scen file and line when the map's size differs from the
+    /// query's or the cells are blocked.
+    std::shared_ptr<GridScenario> makeScenQueryScenario(const GridMapPtr &map, const ScenFile &scen,
+                                                        const ScenQuery &query);
+}  // namespace ompl_mcoa::worlds::grid

@@ -1,0 +1,152 @@
+/// \file Scen.cpp
+/// \brief MovingAI .scen reader.
+
+#include "ompl_mcoa/worlds/grid/Scen.h"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <sys/stat.h>
+
+namespace ompl_mcoa::worlds::grid
+{
+    namespace
+    {
+        bool exists(const std::string &p)
+        {
+            struct stat st;
+            return ::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+        }
+
+        std::string dirOf(const std::string &p)
+        {
+            const auto s = p.find_last_of('/');
+            return s == std::string::npos ? std::string(".") : p.substr(0, s);
+        }
+
+        std::string baseOf(const std::string &p)
+        {
+            const auto s = p.find_last_of("/\\");
+            return s == std::string::npos ? p : p.substr(s + 1);
+        }
+
+        std::vector<std::string> split(const std::string &line)
+        {
+            std::vector<std::string> out;
+            if (line.find('\t') != std::string::npos)
+            {
+                std::string field;
+                std::istringstream ss(line);
+                while (std::getline(ss, field, '\t'))
+                    out.push_back(field);
+            }
+            else
+            {
+                std::istringstream ss(line);
+                std::string field;
+                while (ss >> field)
+                    out.push_back(field);
+            }
+            return out;
+        }
+    }  // namespace
+
+    ScenFile readScen(const std::string &path)
+    {
+        std::ifstream in(path);
+        if (!in)
+            throw std::runtime_error(path + ": cannot open the scenario file");
+        ScenFile scen;
+        scen.path = path;
+        std::string line;
+        int lineNo = 0;
+        while (std::getline(in, line))
+        {
+            ++lineNo;
+            while (!line.empty() && (line.back() == '\r' || line.back() == ' '))
+                line.pop_back();
+            if (line.empty())
+                continue;
+            if (lineNo == 1 && line.rfind("version", 0) == 0)
+            {
+                std::istringstream ss(line);
+                std::string k, v;
+                ss >> k >> v;
+                if (v != "1" && v != "1.0")
+                    throw std::runtime_error(path + ":1: unsupported scenario version \"" + v + "\" (expected 1)");
+                continue;
+            }
+            const auto f = split(line);
+            if (f.size() != 9)
+                throw std::runtime_error(path + ":" + std::to_string(lineNo) + ": expected 9 fields (bucket map width height "
+                                         "start-x start-y goal-x goal-y optimal-length), got " +
+                                         std::to_string(f.size()));
+            ScenQuery q;
+            q.line = lineNo;
+            q.map = f[1];
+            try
+            {
+                std::size_t used = 0;
+                auto toInt = [&](const std::string &s) {
+                    const int v = std::stoi(s, &used);
+                    if (used != s.size())
+                        throw std::invalid_argument(s);
+                    return v;
+                };
+                q.bucket = toInt(f[0]);
+                q.mapWidth = toInt(f[2]);
+                q.mapHeight = toInt(f[3]);
+                q.startCol = toInt(f[4]);
+                q.startRow = toInt(f[5]);
+                q.goalCol = toInt(f[6]);
+                q.goalRow = toInt(f[7]);
+                q.octileOptimum = std::stod(f[8], &used);
+                if (used != f[8].size())
+                    throw std::invalid_argument(f[8]);
+            }
+            catch (const std::exception &)
+            {
+                throw std::runtime_error(path + ":" + std::to_string(lineNo) + ": a field is not a number: \"" + line + "\"");
+            }
+            scen.queries.push_back(q);
+        }
+        if (scen.queries.empty())
+            throw std::runtime_error(path + ": no queries");
+        return scen;
+    }
+
+    std::string resolveScenMap(const ScenFile &scen, const ScenQuery &query, const std::string &mapOverride)
+    {
+        if (!mapOverride.empty())
+            return mapOverride;
+        const std::string dir = dirOf(scen.path);
+        const std::string rel = (!query.map.empty() && query.map[0] == '/') ? query.map : dir + "/" + query.map;
+        if (exists(rel))
+            return rel;
+        const std::string flat = dir + "/" + baseOf(query.map);
+        if (exists(flat))
+            return flat;
+        throw std::runtime_error(scen.path + ":" + std::to_string(query.line) + ": map \"" + query.map +
+                                 "\" not found (tried " + rel + " and " + flat + ")");
+    }
+
+    std::shared_ptr<GridScenario> makeScenQueryScenario(const GridMapPtr &map, const ScenFile &scen,
+                                                        const ScenQuery &query)
+    {
+        const std::string at = scen.path + ":" + std::to_string(query.line) + ": ";
+        if (map->width() != query.mapWidth || map->height() != query.mapHeight)
+            throw std::runtime_error(at + "the query is for a " + std::to_string(query.mapWidth) + "x" +
+                                     std::to_string(query.mapHeight) + " map, " + map->source() + " is " +
+                                     std::to_string(map->width()) + "x" + std::to_string(map->height()));
+        try
+        {
+            const Point s = cellCentre(*map, {double(query.startCol), double(query.startRow)}, "start");
+            const Point g = cellCentre(*map, {double(query.goalCol), double(query.goalRow)}, "goal");
+            return std::make_shared<GridScenario>(map, scen.path + "#" + std::to_string(query.line), s, g);
+        }
+        catch (const std::runtime_error &e)
+        {
+            throw std::runtime_error(at + e.what());
+        }
+    }
+}  // namespace ompl_mcoa::worlds::grid

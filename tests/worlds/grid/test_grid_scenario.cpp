@@ -1,0 +1,136 @@
+/// Grid scenarios: built-ins, options, errors, the OMPL setup, describe(), and .scen files.
+
+#include <gtest/gtest.h>
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+
+#include "ompl_mcoa/worlds/grid/GridScenario.h"
+#include "ompl_mcoa/worlds/grid/Scen.h"
+
+using namespace ompl_mcoa::worlds;
+using namespace ompl_mcoa::worlds::grid;
+
+namespace
+{
+    const std::string kData = OMPL_MCOA_TEST_DATA_DIR;
+
+    std::string errorOf(const std::function<void()> &f)
+    {
+        try
+        {
+            f();
+        }
+        catch (const std::runtime_error &e)
+        {
+            return e.what();
+        }
+        return "";
+    }
+}  // namespace
+
+TEST(GridScenario, BuiltinsHaveThePaperStartGoalAndOptimum)
+{
+    const std::pair<const char *, double> known[] = {{"grid20", 27.5990}, {"grid40", 55.8428}, {"grid60", 84.1675}};
+    for (const auto &[name, optimum] : known)
+    {
+        ASSERT_TRUE(isGridSpec(name));
+        const auto sc = makeGridScenario(name);
+        EXPECT_EQ(sc->name(), name);
+        EXPECT_EQ(sc->kind(), "grid");
+        EXPECT_NEAR(sc->optimum(), optimum, 5e-5);
+        const auto &g = std::dynamic_pointer_cast<GridScenario>(sc);
+        ASSERT_TRUE(g);
+        const int n = g->map().width();
+        EXPECT_EQ(g->start(), (Point{0.5, n - 0.5}));
+        EXPECT_EQ(g->goal(), (Point{n - 0.5, 0.5}));
+        const auto j = sc->describe();
+        EXPECT_EQ(j["rows"].size(), static_cast<std::size_t>(n));
+        EXPECT_EQ(j["optimal_path"].front()[0].get<double>(), 0.5);
+        EXPECT_EQ(j["optimal_path"].back()[1].get<double>(), 0.5);
+        EXPECT_NEAR(j["optimum"].get<double>(), optimum, 5e-5);
+    }
+    EXPECT_FALSE(isGridSpec("uav"));
+    EXPECT_THROW(makeGridScenario("grid30"), std::invalid_argument);
+}
+
+TEST(GridScenario, StartGoalOptionsAndErrors)
+{
+    ScenarioOptions o;
+    o.start = std::vector<double>{0, 0};
+    o.goal = std::vector<double>{3, 2};
+    const auto sc = std::dynamic_pointer_cast<GridScenario>(makeGridScenario(kData + "/small.map", o));
+    EXPECT_EQ(sc->start(), (Point{0.5, 0.5}));
+    EXPECT_EQ(sc->goal(), (Point{3.5, 2.5}));
+    EXPECT_NEAR(sc->optimum(), std::sqrt(2.5) + std::sqrt(6.5), 1e-12);  // round corner (1,2) or (3,1)
+
+    o.start = std::vector<double>{1, 1};  // '@' on line 6 of small.map
+    std::string msg = errorOf([&] { makeGridScenario(kData + "/small.map", o); });
+    EXPECT_NE(msg.find("small.map:6:"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("start"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("blocked"), std::string::npos) << msg;
+
+    o.start = std::vector<double>{0, 0};
+    o.goal = std::vector<double>{4, 0};
+    msg = errorOf([&] { makeGridScenario(kData + "/small.map", o); });
+    EXPECT_NE(msg.find("small.map:"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("goal"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("outside"), std::string::npos) << msg;
+
+    o.goal = std::vector<double>{1.5, 0};
+    EXPECT_FALSE(errorOf([&] { makeGridScenario(kData + "/small.map", o); }).empty());
+    msg = errorOf([&] { makeGridScenario(kData + "/bad-char.map"); });
+    EXPECT_NE(msg.find("bad-char.map:6:"), std::string::npos) << msg;
+}
+
+TEST(GridScenario, SetupSeesTheExactModelAndAnOMPLPlannerSolvesIt)
+{
+    const auto sc = makeGridScenario("grid20");
+    auto ss = sc->makeSetup();
+    const auto si = ss->getSpaceInformation();
+    ompl::base::ScopedState<> a(si->getStateSpace()), b(si->getStateSpace());
+    a[0] = 0.5;
+    a[1] = 19.5;
+    EXPECT_TRUE(si->isValid(a.get()));
+    b[0] = 19.5;
+    b[1] = 0.5;
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get()));  // the straight line is blocked on grid20
+    EXPECT_EQ(sc->toWorld(a.get()), (std::vector<double>{0.5, 19.5}));
+
+    ss->setPlanner(std::make_shared<ompl::geometric::RRTConnect>(si));
+    ss->getPlanner()->params().setParam("range", "2.0");
+    ompl::RNG::setSeed(1);
+    ASSERT_TRUE(ss->solve(5.0));
+    const auto &path = ss->getSolutionPath();
+    EXPECT_TRUE(path.check());
+    EXPECT_GE(path.length(), sc->optimum() - 1e-9);  // nothing beats the exact optimum
+}
+
+TEST(GridScen, ReadsQueriesAndResolvesMaps)
+{
+    const ScenFile scen = readScen(kData + "/small.scen");
+    ASSERT_EQ(scen.queries.size(), 2u);
+    const auto &q = scen.queries[0];
+    EXPECT_EQ(q.map, "small.map");
+    EXPECT_EQ(q.startCol, 0);
+    EXPECT_EQ(q.startRow, 2);
+    EXPECT_EQ(q.goalCol, 3);
+    EXPECT_EQ(q.line, 2);
+    EXPECT_NEAR(q.octileOptimum, 5.0, 1e-12);
+    // The second query's directory does not exist: falls back to the file name next to the .scen.
+    EXPECT_EQ(resolveScenMap(scen, scen.queries[1]), kData + "/small.map");
+    auto map = std::make_shared<GridMap>(readMap(resolveScenMap(scen, q)));
+    const auto sc = makeScenQueryScenario(map, scen, q);
+    EXPECT_EQ(sc->start(), (Point{0.5, 2.5}));
+    // The stored length is octile; the any-angle optimum is no longer.
+    const auto oct = octileShortestPath(*map, q.startCol, q.startRow, q.goalCol, q.goalRow);
+    EXPECT_NEAR(oct.length, q.octileOptimum, 1e-6);
+    EXPECT_LE(sc->optimum(), oct.length + 1e-12);
+
+    std::string msg = errorOf([&] { readScen(kData + "/bad.scen"); });
+    EXPECT_NE(msg.find("bad.scen:2:"), std::string::npos) << msg;
+    const ScenFile blocked = readScen(kData + "/blocked.scen");
+    msg = errorOf([&] { makeScenQueryScenario(map, blocked, blocked.queries[0]); });
+    EXPECT_NE(msg.find("blocked.scen:2:"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("blocked"), std::string::npos) << msg;
+}
