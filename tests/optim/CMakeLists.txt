@@ -1,2 +1,3 @@
 ompl_mcoa_test(test_optim_core test_core.cpp LIBS ompl_mcoa_optim)
 ompl_mcoa_test(test_optim_crayfish test_crayfish.cpp LIBS ompl_mcoa_optim)
+ompl_mcoa_test(test_optim_algorithms test_algorithms.cpp LIBS ompl_mcoa_optim)
