@@ -6,6 +6,7 @@ ompl_mcoa_layer(ompl_mcoa_uav
   Terrain.cpp
   World.cpp
   PaperCost.cpp
+  Threats.cpp
 )
 # TODO(uav): link PUBLIC ompl_mcoa_planners once that layer compiles (the world only uses its
 # header-only PathCostObjective interface so far).

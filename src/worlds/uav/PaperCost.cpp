@@ -1,5 +1,7 @@
 #include "ompl_mcoa/worlds/uav/PaperCost.h"
 
+#include "ompl_mcoa/worlds/uav/Geometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -8,8 +10,7 @@ namespace ompl_mcoa::worlds::uav
 {
     namespace
     {
-        constexpr double kPi = 3.14159265358979323846;
-        constexpr double kDeg = 180.0 / kPi;  // Octave's atan2d: 180 ./ pi .* atan2(y, x)
+        constexpr double kPi = geometry::pi;
 
         inline double clampRef(double v, double lo, double hi)
         {
@@ -116,21 +117,7 @@ namespace ompl_mcoa::worlds::uav
                 if (c.x < std::min(ax, bx) - c.band || c.x > std::max(ax, bx) + c.band ||
                     c.y < std::min(ay, by) - c.band || c.y > std::max(ay, by) + c.band)
                     continue;
-                // DistP2S of the reference.
-                const double abx = bx - ax, aby = by - ay;
-                const double dab = std::sqrt(abx * abx + aby * aby);
-                double dist;
-                if (dab != 0)
-                {
-                    const double dotB = (ax - bx) * (c.x - bx) + (ay - by) * (c.y - by);
-                    const double dotA = abx * (c.x - ax) + aby * (c.y - ay);
-                    if (dotB * dotA >= 0)
-                        dist = std::fabs(abx * (c.y - ay) - aby * (c.x - ax)) / dab;
-                    else
-                        dist = std::min(std::hypot(ax - c.x, ay - c.y), std::hypot(bx - c.x, by - c.y));
-                }
-                else
-                    dist = std::hypot(ax - c.x, ay - c.y);
+                const double dist = geometry::pointSegmentDistance(c.x, c.y, ax, ay, bx, by);
                 if (dist > c.band)
                     continue;
                 if (dist < c.collide)
@@ -149,33 +136,7 @@ namespace ompl_mcoa::worlds::uav
             t.J3 += pz[i] < 0 ? w.jInf : std::fabs(pz[i] - mid);
 
         // J4: interior points, with the reference's search for non-zero x-y segments.
-        for (std::size_t i = 0; i + 2 < N; ++i)
-        {
-            double s1x = 0, s1y = 0;
-            for (std::size_t j = i + 1; j-- > 0;)
-            {
-                s1x = px[j + 1] - px[j];
-                s1y = py[j + 1] - py[j];
-                if (s1x != 0 || s1y != 0)
-                    break;
-            }
-            double s2x = 0, s2y = 0;
-            for (std::size_t j = i; j + 2 < N; ++j)
-            {
-                s2x = px[j + 2] - px[j + 1];
-                s2y = py[j + 2] - py[j + 1];
-                if (s2x != 0 || s2y != 0)
-                    break;
-            }
-            const double climb1 = kDeg * std::atan2(pa[i + 1] - pa[i], std::sqrt(s1x * s1x + s1y * s1y));
-            const double climb2 = kDeg * std::atan2(pa[i + 2] - pa[i + 1], std::sqrt(s2x * s2x + s2y * s2y));
-            const double turn = kDeg * std::atan2(std::fabs(s1x * s2y - s1y * s2x), s1x * s2x + s1y * s2y);
-            if (std::fabs(turn) > w.turnMax)
-                t.J4 += std::fabs(turn);
-            const double dc = std::fabs(climb2 - climb1);
-            if (dc > w.climbMax)
-                t.J4 += dc;
-        }
+        t.J4 = geometry::smoothness(px, py, pa, N, w.turnMax, w.climbMax);
 
         const Weights &W = w.weights;
         t.cost = W.length * t.J1 + W.threat * t.J2 + W.altitude * t.J3 + W.smoothness * t.J4;

@@ -1,0 +1,221 @@
+#include "ompl_mcoa/worlds/uav/Threats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+
+#include "ompl_mcoa/worlds/uav/Geometry.h"
+
+namespace ompl_mcoa::worlds::uav
+{
+    namespace
+    {
+        constexpr double inf = std::numeric_limits<double>::infinity();
+
+        /// The [t0, t1] part of a + t(b - a), t in [0, 1], whose z lies in [zl, zh]; false when empty.
+        bool clipZ(const Point3 &a, const Point3 &b, double zl, double zh, double &t0, double &t1)
+        {
+            t0 = 0;
+            t1 = 1;
+            const double dz = b[2] - a[2];
+            if (dz == 0)
+                return a[2] >= zl && a[2] <= zh;
+            double u0 = (zl - a[2]) / dz, u1 = (zh - a[2]) / dz;
+            if (u0 > u1)
+                std::swap(u0, u1);
+            t0 = std::max(0.0, u0);
+            t1 = std::min(1.0, u1);
+            return t0 <= t1;
+        }
+        Point3 lerp(const Point3 &a, const Point3 &b, double t)
+        {
+            return {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
+        }
+        /// Query object of the broadphase, one per thread (the manager's traversal is const).
+        fcl::CollisionObjectd &queryBox(const Point3 &a, const Point3 &b, double margin, double zmargin)
+        {
+            thread_local auto box = std::make_shared<fcl::Boxd>(1.0, 1.0, 1.0);
+            thread_local fcl::CollisionObjectd obj(box);
+            box->side = fcl::Vector3d(std::fabs(b[0] - a[0]) + 2 * margin, std::fabs(b[1] - a[1]) + 2 * margin,
+                                      std::fabs(b[2] - a[2]) + 2 * zmargin);
+            box->computeLocalAABB();
+            obj.setTransform(fcl::Transform3d(
+                fcl::Translation3d(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]))));
+            obj.setUserData(nullptr);
+            obj.computeAABB();
+            return obj;
+        }
+        template <typename F>
+        struct CallbackData
+        {
+            F *f;
+            static bool call(fcl::CollisionObjectd *o1, fcl::CollisionObjectd *o2, void *cdata)
+            {
+                auto *self = static_cast<CallbackData *>(cdata);
+                void *u = o1->getUserData() ? o1->getUserData() : o2->getUserData();
+                if (!u)
+                    return false;
+                return (*self->f)(reinterpret_cast<std::size_t>(u) - 1);
+            }
+        };
+    }  // namespace
+
+    double axisSegmentDistance(double cx, double cy, const Point3 &a, const Point3 &b)
+    {
+        const double dx = b[0] - a[0], dy = b[1] - a[1];
+        const double L2 = dx * dx + dy * dy;
+        double t = 0;
+        if (L2 > 0)
+            t = std::clamp(((cx - a[0]) * dx + (cy - a[1]) * dy) / L2, 0.0, 1.0);
+        return std::hypot(a[0] + t * dx - cx, a[1] + t * dy - cy);
+    }
+
+    ThreatField::ThreatField(std::vector<Cylinder> cylinders, double inflation, double zlo, double zhi)
+      : cyl_(std::move(cylinders)), inflation_(inflation), zlo_(zlo), zhi_(zhi)
+    {
+        if (!(inflation_ >= 0))
+            throw std::invalid_argument("threats: inflation (drone radius) must be >= 0");
+        if (!(zhi_ > zlo_))
+            throw std::invalid_argument("threats: empty z range");
+        std::vector<fcl::CollisionObjectd *> raw;
+        for (std::size_t i = 0; i < cyl_.size(); ++i)
+        {
+            const Cylinder &c = cyl_[i];
+            if (!(c.radius >= 0))
+                throw std::invalid_argument("threats[" + std::to_string(i) + "].radius must be >= 0");
+            const double lo = std::max(c.zmin, zlo_ - 1) - inflation_;
+            const double hi = std::min(c.zmax, zhi_ + 1) + inflation_;
+            const double h = std::max(hi - lo, 1e-9);
+            auto geom = std::make_shared<fcl::Cylinderd>(c.radius + inflation_, h);
+            auto obj = std::make_unique<fcl::CollisionObjectd>(
+                geom, fcl::Transform3d(fcl::Translation3d(c.x, c.y, 0.5 * (lo + hi))));
+            obj->setUserData(reinterpret_cast<void *>(i + 1));
+            obj->computeAABB();
+            raw.push_back(obj.get());
+            objects_.push_back(std::move(obj));
+        }
+        manager_ = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
+        manager_->registerObjects(raw);
+        manager_->setup();
+    }
+
+    ThreatField::~ThreatField() = default;
+
+    template <typename F>
+    void ThreatField::forCandidates(const Point3 &a, const Point3 &b, double margin, F &&f) const
+    {
+        if (cyl_.empty())
+            return;
+        auto &q = queryBox(a, b, margin, 1e-9);
+        using Fn = std::remove_reference_t<F>;
+        CallbackData<Fn> data{&f};
+        manager_->collide(&q, &data, &CallbackData<Fn>::call);
+    }
+
+    bool ThreatField::segmentHits(std::size_t i, const Point3 &a, const Point3 &b) const
+    {
+        const Cylinder &c = cyl_[i];
+        double t0, t1;
+        if (!clipZ(a, b, c.zmin - inflation_, c.zmax + inflation_, t0, t1))
+            return false;
+        return axisSegmentDistance(c.x, c.y, lerp(a, b, t0), lerp(a, b, t1)) < c.radius + inflation_;
+    }
+
+    bool ThreatField::pointClear(const Point3 &p) const { return segmentClear(p, p); }
+
+    bool ThreatField::segmentClear(const Point3 &a, const Point3 &b) const
+    {
+        bool hit = false;
+        forCandidates(a, b, 1e-9, [&](std::size_t i) { return hit = segmentHits(i, a, b); });
+        return !hit;
+    }
+
+    double ThreatField::firstContact(const Point3 &a, const Point3 &b) const
+    {
+        double best = 2;
+        forCandidates(a, b, 1e-9, [&](std::size_t i) {
+            const Cylinder &c = cyl_[i];
+            double t0, t1;
+            if (!clipZ(a, b, c.zmin - inflation_, c.zmax + inflation_, t0, t1))
+                return false;
+            const double R = c.radius + inflation_;
+            const double ax = a[0] + t0 * (b[0] - a[0]) - c.x, ay = a[1] + t0 * (b[1] - a[1]) - c.y;
+            if (ax * ax + ay * ay < R * R)
+            {
+                best = std::min(best, t0);
+                return false;
+            }
+            const double dx = b[0] - a[0], dy = b[1] - a[1];
+            const double qa = dx * dx + dy * dy;
+            if (qa == 0)
+                return false;
+            const double qb = 2 * (dx * ax + dy * ay), qc = ax * ax + ay * ay - R * R;
+            const double disc = qb * qb - 4 * qa * qc;
+            if (disc <= 0)
+                return false;
+            const double s = (-qb - std::sqrt(disc)) / (2 * qa);  // relative to t0
+            if (s >= 0 && t0 + s <= t1)
+                best = std::min(best, t0 + s);
+            return false;
+        });
+        return best;
+    }
+
+    double ThreatField::clearance(const Point3 &p) const
+    {
+        double best = inf;
+        for (const Cylinder &c : cyl_)
+        {
+            if (p[2] < c.zmin - inflation_ || p[2] > c.zmax + inflation_)
+                continue;
+            best = std::min(best, std::hypot(p[0] - c.x, p[1] - c.y) - (c.radius + inflation_));
+        }
+        return best;
+    }
+
+    std::vector<std::size_t> ThreatField::candidates(const Point3 &a, const Point3 &b, double margin) const
+    {
+        std::vector<std::size_t> out;
+        forCandidates(a, b, margin + 1e-9, [&](std::size_t i) {
+            out.push_back(i);
+            return false;
+        });
+        std::sort(out.begin(), out.end());
+        return out;
+    }
+
+    bool ThreatField::fclSegmentCollides(std::size_t i, const Point3 &a, const Point3 &b) const
+    {
+        const Cylinder &c = cyl_[i];
+        const double lo = std::max(c.zmin, zlo_ - 1), hi = std::min(c.zmax, zhi_ + 1);
+        fcl::CollisionObjectd cyl(std::make_shared<fcl::Cylinderd>(c.radius, std::max(hi - lo, 1e-9)),
+                                  fcl::Transform3d(fcl::Translation3d(c.x, c.y, 0.5 * (lo + hi))));
+        const fcl::Vector3d A(a[0], a[1], a[2]), B(b[0], b[1], b[2]);
+        const double len = (B - A).norm();
+        const double r = std::max(inflation_, 1e-9);
+        std::shared_ptr<fcl::CollisionGeometryd> seg;
+        fcl::Transform3d tf = fcl::Transform3d::Identity();
+        tf.translation() = 0.5 * (A + B);
+        if (len > 0)
+        {
+            seg = std::make_shared<fcl::Capsuled>(r, len);
+            tf.linear() = Eigen::Quaterniond::FromTwoVectors(fcl::Vector3d::UnitZ(), (B - A) / len).toRotationMatrix();
+        }
+        else
+            seg = std::make_shared<fcl::Sphered>(r);
+        fcl::CollisionObjectd capsule(seg, tf);
+        fcl::CollisionRequestd req;
+        fcl::CollisionResultd res;
+        fcl::collide(&capsule, &cyl, req, res);
+        return res.isCollision();
+    }
+}  // namespace ompl_mcoa::worlds::uav
