@@ -11,3 +11,7 @@ if(pagmo_FOUND)
   add_executable(mcoa_cec2014 cec2014.cpp)
   target_link_libraries(mcoa_cec2014 PRIVATE ompl_mcoa_optim Pagmo::pagmo Boost::program_options ompl_mcoa_warnings)
 endif()
+
+# --- evaluations per optimizer under the paper's budget (bla) ---
+add_executable(mcoa_count_evaluations count_evaluations.cpp)
+target_link_libraries(mcoa_count_evaluations PRIVATE ompl_mcoa_optim ompl_mcoa_warnings)
