@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <utility>
 
 namespace ompl_mcoa::optim
 {
@@ -61,15 +62,23 @@ namespace ompl_mcoa::optim
         return mode_ == BudgetMode::Iterations || ctx.eval.evaluations() - scheduleStart_ < ctx.T;
     }
 
-    void LEA::evaluateInto(Context &ctx, std::size_t r, const double *pt)
+    bool LEA::evaluateCouple(Context &ctx, std::size_t ra, std::size_t rb)
     {
-        const double f = ctx.eval.evaluate(pt);
-        pop_.setRow(r, pt, f);
-        if (f < gF_)
+        // One at a time: in reference mode the schedule may end between A and B, and G takes A
+        // before B (the same order as the reference).
+        for (const auto &[row, pt] : {std::make_pair(ra, a_.data()), std::make_pair(rb, b_.data())})
         {
-            gF_ = f;
-            g_.assign(pt, pt + ctx.dim);
+            if (!mayEvaluate(ctx))
+                return false;
+            const double f = ctx.eval.evaluate(pt);
+            pop_.setRow(row, pt, f);
+            if (f < gF_)
+            {
+                gF_ = f;
+                g_.assign(pt, pt + ctx.dim);
+            }
         }
+        return true;
     }
 
     void LEA::reflect(Context &ctx, double *a, double *b, double mu) const
@@ -154,12 +163,8 @@ namespace ompl_mcoa::optim
                 }
                 wrapIntoBounds(a_.data(), ctx.lower, ctx.upper);
                 wrapIntoBounds(b_.data(), ctx.lower, ctx.upper);
-                if (!mayEvaluate(ctx))
+                if (!evaluateCouple(ctx, ra, rb))
                     return;
-                evaluateInto(ctx, ra, a_.data());
-                if (!mayEvaluate(ctx))
-                    return;
-                evaluateInto(ctx, rb, b_.data());
 
                 double gap = 0.0;
                 for (std::size_t j = 0; j < d; ++j)
@@ -189,12 +194,8 @@ namespace ompl_mcoa::optim
             // Eq. (20): clamp and evaluate.
             clamp(a_.data(), ctx.lower, ctx.upper);
             clamp(b_.data(), ctx.lower, ctx.upper);
-            if (!mayEvaluate(ctx))
+            if (!evaluateCouple(ctx, ra, rb))
                 return;
-            evaluateInto(ctx, ra, a_.data());
-            if (!mayEvaluate(ctx))
-                return;
-            evaluateInto(ctx, rb, b_.data());
         }
     }
 }  // namespace ompl_mcoa::optim

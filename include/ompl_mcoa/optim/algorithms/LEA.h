@@ -71,8 +71,9 @@ namespace ompl_mcoa::optim
     private:
         /// May the pass spend one more evaluation (reference mode: MaxFEs = T)?
         bool mayEvaluate(const Context &ctx) const;
-        /// Evaluates pt, stores it into row r with its value and updates G.
-        void evaluateInto(Context &ctx, std::size_t r, const double *pt);
+        /// Evaluates a_ then b_ into rows ra, rb and updates G; false (with the rest not
+        /// evaluated) when the reference-mode schedule has spent its T evaluations.
+        bool evaluateCouple(Context &ctx, std::size_t ra, std::size_t rb);
         /// The reflection move of the couple (a, b) in place.
         void reflect(Context &ctx, double *a, double *b, double mu) const;
 
