@@ -28,7 +28,8 @@
 ///   Here the roles are fractions of N with cumulative rounding, producer 0.2, brood 0.2,
 ///   small 7/30 (the paper's 6/6/7/11), which reproduces 6/6/7/11 for N = 30 exactly
 ///   (10 / 10 / 12 / 18 for N = 50). Fractions are parameters; if they sum above 1 the later
-///   roles are cut at N. A role may be empty for a very small N.
+///   roles are cut at N. A role may be empty for a very small N; every N >= 1 works
+///   (minPopulationSize() is 1).
 /// - Dance at theta = 90 or 180 degrees: the paper says the beetle does not move; the
 ///   reference computes tan(pi/2) ~ 1.6e16 and throws the beetle onto the bounds. Here the
 ///   beetle stays at P_i (it is still evaluated, so the evaluation count is the reference's).

@@ -24,6 +24,7 @@
 /// anew for every coordinate (the paper draws one per whale), l lies in [a2, 1] rather than
 /// [-1, 1], and whales move in place, so a whale drawn as Xr may already have moved in this
 /// iteration.
+/// Any N >= 1 works (a lone whale is its own random whale), so minPopulationSize() is 1.
 
 #include <vector>
 
