@@ -39,6 +39,8 @@
 ///   range, and floor(rand / jf) jf is 0 for every draw when that range is 1000 or more.
 /// - Warm-start points (setInitialPoints) are used as given; only the random rows go through
 ///   the logistic map.
+/// Any N >= 1 works (the role counts are rounded and cut at N; a single individual is a
+/// loser), so minPopulationSize() is 1.
 
 #include <vector>
 
