@@ -5,6 +5,7 @@ ompl_mcoa_layer(ompl_mcoa_grid
   Optimum.cpp
   GridScenario.cpp
   Scen.cpp
+  PathRefiner.cpp
 )
 target_link_libraries(ompl_mcoa_grid PUBLIC ompl_mcoa_ompl nlohmann_json::nlohmann_json)
 # Built-in maps (grid20/40/60) are read from the source tree's data/ (override: $OMPL_MCOA_DATA_DIR).

@@ -1,0 +1,40 @@
+#pragma once
+/// \file PathRefiner.h
+/// \brief Post-processing of a found path: a generic tautening that only uses the
+/// SpaceInformation's MotionValidator, and a grid-specific refinement through the visibility of
+/// the walls' convex corners. Both only ever return a valid path no longer than their input.
+///
+/// Why two: the optimizer (MCOA, or any planner) decides the route - which side of each wall
+/// the path passes; it converges only slowly to the exact corner positions, so its raw length
+/// stays a little above the route's best. tautenPath() pulls the path tight generically (any
+/// OMPL space with interpolate()); refineThroughCorners() makes it exactly taut on a grid and
+/// may also switch to a better route close by (within `corridor` cells of the path).
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include "ompl_mcoa/worlds/grid/Optimum.h"
+
+namespace ompl_mcoa::worlds::grid
+{
+    /// Generic: shortcut (greedy farthest-visible vertex) then, for `rounds` rounds, cut every
+    /// interior vertex's corner as deep as the MotionValidator allows (bisection) and shortcut
+    /// again; stops early once a round gains less than `tolerance` (relative). Requires the
+    /// path to be valid (returns false and leaves it untouched otherwise). Returns true when
+    /// the path got shorter.
+    bool tautenPath(const ompl::base::SpaceInformationPtr &si, ompl::geometric::PathGeometric &path,
+                    unsigned int rounds = 20, double tolerance = 1e-9);
+
+    /// Grid-specific: the shortest path through the path's own vertices and the convex corners
+    /// within `corridor` cells of it (A* with exact visibility), repeated while it improves (at
+    /// most `maxPasses`). The input's own edges are in that graph, so the result is never
+    /// longer. With a corridor covering the map this is the exact optimum. Points are (x, y)
+    /// map coordinates.
+    GridPath refineThroughCorners(const GridValidity &validity, const std::vector<Point> &path, double corridor = 2.0,
+                                  unsigned int maxPasses = 4);
+
+    /// The same on an OMPL path whose states are RealVectorStateSpace(2) (x, y); replaces the
+    /// path's states when it got shorter and returns whether it did.
+    bool refineThroughCorners(const GridValidity &validity, ompl::geometric::PathGeometric &path,
+                              double corridor = 2.0, unsigned int maxPasses = 4);
+}  // namespace ompl_mcoa::worlds::grid

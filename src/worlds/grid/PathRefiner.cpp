@@ -1,0 +1,293 @@
+/// \file PathRefiner.cpp
+/// \brief Generic tautening (MotionValidator only) and grid corner-visibility refinement.
+
+#include "ompl_mcoa/worlds/grid/PathRefiner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <queue>
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+namespace ompl_mcoa::worlds::grid
+{
+    namespace ob = ompl::base;
+    namespace og = ompl::geometric;
+
+    namespace
+    {
+        // Greedy shortcut: from each kept vertex jump to the farthest vertex visible from it.
+        std::vector<ob::State *> shortcut(const ob::SpaceInformationPtr &si, const std::vector<ob::State *> &in,
+                                          std::vector<ob::State *> &drop)
+        {
+            std::vector<ob::State *> out;
+            if (in.empty())
+                return out;
+            out.push_back(in.front());
+            std::size_t i = 0;
+            while (i + 1 < in.size())
+            {
+                std::size_t j = in.size() - 1;
+                while (j > i + 1 && !si->checkMotion(in[i], in[j]))
+                    --j;
+                for (std::size_t k = i + 1; k < j; ++k)
+                    drop.push_back(in[k]);
+                out.push_back(in[j]);
+                i = j;
+            }
+            return out;
+        }
+
+        double length(const ob::SpaceInformationPtr &si, const std::vector<ob::State *> &s)
+        {
+            double L = 0.0;
+            for (std::size_t i = 1; i < s.size(); ++i)
+                L += si->distance(s[i - 1], s[i]);
+            return L;
+        }
+    }  // namespace
+
+    bool tautenPath(const ob::SpaceInformationPtr &si, og::PathGeometric &path, unsigned int rounds, double tolerance)
+    {
+        if (path.getStateCount() < 2 || !path.check())
+            return false;
+        const double before = path.length();
+        // Work on our own copies of the states; `path` owns its states and frees them.
+        std::vector<ob::State *> states;
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+            states.push_back(si->cloneState(path.getState(i)));
+        std::vector<ob::State *> drop;
+        states = shortcut(si, states, drop);
+        double current = length(si, states);
+        for (unsigned int round = 0; round < rounds && states.size() > 2; ++round)
+        {
+            std::vector<ob::State *> next{states.front()};
+            for (std::size_t k = 1; k + 1 < states.size(); ++k)
+            {
+                ob::State *a = next.back(), *v = states[k], *b = states[k + 1];
+                if (si->checkMotion(a, b))
+                {
+                    drop.push_back(v);
+                    continue;  // the corner is not needed at all
+                }
+                ob::State *pa = si->allocState(), *pb = si->allocState();
+                ob::State *ta = si->allocState(), *tb = si->allocState();
+                double lo = 0.0, hi = 1.0;
+                for (int it = 0; it < 30; ++it)
+                {
+                    const double mid = 0.5 * (lo + hi);
+                    si->getStateSpace()->interpolate(v, a, mid, ta);
+                    si->getStateSpace()->interpolate(v, b, mid, tb);
+                    // The cut's own chord and, since interpolated states are rounded and may
+                    // leave a segment that grazes a wall, the two remaining pieces too.
+                    if (si->checkMotion(ta, tb) && si->checkMotion(a, ta) && si->checkMotion(tb, b))
+                    {
+                        lo = mid;
+                        si->copyState(pa, ta);
+                        si->copyState(pb, tb);
+                    }
+                    else
+                        hi = mid;
+                }
+                si->freeState(ta);
+                si->freeState(tb);
+                if (lo > 0.0)
+                {
+                    drop.push_back(v);
+                    next.push_back(pa);
+                    next.push_back(pb);
+                }
+                else
+                {
+                    si->freeState(pa);
+                    si->freeState(pb);
+                    next.push_back(v);
+                }
+            }
+            next.push_back(states.back());
+            states = shortcut(si, next, drop);
+            const double now = length(si, states);
+            const bool small = current - now <= tolerance * current;
+            current = now;
+            if (small)
+                break;
+        }
+        bool improved = false;
+        if (current < before)
+        {
+            og::PathGeometric out(si);
+            for (ob::State *s : states)
+                out.append(s);
+            if (out.check())
+            {
+                path = out;
+                improved = true;
+            }
+        }
+        for (ob::State *s : states)
+            si->freeState(s);
+        for (ob::State *s : drop)
+            si->freeState(s);
+        return improved;
+    }
+
+    namespace
+    {
+        double pointSegmentDistance(const Point &p, const Point &a, const Point &b)
+        {
+            const double dx = b[0] - a[0], dy = b[1] - a[1];
+            const double L2 = dx * dx + dy * dy;
+            double t = L2 > 0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / L2 : 0.0;
+            t = std::clamp(t, 0.0, 1.0);
+            return std::hypot(p[0] - (a[0] + t * dx), p[1] - (a[1] + t * dy));
+        }
+
+        struct Node
+        {
+            Point p;
+            int qx{0}, qy{0};  // blocked quadrant of a corner; 0 for path vertices
+        };
+
+        inline int sgn(double v) { return v > 0 ? 1 : (v < 0 ? -1 : 0); }
+        inline bool tangent(const Node &n, double dx, double dy)
+        {
+            if (n.qx == 0)
+                return true;
+            const int sx = sgn(dx), sy = sgn(dy);
+            if (sx == 0 || sy == 0)
+                return true;
+            return !((sx == n.qx && sy == n.qy) || (sx == -n.qx && sy == -n.qy));
+        }
+
+        GridPath corridorPass(const GridValidity &v, const std::vector<Point> &path, double corridor)
+        {
+            const GridMap &g = v.map();
+            std::vector<Node> nodes;
+            nodes.push_back({path.front()});
+            nodes.push_back({path.back()});
+            for (std::size_t i = 1; i + 1 < path.size(); ++i)
+                nodes.push_back({path[i]});
+            // Convex corners near the path: scan the cells of each segment's bounding box grown by
+            // the corridor.
+            std::vector<char> seen(static_cast<std::size_t>(g.width() + 1) * static_cast<std::size_t>(g.height() + 1), 0);
+            for (std::size_t i = 1; i < path.size(); ++i)
+            {
+                const Point &a = path[i - 1], &b = path[i];
+                const long k0 = std::max(0L, static_cast<long>(std::floor(std::min(a[0], b[0]) - corridor)));
+                const long k1 = std::min<long>(g.width(), static_cast<long>(std::ceil(std::max(a[0], b[0]) + corridor)));
+                const long m0 = std::max(0L, static_cast<long>(std::floor(std::min(a[1], b[1]) - corridor)));
+                const long m1 = std::min<long>(g.height(), static_cast<long>(std::ceil(std::max(a[1], b[1]) + corridor)));
+                for (long m = m0; m <= m1; ++m)
+                    for (long k = k0; k <= k1; ++k)
+                    {
+                        const std::size_t id = static_cast<std::size_t>(m) * static_cast<std::size_t>(g.width() + 1) +
+                                               static_cast<std::size_t>(k);
+                        if (seen[id])
+                            continue;
+                        const bool ba = g.blocked(k - 1, m - 1), bb = g.blocked(k, m - 1);
+                        const bool bc = g.blocked(k - 1, m), bd = g.blocked(k, m);
+                        if (int(ba) + int(bb) + int(bc) + int(bd) != 1)
+                        {
+                            seen[id] = 1;
+                            continue;
+                        }
+                        const Point p{double(k), double(m)};
+                        if (pointSegmentDistance(p, a, b) > corridor)
+                            continue;
+                        seen[id] = 1;
+                        nodes.push_back({p, (ba || bc) ? -1 : 1, (ba || bb) ? -1 : 1});
+                    }
+            }
+            const std::size_t n = nodes.size();
+            const Point goal = path.back();
+            std::vector<double> gc(n, std::numeric_limits<double>::infinity());
+            std::vector<long> parent(n, -1);
+            std::vector<char> closed(n, 0);
+            auto h = [&](std::size_t i) { return std::hypot(nodes[i].p[0] - goal[0], nodes[i].p[1] - goal[1]); };
+            using Item = std::pair<double, std::size_t>;
+            std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+            gc[0] = 0.0;
+            open.push({h(0), 0});
+            while (!open.empty())
+            {
+                const std::size_t u = open.top().second;
+                open.pop();
+                if (closed[u])
+                    continue;
+                closed[u] = 1;
+                if (u == 1)
+                    break;
+                for (std::size_t w = 0; w < n; ++w)
+                {
+                    if (closed[w])
+                        continue;
+                    const double dx = nodes[w].p[0] - nodes[u].p[0], dy = nodes[w].p[1] - nodes[u].p[1];
+                    const double c = gc[u] + std::hypot(dx, dy);
+                    if (!(c < gc[w]) || !tangent(nodes[u], dx, dy) || !tangent(nodes[w], dx, dy))
+                        continue;
+                    if (!v.segmentValid(nodes[u].p[0], nodes[u].p[1], nodes[w].p[0], nodes[w].p[1]))
+                        continue;
+                    gc[w] = c;
+                    parent[w] = static_cast<long>(u);
+                    open.push({c + h(w), w});
+                }
+            }
+            GridPath out;
+            if (!closed[1])
+                return out;
+            for (long i = 1; i >= 0; i = parent[static_cast<std::size_t>(i)])
+                out.points.push_back(nodes[static_cast<std::size_t>(i)].p);
+            std::reverse(out.points.begin(), out.points.end());
+            out.length = polylineLength(out.points);
+            return out;
+        }
+    }  // namespace
+
+    GridPath refineThroughCorners(const GridValidity &validity, const std::vector<Point> &path, double corridor,
+                                  unsigned int maxPasses)
+    {
+        GridPath best;
+        if (path.size() < 2)
+            return best;
+        for (std::size_t i = 1; i < path.size(); ++i)
+            if (!validity.segmentValid(path[i - 1][0], path[i - 1][1], path[i][0], path[i][1]))
+                return best;  // not a valid input: nothing to refine
+        best.points = path;
+        best.length = polylineLength(path);
+        for (unsigned int pass = 0; pass < maxPasses; ++pass)
+        {
+            GridPath next = corridorPass(validity, best.points, corridor);
+            if (!next.found() || !(next.length < best.length - 1e-12))
+                break;
+            best = std::move(next);
+        }
+        return best;
+    }
+
+    bool refineThroughCorners(const GridValidity &validity, og::PathGeometric &path, double corridor,
+                              unsigned int maxPasses)
+    {
+        std::vector<Point> pts;
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        {
+            const double *x = path.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
+            pts.push_back({x[0], x[1]});
+        }
+        const GridPath r = refineThroughCorners(validity, pts, corridor, maxPasses);
+        if (!r.found() || !(r.length < polylineLength(pts)))
+            return false;
+        og::PathGeometric out(path.getSpaceInformation());
+        auto *s = path.getSpaceInformation()->allocState();
+        for (const auto &p : r.points)
+        {
+            auto *rv = s->as<ob::RealVectorStateSpace::StateType>();
+            rv->values[0] = p[0];
+            rv->values[1] = p[1];
+            out.append(s);
+        }
+        path.getSpaceInformation()->freeState(s);
+        path = out;
+        return true;
+    }
+}  // namespace ompl_mcoa::worlds::grid
