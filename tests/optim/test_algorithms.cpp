@@ -15,6 +15,7 @@
 
 #include "ompl_mcoa/optim/Registry.h"
 #include "ompl_mcoa/optim/TestFunctions.h"
+#include "ompl_mcoa/optim/algorithms/CPO.h"
 
 using namespace ompl_mcoa::optim;
 
@@ -120,8 +121,8 @@ namespace
         {"LEA", 8.7, "budget_mode=iterations"},  // 12.60, 14.54
         {"HLOA", 2.5, ""},   // 3.76, 4.18
         {"HEOA", 1.3, ""},   // 2.19, 2.30 (N^2 = 900 evaluations per iteration)
-        // Rows below measured by helper bla on the other helper's ports (same procedure);
-        // their owner may adjust them.
+        // Rows below measured by helper bla on the other helper's ports (same procedure) and
+        // re-measured by their owner (blb) with the same worst / second-worst values.
         {"GOOSE", 4.4, ""},  // 7.29, 7.41
         {"CPO", 3.3, ""},    // 5.38, 5.52
         {"GWO", 1.3, ""},    // 2.28, 2.29
@@ -381,5 +382,98 @@ TEST(Baselines, IterationCostsOfTheSimpleOnesAreNPerIteration)
     {
         const Result r = make(name, 20, 1)->run(*p, budget(15));
         EXPECT_EQ(r.evaluations, 20u + 15u * 20u) << name;
+    }
+}
+
+TEST(Baselines, IterationCostsOfGooseGwoPsoDeAreNAndBkaTwoN)
+{
+    auto p = rastrigin();
+    for (const char *name : {"GOOSE", "GWO", "PSO", "DE"})
+        EXPECT_EQ(make(name, 20, 1)->run(*p, budget(15)).evaluations, 20u + 15u * 20u) << name;
+    // BKA evaluates the attack and the migration of every kite.
+    EXPECT_EQ(make("BKA", 20, 1)->run(*p, budget(15)).evaluations, 20u + 15u * 2u * 20u);
+}
+
+// CPO's cyclic population reduction: an iteration moves (and evaluates) only N_t porcupines,
+// so the generic suite's "N per iteration" does not hold; population() keeps all N rows.
+TEST(CPO, PopulationReductionSetsTheEvaluationsPerIteration)
+{
+    CPO paper;
+    // N = 30, T = 200, two cycles of 100 iterations: 30 at the start of a cycle, down to 24.
+    EXPECT_EQ(paper.activeSize(30, 0, 200), 30u);
+    EXPECT_EQ(paper.activeSize(30, 50, 200), 27u);
+    EXPECT_EQ(paper.activeSize(30, 99, 200), 24u);
+    EXPECT_EQ(paper.activeSize(30, 100, 200), 30u);
+    CPO ref;
+    ref.params().set("reference_shrink", "true");  // divides by T * cycles, one iteration late
+    EXPECT_EQ(ref.activeSize(30, 0, 200), 30u);
+    EXPECT_EQ(ref.activeSize(30, 1, 200), 30u);
+    EXPECT_EQ(ref.activeSize(30, 100, 200), 28u);
+    EXPECT_EQ(ref.activeSize(30, 101, 200), 30u);
+
+    auto prob = rastrigin();
+    for (const char *shrink : {"false", "true"})
+    {
+        auto a = make("CPO", 20, 1);
+        a->params().set("reference_shrink", shrink);
+        const Result r = a->run(*prob, budget(12));
+        std::size_t expected = 20;
+        for (std::size_t t = 0; t < 12; ++t)
+            expected += static_cast<const CPO &>(*a).activeSize(20, t, 12);
+        EXPECT_EQ(r.evaluations, expected) << "reference_shrink " << shrink;
+        EXPECT_LT(r.evaluations, 20u + 12u * 20u) << "reference_shrink " << shrink;
+        EXPECT_EQ(a->population().size(), 20u);
+    }
+}
+
+// The reference-code options of GOOSE, CPO and BKA keep the core's contract (bounds, exact
+// counts, determinism) like the defaults the suite covers.
+TEST(Baselines, ReferenceOptionsKeepTheContract)
+{
+    const std::vector<std::pair<const char *, const char *>> options = {
+        {"GOOSE", "reference_branches"}, {"CPO", "reference_delta"}, {"CPO", "reference_shrink"},
+        {"BKA", "r_once_per_run"}};
+    auto p = boundsProblem();
+    for (const auto &[name, option] : options)
+    {
+        Counting rec(*p);
+        auto a = make(name, 20, 3);
+        a->params().set(option, "true");
+        const Result r = a->run(rec, budget(60));
+        EXPECT_EQ(rec.outside, 0u) << name << " " << option;
+        EXPECT_EQ(r.evaluations, rec.calls) << name << " " << option;
+        auto b = make(name, 20, 3);
+        b->params().set(option, "true");
+        expectIdentical(r, b->run(*p, budget(60)), std::string(name) + " " + option);
+    }
+}
+
+// GOOSE's reference branch test almost never moves an exploiting goose (about half the flock
+// stays put each iteration); the paper's rule moves every goose.
+TEST(GOOSE, ReferenceBranchesLeaveExploitingGeeseInPlace)
+{
+    auto p = makeTestProblem(TestFunction::Sphere, 10, -100, 100, testShift(10, 40));
+    for (const bool reference : {false, true})
+    {
+        auto a = make("GOOSE", 30, 9);
+        a->params().set("reference_branches", reference ? "true" : "false");
+        a->start(*p);
+        a->resume(budget(1));
+        std::size_t unchanged = 0;
+        for (int k = 0; k < 5; ++k)
+        {
+            const std::vector<double> before = a->population().x;
+            a->resume(budget(1));
+            for (std::size_t i = 0; i < 30; ++i)
+                unchanged += std::equal(before.begin() + i * 10, before.begin() + (i + 1) * 10,
+                                        a->population().x.begin() + i * 10);
+        }
+        if (reference)
+        {
+            EXPECT_GT(unchanged, 40u);  // about 75 of 150
+            EXPECT_LT(unchanged, 110u);
+        }
+        else
+            EXPECT_EQ(unchanged, 0u);
     }
 }
