@@ -477,3 +477,36 @@ TEST(GOOSE, ReferenceBranchesLeaveExploitingGeeseInPlace)
             EXPECT_EQ(unchanged, 0u);
     }
 }
+
+TEST(Baselines, PublishedDefaultsAreDeclaredAndSettableByName)
+{
+    struct Default
+    {
+        const char *algorithm, *param;
+        double value;
+    };
+    const Default defaults[] = {
+        {"DBO", "producer_fraction", 0.2}, {"DBO", "k", 0.1}, {"DBO", "b", 0.3}, {"DBO", "s", 0.5},
+        {"WOA", "b", 1.0},
+        {"NRBO", "deciding_factor", 0.6},
+        {"LEA", "h_max", 0.7}, {"LEA", "h_min", 0.0}, {"LEA", "lambda_c", 0.5}, {"LEA", "lambda_p", 0.5},
+        {"HLOA", "delta", 2.0}, {"HLOA", "gravity", 0.009807}, {"HLOA", "melanophore_threshold", 0.3},
+        {"HEOA", "warning", 0.6}, {"HEOA", "leader_fraction", 0.4}, {"HEOA", "explorer_fraction", 0.4},
+        {"HEOA", "follower_fraction", 0.1},
+    };
+    for (const auto &d : defaults)
+    {
+        auto a = createAlgorithm(d.algorithm);
+        ASSERT_TRUE(a->params().has(d.param)) << d.algorithm << " " << d.param;
+        EXPECT_EQ(parseDouble(d.param, a->params().get(d.param)), d.value) << d.algorithm << " " << d.param;
+        a->params().set(d.param, "0.25");
+        EXPECT_EQ(parseDouble(d.param, a->params().get(d.param)), 0.25) << d.algorithm << " " << d.param;
+        EXPECT_THROW(a->params().set(d.param, "-1"), std::invalid_argument) << d.algorithm << " " << d.param;
+    }
+    auto lea = createAlgorithm("LEA"), heoa = createAlgorithm("HEOA"), nrbo = createAlgorithm("NRBO");
+    EXPECT_EQ(lea->params().get("budget_mode"), "reference");
+    EXPECT_EQ(heoa->params().get("mode"), "reference");
+    EXPECT_EQ(nrbo->params().get("track_worst"), "0");
+    EXPECT_THROW(lea->params().set("budget_mode", "evaluations"), std::invalid_argument);
+    EXPECT_THROW(heoa->params().set("mode", "n2"), std::invalid_argument);
+}
