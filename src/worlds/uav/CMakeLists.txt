@@ -7,6 +7,9 @@ ompl_mcoa_layer(ompl_mcoa_uav
   World.cpp
   PaperCost.cpp
   Threats.cpp
+  UavProblem.cpp
+  WorldFile.cpp
+  UavScenario.cpp
 )
 # TODO(uav): link PUBLIC ompl_mcoa_planners once that layer compiles (the world only uses its
 # header-only PathCostObjective interface so far).

@@ -115,7 +115,7 @@ namespace ompl_mcoa::worlds::uav
     {
         if (cyl_.empty())
             return;
-        auto &q = queryBox(a, b, margin, 1e-9);
+        auto &q = queryBox(a, b, margin, margin);
         using Fn = std::remove_reference_t<F>;
         CallbackData<Fn> data{&f};
         manager_->collide(&q, &data, &CallbackData<Fn>::call);

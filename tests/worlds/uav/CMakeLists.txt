@@ -1,3 +1,4 @@
 # UAV world tests.
 ompl_mcoa_test(test_uav_paper_cost test_paper_cost.cpp LIBS ompl_mcoa_uav)
 ompl_mcoa_test(test_uav_threats test_threats.cpp LIBS ompl_mcoa_uav)
+ompl_mcoa_test(test_uav_world test_uav_world.cpp LIBS ompl_mcoa_scenarios)

@@ -1,0 +1,138 @@
+#pragma once
+/// \file UavProblem.h
+/// \brief The UAV world as an OMPL problem: a RealVectorStateSpace(3) over the map, its
+/// validity checker, an exact motion validator and the J1..J4 objectives.
+///
+/// States are (x, y, z) with z the ABSOLUTE altitude (above the terrain's zero level); the
+/// space's bounds are the map in x-y and [min(0, lowest terrain), highest terrain +
+/// altitudeMax] in z. The terrain is queried bilinearly here (Terrain::height), while the
+/// paper's cost uses the reference's nearest-cell lookup.
+///
+/// A state is valid when it lies inside the bounds, at least terrainClearance above the
+/// terrain, and outside every threat inflated by the drone radius (ThreatField). A motion is
+/// valid when its end state is valid, it meets no inflated cylinder (exact, analytic;
+/// ThreatField::segmentClear), and the terrain test holds at points spaced at most
+/// `terrainResolution` apart in x-y along it (default: half the terrain's grid spacing, 0.5
+/// map units for the paper's world), end points included.
+
+#include <memory>
+#include <vector>
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
+
+#include "ompl_mcoa/planners/PathCostObjective.h"
+#include "ompl_mcoa/worlds/uav/Threats.h"
+#include "ompl_mcoa/worlds/uav/World.h"
+
+namespace ompl_mcoa::worlds::uav
+{
+    /// The immutable data every OMPL object of one UAV problem shares.
+    struct UavModel
+    {
+        explicit UavModel(World w, double terrainResolution = 0);
+        World world;
+        double zlo, zhi;                    ///< state-space z bounds
+        double terrainResolution;           ///< x-y spacing of terrain checks along a motion
+        std::shared_ptr<const ThreatField> threats;  ///< inflated by world.droneRadius
+
+        /// Terrain part of validity at one point: z >= H(x, y) + clearance.
+        bool aboveTerrain(double x, double y, double z) const
+        {
+            return z >= world.terrain->height(x, y) + world.terrainClearance;
+        }
+        /// The whole validity test of a point (bounds, terrain, threats).
+        bool pointValid(const Point3 &p) const;
+        /// The segment test (threats exact, terrain at terrainResolution); the end points'
+        /// bounds are not checked here.
+        bool segmentValid(const Point3 &a, const Point3 &b) const;
+        /// Largest t in [0, 1] such that a..a + t(b - a) passes segmentValid (approximately: the
+        /// last terrain sample before the first failure, or just before the first threat contact).
+        double lastValidFraction(const Point3 &a, const Point3 &b) const;
+    };
+    using UavModelPtr = std::shared_ptr<const UavModel>;
+
+    /// RealVectorStateSpace(3) with the model's bounds.
+    ompl::base::StateSpacePtr makeUavStateSpace(const UavModel &model);
+
+    Point3 toPoint(const ompl::base::State *s);
+
+    class UavValidityChecker : public ompl::base::StateValidityChecker
+    {
+    public:
+        UavValidityChecker(const ompl::base::SpaceInformationPtr &si, UavModelPtr model);
+        bool isValid(const ompl::base::State *state) const override;
+        /// min(height above terrain - clearance, x-y gap to the nearest inflated threat at this
+        /// altitude, distance to the map's x-y edge); negative when invalid.
+        double clearance(const ompl::base::State *state) const override;
+
+    private:
+        UavModelPtr model_;
+    };
+
+    class UavMotionValidator : public ompl::base::MotionValidator
+    {
+    public:
+        UavMotionValidator(const ompl::base::SpaceInformationPtr &si, UavModelPtr model);
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                         std::pair<ompl::base::State *, double> &lastValid) const override;
+
+    private:
+        UavModelPtr model_;
+    };
+
+    /// J1..J4 of a path and the weighted total.
+    struct UavCostTerms
+    {
+        double J1{0}, J2{0}, J3{0}, J4{0}, cost{0};
+    };
+
+    /// The UAV objective, weights w: cost = w.length J1 + w.threat J2 + w.altitude J3 +
+    /// w.smoothness J4 (default 5/1/10/1, the paper's).
+    ///  - J1: 3-D length of every motion (absolute altitudes).
+    ///  - J2 (per motion): for each threat, with d the x-y distance from its axis to the motion
+    ///    (the part of it inside the threat's z range grown by drone + danger margin): 0 if
+    ///    d > R + drone + margin, jInf if d < R + drone, else R + drone + margin - d.
+    ///  - J3 (per state): |altitude above terrain - (altitudeMin + altitudeMax)/2|, counted at
+    ///    the end state of every motion (so at every state but the start; the goal's term is
+    ///    a constant of the problem, 0 in the paper's world).
+    ///  - J4 (whole path): the paper's turn / climb-angle term (geometry::smoothness) over the
+    ///    path's states.
+    /// motionCost() is the additive part w1 J1 + w2 J2 + w3 J3(end state), which OMPL's
+    /// optimising planners (RRT*, PRM*, InformedRRT*, BIT*) use; pathCost() (the planner layer's
+    /// PathCostObjective) adds w4 J4 for planners that look at whole paths. The cost-to-go
+    /// heuristic is w1 times the straight-line distance (admissible: the other terms are >= 0).
+    class UavObjective : public ompl::base::OptimizationObjective, public ompl_mcoa::PathCostObjective
+    {
+    public:
+        UavObjective(const ompl::base::SpaceInformationPtr &si, UavModelPtr model, Weights weights);
+
+        ompl::base::Cost stateCost(const ompl::base::State *s) const override;
+        ompl::base::Cost motionCost(const ompl::base::State *s1, const ompl::base::State *s2) const override;
+        ompl::base::Cost motionCostHeuristic(const ompl::base::State *s1, const ompl::base::State *s2) const override;
+        ompl::base::Cost pathCost(const std::vector<const ompl::base::State *> &states) const override;
+
+        /// The terms of a path given as points (x, y, absolute z).
+        UavCostTerms terms(const std::vector<Point3> &points) const;
+        UavCostTerms terms(const std::vector<const ompl::base::State *> &states) const;
+
+        /// The single terms (unweighted).
+        double length(const Point3 &a, const Point3 &b) const;
+        double threat(const Point3 &a, const Point3 &b) const;
+        double altitude(const Point3 &p) const;
+        const Weights &weights() const { return w_; }
+
+    private:
+        UavModelPtr model_;
+        Weights w_;
+    };
+
+    /// Single-term objectives (weight 1 on one term).
+    std::shared_ptr<UavObjective> makeLengthObjective(const ompl::base::SpaceInformationPtr &si, UavModelPtr m);
+    std::shared_ptr<UavObjective> makeThreatObjective(const ompl::base::SpaceInformationPtr &si, UavModelPtr m);
+    std::shared_ptr<UavObjective> makeAltitudeObjective(const ompl::base::SpaceInformationPtr &si, UavModelPtr m);
+    std::shared_ptr<UavObjective> makeSmoothnessObjective(const ompl::base::SpaceInformationPtr &si, UavModelPtr m);
+}  // namespace ompl_mcoa::worlds::uav

@@ -1,0 +1,33 @@
+#pragma once
+/// \file WorldFile.h
+/// \brief Reading a UAV world from a YAML (or JSON: yaml-cpp reads both) file. The format is
+/// documented in docs/uav.md; data/worlds/paper-uav.yaml is the paper's world.
+
+#include <stdexcept>
+#include <string>
+
+#include "ompl_mcoa/worlds/uav/World.h"
+
+namespace ompl_mcoa::worlds::uav
+{
+    /// A malformed world file: what() is "FILE:LINE: FIELD: problem".
+    class WorldFileError : public std::runtime_error
+    {
+    public:
+        WorldFileError(const std::string &file, int line, const std::string &field, const std::string &what);
+        const std::string &file() const { return file_; }
+        int line() const { return line_; }  ///< 1-based; 0 when unknown
+        const std::string &field() const { return field_; }
+
+    private:
+        std::string file_, field_;
+        int line_;
+    };
+
+    /// Parses and validates (World::validate) a world file. Relative image paths are relative
+    /// to the file's folder. Throws WorldFileError naming the field and the line.
+    World loadWorldFile(const std::string &path);
+
+    /// Same from text (`origin` names it in messages; relative paths resolve against `dir`).
+    World parseWorld(const std::string &text, const std::string &origin, const std::string &dir = ".");
+}  // namespace ompl_mcoa::worlds::uav

@@ -1,0 +1,286 @@
+#include "ompl_mcoa/worlds/uav/UavProblem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include "ompl_mcoa/worlds/uav/Geometry.h"
+
+namespace ob = ompl::base;
+
+namespace ompl_mcoa::worlds::uav
+{
+    namespace
+    {
+        constexpr double inf = std::numeric_limits<double>::infinity();
+    }
+
+    UavModel::UavModel(World w, double resolution) : world(std::move(w))
+    {
+        world.validate();
+        zlo = std::min(0.0, world.terrain->minHeight());
+        zhi = world.zCeiling();
+        terrainResolution = resolution > 0 ? resolution : 0.5 * std::min(world.terrain->dx(), world.terrain->dy());
+        threats = std::make_shared<const ThreatField>(world.threats, world.droneRadius, zlo, zhi);
+    }
+
+    bool UavModel::pointValid(const Point3 &p) const
+    {
+        if (!(p[0] >= world.xmin && p[0] <= world.xmax && p[1] >= world.ymin && p[1] <= world.ymax && p[2] >= zlo &&
+              p[2] <= zhi))
+            return false;
+        return aboveTerrain(p[0], p[1], p[2]) && threats->pointClear(p);
+    }
+
+    namespace
+    {
+        /// Number of terrain samples along a-b (end points included) at x-y spacing <= res.
+        std::size_t terrainSamples(const Point3 &a, const Point3 &b, double res)
+        {
+            const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+            return static_cast<std::size_t>(std::ceil(len / res)) + 1;
+        }
+    }  // namespace
+
+    bool UavModel::segmentValid(const Point3 &a, const Point3 &b) const
+    {
+        const std::size_t n = terrainSamples(a, b, terrainResolution);
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            const double t = n == 1 ? 1.0 : static_cast<double>(k) / static_cast<double>(n - 1);
+            if (!aboveTerrain(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])))
+                return false;
+        }
+        return threats->segmentClear(a, b);
+    }
+
+    double UavModel::lastValidFraction(const Point3 &a, const Point3 &b) const
+    {
+        const std::size_t n = terrainSamples(a, b, terrainResolution);
+        double tBad = 2, tGood = 0;
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            const double t = n == 1 ? 1.0 : static_cast<double>(k) / static_cast<double>(n - 1);
+            if (!aboveTerrain(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])))
+            {
+                tBad = t;
+                break;
+            }
+            tGood = t;
+        }
+        const double tThreat = threats->firstContact(a, b);
+        if (tThreat < tBad)
+        {
+            // Back off a little from the contact so that the reported state is valid.
+            const double len = std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
+                                         (b[2] - a[2]) * (b[2] - a[2]));
+            const double back = len > 0 ? 1e-6 * std::max(1.0, world.droneRadius) / len : 0.0;
+            return std::max(0.0, std::min(tGood, tThreat - back));
+        }
+        return tGood;
+    }
+
+    ob::StateSpacePtr makeUavStateSpace(const UavModel &model)
+    {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+        ob::RealVectorBounds b(3);
+        b.setLow(0, model.world.xmin);
+        b.setHigh(0, model.world.xmax);
+        b.setLow(1, model.world.ymin);
+        b.setHigh(1, model.world.ymax);
+        b.setLow(2, model.zlo);
+        b.setHigh(2, model.zhi);
+        space->setBounds(b);
+        space->setName("uav");
+        return space;
+    }
+
+    Point3 toPoint(const ob::State *s)
+    {
+        const auto *v = s->as<ob::RealVectorStateSpace::StateType>();
+        return {v->values[0], v->values[1], v->values[2]};
+    }
+
+    // ---------------------------------------------------------------------------------------
+    UavValidityChecker::UavValidityChecker(const ob::SpaceInformationPtr &si, UavModelPtr model)
+      : ob::StateValidityChecker(si), model_(std::move(model))
+    {
+        specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::APPROXIMATE;
+    }
+
+    bool UavValidityChecker::isValid(const ob::State *state) const { return model_->pointValid(toPoint(state)); }
+
+    double UavValidityChecker::clearance(const ob::State *state) const
+    {
+        const Point3 p = toPoint(state);
+        const World &w = model_->world;
+        double c = p[2] - w.terrain->height(p[0], p[1]) - w.terrainClearance;
+        c = std::min(c, model_->threats->clearance(p));
+        c = std::min({c, p[0] - w.xmin, w.xmax - p[0], p[1] - w.ymin, w.ymax - p[1]});
+        return c;
+    }
+
+    // ---------------------------------------------------------------------------------------
+    UavMotionValidator::UavMotionValidator(const ob::SpaceInformationPtr &si, UavModelPtr model)
+      : ob::MotionValidator(si), model_(std::move(model))
+    {
+    }
+
+    bool UavMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const
+    {
+        if (!si_->isValid(s2))
+        {
+            invalid_++;
+            return false;
+        }
+        const bool ok = model_->segmentValid(toPoint(s1), toPoint(s2));
+        ok ? valid_++ : invalid_++;
+        return ok;
+    }
+
+    bool UavMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2,
+                                         std::pair<ob::State *, double> &lastValid) const
+    {
+        const Point3 a = toPoint(s1), b = toPoint(s2);
+        if (si_->isValid(s2) && model_->segmentValid(a, b))
+        {
+            valid_++;
+            return true;
+        }
+        const double t = model_->lastValidFraction(a, b);
+        lastValid.second = t;
+        if (lastValid.first)
+            si_->getStateSpace()->interpolate(s1, s2, t, lastValid.first);
+        invalid_++;
+        return false;
+    }
+
+    // ---------------------------------------------------------------------------------------
+    UavObjective::UavObjective(const ob::SpaceInformationPtr &si, UavModelPtr model, Weights weights)
+      : ob::OptimizationObjective(si), model_(std::move(model)), w_(weights)
+    {
+        description_ = "UAV J1..J4 (weights " + std::to_string(w_.length) + "/" + std::to_string(w_.threat) + "/" +
+                       std::to_string(w_.altitude) + "/" + std::to_string(w_.smoothness) + ")";
+        setCostThreshold(ob::Cost(-inf));  // never "good enough": optimise for the whole time
+    }
+
+    double UavObjective::length(const Point3 &a, const Point3 &b) const
+    {
+        return std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2]));
+    }
+
+    double UavObjective::threat(const Point3 &a, const Point3 &b) const
+    {
+        const World &w = model_->world;
+        const ThreatField &f = *model_->threats;
+        const double grow = w.droneRadius + w.dangerMargin;
+        double J2 = 0;
+        for (std::size_t i : f.candidates(a, b, w.dangerMargin))
+        {
+            const Cylinder &c = f.cylinders()[i];
+            // Part of the motion inside the z range grown by drone + margin.
+            double t0 = 0, t1 = 1;
+            const double dz = b[2] - a[2];
+            if (dz == 0)
+            {
+                if (a[2] < c.zmin - grow || a[2] > c.zmax + grow)
+                    continue;
+            }
+            else
+            {
+                double u0 = (c.zmin - grow - a[2]) / dz, u1 = (c.zmax + grow - a[2]) / dz;
+                if (u0 > u1)
+                    std::swap(u0, u1);
+                t0 = std::max(0.0, u0);
+                t1 = std::min(1.0, u1);
+                if (t0 > t1)
+                    continue;
+            }
+            const double ax = a[0] + t0 * (b[0] - a[0]), ay = a[1] + t0 * (b[1] - a[1]);
+            const double bx = a[0] + t1 * (b[0] - a[0]), by = a[1] + t1 * (b[1] - a[1]);
+            const double d = geometry::pointSegmentDistance(c.x, c.y, ax, ay, bx, by);
+            J2 += geometry::threatTerm(d, c.radius + w.droneRadius, c.radius + grow, w.jInf);
+        }
+        return J2;
+    }
+
+    double UavObjective::altitude(const Point3 &p) const
+    {
+        const World &w = model_->world;
+        return std::fabs(p[2] - w.terrain->height(p[0], p[1]) - 0.5 * (w.altitudeMin + w.altitudeMax));
+    }
+
+    ob::Cost UavObjective::stateCost(const ob::State *s) const { return ob::Cost(w_.altitude * altitude(toPoint(s))); }
+
+    ob::Cost UavObjective::motionCost(const ob::State *s1, const ob::State *s2) const
+    {
+        const Point3 a = toPoint(s1), b = toPoint(s2);
+        double c = 0;
+        if (w_.length != 0)
+            c += w_.length * length(a, b);
+        if (w_.threat != 0)
+            c += w_.threat * threat(a, b);
+        if (w_.altitude != 0)
+            c += w_.altitude * altitude(b);
+        return ob::Cost(c);
+    }
+
+    ob::Cost UavObjective::motionCostHeuristic(const ob::State *s1, const ob::State *s2) const
+    {
+        return ob::Cost(w_.length * length(toPoint(s1), toPoint(s2)));
+    }
+
+    UavCostTerms UavObjective::terms(const std::vector<Point3> &p) const
+    {
+        UavCostTerms t;
+        for (std::size_t i = 0; i + 1 < p.size(); ++i)
+        {
+            t.J1 += length(p[i], p[i + 1]);
+            t.J2 += threat(p[i], p[i + 1]);
+            t.J3 += altitude(p[i + 1]);
+        }
+        if (p.size() >= 3)
+        {
+            std::vector<double> x(p.size()), y(p.size()), z(p.size());
+            for (std::size_t i = 0; i < p.size(); ++i)
+                x[i] = p[i][0], y[i] = p[i][1], z[i] = p[i][2];
+            t.J4 = geometry::smoothness(x.data(), y.data(), z.data(), p.size(), model_->world.turnMax,
+                                        model_->world.climbMax);
+        }
+        t.cost = w_.length * t.J1 + w_.threat * t.J2 + w_.altitude * t.J3 + w_.smoothness * t.J4;
+        return t;
+    }
+
+    UavCostTerms UavObjective::terms(const std::vector<const ob::State *> &states) const
+    {
+        std::vector<Point3> p;
+        p.reserve(states.size());
+        for (const auto *s : states)
+            p.push_back(toPoint(s));
+        return terms(p);
+    }
+
+    ob::Cost UavObjective::pathCost(const std::vector<const ob::State *> &states) const
+    {
+        return ob::Cost(terms(states).cost);
+    }
+
+    std::shared_ptr<UavObjective> makeLengthObjective(const ob::SpaceInformationPtr &si, UavModelPtr m)
+    {
+        return std::make_shared<UavObjective>(si, std::move(m), Weights{1, 0, 0, 0});
+    }
+    std::shared_ptr<UavObjective> makeThreatObjective(const ob::SpaceInformationPtr &si, UavModelPtr m)
+    {
+        return std::make_shared<UavObjective>(si, std::move(m), Weights{0, 1, 0, 0});
+    }
+    std::shared_ptr<UavObjective> makeAltitudeObjective(const ob::SpaceInformationPtr &si, UavModelPtr m)
+    {
+        return std::make_shared<UavObjective>(si, std::move(m), Weights{0, 0, 1, 0});
+    }
+    std::shared_ptr<UavObjective> makeSmoothnessObjective(const ob::SpaceInformationPtr &si, UavModelPtr m)
+    {
+        return std::make_shared<UavObjective>(si, std::move(m), Weights{0, 0, 0, 1});
+    }
+}  // namespace ompl_mcoa::worlds::uav
