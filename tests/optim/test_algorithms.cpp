@@ -113,7 +113,7 @@ namespace
         // worst, second-worst of seeds 1..30 (log10 improvement):
         {"MCOA", 1.9, ""},   // 2.95, 3.23
         {"COA", 1.9, ""},    // 2.50, 3.17
-        {"DBO", 4.6, ""},    // 0.59 (seed 7 stalls), 7.82; seeds 1..3: 9.53, 11.86, 11.02
+        {"DBO", 5.8, ""},    // 8.85, 9.76 (ordered_regions=true: 0.59, seed 7 stalls; 7.82)
         {"WOA", 1.0, ""},    // 1.82, 1.82
         {"NRBO", 0.9, ""},   // 1.50, 1.62
         // LEA by default treats T as its evaluation budget (200 evaluations here: 0.03, 0.13);
@@ -507,6 +507,7 @@ TEST(Baselines, PublishedDefaultsAreDeclaredAndSettableByName)
     EXPECT_EQ(lea->params().get("budget_mode"), "reference");
     EXPECT_EQ(heoa->params().get("mode"), "reference");
     EXPECT_EQ(nrbo->params().get("track_worst"), "0");
+    EXPECT_EQ(createAlgorithm("DBO")->params().get("ordered_regions"), "0");
     EXPECT_THROW(lea->params().set("budget_mode", "evaluations"), std::invalid_argument);
     EXPECT_THROW(heoa->params().set("mode", "n2"), std::invalid_argument);
 }

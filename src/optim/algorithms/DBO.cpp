@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace ompl_mcoa::optim
 {
@@ -15,6 +16,10 @@ namespace ompl_mcoa::optim
         declare().add("s", "thief step constant S", s_, 0.0, 10.0);
         declare().add("deviation_probability", "probability of alpha = -1 (natural deviation) when rolling",
                       deviation_, 0.0, 1.0);
+        declare().add("ordered_regions",
+                      "order the ends of the regions X*(1-R), X*(1+R) (the paper's and reference's literal "
+                      "formulas invert them for a negative coordinate)",
+                      ordered_);
         declare().add("dance_probability", "probability per iteration that rollers dance (obstacle)", dance_, 0.0,
                       1.0);
     }
@@ -35,16 +40,18 @@ namespace ompl_mcoa::optim
         bestF_ = pop_.f[b];
     }
 
-    void DBO::shrinkRegion(const Context &ctx, const double *c, double R, std::vector<double> &lo,
+    void DBO::shrinkRegion(const Context &ctx, const double *c, double R, bool ordered, std::vector<double> &lo,
                            std::vector<double> &hi)
     {
         lo.resize(ctx.dim);
         hi.resize(ctx.dim);
         for (std::size_t j = 0; j < ctx.dim; ++j)
         {
-            const double a = c[j] * (1.0 - R), b = c[j] * (1.0 + R);
-            lo[j] = std::max(ctx.lower[j], std::min(ctx.upper[j], std::min(a, b)));
-            hi[j] = std::max(ctx.lower[j], std::min(ctx.upper[j], std::max(a, b)));
+            double a = c[j] * (1.0 - R), b = c[j] * (1.0 + R);
+            if (ordered && b < a)
+                std::swap(a, b);
+            lo[j] = std::max(ctx.lower[j], std::min(ctx.upper[j], a));
+            hi[j] = std::max(ctx.lower[j], std::min(ctx.upper[j], b));
         }
     }
 
@@ -87,8 +94,8 @@ namespace ompl_mcoa::optim
         const std::size_t s = cand_.bestIndex();
         star_.assign(cand_.row(s), cand_.row(s) + d);
         const double R = 1.0 - static_cast<double>(ctx.t) / static_cast<double>(ctx.T);
-        shrinkRegion(ctx, star_.data(), R, lo1_, hi1_);
-        shrinkRegion(ctx, best_.data(), R, lob_, hib_);
+        shrinkRegion(ctx, star_.data(), R, ordered_, lo1_, hi1_);
+        shrinkRegion(ctx, best_.data(), R, ordered_, lob_, hib_);
 
         for (std::size_t i = n1; i < n; ++i)
         {
@@ -103,7 +110,10 @@ namespace ompl_mcoa::optim
                 }
                 for (std::size_t j = 0; j < d; ++j)
                     x[j] += ctx.rng.uniform() * (p[j] - hi1_[j]);
-                clamp(x, lo1_, hi1_);
+                // Into [Lb*, Ub*] as the reference's Bounds(): first up to Lb*, then down to Ub*
+                // (when Lb* > Ub*, i.e. a negative coordinate of X*, this yields Ub*).
+                for (std::size_t j = 0; j < d; ++j)
+                    x[j] = std::min(hi1_[j], std::max(lo1_[j], x[j]));
             }
             else if (i < n3)  // small beetles
             {

@@ -33,11 +33,14 @@
 /// - Dance at theta = 90 or 180 degrees: the paper says the beetle does not move; the
 ///   reference computes tan(pi/2) ~ 1.6e16 and throws the beetle onto the bounds. Here the
 ///   beetle stays at P_i (it is still evaluated, so the evaluation count is the reference's).
-/// - The regions X*(1 -+ R) and Xb(1 -+ R): for a negative coordinate the reference's "lower"
-///   end exceeds its "upper" end and its clamp collapses the brood ball onto X*(1+R) in that
-///   coordinate. Here each region is the ordered interval [min, max] of the two ends (within
-///   the bounds), as the paper's Lb*, Ub* intend.
 /// - The reference draws an unused r1 per roller; not drawn here.
+/// Kept from the reference and the paper's literal equations, with an option: the regions
+/// Lb* = max(X*(1 - R), lb), Ub* = min(X*(1 + R), ub) (likewise around Xb). For a negative
+/// coordinate Lb* > Ub*, and the reference's clamp (first up to Lb*, then down to Ub*) puts the
+/// brood ball exactly at Ub* in that coordinate. This pull toward 0 is part of DBO as
+/// published (on the unshifted sphere, D = 30, N = 30, T = 500, it reaches about 1e-103 as
+/// published; with ordered regions about 1e-35), so it is the default; ordered_regions = true
+/// uses the ordered interval [min, max] of the two ends instead.
 /// The best point ever evaluated is what the run returns (Evaluator), whatever Xb is.
 
 #include <vector>
@@ -57,12 +60,14 @@ namespace ompl_mcoa::optim
         void iterate(Context &ctx) override;
 
     private:
-        /// [lo, hi] = the ordered interval of c (1 - R), c (1 + R), intersected with the bounds.
-        static void shrinkRegion(const Context &ctx, const double *c, double R, std::vector<double> &lo,
+        /// lo = c (1 - R), hi = c (1 + R), each clamped into the bounds; with `ordered`, the two
+        /// ends are swapped where c (1 + R) < c (1 - R) (a negative coordinate).
+        static void shrinkRegion(const Context &ctx, const double *c, double R, bool ordered, std::vector<double> &lo,
                                  std::vector<double> &hi);
 
         double producerFraction_{0.2}, broodFraction_{0.2}, smallFraction_{7.0 / 30.0};
         double k_{0.1}, b_{0.3}, s_{0.5}, deviation_{0.1}, dance_{0.1};
+        bool ordered_{false};
 
         Population cand_;                 ///< latest positions X and their fitness
         std::vector<double> prev_;        ///< personal bests of the previous iteration (Q)
