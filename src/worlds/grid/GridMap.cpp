@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -319,6 +320,37 @@ namespace ompl_mcoa::worlds::grid
     {
         const std::string ext = extension(path);
         return ext == ".map" || ext == ".ppm" || ext == ".pgm";
+    }
+
+    GridMap randomBlockMap(int width, int height, double density, std::uint64_t seed)
+    {
+        if (width < 4 || height < 4 || !(density >= 0.0 && density < 0.9))
+            throw std::invalid_argument("randomBlockMap: needs width, height >= 4 and density in [0, 0.9)");
+        std::mt19937_64 rng(seed);
+        std::vector<std::uint8_t> cells(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
+        auto keepFree = [&](int c, int r) {
+            return (c <= 1 && r >= height - 2) || (c >= width - 2 && r <= 1);
+        };
+        const std::size_t target = static_cast<std::size_t>(density * static_cast<double>(cells.size()));
+        std::size_t blocked = 0;
+        for (int attempt = 0; blocked < target && attempt < 100000; ++attempt)
+        {
+            const int w = 1 + static_cast<int>(rng() % 4), h = 1 + static_cast<int>(rng() % 4);
+            const int c0 = static_cast<int>(rng() % static_cast<std::uint64_t>(width - w + 1));
+            const int r0 = static_cast<int>(rng() % static_cast<std::uint64_t>(height - h + 1));
+            for (int r = r0; r < r0 + h; ++r)
+                for (int c = c0; c < c0 + w; ++c)
+                {
+                    auto &cell = cells[static_cast<std::size_t>(r) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c)];
+                    if (!cell && !keepFree(c, r))
+                    {
+                        cell = 1;
+                        ++blocked;
+                    }
+                }
+        }
+        return GridMap(width, height, std::move(cells),
+                       "random-" + std::to_string(width) + "x" + std::to_string(height) + "-seed" + std::to_string(seed));
     }
 
     GridMap readMap(const std::string &path, const MapReadOptions &options)

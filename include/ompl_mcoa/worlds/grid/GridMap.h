@@ -91,4 +91,10 @@ namespace ompl_mcoa::worlds::grid
 
     /// True when \p path ends in .map, .ppm or .pgm (case-insensitive).
     bool isMapFile(const std::string &path);
+
+    /// A random map like the paper's: axis-aligned blocks of 1..4 x 1..4 cells dropped at random
+    /// until about \p density of the cells are blocked; the bottom-left and top-right cells and
+    /// their neighbours stay free. Deterministic for a seed (std::mt19937_64, libstdc++). It does
+    /// not guarantee that the corners are connected: check with anyAngleShortestPath().
+    GridMap randomBlockMap(int width, int height, double density, std::uint64_t seed);
 }  // namespace ompl_mcoa::worlds::grid

@@ -1,0 +1,139 @@
+/// \file bench_grid.cpp
+/// \brief Grid world: cost of the exact validity check and of the exact optimum, and what the
+/// planners' default settings give (ratio to the exact optimum) on the paper's maps and on
+/// random maps of the same sizes that nothing was tuned on.
+///
+///   build/benchmark/bench_grid                                  # everything (~2 min)
+///   build/benchmark/bench_grid --benchmark_filter='Validity|Optimum'
+///   build/benchmark/bench_grid --benchmark_filter=MCOA
+///
+/// Ratio benchmarks run one seed per iteration (seed = iteration index + 1) and report the
+/// means as counters: ratio (raw planner path / optimum), tauten (after the generic
+/// tautenPath), corners (after refineThroughCorners, corridor 2 cells), success (exact
+/// solutions / runs). Random maps: randomBlockMap(n, n, 0.19, 1000 + n), redrawn with the next
+/// seed until start and goal are connected.
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <map>
+
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/util/Console.h>
+
+#include "ompl_mcoa/planners/MCOA.h"
+#include "ompl_mcoa/worlds/grid/GridScenario.h"
+#include "ompl_mcoa/worlds/grid/PathRefiner.h"
+
+using namespace ompl_mcoa::worlds;
+using namespace ompl_mcoa::worlds::grid;
+
+namespace
+{
+    std::shared_ptr<GridScenario> scenario(const std::string &name)
+    {
+        static std::map<std::string, std::shared_ptr<GridScenario>> cache;
+        auto &sc = cache[name];
+        if (sc)
+            return sc;
+        if (name.rfind("random", 0) == 0)
+        {
+            const int n = std::stoi(name.substr(6));
+            for (std::uint64_t seed = 1000 + n;; ++seed)
+            {
+                auto map = std::make_shared<GridMap>(randomBlockMap(n, n, 0.19, seed));
+                auto s = std::make_shared<GridScenario>(map, map->source(), Point{0.5, n - 0.5}, Point{n - 0.5, 0.5});
+                if (s->optimalPath().found())
+                    return sc = s;
+            }
+        }
+        return sc = std::dynamic_pointer_cast<GridScenario>(makeGridScenario(name));
+    }
+
+    const char *kMaps[] = {"grid20", "grid40", "grid60", "random20", "random40", "random60"};
+
+    void BM_SegmentValidOpenMap(benchmark::State &state)
+    {
+        const int n = static_cast<int>(state.range(0));
+        const GridValidity v(std::make_shared<GridMap>(GridMap::fromRows(std::vector<std::string>(n, std::string(n, '.')))));
+        std::size_t cells = 0;
+        for (auto _ : state)
+        {
+            std::size_t c = 0;
+            benchmark::DoNotOptimize(v.segmentValid(0.3, 0.1, n - 0.2, n - 0.7, &c));
+            cells += c;
+        }
+        state.counters["cells"] = benchmark::Counter(static_cast<double>(cells), benchmark::Counter::kAvgIterations);
+        state.counters["ns_per_cell"] = benchmark::Counter(
+            static_cast<double>(cells), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    }
+    BENCHMARK(BM_SegmentValidOpenMap)->Arg(20)->Arg(60)->Arg(200)->Arg(1000);
+
+    void BM_Optimum(benchmark::State &state)
+    {
+        const auto sc = scenario(kMaps[state.range(0)]);
+        for (auto _ : state)
+            benchmark::DoNotOptimize(anyAngleShortestPath(sc->validity(), sc->start(), sc->goal()).length);
+        state.SetLabel(kMaps[state.range(0)]);
+        state.counters["optimum"] = sc->optimum();
+    }
+    BENCHMARK(BM_Optimum)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+
+    template <class MakePlanner>
+    void ratioRun(benchmark::State &state, double seconds, MakePlanner make)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        const auto sc = scenario(kMaps[state.range(0)]);
+        double ratio = 0, tauten = 0, corners = 0, success = 0;
+        int runs = 0, solved = 0;
+        for (auto _ : state)
+        {
+            ++runs;
+            auto ss = sc->makeSetup();
+            ss->setPlanner(make(ss->getSpaceInformation(), runs));
+            ss->solve(seconds);
+            if (!ss->haveExactSolutionPath())
+                continue;
+            ++solved;
+            auto path = ss->getSolutionPath();
+            ratio += path.length() / sc->optimum();
+            auto t = path;
+            tautenPath(ss->getSpaceInformation(), t);
+            tauten += t.length() / sc->optimum();
+            refineThroughCorners(sc->validity(), path);
+            corners += path.length() / sc->optimum();
+        }
+        success = runs ? static_cast<double>(solved) / runs : 0.0;
+        state.SetLabel(kMaps[state.range(0)]);
+        const double d = solved ? solved : 1;
+        state.counters["ratio"] = ratio / d;
+        state.counters["tauten"] = tauten / d;
+        state.counters["corners"] = corners / d;
+        state.counters["success"] = success;
+        state.counters["optimum"] = sc->optimum();
+    }
+
+    void BM_MCOA_Default(benchmark::State &state)
+    {
+        ratioRun(state, 60.0, [](const ompl::base::SpaceInformationPtr &si, int seed) {
+            auto p = std::make_shared<ompl_mcoa::MCOA>(si);
+            p->setSeed(static_cast<unsigned long>(seed));
+            return p;
+        });
+    }
+    BENCHMARK(BM_MCOA_Default)->DenseRange(0, 5)->Iterations(10)->Unit(benchmark::kMillisecond);
+
+    void BM_InformedRRTstar(benchmark::State &state)
+    {
+        const double seconds = state.range(1) / 1000.0;
+        ratioRun(state, seconds, [](const ompl::base::SpaceInformationPtr &si, int) {
+            return std::make_shared<ompl::geometric::InformedRRTstar>(si);
+        });
+    }
+    BENCHMARK(BM_InformedRRTstar)
+        ->ArgsProduct({{0, 1, 2, 3, 4, 5}, {100, 1000}})
+        ->Iterations(10)
+        ->Unit(benchmark::kMillisecond);
+}  // namespace
+
+BENCHMARK_MAIN();
