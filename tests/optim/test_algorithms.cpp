@@ -493,6 +493,11 @@ TEST(Baselines, PublishedDefaultsAreDeclaredAndSettableByName)
         {"HLOA", "delta", 2.0}, {"HLOA", "gravity", 0.009807}, {"HLOA", "melanophore_threshold", 0.3},
         {"HEOA", "warning", 0.6}, {"HEOA", "leader_fraction", 0.4}, {"HEOA", "explorer_fraction", 0.4},
         {"HEOA", "follower_fraction", 0.1},
+        {"CPO", "min_population_ratio", 0.8}, {"CPO", "alpha", 0.2}, {"CPO", "tf", 0.8},
+        {"BKA", "p", 0.9},
+        {"PSO", "w_max", 0.9}, {"PSO", "w_min", 0.4}, {"PSO", "c1", 2.0}, {"PSO", "c2", 2.0},
+        {"PSO", "vmax_fraction", 0.2},
+        {"DE", "F", 0.5}, {"DE", "CR", 0.9},
     };
     for (const auto &d : defaults)
     {
@@ -510,4 +515,13 @@ TEST(Baselines, PublishedDefaultsAreDeclaredAndSettableByName)
     EXPECT_EQ(createAlgorithm("DBO")->params().get("ordered_regions"), "0");
     EXPECT_THROW(lea->params().set("budget_mode", "evaluations"), std::invalid_argument);
     EXPECT_THROW(heoa->params().set("mode", "n2"), std::invalid_argument);
+    // GOOSE, CPO, BKA: the paper's rules by default, the reference code's behind a switch.
+    const std::pair<const char *, const char *> switches[] = {
+        {"GOOSE", "reference_branches"}, {"CPO", "reference_delta"}, {"CPO", "reference_shrink"},
+        {"BKA", "r_once_per_run"}};
+    for (const auto &[algorithm, param] : switches)
+        EXPECT_EQ(createAlgorithm(algorithm)->params().get(param), "0") << algorithm << " " << param;
+    auto cpo = createAlgorithm("CPO");
+    EXPECT_EQ(cpo->params().get("cycles"), "2");
+    EXPECT_THROW(cpo->params().set("cycles", "0"), std::invalid_argument);
 }
