@@ -11,7 +11,5 @@ ompl_mcoa_layer(ompl_mcoa_uav
   WorldFile.cpp
   UavScenario.cpp
 )
-# TODO(uav): link PUBLIC ompl_mcoa_planners once that layer compiles (the world only uses its
-# header-only PathCostObjective interface so far).
-target_link_libraries(ompl_mcoa_uav PUBLIC ompl_mcoa_optim ompl_mcoa_ompl fcl Eigen3::Eigen nlohmann_json::nlohmann_json
+target_link_libraries(ompl_mcoa_uav PUBLIC ompl_mcoa_planners ompl_mcoa_optim ompl_mcoa_ompl fcl Eigen3::Eigen nlohmann_json::nlohmann_json
                       PRIVATE PNG::PNG yaml-cpp)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -29,6 +30,44 @@ namespace ompl_mcoa::worlds::uav
         auto mm = std::minmax_element(h_.begin(), h_.end());
         min_ = *mm.first;
         max_ = *mm.second;
+        // Block maxima: block (bi, bj) covers grid rows bi*B .. bi*B + B and columns
+        // bj*B .. bj*B + B (inclusive, so the cells at its border are covered whole).
+        brows_ = (rows_ + blockSize - 1) / blockSize;
+        bcols_ = (cols_ + blockSize - 1) / blockSize;
+        blockMax_.assign(brows_ * bcols_, -std::numeric_limits<double>::infinity());
+        for (std::size_t r = 0; r < rows_; ++r)
+            for (std::size_t c = 0; c < cols_; ++c)
+            {
+                const double v = h_[r * cols_ + c];
+                const std::size_t br = r / blockSize, bc = c / blockSize;
+                for (std::size_t i = br > 0 && r % blockSize == 0 ? br - 1 : br; i <= br; ++i)
+                    for (std::size_t j = bc > 0 && c % blockSize == 0 ? bc - 1 : bc; j <= bc; ++j)
+                        blockMax_[i * bcols_ + j] = std::max(blockMax_[i * bcols_ + j], v);
+            }
+    }
+
+    double Terrain::maxOver(double xlo, double xhi, double ylo, double yhi) const
+    {
+        auto cellRange = [](double lo, double hi, double o, double d, std::size_t n, std::size_t &a, std::size_t &b) {
+            const double top = static_cast<double>(n - 1);
+            double u0 = std::clamp((lo - o) / d, 0.0, top), u1 = std::clamp((hi - o) / d, 0.0, top);
+            if (std::isnan(u0) || std::isnan(u1))
+                u0 = 0, u1 = top;
+            a = static_cast<std::size_t>(u0);
+            b = static_cast<std::size_t>(std::ceil(u1));
+        };
+        std::size_t c0, c1, r0, r1;
+        cellRange(xlo, xhi, x0_, dx_, cols_, c0, c1);
+        cellRange(ylo, yhi, y0_, dy_, rows_, r0, r1);
+        // A grid point on a block border belongs to both blocks; the lower one suffices for the
+        // cells below the border, so use (index - 1) / B for the upper ends except at 0.
+        const std::size_t bc0 = c0 / blockSize, bc1 = std::min(bcols_ - 1, c1 == 0 ? 0 : (c1 - 1) / blockSize);
+        const std::size_t br0 = r0 / blockSize, br1 = std::min(brows_ - 1, r1 == 0 ? 0 : (r1 - 1) / blockSize);
+        double m = -std::numeric_limits<double>::infinity();
+        for (std::size_t i = br0; i <= std::max(br0, br1); ++i)
+            for (std::size_t j = bc0; j <= std::max(bc0, bc1); ++j)
+                m = std::max(m, blockMax_[i * bcols_ + j]);
+        return m;
     }
 
     std::size_t Terrain::nearestIndex(double u, std::size_t n)

@@ -98,6 +98,8 @@ namespace ompl_mcoa::worlds::uav
             auto geom = std::make_shared<fcl::Cylinderd>(c.radius + inflation_, h);
             auto obj = std::make_unique<fcl::CollisionObjectd>(
                 geom, fcl::Transform3d(fcl::Translation3d(c.x, c.y, 0.5 * (lo + hi))));
+            const double R = c.radius + inflation_;
+            boxes_.push_back({c.x - R, c.x + R, c.y - R, c.y + R, lo, hi});
             obj->setUserData(reinterpret_cast<void *>(i + 1));
             obj->computeAABB();
             raw.push_back(obj.get());
@@ -115,6 +117,21 @@ namespace ompl_mcoa::worlds::uav
     {
         if (cyl_.empty())
             return;
+        if (cyl_.size() <= linearLimit_)
+        {
+            const double x0 = std::min(a[0], b[0]) - margin, x1 = std::max(a[0], b[0]) + margin;
+            const double y0 = std::min(a[1], b[1]) - margin, y1 = std::max(a[1], b[1]) + margin;
+            const double z0 = std::min(a[2], b[2]) - margin, z1 = std::max(a[2], b[2]) + margin;
+            for (std::size_t i = 0; i < boxes_.size(); ++i)
+            {
+                const Box &q = boxes_[i];
+                if (q.x0 > x1 || q.x1 < x0 || q.y0 > y1 || q.y1 < y0 || q.z0 > z1 || q.z1 < z0)
+                    continue;
+                if (f(i))
+                    return;
+            }
+            return;
+        }
         auto &q = queryBox(a, b, margin, margin);
         using Fn = std::remove_reference_t<F>;
         CallbackData<Fn> data{&f};

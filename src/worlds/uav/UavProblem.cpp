@@ -44,31 +44,64 @@ namespace ompl_mcoa::worlds::uav
         }
     }  // namespace
 
+    std::size_t UavModel::firstTerrainFailure(const Point3 &a, const Point3 &b, std::size_t &n) const
+    {
+        // The fine test: samples t_k = k / (n - 1), k = 0..n-1, at x-y spacing <= resolution.
+        // Pieces of about one terrain block are first tested against the block maxima: a piece
+        // whose lower end flies above every grid value around it cannot fail, so its samples
+        // are skipped. The answer is the same as testing every sample.
+        n = terrainSamples(a, b, terrainResolution);
+        const Terrain &T = *world.terrain;
+        const double c = world.terrainClearance;
+        auto sampleOk = [&](std::size_t k) {
+            const double t = n == 1 ? 1.0 : static_cast<double>(k) / static_cast<double>(n - 1);
+            return aboveTerrain(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]));
+        };
+        if (n == 1)
+            return sampleOk(0) ? n : 0;
+        const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+        const double pieceLen = static_cast<double>(Terrain::blockSize) * std::min(T.dx(), T.dy());
+        const std::size_t pieces = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / pieceLen)));
+        const double last = static_cast<double>(n - 1);
+        std::size_t k = 0;  // next sample to test
+        for (std::size_t p = 0; p < pieces && k < n; ++p)
+        {
+            const double ta = static_cast<double>(p) / static_cast<double>(pieces);
+            const double tb = p + 1 == pieces ? 1.0 : static_cast<double>(p + 1) / static_cast<double>(pieces);
+            const double xa = a[0] + ta * (b[0] - a[0]), xb = a[0] + tb * (b[0] - a[0]);
+            const double ya = a[1] + ta * (b[1] - a[1]), yb = a[1] + tb * (b[1] - a[1]);
+            const double zlow = std::min(a[2] + ta * (b[2] - a[2]), a[2] + tb * (b[2] - a[2]));
+            const std::size_t kEnd =
+                p + 1 == pieces ? n : std::min(n, static_cast<std::size_t>(std::floor(tb * last)) + 1);
+            if (zlow >= T.maxOver(std::min(xa, xb), std::max(xa, xb), std::min(ya, yb), std::max(ya, yb)) + c)
+            {
+                k = std::max(k, kEnd);
+                continue;
+            }
+            for (; k < kEnd; ++k)
+                if (!sampleOk(k))
+                    return k;
+        }
+        return n;
+    }
+
     bool UavModel::segmentValid(const Point3 &a, const Point3 &b) const
     {
-        const std::size_t n = terrainSamples(a, b, terrainResolution);
-        for (std::size_t k = 0; k < n; ++k)
-        {
-            const double t = n == 1 ? 1.0 : static_cast<double>(k) / static_cast<double>(n - 1);
-            if (!aboveTerrain(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])))
-                return false;
-        }
+        std::size_t n;
+        if (firstTerrainFailure(a, b, n) < n)
+            return false;
         return threats->segmentClear(a, b);
     }
 
     double UavModel::lastValidFraction(const Point3 &a, const Point3 &b) const
     {
-        const std::size_t n = terrainSamples(a, b, terrainResolution);
-        double tBad = 2, tGood = 0;
-        for (std::size_t k = 0; k < n; ++k)
+        std::size_t n;
+        const std::size_t bad = firstTerrainFailure(a, b, n);
+        double tBad = 2, tGood = 1;
+        if (bad < n)
         {
-            const double t = n == 1 ? 1.0 : static_cast<double>(k) / static_cast<double>(n - 1);
-            if (!aboveTerrain(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])))
-            {
-                tBad = t;
-                break;
-            }
-            tGood = t;
+            tBad = n == 1 ? 0.0 : static_cast<double>(bad) / static_cast<double>(n - 1);
+            tGood = bad == 0 ? 0.0 : static_cast<double>(bad - 1) / static_cast<double>(n - 1);
         }
         const double tThreat = threats->firstContact(a, b);
         if (tThreat < tBad)

@@ -58,9 +58,10 @@ namespace ompl_mcoa::worlds::uav
         const ob::SpaceInformationPtr &si = ss->getSpaceInformation();
         ss->setStateValidityChecker(std::make_shared<UavValidityChecker>(si, model_));
         si->setMotionValidator(std::make_shared<UavMotionValidator>(si, model_));
-        // Only used by planners that interpolate on their own; about one terrain cell.
-        si->setStateValidityCheckingResolution(
-            std::min(0.5, model_->terrainResolution / std::max(1e-9, space->getMaximumExtent())));
+        // The motion validator is exact and does not use this resolution; only code that samples
+        // motions itself does (the planner layer's invalid-length fraction, ranking infeasible
+        // candidates): 0.5% of the extent, about 7 map units in the paper's world.
+        si->setStateValidityCheckingResolution(0.005);
         ob::ScopedState<> s(space), g(space);
         const Point3 a = startPoint(), b = goalPoint();
         for (int i = 0; i < 3; ++i)

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -304,4 +305,23 @@ TEST(UavPaperCostGolden, FiveUavs)
         EXPECT_EQ(cost.evaluate(x.data()).collisions, static_cast<unsigned>(t.num(i, "n_collisions"))) << where;
     }
     checkWaypoints(cost, CsvTable(dataDir + "/waypoints-5uav.csv"), true, vectors);
+}
+
+TEST(UavTerrain, BlockMaximumBoundsTheSurface)
+{
+    const auto T = Terrain::paperPeaks();
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> U(-20, 1020), S(0, 40);
+    for (int k = 0; k < 3000; ++k)
+    {
+        const double x0 = U(rng), y0 = U(rng), x1 = x0 + S(rng), y1 = y0 + S(rng);
+        const double m = T->maxOver(x0, x1, y0, y1);
+        double seen = -1;
+        for (int i = 0; i <= 10; ++i)
+            for (int j = 0; j <= 10; ++j)
+                seen = std::max(seen, T->height(x0 + (x1 - x0) * i / 10, y0 + (y1 - y0) * j / 10));
+        ASSERT_GE(m, seen) << x0 << " " << y0;
+    }
+    EXPECT_EQ(T->maxOver(-1e9, 1e9, -1e9, 1e9), T->maxHeight());
+    EXPECT_EQ(T->maxOver(499, 499, 764, 764), T->maxHeight());
 }

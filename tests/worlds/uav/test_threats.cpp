@@ -95,7 +95,9 @@ TEST(UavThreats, NearTheWall)
         std::printf("eps %g: exact wrong %d / %d, FCL wrong %d / %d\n", eps, exactWrong, 2 * n, fclWrong, n);
         EXPECT_EQ(exactWrong, 0) << "eps " << eps;
         if (eps >= 1e-3)  // FCL 0.7 agreed at 1e-6 too on this machine; only reported there
+        {
             EXPECT_EQ(fclWrong, 0) << "eps " << eps;
+        }
     }
 }
 
@@ -133,4 +135,36 @@ TEST(UavThreats, BroadphaseFindsOnlyNearCylinders)
     EXPECT_EQ(row.size(), 3u);
     EXPECT_FALSE(f.segmentClear({0, 5, 10}, {30, 5, 10}));
     EXPECT_TRUE(f.segmentClear({0, 0, 10}, {1000, 0, 10}));
+}
+
+TEST(UavThreats, LinearScanAndFclTreeAgree)
+{
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> U(0, 1000), Rd(5, 60), Zd(0, 300);
+    std::vector<Cylinder> cs;
+    for (int i = 0; i < 100; ++i)
+    {
+        Cylinder c{U(rng), U(rng), Rd(rng)};
+        if (i % 3 == 0)
+            c.zmin = Zd(rng), c.zmax = c.zmin + 50;
+        cs.push_back(c);
+    }
+    ThreatField linear(cs, 1.0, 0, 400), tree(cs, 1.0, 0, 400);
+    linear.setLinearScanLimit(1000);
+    tree.setLinearScanLimit(0);
+    int hits = 0;
+    for (int k = 0; k < 2000; ++k)
+    {
+        Point3 a{U(rng), U(rng), Zd(rng)}, b{U(rng), U(rng), Zd(rng)};
+        const bool l = linear.segmentClear(a, b);
+        hits += !l;
+        ASSERT_EQ(l, tree.segmentClear(a, b)) << k;
+        ASSERT_EQ(linear.firstContact(a, b), tree.firstContact(a, b)) << k;
+        bool any = false;
+        for (std::size_t i = 0; i < cs.size(); ++i)
+            any = any || linear.segmentHits(i, a, b);
+        ASSERT_EQ(any, !l) << k;
+        ASSERT_EQ(linear.candidates(a, b, 10), tree.candidates(a, b, 10)) << k;
+    }
+    EXPECT_GT(hits, 100);
 }

@@ -70,11 +70,20 @@ namespace ompl_mcoa::worlds::uav
         /// 0-based grid index of the reference's clamp(|round(u)|, 1, n).
         static std::size_t nearestIndex(double u, std::size_t n);
 
+        /// An upper bound of height() over the box [xlo, xhi] x [ylo, yhi]: the largest grid
+        /// value of the blocks of blockSize x blockSize cells the box touches (clamped to the
+        /// grid like height()). Cheap; lets a motion skip fine terrain checks where it clearly
+        /// flies above the ground.
+        double maxOver(double xlo, double xhi, double ylo, double yhi) const;
+        static constexpr std::size_t blockSize = 8;
+
     private:
         std::size_t rows_, cols_;
         std::vector<double> h_;
         double x0_, y0_, dx_, dy_;
         double min_{0}, max_{0};
+        std::size_t brows_{0}, bcols_{0};
+        std::vector<double> blockMax_;  ///< per block: max over its grid points, borders included
     };
 
     using TerrainPtr = std::shared_ptr<const Terrain>;

@@ -71,12 +71,24 @@ namespace ompl_mcoa::worlds::uav
         /// Exact analytic test of the segment against cylinder i (inflated).
         bool segmentHits(std::size_t i, const Point3 &a, const Point3 &b) const;
 
+        /// Up to this many threats the broadphase is a linear scan over the cylinders' boxes
+        /// (cheaper than FCL's tree traversal for a handful); above it, FCL's DynamicAABBTree.
+        /// Both give the same candidates to the exact test, hence the same answers.
+        std::size_t linearScanLimit() const { return linearLimit_; }
+        void setLinearScanLimit(std::size_t n) { linearLimit_ = n; }
+
     private:
         template <typename F>
         void forCandidates(const Point3 &a, const Point3 &b, double margin, F &&f) const;
 
         std::vector<Cylinder> cyl_;
         double inflation_, zlo_, zhi_;
+        std::size_t linearLimit_{32};
+        struct Box
+        {
+            double x0, x1, y0, y1, z0, z1;
+        };
+        std::vector<Box> boxes_;  ///< the inflated cylinders' AABBs (linear scan)
         std::vector<std::unique_ptr<fcl::CollisionObject<double>>> objects_;
         std::unique_ptr<fcl::BroadPhaseCollisionManager<double>> manager_;
     };

@@ -51,6 +51,8 @@ namespace ompl_mcoa::worlds::uav
         /// Largest t in [0, 1] such that a..a + t(b - a) passes segmentValid (approximately: the
         /// last terrain sample before the first failure, or just before the first threat contact).
         double lastValidFraction(const Point3 &a, const Point3 &b) const;
+        /// Index of the first terrain sample of a-b that fails (n = the sample count when none).
+        std::size_t firstTerrainFailure(const Point3 &a, const Point3 &b, std::size_t &n) const;
     };
     using UavModelPtr = std::shared_ptr<const UavModel>;
 
