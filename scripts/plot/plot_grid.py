@@ -2,7 +2,8 @@
 """Draw a grid-world result of mcoa_plan: the map, the planned path, the exact optimal path and,
 when the JSON has one, the convergence curve.
 
-    mcoa_plan --scenario grid40 --json out.json && scripts/plot/plot_grid.py out.json -o out.png
+    mcoa_plan --scenario grid40 --plot out.png        (mcoa_plan runs: plot_grid.py IN.json OUT.png)
+    scripts/plot/plot_grid.py result.json -o out.png
 
 The map plane is [0, W] x [0, H] with y pointing DOWN (row 0 of the .map file at the top), as
 the JSON waypoints are given; the picture shows it the same way round as the file.
@@ -12,7 +13,8 @@ Accepted JSON (fields looked up leniently so the script survives small format ch
                            optimum, optimal_path
   waypoints / path       : [[x, y], ...] the planned path, start and goal included
   length, optimum, ratio : numbers (optional)
-  history / convergence  : [[evaluations or iteration, best], ...] or [{"...": .., "best": ..}]
+  history / convergence  : [[evaluations or iteration, best], ...] or
+                           [{"evaluations" | "iteration" | "time_s": .., "cost" | "best": ..}, ...]
 """
 import argparse
 import json
@@ -58,7 +60,11 @@ def find_history(doc):
                     ys.append(item[1])
                 elif isinstance(item, dict):
                     y = item.get("best", item.get("cost", item.get("value")))
-                    x = item.get("evaluations", item.get("iteration", item.get("time", i)))
+                    x = item.get("evaluations", item.get("iteration", item.get("time_s", item.get("time", i))))
+                    if i == 0:
+                        key = ("evaluations" if "evaluations" in item else
+                               "iteration" if "iteration" in item else
+                               "time (s)" if ("time_s" in item or "time" in item) else key)
                     if y is not None:
                         xs.append(x)
                         ys.append(y)
@@ -78,6 +84,7 @@ def find_history(doc):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("json", help="mcoa_plan --json output")
+    ap.add_argument("output_pos", nargs="?", default=None, metavar="OUTPUT", help="image file (as mcoa_plan calls it)")
     ap.add_argument("-o", "--output", default=None, help="image file (default: JSON name with .png)")
     ap.add_argument("--no-grid", action="store_true", help="do not draw cell lines")
     args = ap.parse_args()
@@ -136,14 +143,16 @@ def main():
         axc.plot(xs[finite], ys[finite], color="tab:red", label="best path length")
         if isinstance(optimum, (int, float)):
             axc.axhline(optimum, color="tab:green", linestyle="--", label=f"exact optimum {optimum:.4f}")
-        axc.set_xlabel("evaluations" if key == "history" else "progress")
+        axc.set_xlabel(key if key in ("evaluations", "iteration", "time (s)") else "evaluations")
+        if len(xs) == 1:
+            axc.plot(xs, ys, "o", color="tab:red")
         axc.set_ylabel("best length")
         axc.set_title("convergence")
         axc.grid(alpha=0.3)
         axc.legend()
 
     fig.tight_layout()
-    out = args.output or (args.json.rsplit(".", 1)[0] + ".png")
+    out = args.output or args.output_pos or (args.json.rsplit(".", 1)[0] + ".png")
     fig.savefig(out, dpi=120)
     print(out)
 
