@@ -3,7 +3,10 @@
 
 #include "ompl_mcoa/worlds/grid/Scen.h"
 
+#include <chrono>
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <sys/stat.h>
@@ -148,5 +151,85 @@ namespace ompl_mcoa::worlds::grid
         {
             throw std::runtime_error(at + e.what());
         }
+    }
+
+    std::vector<ScenResult> runScen(const ScenFile &scen, const PlannerMaker &make, double seconds,
+                                    std::size_t maxQueries, const std::string &mapOverride,
+                                    const std::function<void(const ScenResult &)> &onResult)
+    {
+        std::map<std::string, GridMapPtr> maps;
+        std::vector<ScenResult> out;
+        for (const auto &q : scen.queries)
+        {
+            if (maxQueries != 0 && out.size() >= maxQueries)
+                break;
+            ScenResult r;
+            r.query = q;
+            r.mapFile = resolveScenMap(scen, q, mapOverride);
+            auto &map = maps[r.mapFile];
+            if (!map)
+                map = std::make_shared<GridMap>(readMap(r.mapFile));
+            const auto sc = makeScenQueryScenario(map, scen, q);
+            r.optimum = sc->optimum();
+            auto ss = sc->makeSetup();
+            ss->setPlanner(make(ss->getSpaceInformation()));
+            const auto t0 = std::chrono::steady_clock::now();
+            ss->solve(seconds);
+            r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            r.exact = ss->haveExactSolutionPath();
+            if (r.exact)
+                r.length = ss->getSolutionPath().length();
+            out.push_back(r);
+            if (onResult)
+                onResult(out.back());
+        }
+        return out;
+    }
+
+    nlohmann::json scenReport(const ScenFile &scen, const std::vector<ScenResult> &results)
+    {
+        using nlohmann::json;
+        json qs = json::array();
+        double sumOct = 0.0, sumOpt = 0.0;
+        std::size_t solved = 0, withOpt = 0;
+        auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+        for (const auto &r : results)
+        {
+            const double ro = r.exact && r.query.octileOptimum > 0 ? r.length / r.query.octileOptimum : NAN;
+            const double ra = r.exact && r.optimum > 0 ? r.length / r.optimum : NAN;
+            if (r.exact)
+            {
+                ++solved;
+                if (std::isfinite(ro))
+                    sumOct += ro;
+                if (std::isfinite(ra))
+                {
+                    sumOpt += ra;
+                    ++withOpt;
+                }
+            }
+            qs.push_back({{"line", r.query.line},
+                          {"map", r.mapFile},
+                          {"start", {r.query.startCol, r.query.startRow}},
+                          {"goal", {r.query.goalCol, r.query.goalRow}},
+                          {"solved", r.exact},
+                          {"length", num(r.length)},
+                          {"octile_optimum", r.query.octileOptimum},
+                          {"ratio_octile", num(ro)},
+                          {"optimum", num(r.optimum)},
+                          {"ratio", num(ra)},
+                          {"time_s", r.seconds}});
+        }
+        json j;
+        j["scen"] = scen.path;
+        j["note"] = "ratio_octile = length / the file's stored optimum, an 8-connected (octile, no corner "
+                    "cutting) length, so any-angle paths can go below 1; ratio = length / the exact any-angle "
+                    "optimum under the same validity model";
+        j["count"] = results.size();
+        j["solved"] = solved;
+        j["mean_ratio_octile"] = solved ? json(sumOct / static_cast<double>(solved)) : json(nullptr);
+        j["mean_ratio"] = withOpt ? json(sumOpt / static_cast<double>(withOpt)) : json(nullptr);
+        j["queries"] = qs;
+        return j;
     }
 }  // namespace ompl_mcoa::worlds::grid

@@ -134,3 +134,29 @@ TEST(GridScen, ReadsQueriesAndResolvesMaps)
     EXPECT_NE(msg.find("blocked.scen:2:"), std::string::npos) << msg;
     EXPECT_NE(msg.find("blocked"), std::string::npos) << msg;
 }
+
+TEST(GridScen, RunsAPlannerOverTheQueriesAndReportsBothRatios)
+{
+    const ScenFile scen = readScen(kData + "/small.scen");
+    ompl::RNG::setSeed(3);
+    int calls = 0;
+    const auto results = runScen(
+        scen,
+        [](const ompl::base::SpaceInformationPtr &si) { return std::make_shared<ompl::geometric::RRTConnect>(si); },
+        2.0, 0, "", [&](const ScenResult &) { ++calls; });
+    ASSERT_EQ(results.size(), 2u);
+    EXPECT_EQ(calls, 2);
+    for (const auto &r : results)
+    {
+        EXPECT_TRUE(r.exact);
+        EXPECT_GE(r.length, r.optimum - 1e-9);
+    }
+    const auto j = scenReport(scen, results);
+    EXPECT_EQ(j["count"].get<int>(), 2);
+    EXPECT_EQ(j["solved"].get<int>(), 2);
+    EXPECT_NE(j["note"].get<std::string>().find("octile"), std::string::npos);
+    EXPECT_NEAR(j["queries"][0]["ratio_octile"].get<double>(), results[0].length / 5.0, 1e-12);
+    EXPECT_EQ(runScen(scen, [](const ompl::base::SpaceInformationPtr &si) {
+                  return std::make_shared<ompl::geometric::RRTConnect>(si);
+              }, 1.0, 1).size(), 1u);
+}

@@ -5,8 +5,13 @@
 /// 1 and sqrt(2) between cell centres, no corner cutting), not an any-angle optimum, so a ratio
 /// to it below 1 is expected for any-angle planners.
 
+#include <functional>
+#include <limits>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
+#include <ompl/base/Planner.h>
 
 #include "ompl_mcoa/worlds/grid/GridScenario.h"
 
@@ -42,4 +47,32 @@ namespace ompl_mcoa::worlds::grid
     /// query's or the cells are blocked.
     std::shared_ptr<GridScenario> makeScenQueryScenario(const GridMapPtr &map, const ScenFile &scen,
                                                         const ScenQuery &query);
+
+    /// The outcome of one query of a .scen run.
+    struct ScenResult
+    {
+        ScenQuery query;
+        std::string mapFile;
+        bool exact{false};
+        double length{std::numeric_limits<double>::quiet_NaN()};  ///< of the exact solution
+        double optimum{std::numeric_limits<double>::quiet_NaN()}; ///< exact any-angle optimum
+        double seconds{0.0};
+    };
+
+    using PlannerMaker = std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr &)>;
+
+    /// Solves the queries of \p scen in file order (at most \p maxQueries, 0 = all), each with a
+    /// fresh planner from \p make and \p seconds of time; maps are read once. \p onResult is
+    /// called after each query. Throws std::runtime_error for a missing/malformed map or a bad
+    /// query (naming the .scen file and line).
+    std::vector<ScenResult> runScen(const ScenFile &scen, const PlannerMaker &make, double seconds,
+                                    std::size_t maxQueries = 0, const std::string &mapOverride = "",
+                                    const std::function<void(const ScenResult &)> &onResult = {});
+
+    /// The run as JSON: {"scen", "note", "count", "solved", "mean_ratio_octile", "mean_ratio",
+    /// "queries": [{"line","map","start","goal","solved","length","octile_optimum",
+    /// "ratio_octile","optimum","ratio","time_s"}]}. ratio_octile is to the file's stored
+    /// 8-connected (octile, no corner cutting) length; ratio is to the exact any-angle optimum.
+    nlohmann::json scenReport(const ScenFile &scen, const std::vector<ScenResult> &results);
+
 }  // namespace ompl_mcoa::worlds::grid
