@@ -2,5 +2,7 @@
 ompl_mcoa_layer(ompl_mcoa_planners
   StateEncoder.cpp
   WaypointProblem.cpp
+  MetaheuristicPlanner.cpp
+  PlannerFactory.cpp
 )
 target_link_libraries(ompl_mcoa_planners PUBLIC ompl_mcoa_optim ompl_mcoa_ompl)

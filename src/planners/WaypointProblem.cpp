@@ -43,17 +43,22 @@ namespace ompl_mcoa
     }  // namespace
 
     WaypointProblem::WaypointProblem(ob::SpaceInformationPtr si, ob::OptimizationObjectivePtr objective,
-                                     const ob::State *start, const ob::State *goal, std::size_t waypoints)
+                                     const ob::State *start, const ob::State *goal, std::size_t waypoints,
+                                     Frame frame)
       : WaypointProblem(si, std::move(objective),
                         std::make_shared<const StateEncoder>(si ? si->getStateSpace() : ob::StateSpacePtr()), start,
-                        goal, waypoints)
+                        goal, waypoints, frame)
     {
     }
 
     WaypointProblem::WaypointProblem(ob::SpaceInformationPtr si, ob::OptimizationObjectivePtr objective,
                                      std::shared_ptr<const StateEncoder> encoder, const ob::State *start,
-                                     const ob::State *goal, std::size_t waypoints)
-      : si_(std::move(si)), opt_(std::move(objective)), encoder_(std::move(encoder)), waypoints_(waypoints)
+                                     const ob::State *goal, std::size_t waypoints, Frame frame)
+      : si_(std::move(si))
+      , opt_(std::move(objective))
+      , encoder_(std::move(encoder))
+      , waypoints_(waypoints)
+      , frame_(frame)
     {
         if (!si_ || !opt_ || !encoder_ || !start || !goal)
             throw std::invalid_argument("WaypointProblem: space information, objective, encoder, start and goal "
@@ -69,6 +74,24 @@ namespace ompl_mcoa
         }
         start_ = si_->cloneState(start);
         goal_ = si_->cloneState(goal);
+        origin_.assign(lower_.size(), 0.0);
+        if (frame_ == Frame::Line)
+        {
+            origin_ = encodeAbsolute(og::PathGeometric(si_, start_, goal_));
+            for (std::size_t j = 0; j < origin_.size(); ++j)
+            {
+                lower_[j] -= origin_[j];
+                upper_[j] -= origin_[j];
+            }
+        }
+    }
+
+    std::vector<double> WaypointProblem::toAbsolute(const double *x) const
+    {
+        std::vector<double> a(x, x + lower_.size());
+        for (std::size_t j = 0; j < a.size(); ++j)
+            a[j] += origin_[j];
+        return a;
     }
 
     WaypointProblem::~WaypointProblem()
@@ -80,8 +103,9 @@ namespace ompl_mcoa
     void WaypointProblem::fill(const double *x, std::vector<ob::State *> &wps) const
     {
         const std::size_t d = encoder_->dimension();
+        const std::vector<double> a = toAbsolute(x);
         for (std::size_t i = 0; i < waypoints_; ++i)
-            encoder_->decode(x + i * d, wps[i]);
+            encoder_->decode(a.data() + i * d, wps[i]);
     }
 
     ob::Cost WaypointProblem::pathCost(const std::vector<const ob::State *> &states) const
@@ -188,9 +212,10 @@ namespace ompl_mcoa
         path.append(start_);
         ob::State *s = si_->allocState();
         const std::size_t d = encoder_->dimension();
+        const std::vector<double> a = toAbsolute(x);
         for (std::size_t i = 0; i < waypoints_; ++i)
         {
-            encoder_->decode(x + i * d, s);
+            encoder_->decode(a.data() + i * d, s);
             path.append(s);
         }
         si_->freeState(s);
@@ -204,7 +229,15 @@ namespace ompl_mcoa
         return encode(line);
     }
 
-    std::vector<double> WaypointProblem::encode(const og::PathGeometric &input) const
+    std::vector<double> WaypointProblem::encode(const og::PathGeometric &path) const
+    {
+        std::vector<double> x = encodeAbsolute(path);
+        for (std::size_t j = 0; j < x.size(); ++j)
+            x[j] = std::min(std::max(x[j] - origin_[j], lower_[j]), upper_[j]);
+        return x;
+    }
+
+    std::vector<double> WaypointProblem::encodeAbsolute(const og::PathGeometric &input) const
     {
         const std::size_t d = encoder_->dimension();
         std::vector<double> x(waypoints_ * d);

@@ -184,7 +184,8 @@ TEST(WaypointProblem, FeasibleAlwaysRanksAboveInfeasible)
     auto si = ss->getSpaceInformation();
     auto opt = std::make_shared<ob::PathLengthOptimizationObjective>(si);
     WaypointProblem p(si, opt, ss->getProblemDefinition()->getStartState(0),
-                      ss->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState(), 3);
+                      ss->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState(), 3,
+                      WaypointProblem::Frame::Absolute);
     // straight line crosses the disc: infeasible
     const auto line = p.straightLine();
     const auto e = p.evaluate(line.data());
@@ -214,7 +215,8 @@ TEST(WaypointProblem, ReversedOrderObjectiveIsScalarisedDescending)
     auto si = ss->getSpaceInformation();
     auto opt = std::make_shared<ob::MaximizeMinClearanceObjective>(si);
     WaypointProblem p(si, opt, ss->getProblemDefinition()->getStartState(0),
-                      ss->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState(), 3);
+                      ss->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState(), 3,
+                      WaypointProblem::Frame::Absolute);
     EXPECT_FALSE(p.ascending());
     const std::vector<double> near = {3.0, 7.5, 5.0, 7.5, 7.0, 7.5};  // passes 0.5 above the disc
     const std::vector<double> far = {3.0, 9.5, 5.0, 9.5, 7.0, 9.5};   // passes 2.5 above it
@@ -276,6 +278,31 @@ TEST(WaypointProblem, EncodeKeepsAShortPathsGeometry)
     path.interpolate(50);
     const auto y = p.encode(path);
     EXPECT_NEAR(p.decode(y.data()).length(), path.length(), 1e-9);
+}
+
+TEST(WaypointProblem, LineFrameIsATranslationWhoseZeroIsTheStraightLine)
+{
+    auto ss = testworlds::discWorld();
+    auto si = ss->getSpaceInformation();
+    auto opt = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    const ob::State *start = ss->getProblemDefinition()->getStartState(0);
+    const ob::State *goal = ss->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState();
+    WaypointProblem line(si, opt, start, goal, 3), abs(si, opt, start, goal, 3, WaypointProblem::Frame::Absolute);
+    EXPECT_EQ(line.frame(), WaypointProblem::Frame::Line);
+    for (double v : line.straightLine())
+        EXPECT_EQ(v, 0.0);
+    // waypoints at x = 3, 5, 7 on y = 5: the box [0, 10] shifts by them
+    EXPECT_EQ(line.lowerBounds()[0], -3.0);
+    EXPECT_EQ(line.upperBounds()[3], 5.0);
+    const std::vector<double> xa = {3.0, 8.0, 5.0, 8.0, 7.0, 8.0};
+    std::vector<double> xl = xa;
+    const auto ref = abs.straightLine();
+    for (std::size_t j = 0; j < xl.size(); ++j)
+        xl[j] -= ref[j];
+    EXPECT_DOUBLE_EQ(line.fitness(xl.data()), abs.fitness(xa.data()));
+    const auto back = line.encode(line.decode(xl.data()));
+    for (std::size_t j = 0; j < xl.size(); ++j)
+        EXPECT_NEAR(back[j], xl[j], 1e-12);
 }
 
 TEST(WaypointProblem, RejectsZeroWaypoints)

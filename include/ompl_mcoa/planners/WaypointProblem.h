@@ -3,8 +3,18 @@
 /// \brief A path between two fixed states through `waypoints` free states, posed as a
 /// box-bounded minimisation problem for any optimizer of the core.
 ///
-/// Decision vector: the StateEncoder coordinates of waypoints w1..wk, concatenated. The path is
-/// start -> w1 -> ... -> wk -> goal. fitness() is pure and thread-safe (OMPL states are
+/// Decision vector: the StateEncoder coordinates of waypoints w1..wk, concatenated, expressed in
+/// a frame (see Frame): by default as offsets from the straight line start -> goal (the point
+/// i/(k+1) of the way along it), so that the zero vector is the straight line. The path is
+/// start -> w1 -> ... -> wk -> goal.
+///
+/// Why a frame: the frame is a pure translation of the box, so a translation-invariant
+/// optimizer (PSO, DE, GWO, ...) sees exactly the same problem in either frame; but several
+/// published metaheuristics (COA and MCOA among them: the food term shrinks coordinates toward
+/// 0) are pulled toward the origin. In absolute coordinates that origin is an arbitrary map
+/// corner and such optimizers collapse every waypoint onto it (measured: COA and MCOA stall
+/// at 14.28 on a free 10 x 10 problem whose straight line is 10, PSO reaches 10.006); in the
+/// line frame the origin is the straight line, the shortest path when nothing is in the way. fitness() is pure and thread-safe (OMPL states are
 /// allocated per call; the objective, the validity checker and the motion validator must be
 /// const-safe, which OMPL's own are, except for DiscreteMotionValidator's check counters).
 ///
@@ -48,14 +58,22 @@ namespace ompl_mcoa
             double fitness{0.0};            ///< what fitness() returns
         };
 
+        /// The coordinates of the decision vector.
+        enum class Frame
+        {
+            Absolute,  ///< the encoder's coordinates as they are
+            Line       ///< offsets from the straight line's evenly spaced points (default)
+        };
+
         /// `start` and `goal` are copied. Throws std::invalid_argument when the space is not
         /// supported (see StateEncoder) or waypoints == 0. The space information must be set up.
         WaypointProblem(ompl::base::SpaceInformationPtr si, ompl::base::OptimizationObjectivePtr objective,
-                        const ompl::base::State *start, const ompl::base::State *goal, std::size_t waypoints);
+                        const ompl::base::State *start, const ompl::base::State *goal, std::size_t waypoints,
+                        Frame frame = Frame::Line);
         /// Same, reusing an existing encoder (the planner builds it once in setup()).
         WaypointProblem(ompl::base::SpaceInformationPtr si, ompl::base::OptimizationObjectivePtr objective,
                         std::shared_ptr<const StateEncoder> encoder, const ompl::base::State *start,
-                        const ompl::base::State *goal, std::size_t waypoints);
+                        const ompl::base::State *goal, std::size_t waypoints, Frame frame = Frame::Line);
         ~WaypointProblem() override;
         WaypointProblem(const WaypointProblem &) = delete;
         WaypointProblem &operator=(const WaypointProblem &) = delete;
@@ -78,7 +96,8 @@ namespace ompl_mcoa
         /// placed at equal arc-length fractions (corners may be cut).
         std::vector<double> encode(const ompl::geometric::PathGeometric &path) const;
 
-        /// The straight line start -> goal with the waypoints evenly spaced on it.
+        /// The straight line start -> goal with the waypoints evenly spaced on it (the zero
+        /// vector in the line frame).
         std::vector<double> straightLine() const;
 
         /// The objective's cost of a path (PathCostObjective when implemented).
@@ -100,6 +119,9 @@ namespace ompl_mcoa
         static bool isFeasibleFitness(double f) { return f <= feasibleLimit(); }
 
         std::size_t waypoints() const { return waypoints_; }
+        Frame frame() const { return frame_; }
+        /// The absolute encoder coordinates of a decision vector (x + origin).
+        std::vector<double> toAbsolute(const double *x) const;
         const StateEncoder &encoder() const { return *encoder_; }
         const ompl::base::State *start() const { return start_; }
         const ompl::base::State *goal() const { return goal_; }
@@ -113,6 +135,7 @@ namespace ompl_mcoa
     private:
         Evaluation evaluateStates(const std::vector<const ompl::base::State *> &states) const;
         void fill(const double *x, std::vector<ompl::base::State *> &wps) const;
+        std::vector<double> encodeAbsolute(const ompl::geometric::PathGeometric &path) const;
 
         ompl::base::SpaceInformationPtr si_;
         ompl::base::OptimizationObjectivePtr opt_;
@@ -121,6 +144,8 @@ namespace ompl_mcoa
         ompl::base::State *start_{nullptr};
         ompl::base::State *goal_{nullptr};
         std::size_t waypoints_;
+        Frame frame_;
+        std::vector<double> origin_;  ///< absolute coordinates of the frame's zero
         std::vector<double> lower_, upper_;
         bool ascending_{true};
         mutable std::atomic<std::size_t> calls_{0};

@@ -1,0 +1,151 @@
+#pragma once
+/// \file MetaheuristicPlanner.h
+/// \brief An OMPL planner that optimises a fixed number of waypoints with any optimizer of
+/// the core (MCOA, COA, GWO, PSO, ...). See docs/planner.md.
+///
+/// \code
+/// ss.setPlanner(std::make_shared<ompl_mcoa::MetaheuristicPlanner>(ss.getSpaceInformation(), "GWO"));
+/// ss.solve(1.0);
+/// \endcode
+///
+/// Behaviour in short (docs/planner.md has the details and the reasons):
+/// - The decision vector is `waypoints` states between a start and a goal (WaypointProblem);
+///   the fitness ranks feasible paths by the objective and infeasible ones by their invalid
+///   length fraction.
+/// - Several starts or goals: every valid start and up to 10 goal samples are collected on the
+///   first solve(); the (start, goal) pair whose straight line ranks best (feasible first, then
+///   by cost, else by invalid fraction) is optimised. The pair is kept until clear().
+/// - solve(ptc) runs Algorithm::resume() with Budget{iterations, unlimited, ptc || satisfied};
+///   the stop predicate is checked before every evaluation. A second solve() without clear()
+///   continues the same population. The reported cost never gets worse.
+/// - Exact solution when a valid path was found; otherwise an approximate one: the longest
+///   valid prefix of the best candidate, cut where it comes nearest the goal.
+/// - Parameter frame: `line` (default) poses the waypoints as offsets from the straight line,
+///   `absolute` as plain coordinates (WaypointProblem::Frame explains why it matters).
+/// - Warm start (parameter warm_start): `off`, `line` (seed the straight line), `auto`
+///   (default: the line, and when the line is invalid a path from warm_start_planner, default
+///   RRTConnect, found within warm_start_time seconds), `planner` (the line and always the
+///   planner's path). A path given with setWarmStartPath() is seeded in every mode.
+/// - Parameters population_size, iterations, waypoints, seed, threads and the warm-start ones
+///   take effect at the next fresh search (after clear() or on the first solve()), except
+///   iterations, which applies to each solve(). The optimizer's own parameters are forwarded
+///   under their names (as strings).
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "ompl_mcoa/optim/Algorithm.h"
+#include "ompl_mcoa/planners/StateEncoder.h"
+#include "ompl_mcoa/planners/WaypointProblem.h"
+
+namespace ompl_mcoa
+{
+    class MetaheuristicPlanner : public ompl::base::Planner
+    {
+    public:
+        /// `optimizerName` is any name of optim::listAlgorithms() (case-insensitive); the
+        /// planner's name is its canonical spelling. Throws std::invalid_argument listing the
+        /// valid names for an unknown one.
+        explicit MetaheuristicPlanner(const ompl::base::SpaceInformationPtr &si,
+                                      const std::string &optimizerName = "MCOA");
+        ~MetaheuristicPlanner() override;
+
+        void setup() override;
+        void clear() override;
+        void setProblemDefinition(const ompl::base::ProblemDefinitionPtr &pdef) override;
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        void getPlannerData(ompl::base::PlannerData &data) const override;
+
+        unsigned int getPopulationSize() const { return populationSize_; }
+        void setPopulationSize(unsigned int n);
+        unsigned int getIterations() const { return iterations_; }
+        void setIterations(unsigned int t);
+        unsigned int getWaypoints() const { return waypoints_; }
+        void setWaypoints(unsigned int k);
+        /// 0: draw the optimizer's seed from ompl::RNG (reproducible under ompl::RNG::setSeed).
+        unsigned long getSeed() const { return seed_; }
+        void setSeed(unsigned long s) { seed_ = s; }
+        unsigned int getThreads() const { return threads_; }
+        void setThreads(unsigned int n);
+        std::string getWarmStart() const { return warmStart_; }
+        /// off | line | auto | planner
+        void setWarmStart(const std::string &mode);
+        std::string getWarmStartPlanner() const { return warmStartPlanner_; }
+        /// An OMPL planner name of PlannerFactory (RRTConnect, RRTstar, ...).
+        void setWarmStartPlanner(const std::string &name);
+        std::string getFrame() const { return frame_ == WaypointProblem::Frame::Line ? "line" : "absolute"; }
+        /// line (default: decision vector = offsets from the straight line) | absolute
+        void setFrame(const std::string &frame);
+        double getWarmStartTime() const { return warmStartTime_; }
+        void setWarmStartTime(double seconds);
+
+        /// A path from the start to the goal to seed the initial population with (resampled to
+        /// the waypoint count); used by the next fresh search.
+        void setWarmStartPath(const ompl::geometric::PathGeometric &path);
+        void clearWarmStartPath() { userPath_.reset(); }
+
+        /// The optimizer (its parameters, result and population).
+        optim::Algorithm &optimizer() { return *algorithm_; }
+        const optim::Algorithm &optimizer() const { return *algorithm_; }
+        /// The problem of the current search (null before the first solve() and after clear()).
+        const WaypointProblem *waypointProblem() const { return problem_.get(); }
+        /// The optimizer seed the current search uses (after the first solve()).
+        std::uint64_t usedSeed() const { return usedSeed_; }
+
+        /// Progress, safe to read from any thread while solve() runs.
+        double bestCostValue() const { return bestCostValue_.load(); }
+        std::size_t evaluationCount() const { return evaluations_.load(); }
+        std::size_t iterationCount() const { return iterationCount_.load(); }
+
+        /// Why setup() refused the state space ("" when it is supported).
+        const std::string &unsupportedReason() const { return unsupported_; }
+
+    private:
+        ompl::base::PlannerStatus startSearch(const ompl::base::PlannerTerminationCondition &ptc,
+                                              const ompl::base::GoalSampleableRegion &goal);
+        std::vector<std::vector<double>> warmStartPoints(const ompl::base::PlannerTerminationCondition &ptc);
+        void onImprovement(const double *x, double value);
+        ompl::base::PlannerStatus report(const ompl::base::GoalSampleableRegion &goal);
+        /// The longest valid prefix of the candidate x, cut nearest the goal; its distance.
+        ompl::geometric::PathGeometric approximatePath(const double *x, const ompl::base::GoalSampleableRegion &goal,
+                                                       double &distance) const;
+        void declareOptimizerParams();
+
+        optim::AlgorithmPtr algorithm_;
+        std::shared_ptr<const StateEncoder> encoder_;
+        std::string unsupported_;
+        ompl::base::OptimizationObjectivePtr opt_;
+        std::unique_ptr<WaypointProblem> problem_;
+        ompl::RNG rng_;
+
+        unsigned int populationSize_{50};
+        unsigned int iterations_{1000};
+        unsigned int waypoints_{8};
+        unsigned long seed_{0};
+        unsigned int threads_{1};
+        WaypointProblem::Frame frame_{WaypointProblem::Frame::Line};
+        std::string warmStart_{"auto"};
+        std::string warmStartPlanner_{"RRTConnect"};
+        double warmStartTime_{0.25};
+        std::shared_ptr<ompl::geometric::PathGeometric> userPath_;
+        std::uint64_t usedSeed_{0};
+
+        mutable std::mutex bestMutex_;  ///< guards best_ and bestCost_
+        std::shared_ptr<ompl::geometric::PathGeometric> best_;
+        ompl::base::Cost bestCost_;
+        std::atomic<double> bestCostValue_;
+        std::atomic<std::size_t> evaluations_{0};
+        std::atomic<std::size_t> iterationCount_{0};
+        std::atomic<bool> satisfied_{false};
+        std::shared_ptr<ompl::geometric::PathGeometric> lastApproximate_;
+    };
+}  // namespace ompl_mcoa

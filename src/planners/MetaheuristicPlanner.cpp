@@ -1,0 +1,538 @@
+#include "ompl_mcoa/planners/MetaheuristicPlanner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/util/Console.h>
+
+#include "ompl_mcoa/optim/Registry.h"
+#include "ompl_mcoa/planners/PlannerFactory.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace ompl_mcoa
+{
+    namespace
+    {
+        /// Goal samples collected on a fresh search (several goals: see the header).
+        constexpr unsigned kGoalSamples = 10;
+        constexpr unsigned kGoalSampleAttempts = 100;
+
+        std::string canonicalOrThrow(const std::string &name)
+        {
+            const std::string c = optim::canonicalAlgorithmName(name);
+            if (c.empty())
+                optim::createAlgorithm(name);  // throws std::invalid_argument listing the names
+            return c;
+        }
+
+        std::string realString(double v)
+        {
+            std::ostringstream s;
+            s.precision(17);
+            s << v;
+            return s.str();
+        }
+    }  // namespace
+
+    MetaheuristicPlanner::MetaheuristicPlanner(const ob::SpaceInformationPtr &si, const std::string &optimizerName)
+      : ob::Planner(si, canonicalOrThrow(optimizerName))
+      , algorithm_(optim::createAlgorithm(optimizerName))
+      , bestCostValue_(std::numeric_limits<double>::quiet_NaN())
+    {
+        specs_.approximateSolutions = true;
+        specs_.optimizingPaths = true;
+        specs_.canReportIntermediateSolutions = true;
+        specs_.multithreaded = false;
+        specs_.directed = true;
+
+        Planner::declareParam<unsigned int>("population_size", this, &MetaheuristicPlanner::setPopulationSize,
+                                            &MetaheuristicPlanner::getPopulationSize, "2:1:1000");
+        Planner::declareParam<unsigned int>("iterations", this, &MetaheuristicPlanner::setIterations,
+                                            &MetaheuristicPlanner::getIterations, "1:1:100000");
+        Planner::declareParam<unsigned int>("waypoints", this, &MetaheuristicPlanner::setWaypoints,
+                                            &MetaheuristicPlanner::getWaypoints, "1:1:100");
+        Planner::declareParam<unsigned long>("seed", this, &MetaheuristicPlanner::setSeed,
+                                             &MetaheuristicPlanner::getSeed);
+        Planner::declareParam<unsigned int>("threads", this, &MetaheuristicPlanner::setThreads,
+                                            &MetaheuristicPlanner::getThreads, "1:1:64");
+        Planner::declareParam<std::string>("frame", this, &MetaheuristicPlanner::setFrame,
+                                           &MetaheuristicPlanner::getFrame, "line,absolute");
+        Planner::declareParam<std::string>("warm_start", this, &MetaheuristicPlanner::setWarmStart,
+                                           &MetaheuristicPlanner::getWarmStart, "off,line,auto,planner");
+        Planner::declareParam<std::string>("warm_start_planner", this, &MetaheuristicPlanner::setWarmStartPlanner,
+                                           &MetaheuristicPlanner::getWarmStartPlanner);
+        Planner::declareParam<double>("warm_start_time", this, &MetaheuristicPlanner::setWarmStartTime,
+                                      &MetaheuristicPlanner::getWarmStartTime, "0.:0.05:10.");
+        declareOptimizerParams();
+
+        addPlannerProgressProperty("best cost REAL", [this] { return realString(bestCostValue_.load()); });
+        addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterationCount_.load()); });
+        addPlannerProgressProperty("evaluations INTEGER", [this] { return std::to_string(evaluations_.load()); });
+    }
+
+    MetaheuristicPlanner::~MetaheuristicPlanner() = default;
+
+    void MetaheuristicPlanner::declareOptimizerParams()
+    {
+        for (const auto &p : algorithm_->params().all())
+        {
+            // The planner declares these itself (seed 0 means "from ompl::RNG").
+            if (p.name == "population_size" || p.name == "seed" || p.name == "threads")
+                continue;
+            const std::string key = params().hasParam(p.name) ? "optimizer_" + p.name : p.name;
+            optim::Algorithm *alg = algorithm_.get();
+            const std::string name = p.name;
+            params().declareParam<std::string>(
+                key, [alg, name](std::string v) { alg->params().set(name, v); },
+                [alg, name] { return alg->params().get(name); });
+            if (!p.range.empty())
+                params()[key].setRangeSuggestion(p.range);
+        }
+    }
+
+    void MetaheuristicPlanner::setPopulationSize(unsigned int n)
+    {
+        if (n == 0)
+            throw std::invalid_argument(getName() + ": parameter 'population_size' must be at least 1");
+        populationSize_ = n;
+    }
+
+    void MetaheuristicPlanner::setIterations(unsigned int t)
+    {
+        if (t == 0)
+            throw std::invalid_argument(getName() + ": parameter 'iterations' must be at least 1");
+        iterations_ = t;
+    }
+
+    void MetaheuristicPlanner::setWaypoints(unsigned int k)
+    {
+        if (k == 0)
+            throw std::invalid_argument(getName() + ": parameter 'waypoints' must be at least 1");
+        waypoints_ = k;
+    }
+
+    void MetaheuristicPlanner::setThreads(unsigned int n) { threads_ = std::max(1u, n); }
+
+    void MetaheuristicPlanner::setWarmStart(const std::string &mode)
+    {
+        std::string m = mode;
+        std::transform(m.begin(), m.end(), m.begin(), [](unsigned char c) { return std::tolower(c); });
+        if (m != "off" && m != "line" && m != "auto" && m != "planner")
+            throw std::invalid_argument(getName() + ": parameter 'warm_start': '" + mode +
+                                        "' is not one of off, line, auto, planner");
+        warmStart_ = m;
+    }
+
+    void MetaheuristicPlanner::setFrame(const std::string &frame)
+    {
+        std::string f = frame;
+        std::transform(f.begin(), f.end(), f.begin(), [](unsigned char c) { return std::tolower(c); });
+        if (f == "line")
+            frame_ = WaypointProblem::Frame::Line;
+        else if (f == "absolute")
+            frame_ = WaypointProblem::Frame::Absolute;
+        else
+            throw std::invalid_argument(getName() + ": parameter 'frame': '" + frame + "' is not one of line, absolute");
+    }
+
+    void MetaheuristicPlanner::setWarmStartPlanner(const std::string &name)
+    {
+        const std::string c = canonicalPlannerName(name);
+        if (c.empty() || optim::canonicalAlgorithmName(c) == c)
+        {
+            std::string valid;
+            for (const auto &p : listPlanners())
+                if (!p.metaheuristic)
+                    valid += (valid.empty() ? "" : ", ") + p.name;
+            throw std::invalid_argument(getName() + ": parameter 'warm_start_planner': '" + name +
+                                        "' is not an OMPL planner of the factory (" + valid + ")");
+        }
+        warmStartPlanner_ = c;
+    }
+
+    void MetaheuristicPlanner::setWarmStartTime(double seconds)
+    {
+        if (!(seconds >= 0.0) || !std::isfinite(seconds))
+            throw std::invalid_argument(getName() + ": parameter 'warm_start_time' must be a finite number >= 0");
+        warmStartTime_ = seconds;
+    }
+
+    void MetaheuristicPlanner::setWarmStartPath(const og::PathGeometric &path)
+    {
+        userPath_ = std::make_shared<og::PathGeometric>(path);
+    }
+
+    void MetaheuristicPlanner::setProblemDefinition(const ob::ProblemDefinitionPtr &pdef)
+    {
+        Planner::setProblemDefinition(pdef);
+        clear();
+    }
+
+    void MetaheuristicPlanner::setup()
+    {
+        Planner::setup();
+        encoder_.reset();
+        unsupported_.clear();
+        try
+        {
+            encoder_ = std::make_shared<const StateEncoder>(si_->getStateSpace());
+        }
+        catch (const std::invalid_argument &e)
+        {
+            unsupported_ = e.what();
+            OMPL_ERROR("%s: %s", getName().c_str(), unsupported_.c_str());
+        }
+        if (pdef_)
+        {
+            if (pdef_->hasOptimizationObjective())
+                opt_ = pdef_->getOptimizationObjective();
+            else
+            {
+                OMPL_INFORM("%s: No optimization objective specified. Defaulting to optimizing path length.",
+                            getName().c_str());
+                opt_ = std::make_shared<ob::PathLengthOptimizationObjective>(si_);
+                pdef_->setOptimizationObjective(opt_);
+            }
+        }
+        else
+            OMPL_INFORM("%s: problem definition is not set, deferring setup completion...", getName().c_str());
+    }
+
+    void MetaheuristicPlanner::clear()
+    {
+        Planner::clear();
+        problem_.reset();
+        {
+            std::lock_guard<std::mutex> lk(bestMutex_);
+            best_.reset();
+        }
+        lastApproximate_.reset();
+        bestCostValue_.store(std::numeric_limits<double>::quiet_NaN());
+        evaluations_.store(0);
+        iterationCount_.store(0);
+        satisfied_.store(false);
+        usedSeed_ = 0;
+    }
+
+    ob::PlannerStatus MetaheuristicPlanner::solve(const ob::PlannerTerminationCondition &ptc)
+    {
+        checkValidity();
+        if (!encoder_)
+        {
+            OMPL_ERROR("%s: cannot plan in this state space: %s", getName().c_str(), unsupported_.c_str());
+            return ob::PlannerStatus::ABORT;
+        }
+        if (!opt_ || (pdef_->hasOptimizationObjective() && pdef_->getOptimizationObjective() != opt_))
+            opt_ = pdef_->hasOptimizationObjective() ? pdef_->getOptimizationObjective()
+                                                     : std::make_shared<ob::PathLengthOptimizationObjective>(si_);
+        const auto *goal = dynamic_cast<const ob::GoalSampleableRegion *>(pdef_->getGoal().get());
+        if (!goal)
+        {
+            OMPL_ERROR("%s: Unknown type of goal (a GoalSampleableRegion is needed)", getName().c_str());
+            return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+        }
+        if (!problem_)
+        {
+            const auto status = startSearch(ptc, *goal);
+            if (status != ob::PlannerStatus::UNKNOWN)
+                return status;
+        }
+
+        WaypointProblem *problem = problem_.get();
+        optim::Budget budget;
+        budget.iterations = iterations_;
+        budget.stop = [this, &ptc, problem] {
+            evaluations_.store(problem->fitnessCalls());
+            return satisfied_.load() || ptc();
+        };
+        OMPL_INFORM("%s: %s search (%u individuals, %u waypoints, %u iterations per schedule)", getName().c_str(),
+                    algorithm_->result().evaluations == 0 ? "starting" : "resuming", populationSize_, waypoints_,
+                    iterations_);
+        try
+        {
+            algorithm_->resume(budget);
+        }
+        catch (const std::exception &e)
+        {
+            OMPL_ERROR("%s: the optimizer failed: %s", getName().c_str(), e.what());
+            return ob::PlannerStatus::CRASH;
+        }
+        evaluations_.store(problem->fitnessCalls());
+        return report(*goal);
+    }
+
+    ob::PlannerStatus MetaheuristicPlanner::startSearch(const ob::PlannerTerminationCondition &ptc,
+                                                        const ob::GoalSampleableRegion &goal)
+    {
+        std::vector<const ob::State *> starts;
+        while (const ob::State *s = pis_.nextStart())
+            starts.push_back(s);
+        if (starts.empty())
+        {
+            OMPL_ERROR("%s: There are no valid initial states!", getName().c_str());
+            return ob::PlannerStatus::INVALID_START;
+        }
+        // Goal samples available now (a GoalState or GoalStates is exhausted after its states;
+        // a region is sampled up to kGoalSampleAttempts times). Only a goal that cannot sample
+        // yet but could later (GoalLazySamples) is waited for, under ptc.
+        std::vector<ob::State *> goals;
+        for (unsigned attempt = 0; attempt < kGoalSampleAttempts && goals.size() < kGoalSamples; ++attempt)
+        {
+            if (const ob::State *g = pis_.nextGoal())
+                goals.push_back(si_->cloneState(g));
+            else if (!(pis_.getSampledGoalsCount() < goal.maxSampleCount() && goal.canSample()))
+                break;
+        }
+        if (goals.empty() && !goal.canSample() && goal.couldSample())
+            if (const ob::State *g = pis_.nextGoal(ptc))
+                goals.push_back(si_->cloneState(g));
+        if (goals.empty())
+        {
+            OMPL_ERROR("%s: Unable to sample any valid states for goal tree", getName().c_str());
+            return ob::PlannerStatus::INVALID_GOAL;
+        }
+
+        // Pick the (start, goal) pair whose straight line ranks best.
+        std::unique_ptr<WaypointProblem> chosen;
+        double chosenFitness = std::numeric_limits<double>::infinity();
+        try
+        {
+            for (const auto *s : starts)
+                for (const auto *g : goals)
+                {
+                    auto p = std::make_unique<WaypointProblem>(si_, opt_, encoder_, s, g, waypoints_, frame_);
+                    const auto line = p->straightLine();
+                    const double f = p->evaluate(line.data()).fitness;
+                    if (!chosen || f < chosenFitness)
+                    {
+                        chosen = std::move(p);
+                        chosenFitness = f;
+                    }
+                }
+        }
+        catch (const std::exception &e)
+        {
+            for (auto *g : goals)
+                si_->freeState(g);
+            OMPL_ERROR("%s: %s", getName().c_str(), e.what());
+            return ob::PlannerStatus::ABORT;
+        }
+        for (auto *g : goals)
+            si_->freeState(g);
+        if (starts.size() > 1 || goals.size() > 1)
+            OMPL_INFORM("%s: %zu starts and %zu goal samples; optimising the pair whose straight line ranks best",
+                        getName().c_str(), starts.size(), goals.size());
+        problem_ = std::move(chosen);
+
+        usedSeed_ = seed_ != 0 ? seed_
+                               : (static_cast<std::uint64_t>(rng_.uniformInt(0, std::numeric_limits<int>::max()))
+                                  << 31) ^
+                                     static_cast<std::uint64_t>(rng_.uniformInt(1, std::numeric_limits<int>::max()));
+        algorithm_->setPopulationSize(populationSize_);
+        algorithm_->setThreads(threads_);
+        algorithm_->setSeed(usedSeed_);
+        algorithm_->setInitialPoints(warmStartPoints(ptc));
+        algorithm_->setImprovementCallback([this](const double *x, double v) { onImprovement(x, v); });
+        algorithm_->setIterationCallback(
+            [this](const optim::HistoryEntry &h) { iterationCount_.store(h.iteration); });
+        try
+        {
+            algorithm_->start(*problem_);
+        }
+        catch (const std::exception &e)
+        {
+            OMPL_ERROR("%s: %s", getName().c_str(), e.what());
+            problem_.reset();
+            return ob::PlannerStatus::ABORT;
+        }
+        OMPL_INFORM("%s: searching %zu reals (%s x %u waypoints), seed %llu", getName().c_str(),
+                    problem_->dimension(), encoder_->description().c_str(), waypoints_,
+                    static_cast<unsigned long long>(usedSeed_));
+        return ob::PlannerStatus::UNKNOWN;
+    }
+
+    std::vector<std::vector<double>> MetaheuristicPlanner::warmStartPoints(const ob::PlannerTerminationCondition &ptc)
+    {
+        std::vector<std::vector<double>> seeds;
+        if (userPath_)
+            seeds.push_back(problem_->encode(*userPath_));
+        if (warmStart_ == "off")
+            return seeds;
+        const auto line = problem_->straightLine();
+        seeds.push_back(line);
+        const bool lineValid = problem_->evaluate(line.data()).valid;
+        if (warmStart_ == "line" || (warmStart_ == "auto" && lineValid) || warmStartTime_ <= 0.0)
+            return seeds;
+
+        auto planner = makeOmplPlanner(warmStartPlanner_, si_);
+        if (!planner)
+            return seeds;
+        auto pd = std::make_shared<ob::ProblemDefinition>(si_);
+        pd->addStartState(problem_->start());
+        pd->setGoalState(problem_->goal());
+        pd->setOptimizationObjective(opt_);
+        planner->setProblemDefinition(pd);
+        planner->setup();
+        const auto limit = ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(warmStartTime_));
+        const auto status = planner->solve(limit);
+        if (status != ob::PlannerStatus::EXACT_SOLUTION || !pd->getSolutionPath())
+        {
+            OMPL_INFORM("%s: warm start: %s found no path within %g s", getName().c_str(), warmStartPlanner_.c_str(),
+                        warmStartTime_);
+            return seeds;
+        }
+        og::PathGeometric path(*std::static_pointer_cast<og::PathGeometric>(pd->getSolutionPath()));
+        if (path.getStateCount() > waypoints_ + 2)
+        {
+            // Fewer corners first, so that resampling to the waypoint count cuts less.
+            og::PathSimplifier simplifier(si_, pd->getGoal(), opt_);
+            simplifier.reduceVertices(path);
+            simplifier.shortcutPath(path);
+        }
+        OMPL_INFORM("%s: warm start: seeded a %zu-state path from %s", getName().c_str(), path.getStateCount(),
+                    warmStartPlanner_.c_str());
+        seeds.push_back(problem_->encode(path));
+        return seeds;
+    }
+
+    void MetaheuristicPlanner::onImprovement(const double *x, double value)
+    {
+        if (!WaypointProblem::isFeasibleFitness(value))
+            return;
+        auto path = std::make_shared<og::PathGeometric>(problem_->decode(x));
+        const ob::Cost cost = problem_->pathCost(*path);
+        {
+            std::lock_guard<std::mutex> lk(bestMutex_);
+            if (best_ && opt_->isCostBetterThan(bestCost_, cost))
+                return;  // never report a worse cost (cannot happen: the fitness is monotone)
+            best_ = path;
+            bestCost_ = cost;
+        }
+        bestCostValue_.store(cost.value());
+        if (const auto &cb = pdef_->getIntermediateSolutionCallback())
+        {
+            std::vector<const ob::State *> states;
+            for (std::size_t i = 0; i < path->getStateCount(); ++i)
+                states.push_back(path->getState(static_cast<unsigned int>(i)));
+            cb(this, states, cost);
+        }
+        if (opt_->isSatisfied(cost))
+            satisfied_.store(true);
+    }
+
+    ob::PlannerStatus MetaheuristicPlanner::report(const ob::GoalSampleableRegion &goal)
+    {
+        std::shared_ptr<og::PathGeometric> best;
+        ob::Cost cost;
+        {
+            std::lock_guard<std::mutex> lk(bestMutex_);
+            best = best_;
+            cost = bestCost_;
+        }
+        const auto &r = algorithm_->result();
+        if (best)
+        {
+            ob::PlannerSolution sol(std::make_shared<og::PathGeometric>(*best));
+            sol.setPlannerName(getName());
+            sol.setOptimized(opt_, cost, opt_->isSatisfied(cost));
+            pdef_->addSolutionPath(sol);
+            OMPL_INFORM("%s: best cost %.6g after %zu evaluations, %zu iterations (%s)", getName().c_str(),
+                        cost.value(), r.evaluations, r.iterations, optim::toString(r.reason));
+            return ob::PlannerStatus(true, false);
+        }
+        if (r.bestPoint.empty())
+        {
+            OMPL_INFORM("%s: stopped before the first evaluation", getName().c_str());
+            return ob::PlannerStatus::TIMEOUT;
+        }
+        double distance = 0.0;
+        auto path = std::make_shared<og::PathGeometric>(approximatePath(r.bestPoint.data(), goal, distance));
+        lastApproximate_ = path;
+        pdef_->addSolutionPath(std::make_shared<og::PathGeometric>(*path), true, distance, getName());
+        OMPL_INFORM("%s: no valid path in %zu evaluations; approximate solution %.6g from the goal",
+                    getName().c_str(), r.evaluations, distance);
+        return ob::PlannerStatus(true, true);
+    }
+
+    og::PathGeometric MetaheuristicPlanner::approximatePath(const double *x, const ob::GoalSampleableRegion &goal,
+                                                            double &distance) const
+    {
+        const og::PathGeometric cand = problem_->decode(x);
+        const auto space = si_->getStateSpace();
+        const double step = std::max(space->getLongestValidSegmentLength(), 1e-12);
+        ob::State *last = si_->allocState();
+        ob::State *probe = si_->allocState();
+        ob::State *cut = si_->allocState();
+        si_->copyState(cut, cand.getState(0));
+        std::size_t cutSegment = 0;  // the path is states[0..cutSegment] then `cut`
+        double cutT = 0.0;
+        distance = goal.distanceGoal(cand.getState(0));
+        for (std::size_t i = 0; i + 1 < cand.getStateCount(); ++i)
+        {
+            const ob::State *a = cand.getState(static_cast<unsigned int>(i));
+            const ob::State *b = cand.getState(static_cast<unsigned int>(i + 1));
+            std::pair<ob::State *, double> lastValid(last, 0.0);
+            const bool ok = si_->checkMotion(a, b, lastValid);
+            const double tEnd = ok ? 1.0 : std::min(1.0, std::max(0.0, lastValid.second));
+            const double len = si_->distance(a, b) * tEnd;
+            const std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / step)));
+            for (std::size_t j = 1; j <= n; ++j)
+            {
+                const double t = tEnd * static_cast<double>(j) / static_cast<double>(n);
+                space->interpolate(a, b, t, probe);
+                const double d = goal.distanceGoal(probe);
+                if (d < distance && si_->checkMotion(a, probe))
+                {
+                    distance = d;
+                    cutSegment = i;
+                    cutT = t;
+                    si_->copyState(cut, probe);
+                }
+            }
+            if (!ok)
+                break;
+        }
+        og::PathGeometric path(si_);
+        for (std::size_t i = 0; i <= cutSegment; ++i)
+            path.append(cand.getState(static_cast<unsigned int>(i)));
+        if (cutT > 0.0)
+            path.append(cut);
+        si_->freeState(last);
+        si_->freeState(probe);
+        si_->freeState(cut);
+        return path;
+    }
+
+    void MetaheuristicPlanner::getPlannerData(ob::PlannerData &data) const
+    {
+        Planner::getPlannerData(data);
+        std::shared_ptr<og::PathGeometric> path;
+        {
+            std::lock_guard<std::mutex> lk(bestMutex_);
+            path = best_;
+        }
+        const bool exact = path != nullptr;
+        if (!path)
+            path = lastApproximate_;
+        if (!path || path->getStateCount() == 0)
+            return;
+        data.addStartVertex(ob::PlannerDataVertex(path->getState(0)));
+        for (std::size_t i = 1; i < path->getStateCount(); ++i)
+        {
+            const ob::PlannerDataVertex v(path->getState(static_cast<unsigned int>(i)));
+            if (exact && i + 1 == path->getStateCount())
+                data.addGoalVertex(v);
+            else
+                data.addVertex(v);
+            data.addEdge(ob::PlannerDataVertex(path->getState(static_cast<unsigned int>(i - 1))), v);
+        }
+    }
+}  // namespace ompl_mcoa
