@@ -12,6 +12,10 @@ if(pagmo_FOUND)
   target_link_libraries(mcoa_cec2014 PRIVATE ompl_mcoa_optim Pagmo::pagmo Boost::program_options ompl_mcoa_warnings)
 endif()
 
+# --- planner benchmarks and the paper's tables (bch) ---
+add_executable(paper_uav paper_uav.cpp)
+target_link_libraries(paper_uav PRIVATE ompl_mcoa_uav ompl_mcoa_optim Boost::program_options ompl_mcoa_warnings)
+
 # --- evaluations per optimizer under the paper's budget (bla) ---
 add_executable(mcoa_count_evaluations count_evaluations.cpp)
 target_link_libraries(mcoa_count_evaluations PRIVATE ompl_mcoa_optim ompl_mcoa_warnings)
