@@ -10,8 +10,9 @@
 /// Ratio benchmarks run one seed per iteration (seed = iteration index + 1) and report the
 /// means as counters: ratio (raw planner path / optimum), tauten (after the generic
 /// tautenPath), corners (after refineThroughCorners, corridor 2 cells), success (exact
-/// solutions / runs). Random maps: randomBlockMap(n, n, 0.19, 1000 + n), redrawn with the next
-/// seed until start and goal are connected.
+/// solutions / runs). Random maps (never used for tuning): run i uses
+/// randomBlockMap(n, n, 0.19, 5000 + 100 i) (the next seed if start and goal are not connected),
+/// so 10 runs see 10 different maps; BM_Optimum uses randomBlockMap(n, n, 0.19, 1000 + n).
 
 #include <benchmark/benchmark.h>
 
@@ -30,6 +31,19 @@ using namespace ompl_mcoa::worlds::grid;
 
 namespace
 {
+    // A random map of size n x n whose corners are connected: randomBlockMap(n, n, 0.19, seed),
+    // seed = base, base + 1, ... until the optimum exists.
+    std::shared_ptr<GridScenario> randomScenario(int n, std::uint64_t base)
+    {
+        for (std::uint64_t seed = base;; ++seed)
+        {
+            auto map = std::make_shared<GridMap>(randomBlockMap(n, n, 0.19, seed));
+            auto s = std::make_shared<GridScenario>(map, map->source(), Point{0.5, n - 0.5}, Point{n - 0.5, 0.5});
+            if (s->optimalPath().found())
+                return s;
+        }
+    }
+
     std::shared_ptr<GridScenario> scenario(const std::string &name)
     {
         static std::map<std::string, std::shared_ptr<GridScenario>> cache;
@@ -37,16 +51,7 @@ namespace
         if (sc)
             return sc;
         if (name.rfind("random", 0) == 0)
-        {
-            const int n = std::stoi(name.substr(6));
-            for (std::uint64_t seed = 1000 + n;; ++seed)
-            {
-                auto map = std::make_shared<GridMap>(randomBlockMap(n, n, 0.19, seed));
-                auto s = std::make_shared<GridScenario>(map, map->source(), Point{0.5, n - 0.5}, Point{n - 0.5, 0.5});
-                if (s->optimalPath().found())
-                    return sc = s;
-            }
-        }
+            return sc = randomScenario(std::stoi(name.substr(6)), 1000 + std::stoull(name.substr(6)));
         return sc = std::dynamic_pointer_cast<GridScenario>(makeGridScenario(name));
     }
 
@@ -83,12 +88,16 @@ namespace
     void ratioRun(benchmark::State &state, double seconds, MakePlanner make)
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-        const auto sc = scenario(kMaps[state.range(0)]);
+        const std::string name = kMaps[state.range(0)];
+        const bool random = name.rfind("random", 0) == 0;
         double ratio = 0, tauten = 0, corners = 0, success = 0;
         int runs = 0, solved = 0;
         for (auto _ : state)
         {
             ++runs;
+            // Random maps: a different unseen map in every run (and the planner's seed = run).
+            const auto sc = random ? randomScenario(std::stoi(name.substr(6)), 5000 + 100 * static_cast<std::uint64_t>(runs))
+                                   : scenario(name);
             auto ss = sc->makeSetup();
             ss->setPlanner(make(ss->getSpaceInformation(), runs));
             ss->solve(seconds);
@@ -110,7 +119,6 @@ namespace
         state.counters["tauten"] = tauten / d;
         state.counters["corners"] = corners / d;
         state.counters["success"] = success;
-        state.counters["optimum"] = sc->optimum();
     }
 
     void BM_MCOA_Default(benchmark::State &state)
