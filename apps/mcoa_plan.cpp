@@ -28,6 +28,7 @@
 #include "ompl_mcoa/planners/PathCostObjective.h"
 #include "ompl_mcoa/planners/PlannerFactory.h"
 #include "ompl_mcoa/worlds/Scenario.h"
+#include "ompl_mcoa/worlds/grid/Scen.h"
 
 #ifndef OMPL_MCOA_PLOT_DIR
 #define OMPL_MCOA_PLOT_DIR "scripts/plot"
@@ -107,6 +108,8 @@ int main(int argc, char **argv)
     double timeLimit = 10;
     unsigned iterations = 1000, population = 50, waypoints = 8;
     bool jsonOut = false;
+    std::string scenFile;      // grid: MovingAI .scen mode
+    unsigned scenCount = 0;
 
     po::options_description opts("mcoa_plan: plan a path with MCOA or another planner.\nOptions");
     opts.add_options()("help,h", "this help")
@@ -125,7 +128,12 @@ int main(int argc, char **argv)
         ("goal", po::value(&goalText), "goal x,y[,z]")
         ("json", po::bool_switch(&jsonOut), "print exactly one JSON object on stdout")
         ("plot", po::value(&plotFile), "write a picture (PNG) of the world, the path and the convergence")
-        ("list-planners", "list the planners and exit");
+        ("list-planners", "list the planners and exit")
+        ("scen", po::value(&scenFile),
+         "grid: run the planner on every query of a MovingAI .scen file and report per query the length and "
+         "its ratio to the file's stored optimum (an 8-connected, no-corner-cutting length) and to the exact "
+         "any-angle optimum")
+        ("scen-count", po::value(&scenCount)->default_value(0), "with --scen: at most this many queries (0: all)");
 
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // OMPL's info messages would go to stdout
     ompl_mcoa::worlds::ScenarioPtr scenario;
@@ -167,6 +175,46 @@ int main(int argc, char **argv)
                 throw BadInput("--plot: cannot write '" + plotFile + "'");
         }
         ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
+        if (!scenFile.empty())
+        {
+            // MovingAI .scen mode (grid world, docs/grid.md): each query with a fresh planner.
+            namespace grid = ompl_mcoa::worlds::grid;
+            const grid::ScenFile scen = grid::readScen(scenFile);
+            auto make = [&](const ob::SpaceInformationPtr &si) {
+                auto p = ompl_mcoa::makePlanner(canonical, si);
+                if (auto *m = dynamic_cast<ompl_mcoa::MetaheuristicPlanner *>(p.get()))
+                {
+                    m->setPopulationSize(population);
+                    m->setIterations(iterations);
+                    m->setWaypoints(waypoints);
+                    m->setSeed(static_cast<unsigned long>(seed));
+                }
+                return p;
+            };
+            auto print = [&](const grid::ScenResult &r) {
+                if (jsonOut)
+                    return;
+                std::cout << scenFile << ":" << r.query.line << " (" << r.query.startCol << "," << r.query.startRow
+                          << ")->(" << r.query.goalCol << "," << r.query.goalRow << "): ";
+                if (!r.exact)
+                    std::cout << "no solution\n";
+                else
+                    std::cout << "length " << r.length << ", ratio " << r.length / r.query.octileOptimum
+                              << " to the stored octile optimum " << r.query.octileOptimum
+                              << " (8-connected, no corner cutting), ratio " << r.length / r.optimum
+                              << " to the exact any-angle optimum " << r.optimum << "\n";
+            };
+            const auto results = grid::runScen(scen, make, timeLimit, scenCount, "", print);
+            const auto report = grid::scenReport(scen, results);
+            if (jsonOut)
+                std::cout << report.dump() << std::endl;
+            else
+                std::cout << "solved " << report["solved"] << " of " << report["count"]
+                          << "; mean ratio to the stored octile optimum (8-connected, no corner cutting) "
+                          << report["mean_ratio_octile"] << ", to the exact any-angle optimum "
+                          << report["mean_ratio"] << "\n";
+            return report["solved"].get<std::size_t>() == results.size() ? 0 : 1;
+        }
         scenario = ompl_mcoa::worlds::makeScenario(scenarioSpec, so);
     }
     catch (const po::error &e)
