@@ -15,6 +15,8 @@ endif()
 # --- planner benchmarks and the paper's tables (bch) ---
 add_executable(paper_uav paper_uav.cpp)
 target_link_libraries(paper_uav PRIVATE ompl_mcoa_uav ompl_mcoa_optim Boost::program_options ompl_mcoa_warnings)
+add_executable(mcoa_benchmark mcoa_benchmark.cpp)
+target_link_libraries(mcoa_benchmark PRIVATE ompl_mcoa Boost::program_options nlohmann_json::nlohmann_json ompl_mcoa_warnings)
 
 # --- evaluations per optimizer under the paper's budget (bla) ---
 add_executable(mcoa_count_evaluations count_evaluations.cpp)
@@ -23,3 +25,7 @@ target_link_libraries(mcoa_count_evaluations PRIVATE ompl_mcoa_optim ompl_mcoa_w
 # --- grid world: validity/optimum cost, default-settings ratio to the exact optimum (grd) ---
 add_executable(bench_grid bench_grid.cpp)
 target_link_libraries(bench_grid PRIVATE ompl_mcoa_grid ompl_mcoa_planners benchmark::benchmark ompl_mcoa_warnings)
+
+# --- UAV world: paper cost, paper run, threat-count scaling (uav) ---
+add_executable(bench_uav bench_uav.cpp)
+target_link_libraries(bench_uav PRIVATE ompl_mcoa_uav ompl_mcoa_optim benchmark::benchmark ompl_mcoa_warnings)

@@ -35,6 +35,8 @@ namespace ompl_mcoa::worlds::uav
         for (const auto &c : world.threats)
             threats_.push_back({c.x, c.y, c.radius + world.droneRadius,
                                 c.radius + world.droneRadius + world.dangerMargin});
+        if (threats_.size() > bucketThreshold)
+            buildBuckets();
         const auto &S = world.start, &G = world.goal;
         const double dx = G[0] - S[0], dy = G[1] - S[1], dz = G[2] - S[2];
         const double rmax = 2 * std::sqrt(dx * dx + dy * dy + dz * dz) / n_;
@@ -54,6 +56,40 @@ namespace ompl_mcoa::worlds::uav
         }
     }
 
+    void PaperCost::buildBuckets()
+    {
+        // Buckets of threat centres on a square grid over the centres' box; a centre outside
+        // the map still lands in an edge bucket, which the clamped query ranges reach.
+        double x0 = threats_[0].x, x1 = x0, y0 = threats_[0].y, y1 = y0;
+        maxBand_ = 0;
+        for (const Threat &c : threats_)
+        {
+            x0 = std::min(x0, c.x), x1 = std::max(x1, c.x), y0 = std::min(y0, c.y), y1 = std::max(y1, c.y);
+            maxBand_ = std::max(maxBand_, c.band);
+        }
+        const double extent = std::max({x1 - x0, y1 - y0, 1e-9});
+        bucketSize_ = std::max(extent / 64.0, 1e-9);
+        bucketX0_ = x0;
+        bucketY0_ = y0;
+        bucketCols_ = static_cast<std::size_t>(std::floor((x1 - x0) / bucketSize_)) + 1;
+        bucketRows_ = static_cast<std::size_t>(std::floor((y1 - y0) / bucketSize_)) + 1;
+        std::vector<std::size_t> cell(threats_.size());
+        bucketStart_.assign(bucketCols_ * bucketRows_ + 1, 0);
+        for (std::size_t i = 0; i < threats_.size(); ++i)
+        {
+            const auto c = std::min(bucketCols_ - 1, static_cast<std::size_t>((threats_[i].x - x0) / bucketSize_));
+            const auto r = std::min(bucketRows_ - 1, static_cast<std::size_t>((threats_[i].y - y0) / bucketSize_));
+            cell[i] = r * bucketCols_ + c;
+            ++bucketStart_[cell[i] + 1];
+        }
+        for (std::size_t b = 0; b + 1 < bucketStart_.size(); ++b)
+            bucketStart_[b + 1] += bucketStart_[b];
+        bucketThreat_.assign(threats_.size(), 0);
+        std::vector<std::size_t> fill(bucketStart_.begin(), bucketStart_.end() - 1);
+        for (std::size_t i = 0; i < threats_.size(); ++i)
+            bucketThreat_[fill[cell[i]]++] = i;
+    }
+
     std::string PaperCost::name() const
     {
         return "uav-paper-cost(" + std::to_string(uavs_) + " UAV" + (uavs_ == 1 ? "" : "s") + ")";
@@ -68,10 +104,12 @@ namespace ompl_mcoa::worlds::uav
         pz[0] = w.start[2];
         for (unsigned i = 0; i < n_; ++i)
         {
-            const double cp = std::cos(psi[i]);
-            px[i + 1] = clampRef(px[i] + r[i] * cp * std::sin(phi[i]), w.xmin, w.xmax);
-            py[i + 1] = clampRef(py[i] + r[i] * cp * std::cos(phi[i]), w.ymin, w.ymax);
-            pz[i + 1] = clampRef(pz[i] + r[i] * std::sin(psi[i]), w.altitudeMin, w.altitudeMax);
+            double sp, cp, sf, cf;
+            ::sincos(psi[i], &sp, &cp);  // glibc: the same values as sin() and cos(), one call
+            ::sincos(phi[i], &sf, &cf);
+            px[i + 1] = clampRef(px[i] + r[i] * cp * sf, w.xmin, w.xmax);
+            py[i + 1] = clampRef(py[i] + r[i] * cp * cf, w.ymin, w.ymax);
+            pz[i + 1] = clampRef(pz[i] + r[i] * sp, w.altitudeMin, w.altitudeMax);
         }
         const std::size_t N = n_ + 2;
         px[N - 1] = w.goal[0];
@@ -106,27 +144,55 @@ namespace ompl_mcoa::worlds::uav
             t.J1 += std::sqrt(dx * dx + dy * dy + dz * dz);
         }
 
-        // J2: threats outer, segments inner (the reference's summation order).
-        for (const Threat &c : threats_)
+        // J2. One (threat, segment) pair: a cheap exact reject first (a centre outside the
+        // segment's box grown by the band lies farther than the band: the term is 0), then the
+        // reference's distance and band.
+        auto pair = [&](const Threat &c, std::size_t j) {
+            const double ax = px[j], ay = py[j], bx = px[j + 1], by = py[j + 1];
+            if (c.x < std::min(ax, bx) - c.band || c.x > std::max(ax, bx) + c.band ||
+                c.y < std::min(ay, by) - c.band || c.y > std::max(ay, by) + c.band)
+                return;
+            const double dist = geometry::pointSegmentDistance(c.x, c.y, ax, ay, bx, by);
+            if (dist > c.band)
+                return;
+            if (dist < c.collide)
+            {
+                t.J2 += w.jInf;
+                ++t.collisions;
+            }
+            else
+                t.J2 += c.band - dist;
+        };
+        if (bucketCols_ == 0)
         {
+            // Threats outer, segments inner: the reference's summation order, bit for bit.
+            for (const Threat &c : threats_)
+                for (std::size_t j = 0; j + 1 < N; ++j)
+                    pair(c, j);
+        }
+        else
+        {
+            // Many threats: per segment, only the buckets its box grown by the largest band
+            // meets (same terms; summed segment by segment, so the last bits may differ).
             for (std::size_t j = 0; j + 1 < N; ++j)
             {
-                const double ax = px[j], ay = py[j], bx = px[j + 1], by = py[j + 1];
-                // Cheap exact reject: a centre outside the segment's box grown by the band
-                // lies farther than the band from the segment (the term is 0).
-                if (c.x < std::min(ax, bx) - c.band || c.x > std::max(ax, bx) + c.band ||
-                    c.y < std::min(ay, by) - c.band || c.y > std::max(ay, by) + c.band)
-                    continue;
-                const double dist = geometry::pointSegmentDistance(c.x, c.y, ax, ay, bx, by);
-                if (dist > c.band)
-                    continue;
-                if (dist < c.collide)
-                {
-                    t.J2 += w.jInf;
-                    ++t.collisions;
-                }
-                else
-                    t.J2 += c.band - dist;
+                const auto range = [&](double lo, double hi, double o, std::size_t n, std::size_t &i0, std::size_t &i1) {
+                    const double top = static_cast<double>(n - 1);
+                    i0 = static_cast<std::size_t>(std::clamp(std::floor((lo - o) / bucketSize_), 0.0, top));
+                    i1 = static_cast<std::size_t>(std::clamp(std::floor((hi - o) / bucketSize_), 0.0, top));
+                };
+                std::size_t c0, c1, r0, r1;
+                range(std::min(px[j], px[j + 1]) - maxBand_, std::max(px[j], px[j + 1]) + maxBand_, bucketX0_,
+                      bucketCols_, c0, c1);
+                range(std::min(py[j], py[j + 1]) - maxBand_, std::max(py[j], py[j + 1]) + maxBand_, bucketY0_,
+                      bucketRows_, r0, r1);
+                for (std::size_t r = r0; r <= r1; ++r)
+                    for (std::size_t c = c0; c <= c1; ++c)
+                    {
+                        const std::size_t b = r * bucketCols_ + c;
+                        for (std::size_t k = bucketStart_[b]; k < bucketStart_[b + 1]; ++k)
+                            pair(threats_[bucketThreat_[k]], j);
+                    }
             }
         }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "CsvTable.h"
+#include "ompl_mcoa/worlds/uav/Geometry.h"
 #include "ompl_mcoa/worlds/uav/PaperCost.h"
 #include "ompl_mcoa/worlds/uav/Terrain.h"
 #include "ompl_mcoa/worlds/uav/World.h"
@@ -324,4 +325,38 @@ TEST(UavTerrain, BlockMaximumBoundsTheSurface)
     }
     EXPECT_EQ(T->maxOver(-1e9, 1e9, -1e9, 1e9), T->maxHeight());
     EXPECT_EQ(T->maxOver(499, 499, 764, 764), T->maxHeight());
+}
+
+// Above 64 threats the cost buckets the threats; the terms must equal the plain sum over every
+// (threat, segment) pair, computed here independently.
+TEST(UavPaperCost, ManyThreatsBucketsMatchEveryPair)
+{
+    World w = World::paper();
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> U(-50, 1050), R(1, 40);
+    for (int i = 0; i < 500; ++i)
+        w.threats.push_back({U(rng), U(rng), R(rng)});
+    PaperCost cost(w, 1);
+    std::uniform_real_distribution<double> V(0, 1);
+    for (int k = 0; k < 200; ++k)
+    {
+        std::vector<double> x(24);
+        for (std::size_t d = 0; d < 24; ++d)
+            x[d] = cost.lowerBounds()[d] + V(rng) * (cost.upperBounds()[d] - cost.lowerBounds()[d]);
+        const auto p = cost.decode(x.data());
+        double J2 = 0;
+        unsigned coll = 0;
+        for (const auto &c : w.threats)
+            for (std::size_t j = 0; j + 1 < p.size(); ++j)
+            {
+                const double d = geometry::pointSegmentDistance(c.x, c.y, p[j].x, p[j].y, p[j + 1].x, p[j + 1].y);
+                if (d < c.radius + 1)
+                    J2 += 1e7, ++coll;
+                else if (d <= c.radius + 11)
+                    J2 += c.radius + 11 - d;
+            }
+        const auto t = cost.evaluateUav(x.data());
+        ASSERT_EQ(t.collisions, coll) << k;
+        ASSERT_NEAR(t.J2, J2, 1e-9 * std::max(1.0, J2)) << k;
+    }
 }

@@ -65,6 +65,7 @@ TEST(UavObjective, HandComputedTerms)
     auto model = std::make_shared<const UavModel>(w);
     auto space = makeUavStateSpace(*model);
     auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker(std::make_shared<UavValidityChecker>(si, model));
     si->setup();
     UavObjective obj(si, model, Weights{});
     const std::vector<Point3> p{{0, 0, 120}, {30, 40, 120}, {30, 80, 150}, {60, 80, 150}};

@@ -36,7 +36,14 @@ namespace ompl_mcoa::worlds::uav::geometry
     inline double smoothness(const double *x, const double *y, const double *z, std::size_t N, double turnMax,
                              double climbMax)
     {
-        double J4 = 0;
+        // Two shortcuts that leave every result unchanged: (1) a node's outgoing climb angle is
+        // the next node's incoming one whenever the segment between them is non-zero in x-y
+        // (same inputs), so it is reused; (2) a turn whose tangent |s1 x s2| / (s1 . s2) is at
+        // most 0.999 is below atan(0.999) = 44.97 degrees and is not computed when turnMax is
+        // 45 or more.
+        const bool skipSmallTurns = turnMax >= 45.0;
+        double J4 = 0, prevClimb2 = 0;
+        bool havePrev = false;
         for (std::size_t i = 0; i + 2 < N; ++i)
         {
             double s1x = 0, s1y = 0;
@@ -55,11 +62,22 @@ namespace ompl_mcoa::worlds::uav::geometry
                 if (s2x != 0 || s2y != 0)
                     break;
             }
-            const double climb1 = degPerRad * std::atan2(z[i + 1] - z[i], std::sqrt(s1x * s1x + s1y * s1y));
+            // Segment i (into node i+1) is non-zero in x-y: then s1 is segment i itself, the
+            // same inputs that gave the previous node's climb2.
+            const bool direct = x[i + 1] != x[i] || y[i + 1] != y[i];
+            const double climb1 = havePrev && direct
+                                      ? prevClimb2
+                                      : degPerRad * std::atan2(z[i + 1] - z[i], std::sqrt(s1x * s1x + s1y * s1y));
             const double climb2 = degPerRad * std::atan2(z[i + 2] - z[i + 1], std::sqrt(s2x * s2x + s2y * s2y));
-            const double turn = degPerRad * std::atan2(std::fabs(s1x * s2y - s1y * s2x), s1x * s2x + s1y * s2y);
-            if (std::fabs(turn) > turnMax)
-                J4 += std::fabs(turn);
+            prevClimb2 = climb2;
+            havePrev = true;
+            const double cr = std::fabs(s1x * s2y - s1y * s2x), dt = s1x * s2x + s1y * s2y;
+            if (!(skipSmallTurns && dt > 0 && cr <= 0.999 * dt))
+            {
+                const double turn = degPerRad * std::atan2(cr, dt);
+                if (std::fabs(turn) > turnMax)
+                    J4 += std::fabs(turn);
+            }
             const double dc = std::fabs(climb2 - climb1);
             if (dc > climbMax)
                 J4 += dc;

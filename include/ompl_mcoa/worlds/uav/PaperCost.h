@@ -25,6 +25,8 @@
 /// golden tests check 61 vectors from the reference under Octave to 1e-9.
 ///
 /// fitness() allocates nothing and is thread-safe: the terrain table is shared and immutable.
+/// With more than 64 threats, J2 visits only the threats bucketed near each segment (same
+/// terms, summed in another order).
 
 #include <array>
 #include <cstddef>
@@ -91,5 +93,14 @@ namespace ompl_mcoa::worlds::uav
         };
         std::vector<Threat> threats_;
         std::vector<double> lower_, upper_;
+
+        // Above bucketThreshold threats, J2 looks only at threats in the buckets near each
+        // segment (a uniform grid of threat centres); at or below it, every pair in the
+        // reference's order.
+        static constexpr std::size_t bucketThreshold = 64;
+        void buildBuckets();
+        std::size_t bucketCols_{0}, bucketRows_{0};
+        double bucketSize_{1}, bucketX0_{0}, bucketY0_{0}, maxBand_{0};
+        std::vector<std::size_t> bucketStart_, bucketThreat_;
     };
 }  // namespace ompl_mcoa::worlds::uav
