@@ -29,3 +29,7 @@ target_link_libraries(bench_grid PRIVATE ompl_mcoa_grid ompl_mcoa_planners bench
 # --- UAV world: paper cost, paper run, threat-count scaling (uav) ---
 add_executable(bench_uav bench_uav.cpp)
 target_link_libraries(bench_uav PRIVATE ompl_mcoa_uav ompl_mcoa_optim benchmark::benchmark ompl_mcoa_warnings)
+
+# --- planner: real overshoot past a 0.2 s deadline with population 1000 (pln) ---
+add_executable(bench_planner_deadline bench_planner_deadline.cpp)
+target_link_libraries(bench_planner_deadline PRIVATE ompl_mcoa_planners benchmark::benchmark ompl_mcoa_warnings)
