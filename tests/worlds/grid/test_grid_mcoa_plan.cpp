@@ -1,0 +1,126 @@
+// mcoa_plan on grid worlds as a user runs it: --json has optimum and ratio, the waypoints are
+// the whole path in map coordinates and every segment is valid; malformed maps and bad
+// start/goal exit with code 2 naming the file and line; --scen reports per query; --plot works.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+#include "ompl_mcoa/worlds/grid/GridScenario.h"
+
+using namespace ompl_mcoa::worlds::grid;
+
+namespace
+{
+    const std::string kData = OMPL_MCOA_TEST_DATA_DIR;
+
+    struct PlanRun
+    {
+        int rc;
+        std::string out, err;
+    };
+
+    PlanRun run(const std::string &args)
+    {
+        const std::string errFile = ::testing::TempDir() + "/grid_mcoa_plan_stderr.txt";
+        const std::string cmd = std::string(MCOA_PLAN_EXE) + " " + args + " 2>" + errFile;
+        PlanRun r{-1, "", ""};
+        FILE *p = popen(cmd.c_str(), "r");
+        if (!p)
+            return r;
+        std::array<char, 4096> buf;
+        std::size_t n;
+        while ((n = fread(buf.data(), 1, buf.size(), p)) > 0)
+            r.out.append(buf.data(), n);
+        const int st = pclose(p);
+        r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+        std::ifstream e(errFile);
+        r.err.assign(std::istreambuf_iterator<char>(e), {});
+        return r;
+    }
+}  // namespace
+
+TEST(GridMcoaPlan, JsonHasOptimumRatioAndTheWholeValidPath)
+{
+    const PlanRun r = run("--scenario grid20 --json --planner RRTConnect --time 0.5 --seed 3");
+    ASSERT_EQ(r.rc, 0) << r.err;
+    nlohmann::json j;
+    ASSERT_NO_THROW(j = nlohmann::json::parse(r.out)) << r.out;
+    const auto sc = std::dynamic_pointer_cast<GridScenario>(makeGridScenario("grid20"));
+    EXPECT_NEAR(j["optimum"].get<double>(), sc->optimum(), 1e-9);
+    const auto &w = j["waypoints"];
+    ASSERT_GE(w.size(), 2u);
+    EXPECT_EQ(w.front(), (nlohmann::json{0.5, 19.5}));  // start: centre of the bottom-left cell
+    EXPECT_EQ(w.back(), (nlohmann::json{19.5, 0.5}));   // goal: centre of the top-right cell
+    double len = 0.0;
+    for (std::size_t i = 1; i < w.size(); ++i)
+    {
+        const double x0 = w[i - 1][0], y0 = w[i - 1][1], x1 = w[i][0], y1 = w[i][1];
+        EXPECT_TRUE(sc->validity().segmentValid(x0, y0, x1, y1)) << "segment " << i;
+        len += std::hypot(x1 - x0, y1 - y0);
+    }
+    EXPECT_NEAR(j["length"].get<double>(), len, 1e-9);
+    EXPECT_NEAR(j["ratio"].get<double>(), len / sc->optimum(), 1e-9);
+    EXPECT_GE(j["ratio"].get<double>(), 1.0 - 1e-12);
+}
+
+TEST(GridMcoaPlan, StartGoalCellsOnAMapFile)
+{
+    const PlanRun r =
+        run("--scenario " + kData + "/small.map --start 0,0 --goal 3,2 --json --planner RRTConnect --time 0.5");
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["waypoints"].front(), (nlohmann::json{0.5, 0.5}));
+    EXPECT_EQ(j["waypoints"].back(), (nlohmann::json{3.5, 2.5}));
+    EXPECT_NEAR(j["optimum"].get<double>(), std::sqrt(2.5) + std::sqrt(6.5), 1e-9);
+}
+
+TEST(GridMcoaPlan, BadInputExitsTwoNamingFileAndLine)
+{
+    PlanRun r = run("--scenario " + kData + "/wide-row.map --json");
+    EXPECT_EQ(r.rc, 2);
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_NE(r.err.find("wide-row.map:6:"), std::string::npos) << r.err;
+    r = run("--scenario grid20 --start 6,0 --json");  // '@' at column 7 of row 0 (line 5)
+    EXPECT_EQ(r.rc, 2);
+    EXPECT_NE(r.err.find("mcoa-20x20.map:5:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("blocked"), std::string::npos) << r.err;
+    r = run("--scenario grid20 --goal 20,0 --json");
+    EXPECT_EQ(r.rc, 2);
+    EXPECT_NE(r.err.find("outside"), std::string::npos) << r.err;
+    r = run("--scen " + kData + "/bad.scen");
+    EXPECT_EQ(r.rc, 2);
+    EXPECT_NE(r.err.find("bad.scen:2:"), std::string::npos) << r.err;
+}
+
+TEST(GridMcoaPlan, ScenModeReportsRatioToTheOctileOptimum)
+{
+    const PlanRun r = run("--scen " + kData + "/small.scen --planner RRTConnect --time 0.3 --json");
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["queries"].size(), 2u);
+    EXPECT_EQ(j["solved"].get<int>(), 2);
+    EXPECT_NE(j["note"].get<std::string>().find("8-connected"), std::string::npos);
+    for (const auto &q : j["queries"])
+        EXPECT_NEAR(q["ratio_octile"].get<double>(), q["length"].get<double>() / 5.0, 1e-12);
+    const PlanRun text = run("--scen " + kData + "/small.scen --planner RRTConnect --time 0.3");
+    EXPECT_NE(text.out.find("octile optimum 5 (8-connected, no corner cutting)"), std::string::npos) << text.out;
+}
+
+TEST(GridMcoaPlan, PlotWritesAPicture)
+{
+    const std::string png = ::testing::TempDir() + "/grid_plot_test.png";
+    std::remove(png.c_str());
+    const PlanRun r = run("--scenario grid20 --planner RRTConnect --time 0.3 --plot " + png);
+    ASSERT_EQ(r.rc, 0) << r.err;
+    std::ifstream f(png, std::ios::binary);
+    ASSERT_TRUE(f.good());
+    char magic[4] = {};
+    f.read(magic, 4);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+}
