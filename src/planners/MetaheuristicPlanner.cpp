@@ -204,6 +204,8 @@ namespace ompl_mcoa
         }
         else
             OMPL_INFORM("%s: problem definition is not set, deferring setup completion...", getName().c_str());
+        if (opt_ && !best_)
+            bestCostValue_.store(opt_->infiniteCost().value());  // "no solution yet", as RRT* reports it
     }
 
     void MetaheuristicPlanner::clear()
@@ -215,7 +217,7 @@ namespace ompl_mcoa
             best_.reset();
         }
         lastApproximate_.reset();
-        bestCostValue_.store(std::numeric_limits<double>::quiet_NaN());
+        bestCostValue_.store(opt_ ? opt_->infiniteCost().value() : std::numeric_limits<double>::quiet_NaN());
         evaluations_.store(0);
         iterationCount_.store(0);
         satisfied_.store(false);

@@ -10,6 +10,7 @@
 #include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/DiscreteStateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -78,6 +79,41 @@ TEST(Planner, FreeR2ConvergesToTheStraightLine)
     ASSERT_EQ(solveAll(ss), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_NEAR(solutionCost(ss), 10.0, 1e-3 * 10.0);
     EXPECT_TRUE(ss->getSolutionPath().check());
+    // In the line frame the straight line is the origin, which MCOA is drawn to; a
+    // translation-invariant optimizer in absolute coordinates shows real convergence.
+    auto ss2 = testworlds::free({1, 2}, {9, 8});
+    auto p = planner(ss2, "PSO", 30, 300);
+    p->setFrame("absolute");
+    ASSERT_EQ(solveAll(ss2), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_NEAR(solutionCost(ss2), 10.0, 1e-3 * 10.0);
+}
+
+TEST(Planner, FreeSE3GivesValidStates)
+{
+    auto space = std::make_shared<ob::SE3StateSpace>();
+    ob::RealVectorBounds b(3);
+    b.setLow(0.0);
+    b.setHigh(10.0);
+    space->setBounds(b);
+    auto ss = std::make_shared<og::SimpleSetup>(space);
+    ss->setStateValidityChecker([&](const ob::State *s) { return space->satisfiesBounds(s); });
+    ob::ScopedState<ob::SE3StateSpace> s(space), g(space);
+    s->setXYZ(1, 1, 1);
+    s->rotation().setIdentity();
+    g->setXYZ(9, 8, 7);
+    g->rotation().setAxisAngle(0, 0, 1, 2.0);
+    ss->setStartAndGoalStates(s, g);
+    auto p = planner(ss, "MCOA", 20, 100, 4);
+    ASSERT_EQ(solveAll(ss), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(p->waypointProblem()->dimension(), 24u);  // 4 x (3 + 3)
+    const auto &path = ss->getSolutionPath();
+    EXPECT_TRUE(path.check());
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+    {
+        const auto &r = path.getState(i)->as<ob::SE3StateSpace::StateType>()->rotation();
+        EXPECT_NEAR(r.x * r.x + r.y * r.y + r.z * r.z + r.w * r.w, 1.0, 1e-9);
+    }
+    EXPECT_LT(solutionCost(ss), 1.01 * space->distance(s.get(), g.get()));
 }
 
 TEST(Planner, FreeR3ConvergesToTheStraightLine)
