@@ -3,6 +3,7 @@
 // motion check (FCL tree and linear scan). Results and commands: benchmark/RESULTS.md.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -41,13 +42,16 @@ namespace
         state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
     }
 
-    /// A world with `count` random threats (radius 2..12) away from start and goal.
+    /// A world with `count` random threats away from start and goal. Radii scale as
+    /// 1/sqrt(count) (mean sqrt(1e5 / (pi count)), +-50%), so the threats cover about a tenth
+    /// of the 1000 x 1000 map at every count and the clear fraction stays comparable.
     World manyThreats(std::size_t count)
     {
         World w = World::paper();
         w.threats.clear();
         std::mt19937_64 rng(count);
-        std::uniform_real_distribution<double> U(1, 1000), R(2, 12);
+        const double mean = std::sqrt(1e5 / (3.14159265358979 * static_cast<double>(count)));
+        std::uniform_real_distribution<double> U(1, 1000), R(0.5 * mean, 1.5 * mean);
         while (w.threats.size() < count)
         {
             Cylinder c{U(rng), U(rng), R(rng)};

@@ -83,7 +83,7 @@ namespace ompl_mcoa::worlds::uav
 
         std::vector<Cylinder> cyl_;
         double inflation_, zlo_, zhi_;
-        std::size_t linearLimit_{32};
+        std::size_t linearLimit_{128};
         struct Box
         {
             double x0, x1, y0, y1, z0, z1;
