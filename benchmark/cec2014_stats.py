@@ -32,13 +32,14 @@ def main():
             errors[(a, int(row["function"]))].append(float(row["error"]))
     if len(order) < 2:
         sys.exit("need at least two optimizers in the CSV")
-    functions = sorted({fn for (_, fn) in errors})
+    # Only functions every optimizer has results for (a CSV still being written is usable).
+    functions = sorted(fn for fn in {fn for (_, fn) in errors} if all(errors.get((a, fn)) for a in order))
     ref = order[0]
     runs = len(errors[(ref, functions[0])])
 
     print(f"| F | " + " | ".join(f"{a} mean error" for a in order) + " | " +
-          " | ".join(f"p ({ref} vs {a})" for a in order[1:]) + " |")
-    print("|---" * (1 + len(order) + len(order) - 1) + "|")
+          " | ".join(f"p ({ref} vs {a}) | verdict" for a in order[1:]) + " |")
+    print("|---" * (1 + len(order) + 2 * (len(order) - 1)) + "|")
     tally = {a: [0, 0, 0] for a in order[1:]}
     for fn in functions:
         cells = [f"{np.mean(errors[(a, fn)]):.4g}" for a in order]
@@ -50,10 +51,11 @@ def main():
             else:
                 p = ranksums(x, y).pvalue
             if p < args.alpha:
-                tally[a][0 if np.median(x) < np.median(y) else 2] += 1
+                k = 0 if np.median(x) < np.median(y) else 2
             else:
-                tally[a][1] += 1
-            ps.append(f"{p:.3g}")
+                k = 1
+            tally[a][k] += 1
+            ps.append(f"{p:.3g} | {('win', 'tie', 'loss')[k]}")
         print(f"| {fn} | " + " | ".join(cells) + " | " + " | ".join(ps) + " |")
     print()
     for a, (w, t, l) in tally.items():
