@@ -160,3 +160,33 @@ TEST(GridScen, RunsAPlannerOverTheQueriesAndReportsBothRatios)
                   return std::make_shared<ompl::geometric::RRTConnect>(si);
               }, 1.0, 1).size(), 1u);
 }
+
+TEST(GridScenario, MotionValidatorReportsTheLastValidState)
+{
+    const auto sc = makeGridScenario("grid20");
+    auto ss = sc->makeSetup();
+    const auto si = ss->getSpaceInformation();
+    ompl::base::ScopedState<> a(si->getStateSpace()), b(si->getStateSpace()), last(si->getStateSpace());
+    // Up column 0 of grid20 from row 19 to row 14: rows 19..16 are free, row 15 is '@', so the
+    // segment is valid up to y = 16 (the bottom edge of the blocked cell) and no further.
+    a[0] = 0.5;
+    a[1] = 19.5;
+    b[0] = 0.5;
+    b[1] = 14.5;
+    std::pair<ompl::base::State *, double> lv{last.get(), -1.0};
+    ASSERT_FALSE(si->checkMotion(a.get(), b.get(), lv));
+    EXPECT_NEAR(lv.second, 0.7, 1e-9);  // y = 19.5 - 0.7 * 5 = 16
+    EXPECT_TRUE(si->isValid(last.get()));
+    EXPECT_NEAR(last[1], 16.0, 1e-8);
+    EXPECT_TRUE(si->checkMotion(a.get(), last.get()));
+}
+
+TEST(GridScenario, StartOnTheBorder)
+{
+    // The optimum from a point on the map border next to a free cell.
+    const GridValidity v(std::make_shared<GridMap>(GridMap::fromRows({"...", ".@.", "..."})));
+    const auto p = anyAngleShortestPath(v, {0.5, 3.0}, {2.5, 0.0});
+    ASSERT_TRUE(p.found());
+    EXPECT_NEAR(p.length, std::hypot(0.5, 2.0) + std::hypot(1.5, 1.0), 1e-12);  // round corner (1,1)
+    EXPECT_FALSE(anyAngleShortestPath(v, {0.0, 3.0}, {2.5, 0.0}).found());  // the map corner is not free
+}
