@@ -256,7 +256,7 @@ namespace ompl_mcoa::worlds::uav
         if (w_.threat != 0)
             c += w_.threat * threat(a, b);
         if (w_.altitude != 0)
-            c += w_.altitude * altitude(b);
+            c += w_.altitude * 0.5 * (altitude(a) + altitude(b));
         return ob::Cost(c);
     }
 
@@ -272,7 +272,7 @@ namespace ompl_mcoa::worlds::uav
         {
             t.J1 += length(p[i], p[i + 1]);
             t.J2 += threat(p[i], p[i + 1]);
-            t.J3 += altitude(p[i + 1]);
+            t.J3 += 0.5 * (altitude(p[i]) + altitude(p[i + 1]));
         }
         if (p.size() >= 3)
         {

@@ -54,10 +54,11 @@ namespace
 // J1 = 50 + sqrt(40^2 + 30^2) + 30 = 130.
 // J2: P1P2 (x = 30) passes the axis at 12, in the band [3, 13] -> 13 - 12 = 1; P0P1's foot
 //     lies beyond P1 (|P1 - C| = 23.3) and P2P3 is 20 away -> 0.  J2 = 1.
-// J3 (end state of each motion): |120 - 150| + 0 + 0 = 30.
+// J3 (each motion: mean of its end states): (30 + 30)/2 + (30 + 0)/2 + (0 + 0)/2 = 45
+//     (P0 and P1 fly at 120, 30 below the band's middle 150; P2, P3 at 150).
 // J4: at P1 turn acos(0.8) = 36.87 and climb change 0 -> 36.87, both <= 45 -> 0; at P2 turn 90
 //     -> +90, climb change 36.87 -> 0.  J4 = 90.
-// cost = 5*130 + 1 + 10*30 + 90 = 1041; the additive part (J1..J3) is 951.
+// cost = 5*130 + 1 + 10*45 + 90 = 1191; the additive part (J1..J3) is 1101.
 TEST(UavObjective, HandComputedTerms)
 {
     World w = flatWorld();
@@ -72,9 +73,9 @@ TEST(UavObjective, HandComputedTerms)
     const UavCostTerms t = obj.terms(p);
     EXPECT_NEAR(t.J1, 130, 1e-9);
     EXPECT_NEAR(t.J2, 1, 1e-9);
-    EXPECT_NEAR(t.J3, 30, 1e-9);
+    EXPECT_NEAR(t.J3, 45, 1e-9);
     EXPECT_NEAR(t.J4, 90, 1e-9);
-    EXPECT_NEAR(t.cost, 1041, 1e-9);
+    EXPECT_NEAR(t.cost, 1191, 1e-9);
 
     std::vector<ob::ScopedState<>> st;
     for (const auto &q : p)
@@ -82,16 +83,20 @@ TEST(UavObjective, HandComputedTerms)
     double additive = 0;
     for (std::size_t i = 0; i + 1 < st.size(); ++i)
         additive += obj.motionCost(st[i].get(), st[i + 1].get()).value();
-    EXPECT_NEAR(additive, 951, 1e-9);
+    EXPECT_NEAR(additive, 1101, 1e-9);
+    // Symmetric, as RRT* and PRM* assume.
+    for (std::size_t i = 0; i + 1 < st.size(); ++i)
+        EXPECT_NEAR(obj.motionCost(st[i].get(), st[i + 1].get()).value(),
+                    obj.motionCost(st[i + 1].get(), st[i].get()).value(), 1e-9);
     std::vector<const ob::State *> raw;
     for (auto &s : st)
         raw.push_back(s.get());
-    EXPECT_NEAR(obj.pathCost(raw).value(), 1041, 1e-9);
+    EXPECT_NEAR(obj.pathCost(raw).value(), 1191, 1e-9);
     EXPECT_NEAR(obj.stateCost(st[0].get()).value(), 10 * 30, 1e-9);
     // Single-term objectives.
     EXPECT_NEAR(makeLengthObjective(si, model)->pathCost(raw).value(), 130, 1e-9);
     EXPECT_NEAR(makeThreatObjective(si, model)->pathCost(raw).value(), 1, 1e-9);
-    EXPECT_NEAR(makeAltitudeObjective(si, model)->pathCost(raw).value(), 30, 1e-9);
+    EXPECT_NEAR(makeAltitudeObjective(si, model)->pathCost(raw).value(), 45, 1e-9);
     EXPECT_NEAR(makeSmoothnessObjective(si, model)->pathCost(raw).value(), 90, 1e-9);
     // A motion through the collision zone costs jInf; the heuristic is 5 x distance.
     EXPECT_GE(obj.threat({42, 0, 120}, {42, 100, 120}), 1e7);

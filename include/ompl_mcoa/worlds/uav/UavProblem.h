@@ -98,12 +98,14 @@ namespace ompl_mcoa::worlds::uav
     ///  - J2 (per motion): for each threat, with d the x-y distance from its axis to the motion
     ///    (the part of it inside the threat's z range grown by drone + danger margin): 0 if
     ///    d > R + drone + margin, jInf if d < R + drone, else R + drone + margin - d.
-    ///  - J3 (per state): |altitude above terrain - (altitudeMin + altitudeMax)/2|, counted at
-    ///    the end state of every motion (so at every state but the start; the goal's term is
-    ///    a constant of the problem, 0 in the paper's world).
+    ///  - J3 (per state): |altitude above terrain - (altitudeMin + altitudeMax)/2|. A motion adds
+    ///    the mean of its two end states' terms, so every interior state counts once and the
+    ///    start and goal count half (constants of the problem). The mean keeps motionCost
+    ///    symmetric, which OMPL's RRT* (cost reuse when rewiring) and PRM* (undirected graph)
+    ///    assume of an objective whose space interpolates symmetrically.
     ///  - J4 (whole path): the paper's turn / climb-angle term (geometry::smoothness) over the
     ///    path's states.
-    /// motionCost() is the additive part w1 J1 + w2 J2 + w3 J3(end state), which OMPL's
+    /// motionCost() is the additive part w1 J1 + w2 J2 + w3 J3, which OMPL's
     /// optimising planners (RRT*, PRM*, InformedRRT*, BIT*) use; pathCost() (the planner layer's
     /// PathCostObjective) adds w4 J4 for planners that look at whole paths. The cost-to-go
     /// heuristic is w1 times the straight-line distance (admissible: the other terms are >= 0).
