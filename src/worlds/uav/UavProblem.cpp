@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "ompl_mcoa/worlds/uav/Geometry.h"
@@ -197,6 +198,15 @@ namespace ompl_mcoa::worlds::uav
         description_ = "UAV J1..J4 (weights " + std::to_string(w_.length) + "/" + std::to_string(w_.threat) + "/" +
                        std::to_string(w_.altitude) + "/" + std::to_string(w_.smoothness) + ")";
         setCostThreshold(ob::Cost(-inf));  // never "good enough": optimise for the whole time
+        // Cost-to-go for the informed planners (InformedRRT*, BIT*, AIT*): w1 times the
+        // distance to the goal region, a lower bound since J2, J3, J4 >= 0.
+        const double w1 = w_.length;
+        setCostToGoHeuristic([w1](const ob::State *s, const ob::Goal *g) {
+            const auto *region = dynamic_cast<const ob::GoalRegion *>(g);
+            if (!region)
+                return ob::Cost(0.0);
+            return ob::Cost(w1 * std::max(region->distanceGoal(s) - region->getThreshold(), 0.0));
+        });
     }
 
     double UavObjective::length(const Point3 &a, const Point3 &b) const
