@@ -117,6 +117,8 @@ def fmt(v, digits=4):
         return "-"
     if isinstance(v, float) and math.isinf(v):
         return "inf"
+    if abs(v) >= 1e5 and abs(v) < 1e9 and digits >= 6:
+        return f"{v:.0f}"
     if abs(v) >= 1e5 or (abs(v) < 1e-3 and v != 0):
         return f"{v:.3g}"
     return f"{v:.{digits}g}"
@@ -333,6 +335,11 @@ def best_paths_plot(e, cost_kind, path, title):
             op = np.array(world["optimal_path"])
             ax.plot(op[:, 0], op[:, 1], "k--", lw=2, label=f"optimum {world.get('optimum', 0):.4g}")
     else:
+        terrain = world.get("terrain") or {}
+        if terrain.get("height"):
+            cs = ax.contourf(terrain["x"], terrain["y"], np.array(terrain["height"]), levels=12, cmap="terrain",
+                             alpha=0.6)
+            fig.colorbar(cs, ax=ax, shrink=0.7, label="terrain height")
         for t in world.get("threats", []):
             try:
                 ax.add_patch(plt.Circle((t["x"], t["y"]), t["radius"], color="tab:red", alpha=0.3))

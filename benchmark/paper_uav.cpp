@@ -1,6 +1,6 @@
 // The paper's UAV table (arXiv 2503.02700, Exp1): every optimizer of the registry on the paper's
 // 5-UAV cost (PaperCost, dimension 120), seeded runs, J1..J4, total, evaluations and wall time
-// per run, one CSV row per run. benchmark/paper_uav_table.py turns the CSV into the Markdown
+// (wall and CPU) per run, one CSV row per run. benchmark/paper_uav_table.py turns the CSV into the Markdown
 // table (beside the paper's numbers) and the Wilcoxon rank-sum test of MCOA against the others.
 //
 //   paper_uav --algorithms all --runs 30 --budget paper --out results/paper-uav-paper.csv
@@ -25,6 +25,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -110,6 +111,15 @@ namespace
         if (static_cast<double>(evals) <= e0 || perIteration <= 0)
             return 1;
         return std::max<std::size_t>(1, static_cast<std::size_t>((static_cast<double>(evals) - e0) / perIteration));
+    }
+
+    /// CPU time of the calling thread, seconds: unlike wall time, it hardly changes when other
+    /// processes share the machine.
+    double threadCpuSeconds()
+    {
+        timespec ts{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+        return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
     }
 
     std::pair<std::size_t, std::size_t> parseRange(const std::string &text, std::size_t runs)
@@ -218,7 +228,7 @@ int main(int argc, char **argv)
             hout << "algorithm,budget,run,iteration,evaluations,best\n";
         }
         csv << "algorithm,optimizer,budget,run,seed,population,schedule_T,iterations,evaluations,stop,"
-               "J1,J2,J3,J4,total,collisions,time_s\n";
+               "J1,J2,J3,J4,total,collisions,time_s,cpu_s\n";
         csv.precision(10);
         hout.precision(10);
 
@@ -235,7 +245,9 @@ int main(int argc, char **argv)
                 b.iterations = T;
                 b.evaluations = evalBudget;
                 const auto t0 = std::chrono::steady_clock::now();
+                const double c0 = threadCpuSeconds();
                 const auto res = alg->run(problem, b);
+                const double cpu = threadCpuSeconds() - c0;
                 const double secs =
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                 const auto terms = res.bestPoint.empty() ? worlds::uav::PaperCostTerms{}
@@ -243,7 +255,7 @@ int main(int argc, char **argv)
                 csv << spec.label << ',' << spec.name << ',' << budgetName << ',' << r << ',' << seed + r << ','
                     << population << ',' << T << ',' << res.iterations << ',' << res.evaluations << ','
                     << optim::toString(res.reason) << ',' << terms.J1 << ',' << terms.J2 << ',' << terms.J3 << ','
-                    << terms.J4 << ',' << res.bestValue << ',' << terms.collisions << ',' << secs << '\n';
+                    << terms.J4 << ',' << res.bestValue << ',' << terms.collisions << ',' << secs << ',' << cpu << '\n';
                 if (hout.is_open() && !res.history.empty())
                 {
                     const std::size_t n = res.history.size();

@@ -28,7 +28,7 @@ def fmt(v, digits=5):
     if v is None or (isinstance(v, float) and math.isnan(v)):
         return "-"
     if abs(v) >= 1e6:
-        return f"{v:.4g}"
+        return f"{v:.4g}" if abs(v - round(v)) > 1e-9 else f"{v:.0f}"
     return f"{v:.{digits}g}"
 
 
@@ -52,7 +52,7 @@ def load(path):
 
 def table(rows_by_label, ref, paper):
     head = ["Optimizer", "runs", "total mean", "best", "worst", "std", "J1", "J2", "J3", "J4", "collisions",
-            "evaluations", "time/run s"]
+            "evaluations", "CPU s/run", "wall s/run"]
     if paper:
         head.append("paper time s")
     head.append(f"p ({ref} vs)")
@@ -66,6 +66,7 @@ def table(rows_by_label, ref, paper):
             cells.append(fmt(float(np.mean([float(r[j]) for r in rows]))))
         cells.append(fmt(float(np.mean([float(r["collisions"]) for r in rows])), 3))
         cells.append(fmt(float(np.mean([float(r["evaluations"]) for r in rows])), 7))
+        cells.append(fmt(float(np.mean([float(r.get("cpu_s", "nan") or "nan") for r in rows])), 3))
         cells.append(fmt(float(np.mean([float(r["time_s"]) for r in rows])), 3))
         if paper:
             cells.append(fmt(PAPER_TIME.get(rows[0]["optimizer"]) if label == rows[0]["optimizer"] else None, 5))

@@ -16,12 +16,14 @@
 #   --jobs N     parallel shards (default: the number of cores)
 #   --runs N     runs of the paper-UAV and ablation tables (default 30)
 #   --grid-runs N, --uav-runs N   runs of the planner experiments (default 30)
-#   --sections   which sections to run (default 1,2,3,4; 5, the summary, is always written)
+#   --sections   which sections to run (default 1,2,3,4); the report covers every section whose
+#                data is in OUT, so sections can be run one at a time into the same OUT
 #   --grid-time S  time limit of the OMPL planners on the grids (default 1)
 #   --cap S      time cap of the metaheuristics under the paper budget (default 10)
 # Environment: PYTHON (default /usr/bin/python3, with Debian's numpy, scipy, matplotlib).
 set -euo pipefail
 
+invocation="benchmark/run-all.sh $*"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/.." && pwd)"
 PYTHON="${PYTHON:-/usr/bin/python3}"
@@ -95,8 +97,15 @@ mkdir -p "$out"
 out="$(cd "$out" && pwd)"
 jobsfile="$out/jobs.txt"
 : > "$jobsfile"
+# commands.md and timing.md collect what every invocation ran, section by section, so that
+# sections can be (re)run separately into the same --out and the report still names them all.
 cmdlog="$out/commands.md"
-: > "$cmdlog"
+timing="$out/timing.md"
+touch "$cmdlog" "$timing"
+for s in ${sections//,/ }; do
+  { grep -v "^- Section $s: " "$cmdlog" || true; } > "$cmdlog.tmp"
+  mv "$cmdlog.tmp" "$cmdlog"
+done
 has() { [[ ",$sections," == *",$1,"* ]]; }
 q() { printf '%q' "$1"; }
 
@@ -145,19 +154,19 @@ fi
 experiments=()
 if has 2; then
   for g in $GRIDS; do
-    experiments+=("$g-meta|$g|$GRID_META|$cap|paper|$grid_runs|${GRID_META_ARGS[*]:-}")
-    experiments+=("$g-ompl|$g|$GRID_OMPL|$grid_time|time|$grid_runs|")
+    experiments+=("2|$g-meta|$g|$GRID_META|$cap|paper|$grid_runs|${GRID_META_ARGS[*]:-}")
+    experiments+=("2|$g-ompl|$g|$GRID_OMPL|$grid_time|time|$grid_runs|")
   done
 fi
 if has 3; then
   for t in $UAV_TIMES; do
-    experiments+=("uav-${t/./_}s|uav|$UAV_PLANNERS|$t|time|$uav_runs|")
+    experiments+=("3|uav-${t/./_}s|uav|$UAV_PLANNERS|$t|time|$uav_runs|")
   done
 fi
 for e in "${experiments[@]}"; do
-  IFS='|' read -r name scen planners t budget n extra <<< "$e"
+  IFS='|' read -r sec name scen planners t budget n extra <<< "$e"
   mkdir -p "$out/$name"
-  echo "- \`mcoa_benchmark --scenario $scen --planners $planners --runs $n --time $t --budget $budget --seed 1 $extra --name $name\` (shards of $chunk runs, merged with merge_logs.py)" >> "$cmdlog"
+  echo "- Section $sec: \`mcoa_benchmark --scenario $scen --planners $planners --runs $n --time $t --budget $budget --seed 1 $extra --name $name\` (shards of $chunk runs, merged with merge_logs.py)" >> "$cmdlog"
   for r in $(shards "$n" "$chunk"); do
     echo "$(q "$bench") --scenario $scen --planners $(q "$planners") --runs $n --run-range $r --time $t --budget $budget --seed 1 $extra --name $name --out $(q "$out/$name") -q > $(q "$out/$name/$name.${r/:/-}.stdout") 2>&1" >> "$jobsfile"
   done
@@ -174,6 +183,7 @@ else
   bash -e "$jobsfile"
 fi
 elapsed=$(( $(date +%s) - start ))
+echo "- \`$invocation\` (sections $sections): $njobs shard jobs on $jobs parallel jobs, $elapsed s of wall time, finished $(date -u '+%F %H:%M') UTC" >> "$timing"
 
 # ------------------------------------------------------------------ merge
 concat_csv() {  # OUT FILES...: one header, rows in the order given
@@ -212,7 +222,7 @@ if has 4; then
   concat_csv "$out/ablation/ablation.history.csv" "${hfiles[@]}"
 fi
 for e in "${experiments[@]}"; do
-  IFS='|' read -r name _ <<< "$e"
+  IFS='|' read -r _ name _ <<< "$e"
   plot=()
   [[ $quick == 0 ]] && plot=(--plot)
   "$PYTHON" "$here/merge_logs.py" -o "$out/$name/$name.log" "$out/$name/$name".runs*-*.log --db "${plot[@]}" > "$out/$name/merge.txt"
@@ -221,6 +231,6 @@ done
 # ------------------------------------------------------------------ tables and RESULTS.md
 machine="$(nproc)-core $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//') ($(uname -m)), $(grep -m1 PRETTY_NAME /etc/os-release | cut -d'"' -f2), OMPL 1.5.2, Release build"
 "$PYTHON" "$here/study_report.py" --out "$out" --results "$results" --sections "$sections" \
-  --machine "$machine" --elapsed "$elapsed" --jobs "$jobs" --evals "$EVALS" $([[ $quick == 1 ]] && echo --quick) \
+  --machine "$machine" --timing "$timing" --jobs "$jobs" --evals "$EVALS" $([[ $quick == 1 ]] && echo --quick) \
   --commands "$cmdlog" --grids "$GRIDS" --uav-times "$UAV_TIMES"
 echo "run-all.sh: done in $(( $(date +%s) - start )) s; tables in $results"

@@ -1,0 +1,12 @@
+# Benchmark pipeline tests (issue 7): shards merged = single process, the logs' format, error
+# paths, and a --quick run of benchmark/run-all.sh so the whole pipeline cannot rot. Not
+# GoogleTest: they drive the benchmark programs and the Python scripts end to end.
+if(OMPL_MCOA_BUILD_BENCHMARKS)
+  add_test(NAME benchmark.shards_equal_single
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_shards.py
+                   $<TARGET_FILE:mcoa_benchmark> $<TARGET_FILE:paper_uav> ${CMAKE_CURRENT_BINARY_DIR}/shards)
+  add_test(NAME benchmark.run_all_quick
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_quick.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/quick)
+  set_tests_properties(benchmark.shards_equal_single benchmark.run_all_quick PROPERTIES TIMEOUT 300)
+endif()
