@@ -10,6 +10,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 #include "ompl_mcoa/optim/Registry.h"
+#include "ompl_mcoa/planners/MetaheuristicPlanner.h"
 #include "ompl_mcoa/worlds/Scenario.h"
 #include "ompl_mcoa/worlds/uav/PaperCost.h"
 #include "ompl_mcoa/worlds/uav/UavProblem.h"
@@ -333,4 +334,24 @@ TEST(UavPaperRun, McoaFindsValidPathsTenSeedsOutOfTen)
         EXPECT_LT(r.bestValue, 50000) << "seed " << seed;  // paper: about 31.4k; a collision adds 1e7
     }
     EXPECT_EQ(valid, 10);
+}
+
+// The OMPL side: the planner layer's MCOA planner on the UAV scenario finds an exact, valid
+// path (a smoke test with a shortened schedule, T = 200, to keep the test fast).
+TEST(UavPaperRun, McoaPlannerOnTheScenario)
+{
+    auto scen = makeScenario("uav");
+    for (unsigned long seed = 1; seed <= 3; ++seed)
+    {
+        auto ss = scen->makeSetup();
+        auto planner = std::make_shared<ompl_mcoa::MetaheuristicPlanner>(ss->getSpaceInformation(), "MCOA");
+        planner->setSeed(seed);
+        planner->setIterations(200);
+        ss->setPlanner(planner);
+        ss->setup();
+        const auto status = ss->solve(30.0);
+        ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << "seed " << seed;
+        EXPECT_TRUE(ss->getSolutionPath().check()) << "seed " << seed;
+        EXPECT_EQ(ss->getSolutionPath().getStateCount(), 10u);
+    }
 }
