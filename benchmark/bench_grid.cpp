@@ -9,8 +9,8 @@
 ///
 /// Ratio benchmarks run one seed per iteration (seed = iteration index + 1) and report the
 /// means as counters: ratio (raw planner path / optimum), tauten (after the generic
-/// tautenPath), corners (after refineThroughCorners, corridor 2 cells), success (exact
-/// solutions / runs). Random maps (never used for tuning): run i uses
+/// tautenPath), corners (after refineThroughCorners, corridor 2 cells), corners3 (corridor 3),
+/// success (exact solutions / runs). Random maps (never used for tuning): run i uses
 /// randomBlockMap(n, n, 0.19, 5000 + 100 i) (the next seed if start and goal are not connected),
 /// so 10 runs see 10 different maps; BM_Optimum uses randomBlockMap(n, n, 0.19, 1000 + n).
 
@@ -19,10 +19,14 @@
 #include <cmath>
 #include <map>
 
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
 #include "ompl_mcoa/planners/MCOA.h"
+#include "ompl_mcoa/planners/WaypointProblem.h"
 #include "ompl_mcoa/worlds/grid/GridScenario.h"
 #include "ompl_mcoa/worlds/grid/PathRefiner.h"
 
@@ -90,7 +94,7 @@ namespace
         ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
         const std::string name = kMaps[state.range(0)];
         const bool random = name.rfind("random", 0) == 0;
-        double ratio = 0, tauten = 0, corners = 0, success = 0;
+        double ratio = 0, tauten = 0, corners = 0, corners3 = 0, success = 0;
         int runs = 0, solved = 0;
         for (auto _ : state)
         {
@@ -109,8 +113,11 @@ namespace
             auto t = path;
             tautenPath(ss->getSpaceInformation(), t);
             tauten += t.length() / sc->optimum();
+            auto wide = path;
             refineThroughCorners(sc->validity(), path);
             corners += path.length() / sc->optimum();
+            refineThroughCorners(sc->validity(), wide, 3.0);
+            corners3 += wide.length() / sc->optimum();
         }
         success = runs ? static_cast<double>(solved) / runs : 0.0;
         state.SetLabel(kMaps[state.range(0)]);
@@ -118,6 +125,7 @@ namespace
         state.counters["ratio"] = ratio / d;
         state.counters["tauten"] = tauten / d;
         state.counters["corners"] = corners / d;
+        state.counters["corners3"] = corners3 / d;
         state.counters["success"] = success;
     }
 
@@ -130,6 +138,62 @@ namespace
         });
     }
     BENCHMARK(BM_MCOA_Default)->DenseRange(0, 5)->Iterations(10)->Unit(benchmark::kMillisecond);
+
+    // MCOA defaults except the waypoint count (second argument).
+    void BM_MCOA_Waypoints(benchmark::State &state)
+    {
+        const auto k = static_cast<unsigned>(state.range(1));
+        ratioRun(state, 60.0, [k](const ompl::base::SpaceInformationPtr &si, int seed) {
+            auto p = std::make_shared<ompl_mcoa::MCOA>(si);
+            p->setSeed(static_cast<unsigned long>(seed));
+            p->setWaypoints(k);
+            return p;
+        });
+    }
+    BENCHMARK(BM_MCOA_Waypoints)->ArgsProduct({{2}, {4, 12, 16}})->Iterations(10)->Unit(benchmark::kMillisecond);
+
+    // What MCOA's default warm start hands the optimizer: an RRTConnect path (0.25 s), reduced
+    // with OMPL's reduceVertices + shortcutPath when it has more than k + 2 states, encoded to
+    // k = 8 waypoints (WaypointProblem::encode). Counters: the fraction of seeds that are still
+    // feasible, and of those that still had more than k + 2 states.
+    void BM_WarmStartSeedFeasibility(benchmark::State &state)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        const auto sc = scenario(kMaps[state.range(0)]);
+        const unsigned k = 8;
+        double feasible = 0, tooLong = 0;
+        int runs = 0;
+        for (auto _ : state)
+        {
+            ++runs;
+            auto ss = sc->makeSetup();
+            ss->setup();
+            const auto si = ss->getSpaceInformation();
+            const auto pd = ss->getProblemDefinition();
+            auto rrt = std::make_shared<ompl::geometric::RRTConnect>(si);
+            rrt->setProblemDefinition(pd);
+            rrt->setup();
+            rrt->solve(ompl::base::timedPlannerTerminationCondition(0.25));
+            if (!pd->getSolutionPath())
+                continue;
+            auto path = *pd->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+            if (path.getStateCount() > k + 2)
+            {
+                ompl::geometric::PathSimplifier simplifier(si, pd->getGoal(), ss->getOptimizationObjective());
+                simplifier.reduceVertices(path);
+                simplifier.shortcutPath(path);
+            }
+            tooLong += path.getStateCount() > k + 2;
+            ompl_mcoa::WaypointProblem wp(si, ss->getOptimizationObjective(), pd->getStartState(0),
+                                          pd->getGoal()->as<ompl::base::GoalState>()->getState(), k);
+            const auto x = wp.encode(path);
+            feasible += wp.evaluate(x.data()).valid;
+        }
+        state.SetLabel(kMaps[state.range(0)]);
+        state.counters["feasible"] = feasible / runs;
+        state.counters["over_k_plus_2"] = tooLong / runs;
+    }
+    BENCHMARK(BM_WarmStartSeedFeasibility)->DenseRange(0, 2)->Iterations(20)->Unit(benchmark::kMillisecond);
 
     void BM_InformedRRTstar(benchmark::State &state)
     {
