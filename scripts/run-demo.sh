@@ -1,7 +1,13 @@
 #!/usr/bin/env bash
-# Set up (packages, configure, build), then run MCOA on the default scenario and print the result.
+# Set up (packages, configure, build), then plan with MCOA in the paper's UAV world: prints the
+# result and writes a picture (top view, side profile, convergence) to out/mcoa-uav.png.
+# Extra arguments go to mcoa_plan (e.g. --planner RRTstar, --scenario grid40, --seed 7).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$ROOT/scripts/setup.sh"
 BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
-"$BUILD_DIR/demos/mcoa_demo" "$@"
+mkdir -p "$ROOT/out"
+PICTURE="${PICTURE:-$ROOT/out/mcoa-uav.png}"
+echo "==> mcoa_plan --plot $PICTURE $*"
+"$BUILD_DIR/apps/mcoa_plan" --plot "$PICTURE" "$@"
+echo "==> picture: $PICTURE"
