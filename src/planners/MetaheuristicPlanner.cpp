@@ -232,9 +232,21 @@ namespace ompl_mcoa
             OMPL_ERROR("%s: cannot plan in this state space: %s", getName().c_str(), unsupported_.c_str());
             return ob::PlannerStatus::ABORT;
         }
-        if (!opt_ || (pdef_->hasOptimizationObjective() && pdef_->getOptimizationObjective() != opt_))
-            opt_ = pdef_->hasOptimizationObjective() ? pdef_->getOptimizationObjective()
-                                                     : std::make_shared<ob::PathLengthOptimizationObjective>(si_);
+        if (!pdef_->hasOptimizationObjective())
+        {
+            if (!opt_)
+                opt_ = std::make_shared<ob::PathLengthOptimizationObjective>(si_);
+            pdef_->setOptimizationObjective(opt_);
+        }
+        else if (pdef_->getOptimizationObjective() != opt_)
+        {
+            if (problem_)
+            {
+                OMPL_INFORM("%s: the optimization objective changed; starting a new search", getName().c_str());
+                clear();
+            }
+            opt_ = pdef_->getOptimizationObjective();
+        }
         const auto *goal = dynamic_cast<const ob::GoalSampleableRegion *>(pdef_->getGoal().get());
         if (!goal)
         {

@@ -517,3 +517,17 @@ namespace
 
 INSTANTIATE_TEST_SUITE_P(Registry, EveryOptimizer, ::testing::ValuesIn(optimizerNames()),
                          [](const ::testing::TestParamInfo<std::string> &i) { return i.param; });
+
+TEST(Planner, ChangingTheObjectiveStartsANewSearch)
+{
+    auto ss = testworlds::discWorld();
+    auto p = planner(ss, "MCOA", 20, 30, 4);
+    ASSERT_EQ(solveAll(ss), ob::PlannerStatus::EXACT_SOLUTION);
+    auto clearance = std::make_shared<ob::MaximizeMinClearanceObjective>(ss->getSpaceInformation());
+    ss->setOptimizationObjective(clearance);
+    ss->getProblemDefinition()->clearSolutionPaths();
+    ASSERT_EQ(solveAll(ss), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_NE(p->waypointProblem(), nullptr);
+    EXPECT_EQ(p->waypointProblem()->objective(), clearance);
+    EXPECT_FALSE(p->waypointProblem()->ascending());
+}
