@@ -46,10 +46,15 @@ def main(inp, out):
     fig.colorbar(cf, ax=ax, shrink=0.8, label="terrain height")
     band = w.get("drone_radius", 0) + w.get("danger_margin", 0)
     for i, c in enumerate(w["threats"]):
+        finite = "zmin" in c or "zmax" in c  # a threat with a z range: hatched
         ax.add_patch(Circle((c["x"], c["y"]), c["radius"] + band, fill=False, ls="--", ec="darkred", lw=0.8))
-        ax.add_patch(Circle((c["x"], c["y"]), c["radius"], fc="red", ec="darkred", alpha=0.45))
+        ax.add_patch(Circle((c["x"], c["y"]), c["radius"], fc="orange" if finite else "red", ec="darkred",
+                            alpha=0.45, hatch="//" if finite else None))
         if len(w["threats"]) <= 30:
-            ax.annotate(str(i + 1), (c["x"], c["y"]), ha="center", va="center", fontsize=7)
+            label = str(i + 1)
+            if finite:
+                label += "\nz %g..%g" % (c.get("zmin", float("-inf")), c.get("zmax", float("inf")))
+            ax.annotate(label, (c["x"], c["y"]), ha="center", va="center", fontsize=7)
     if len(path):
         ax.plot(path[:, 0], path[:, 1], "-o", color="blue", ms=3, lw=1.6, label="path")
     ax.plot(*w["start"][:2], "g^", ms=10, label="start")
@@ -59,7 +64,7 @@ def main(inp, out):
     ax.set_aspect("equal")
     ax.set_xlabel("x")
     ax.set_ylabel("y")
-    ax.set_title("top view (threats: solid = radius, dashed = danger band)")
+    ax.set_title("top view (threats: radius, dashed = danger band,\nhatched = finite z range)", fontsize=10)
     ax.legend(loc="lower right", fontsize=8)
 
     # --- Side profile ----------------------------------------------------------------------

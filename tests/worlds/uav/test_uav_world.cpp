@@ -355,3 +355,20 @@ TEST(UavPaperRun, McoaPlannerOnTheScenario)
         EXPECT_EQ(ss->getSolutionPath().getStateCount(), 10u);
     }
 }
+
+TEST(UavWorldFile, ShippedHeightMapExample)
+{
+    const std::string file = std::string(OMPL_MCOA_DATA_DIR) + "/worlds/ridges-uav.yaml";
+    const World w = loadWorldFile(file);
+    EXPECT_EQ(w.terrainSource.kind, "image");
+    EXPECT_EQ(w.terrain->cols(), 128u);
+    EXPECT_NEAR(w.terrain->maxHeight(), 400, 1e-9);  // brightest pixel = scale
+    EXPECT_EQ(w.threats.size(), 4u);
+    EXPECT_EQ(w.threats[2].zmax, 350);
+    auto scen = makeScenario(file);
+    auto ss = scen->makeSetup();
+    ss->setPlanner(std::make_shared<ompl::geometric::RRTConnect>(ss->getSpaceInformation()));
+    ss->setup();
+    ASSERT_TRUE(ss->solve(2.0));
+    EXPECT_TRUE(ss->getSolutionPath().check());
+}
