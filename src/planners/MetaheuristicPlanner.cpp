@@ -57,6 +57,8 @@ namespace ompl_mcoa
                                             &MetaheuristicPlanner::getPopulationSize, "2:1:1000");
         Planner::declareParam<unsigned int>("iterations", this, &MetaheuristicPlanner::setIterations,
                                             &MetaheuristicPlanner::getIterations, "1:1:100000");
+        Planner::declareParam<unsigned long>("max_evaluations", this, &MetaheuristicPlanner::setMaxEvaluations,
+                                             &MetaheuristicPlanner::getMaxEvaluations);
         Planner::declareParam<unsigned int>("waypoints", this, &MetaheuristicPlanner::setWaypoints,
                                             &MetaheuristicPlanner::getWaypoints, "1:1:100");
         Planner::declareParam<unsigned long>("seed", this, &MetaheuristicPlanner::setSeed,
@@ -263,6 +265,8 @@ namespace ompl_mcoa
         WaypointProblem *problem = problem_.get();
         optim::Budget budget;
         budget.iterations = iterations_;
+        if (maxEvaluations_ > 0)
+            budget.evaluations = maxEvaluations_ > problem->fitnessCalls() ? maxEvaluations_ - problem->fitnessCalls() : 0;
         budget.stop = [this, &ptc, problem] {
             evaluations_.store(problem->fitnessCalls());
             return satisfied_.load() || ptc();

@@ -531,3 +531,18 @@ TEST(Planner, ChangingTheObjectiveStartsANewSearch)
     EXPECT_EQ(p->waypointProblem()->objective(), clearance);
     EXPECT_FALSE(p->waypointProblem()->ascending());
 }
+
+TEST(Planner, MaxEvaluationsHoldsAcrossResumedSolves)
+{
+    auto ss = testworlds::discWorld();
+    auto p = planner(ss, "MCOA", 20, 1000, 4);
+    EXPECT_TRUE(p->params().setParam("max_evaluations", "500"));
+    ASSERT_EQ(solveAll(ss), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(p->evaluationCount(), 500u);
+    EXPECT_EQ(p->optimizer().result().reason, ompl_mcoa::optim::StopReason::Evaluations);
+    p->setMaxEvaluations(700);
+    ASSERT_EQ(solveAll(ss), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(p->evaluationCount(), 700u);
+    ASSERT_EQ(solveAll(ss), ob::PlannerStatus::EXACT_SOLUTION);  // spent: reports again at once
+    EXPECT_EQ(p->evaluationCount(), 700u);
+}

@@ -69,6 +69,10 @@ namespace ompl_mcoa
         void setPopulationSize(unsigned int n);
         unsigned int getIterations() const { return iterations_; }
         void setIterations(unsigned int t);
+        /// Evaluations the whole search may use, across resumed solve() calls (0 = no limit):
+        /// the equal-evaluation budget of a fair comparison. Never exceeded.
+        unsigned long getMaxEvaluations() const { return maxEvaluations_; }
+        void setMaxEvaluations(unsigned long n) { maxEvaluations_ = n; }
         unsigned int getWaypoints() const { return waypoints_; }
         void setWaypoints(unsigned int k);
         /// 0: draw the optimizer's seed from ompl::RNG (reproducible under ompl::RNG::setSeed).
@@ -101,7 +105,9 @@ namespace ompl_mcoa
         /// The optimizer seed the current search uses (after the first solve()).
         std::uint64_t usedSeed() const { return usedSeed_; }
 
-        /// Progress, safe to read from any thread while solve() runs.
+        /// Progress, safe to read from any thread while solve() runs. evaluationCount() is
+        /// refreshed just before every check of the termination condition, so a condition on it
+        /// is exact (with threads > 1: to within one chunk of `threads` evaluations).
         double bestCostValue() const { return bestCostValue_.load(); }
         std::size_t evaluationCount() const { return evaluations_.load(); }
         std::size_t iterationCount() const { return iterationCount_.load(); }
@@ -130,6 +136,7 @@ namespace ompl_mcoa
         unsigned int populationSize_{50};
         unsigned int iterations_{1000};
         unsigned int waypoints_{8};
+        unsigned long maxEvaluations_{0};
         unsigned long seed_{0};
         unsigned int threads_{1};
         WaypointProblem::Frame frame_{WaypointProblem::Frame::Line};
