@@ -3,6 +3,8 @@
 
 #include "ompl_mcoa/worlds/grid/Optimum.h"
 
+#include "ompl_mcoa/worlds/grid/PathRefiner.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -61,6 +63,44 @@ namespace ompl_mcoa::worlds::grid
         }
     }  // namespace
 
+    namespace
+    {
+        // A free cell whose closure holds p and whose centre p sees, or false.
+        bool cellOf(const GridValidity &v, const Point &p, int &c, int &r)
+        {
+            const double fx = std::floor(p[0]), fy = std::floor(p[1]);
+            for (int dx = 0; dx <= (p[0] == fx ? 1 : 0); ++dx)
+                for (int dy = 0; dy <= (p[1] == fy ? 1 : 0); ++dy)
+                {
+                    const long cc = static_cast<long>(fx) - dx, rr = static_cast<long>(fy) - dy;
+                    if (v.map().free(cc, rr) && v.segmentValid(p[0], p[1], cc + 0.5, rr + 0.5))
+                    {
+                        c = static_cast<int>(cc);
+                        r = static_cast<int>(rr);
+                        return true;
+                    }
+                }
+            return false;
+        }
+
+        // A valid path start -> its cell centre -> 8-connected A* -> goal's cell centre -> goal,
+        // tightened by the corner refinement: an upper bound on the optimum (infinite when none).
+        double upperBound(const GridValidity &v, const Point &start, const Point &goal)
+        {
+            int sc, sr, gc, gr;
+            if (!cellOf(v, start, sc, sr) || !cellOf(v, goal, gc, gr))
+                return std::numeric_limits<double>::infinity();
+            GridPath oct = octileShortestPath(v.map(), sc, sr, gc, gr);
+            if (!oct.found())
+                return std::numeric_limits<double>::infinity();
+            std::vector<Point> pts{start};
+            pts.insert(pts.end(), oct.points.begin(), oct.points.end());
+            pts.push_back(goal);
+            const GridPath tight = refineThroughCorners(v, pts, 2.0, 2);
+            return tight.found() ? tight.length : polylineLength(pts);
+        }
+    }  // namespace
+
     std::vector<Point> convexCorners(const GridMap &map)
     {
         std::vector<Point> out;
@@ -83,8 +123,15 @@ namespace ompl_mcoa::worlds::grid
         std::vector<Corner> nodes;
         nodes.push_back(Corner{start, 0, 0});
         nodes.push_back(Corner{goal, 0, 0});
+        // Only corners inside the ellipse |s v| + |v g| <= an upper bound can lie on a shortest
+        // path; the bound comes from a valid 8-connected path pulled tight (exactly safe: the
+        // tolerance only keeps more corners).
+        const double ub = upperBound(validity, start, goal);
+        const double limit = std::isfinite(ub) ? ub * (1.0 + 1e-9) + 1e-9 : ub;
         for (const auto &c : cornerNodes(validity.map()))
-            nodes.push_back(c);
+            if (!(std::hypot(c.p[0] - start[0], c.p[1] - start[1]) + std::hypot(c.p[0] - goal[0], c.p[1] - goal[1]) >
+                  limit))
+                nodes.push_back(c);
         const std::size_t n = nodes.size();
         const double inf = std::numeric_limits<double>::infinity();
         std::vector<double> g(n, inf);

@@ -152,3 +152,61 @@ TEST(GridOptimum, AnyAngleNeverLongerThanOctileOnRandomMaps)
     }
     EXPECT_GT(compared, 5);
 }
+
+TEST(GridOptimum, MatchesAPlainVisibilityGraphDijkstra)
+{
+    // Brute force without any pruning: every pair of start, goal and convex corners tested, then
+    // Dijkstra. The library's A* skips non-tangent edges and corners outside an ellipse bounded by
+    // a tightened 8-connected path; both must be exact.
+    std::mt19937 rng(4242);
+    std::bernoulli_distribution blocked(0.28);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int compared = 0;
+    for (int i = 0; i < 25; ++i)
+    {
+        std::vector<std::string> rows(12, std::string(14, '.'));
+        for (auto &row : rows)
+            for (auto &ch : row)
+                ch = blocked(rng) ? '@' : '.';
+        const GridValidity v(std::make_shared<GridMap>(GridMap::fromRows(rows)));
+        // Random valid endpoints anywhere (not only cell centres).
+        Point s{}, g{};
+        do
+            s = {14 * u(rng), 12 * u(rng)};
+        while (!v.pointValid(s[0], s[1]));
+        do
+            g = {14 * u(rng), 12 * u(rng)};
+        while (!v.pointValid(g[0], g[1]));
+        std::vector<Point> nodes{s, g};
+        for (const auto &c : convexCorners(v.map()))
+            nodes.push_back(c);
+        const std::size_t n = nodes.size();
+        std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+        std::vector<char> done(n, 0);
+        dist[0] = 0;
+        for (;;)
+        {
+            std::size_t best = n;
+            for (std::size_t k = 0; k < n; ++k)
+                if (!done[k] && std::isfinite(dist[k]) && (best == n || dist[k] < dist[best]))
+                    best = k;
+            if (best == n)
+                break;
+            done[best] = 1;
+            for (std::size_t k = 0; k < n; ++k)
+                if (!done[k] && v.segmentValid(nodes[best][0], nodes[best][1], nodes[k][0], nodes[k][1]))
+                    dist[k] = std::min(dist[k], dist[best] + std::hypot(nodes[k][0] - nodes[best][0], nodes[k][1] - nodes[best][1]));
+        }
+        const auto p = anyAngleShortestPath(v, s, g);
+        if (!std::isfinite(dist[1]))
+        {
+            EXPECT_FALSE(p.found());
+            continue;
+        }
+        ++compared;
+        ASSERT_TRUE(p.found());
+        EXPECT_NEAR(p.length, dist[1], 1e-9) << "map " << i;
+        expectValidPath(v, p);
+    }
+    EXPECT_GT(compared, 10);
+}
