@@ -210,6 +210,12 @@ namespace ompl_mcoa::worlds::uav
         return out;
     }
 
+    void ThreatField::forEachCandidate(const Point3 &a, const Point3 &b, double margin,
+                                       const std::function<bool(std::size_t)> &f) const
+    {
+        forCandidates(a, b, margin + 1e-9, [&](std::size_t i) { return f(i); });
+    }
+
     bool ThreatField::fclSegmentCollides(std::size_t i, const Point3 &a, const Point3 &b) const
     {
         const Cylinder &c = cyl_[i];

@@ -220,8 +220,7 @@ namespace ompl_mcoa::worlds::uav
         const ThreatField &f = *model_->threats;
         const double grow = w.droneRadius + w.dangerMargin;
         double J2 = 0;
-        for (std::size_t i : f.candidates(a, b, w.dangerMargin))
-        {
+        f.forEachCandidate(a, b, w.dangerMargin, [&](std::size_t i) {
             const Cylinder &c = f.cylinders()[i];
             // Part of the motion inside the z range grown by drone + margin.
             double t0 = 0, t1 = 1;
@@ -229,7 +228,7 @@ namespace ompl_mcoa::worlds::uav
             if (dz == 0)
             {
                 if (a[2] < c.zmin - grow || a[2] > c.zmax + grow)
-                    continue;
+                    return false;
             }
             else
             {
@@ -239,13 +238,14 @@ namespace ompl_mcoa::worlds::uav
                 t0 = std::max(0.0, u0);
                 t1 = std::min(1.0, u1);
                 if (t0 > t1)
-                    continue;
+                    return false;
             }
             const double ax = a[0] + t0 * (b[0] - a[0]), ay = a[1] + t0 * (b[1] - a[1]);
             const double bx = a[0] + t1 * (b[0] - a[0]), by = a[1] + t1 * (b[1] - a[1]);
             const double d = geometry::pointSegmentDistance(c.x, c.y, ax, ay, bx, by);
             J2 += geometry::threatTerm(d, c.radius + w.droneRadius, c.radius + grow, w.jInf);
-        }
+            return false;
+        });
         return J2;
     }
 

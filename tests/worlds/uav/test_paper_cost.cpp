@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <png.h>
+
 #include "CsvTable.h"
 #include "ompl_mcoa/worlds/uav/Geometry.h"
 #include "ompl_mcoa/worlds/uav/PaperCost.h"
@@ -359,4 +361,37 @@ TEST(UavPaperCost, ManyThreatsBucketsMatchEveryPair)
         ASSERT_EQ(t.collisions, coll) << k;
         ASSERT_NEAR(t.J2, J2, 1e-9 * std::max(1.0, J2)) << k;
     }
+}
+
+// PNG height maps through libpng: an 8-bit and a 16-bit grey image (written with libpng's
+// simplified API); the top image row is the map's largest y.
+TEST(UavTerrain, PngHeightMaps)
+{
+    const std::string dir = ::testing::TempDir();
+    {
+        png_image img{};
+        img.version = PNG_IMAGE_VERSION;
+        img.width = 2;
+        img.height = 2;
+        img.format = PNG_FORMAT_GRAY;
+        const unsigned char px[4] = {255, 0, 0, 51};  // top row: 255 0; bottom row: 0 51
+        ASSERT_TRUE(png_image_write_to_file(&img, (dir + "/hm8.png").c_str(), 0, px, 0, nullptr));
+    }
+    auto T = Terrain::fromImage(dir + "/hm8.png", 100, 0, 1, 0, 1);
+    EXPECT_DOUBLE_EQ(T->height(0, 1), 100);  // top-left pixel at (xmin, ymax)
+    EXPECT_DOUBLE_EQ(T->height(1, 0), 20);   // bottom-right: 51/255 * 100
+    EXPECT_DOUBLE_EQ(T->height(1, 1), 0);
+    {
+        png_image img{};
+        img.version = PNG_IMAGE_VERSION;
+        img.width = 2;
+        img.height = 1 + 1;
+        img.format = PNG_FORMAT_LINEAR_Y;
+        const png_uint_16 px[4] = {65535, 0, 0, 13107};
+        ASSERT_TRUE(png_image_write_to_file(&img, (dir + "/hm16.png").c_str(), 0, px, 0, nullptr));
+    }
+    T = Terrain::fromImage(dir + "/hm16.png", 100, 0, 1, 0, 1);
+    EXPECT_NEAR(T->height(0, 1), 100, 1e-9);
+    EXPECT_NEAR(T->height(1, 0), 20, 1e-9);
+    EXPECT_THROW(Terrain::fromImage(dir + "/hm8.gif", 1, 0, 1, 0, 1), std::runtime_error);
 }

@@ -18,6 +18,7 @@
 /// the rim of a finite cylinder.
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -63,6 +64,10 @@ namespace ompl_mcoa::worlds::uav
         /// Indices of the cylinders whose AABB (grown by `margin` in x-y) meets the segment's
         /// box: the broadphase answer. Allocates; for objectives and tests.
         std::vector<std::size_t> candidates(const Point3 &a, const Point3 &b, double margin) const;
+        /// Same answer without allocating: f(index) for each candidate (in no particular
+        /// order); f returns true to stop.
+        void forEachCandidate(const Point3 &a, const Point3 &b, double margin,
+                              const std::function<bool(std::size_t)> &f) const;
 
         /// FCL's own narrowphase: a capsule of radius `inflation` around the segment against the
         /// un-inflated cylinder i (fcl::collide, GJK). For the cross-check only.
