@@ -88,6 +88,19 @@ namespace
     }
     BENCHMARK(BM_Optimum)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 
+    // The optimum on large random maps (randomBlockMap(n, n, 0.19, 7)), corner to corner.
+    void BM_OptimumLarge(benchmark::State &state)
+    {
+        const int n = static_cast<int>(state.range(0));
+        const GridValidity v(std::make_shared<GridMap>(randomBlockMap(n, n, 0.19, 7)));
+        const Point s{0.5, n - 0.5}, g{n - 0.5, 0.5};
+        for (auto _ : state)
+            benchmark::DoNotOptimize(anyAngleShortestPath(v, s, g).length);
+        state.counters["optimum"] = anyAngleShortestPath(v, s, g).length;
+        state.counters["corners"] = static_cast<double>(convexCorners(v.map()).size());
+    }
+    BENCHMARK(BM_OptimumLarge)->Arg(128)->Arg(256)->Arg(512)->Unit(benchmark::kMillisecond);
+
     template <class MakePlanner>
     void ratioRun(benchmark::State &state, double seconds, MakePlanner make)
     {
