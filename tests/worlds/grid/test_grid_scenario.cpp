@@ -97,6 +97,9 @@ TEST(GridScenario, SetupSeesTheExactModelAndAnOMPLPlannerSolvesIt)
     EXPECT_FALSE(si->checkMotion(a.get(), b.get()));  // the straight line is blocked on grid20
     EXPECT_EQ(sc->toWorld(a.get()), (std::vector<double>{0.5, 19.5}));
 
+    ss->setup();  // OMPL must keep the exact validators (not install its discrete default)
+    EXPECT_NE(dynamic_cast<const GridMotionValidator *>(si->getMotionValidator().get()), nullptr);
+    EXPECT_NE(dynamic_cast<const GridStateValidityChecker *>(si->getStateValidityChecker().get()), nullptr);
     ss->setPlanner(std::make_shared<ompl::geometric::RRTConnect>(si));
     ss->getPlanner()->params().setParam("range", "2.0");
     ompl::RNG::setSeed(1);
