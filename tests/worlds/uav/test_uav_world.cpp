@@ -312,10 +312,13 @@ TEST(UavScenario, BuildsSolvesAndDescribes)
 
 // MCOA with the paper's settings (N 50, T 1000) on the paper's 5-UAV cost: every UAV's path is
 // collision-free (J2 < J_inf) for 10 seeds out of 10, and its total is in the paper's range.
+// The paths are also valid for the OMPL problem's stricter model (every segment clear of the
+// inflated threats and above the bilinear terrain + clearance, which the paper never checks).
 TEST(UavPaperRun, McoaFindsValidPathsTenSeedsOutOfTen)
 {
     const World w = World::paper();
     PaperCost cost(w);
+    const UavModel model(w);
     int valid = 0;
     for (std::uint64_t seed = 1; seed <= 10; ++seed)
     {
@@ -329,6 +332,12 @@ TEST(UavPaperRun, McoaFindsValidPathsTenSeedsOutOfTen)
         bool ok = true;
         for (const auto &t : per)
             ok = ok && t.collisions == 0 && t.J2 < w.jInf;
+        for (unsigned u = 0; u < cost.uavs(); ++u)
+        {
+            const auto p = cost.decode(r.bestPoint.data() + u * cost.blockSize());
+            for (std::size_t k = 0; k + 1 < p.size(); ++k)
+                ok = ok && model.segmentValid({p[k].x, p[k].y, p[k].zabs}, {p[k + 1].x, p[k + 1].y, p[k + 1].zabs});
+        }
         valid += ok;
         EXPECT_TRUE(ok) << "seed " << seed << " total " << r.bestValue;
         EXPECT_LT(r.bestValue, 50000) << "seed " << seed;  // paper: about 31.4k; a collision adds 1e7
