@@ -152,6 +152,54 @@ namespace
     }
     BENCHMARK(BM_MCOA_Default)->DenseRange(0, 5)->Iterations(10)->Unit(benchmark::kMillisecond);
 
+    // MCOA defaults, plus a valid taut seed: the RRTConnect path (0.25 s) pulled tight by the
+    // generic tautenPath and given with setWarmStartPath(). Counters: seed = the seed's ratio,
+    // ratio = MCOA's result, unchanged = fraction of runs where MCOA returned the seed's length.
+    void BM_MCOA_TautSeed(benchmark::State &state)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        const auto sc = scenario(kMaps[state.range(0)]);
+        double seedRatio = 0, ratio = 0, unchanged = 0;
+        int runs = 0, solved = 0;
+        for (auto _ : state)
+        {
+            ++runs;
+            auto ss = sc->makeSetup();
+            ss->setup();
+            const auto si = ss->getSpaceInformation();
+            auto pd = std::make_shared<ompl::base::ProblemDefinition>(si);
+            pd->setStartAndGoalStates(ss->getProblemDefinition()->getStartState(0),
+                                      ss->getProblemDefinition()->getGoal()->as<ompl::base::GoalState>()->getState());
+            auto rrt = std::make_shared<ompl::geometric::RRTConnect>(si);
+            rrt->setProblemDefinition(pd);
+            rrt->setup();
+            rrt->solve(ompl::base::timedPlannerTerminationCondition(0.25));
+            if (!pd->getSolutionPath())
+                continue;
+            auto seed = *pd->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+            tautenPath(si, seed);
+            auto p = std::make_shared<ompl_mcoa::MCOA>(si);
+            p->setSeed(static_cast<unsigned long>(runs));
+            p->setWarmStartPath(seed);
+            ss->setPlanner(p);
+            ss->solve(60.0);
+            if (!ss->haveExactSolutionPath())
+                continue;
+            ++solved;
+            const double len = ss->getSolutionPath().length();
+            seedRatio += seed.length() / sc->optimum();
+            ratio += len / sc->optimum();
+            unchanged += std::fabs(len - seed.length()) <= 1e-9 * len;
+        }
+        const double d = solved ? solved : 1;
+        state.SetLabel(kMaps[state.range(0)]);
+        state.counters["seed"] = seedRatio / d;
+        state.counters["ratio"] = ratio / d;
+        state.counters["unchanged"] = unchanged / d;
+        state.counters["success"] = runs ? static_cast<double>(solved) / runs : 0.0;
+    }
+    BENCHMARK(BM_MCOA_TautSeed)->DenseRange(0, 2)->Iterations(10)->Unit(benchmark::kMillisecond);
+
     // MCOA defaults except the waypoint count (second argument).
     void BM_MCOA_Waypoints(benchmark::State &state)
     {
