@@ -51,7 +51,7 @@ def load(path):
 
 
 def table(rows_by_label, ref, paper):
-    head = ["Optimizer", "runs", "total mean", "best", "worst", "std", "J1", "J2", "J3", "J4", "collisions",
+    head = ["Optimizer", "runs", "total mean", "median", "best", "worst", "std", "J1", "J2", "J3", "J4", "collisions",
             "evaluations", "CPU s/run", "wall s/run"]
     if paper:
         head.append("paper time s")
@@ -60,7 +60,7 @@ def table(rows_by_label, ref, paper):
     ref_tot = [float(r["total"]) for r in rows_by_label.get(ref, [])]
     for label, rows in rows_by_label.items():
         tot = np.array([float(r["total"]) for r in rows])
-        cells = [label, str(len(rows)), fmt(tot.mean()), fmt(tot.min()), fmt(tot.max()),
+        cells = [label, str(len(rows)), fmt(tot.mean()), fmt(float(np.median(tot))), fmt(tot.min()), fmt(tot.max()),
                  fmt(tot.std(ddof=1) if len(tot) > 1 else 0.0)]
         for j in ("J1", "J2", "J3", "J4"):
             cells.append(fmt(float(np.mean([float(r[j]) for r in rows]))))
@@ -162,7 +162,7 @@ def main():
                       else "schedule T set so that it ends with the budget")
                    + "); total = 5 J1 + J2 + 10 J3 + J4 summed over the UAVs, mean over the runs:")
         out.append("")
-        out += table(by_label, args.ref, not args.no_paper)
+        out += table(by_label, args.ref, not args.no_paper and budget == "paper")
         out.append("")
     if not args.no_paper:
         j = PAPER_MCOA_J

@@ -20,6 +20,8 @@
 #                data is in OUT, so sections can be run one at a time into the same OUT
 #   --grid-time S  time limit of the OMPL planners on the grids (default 1)
 #   --cap S      time cap of the metaheuristics under the paper budget (default 10)
+#   --revision R the source revision the binaries were built from, for the report (default:
+#                git describe of this checkout, "-dirty" when it has uncommitted changes)
 # Environment: PYTHON (default /usr/bin/python3, with Debian's numpy, scipy, matplotlib).
 set -euo pipefail
 
@@ -38,6 +40,7 @@ uav_runs=30
 grid_time=1
 cap=10
 sections="1,2,3,4"
+revision=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --quick) quick=1 ;;
@@ -51,12 +54,14 @@ while [[ $# -gt 0 ]]; do
     --grid-time) grid_time="$2"; shift ;;
     --cap) cap="$2"; shift ;;
     --sections) sections="$2"; shift ;;
+    --revision) revision="$2"; shift ;;
     -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
     *) echo "run-all.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
 done
 build="$(cd "$build" && pwd)"
+[[ -n "$revision" ]] || revision="$(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown)"
 bench="$build/benchmark/mcoa_benchmark"
 paper="$build/benchmark/paper_uav"
 for exe in "$bench" "$paper"; do
@@ -183,7 +188,7 @@ else
   bash -e "$jobsfile"
 fi
 elapsed=$(( $(date +%s) - start ))
-echo "- \`$invocation\` (sections $sections): $njobs shard jobs on $jobs parallel jobs, $elapsed s of wall time, finished $(date -u '+%F %H:%M') UTC" >> "$timing"
+echo "- \`$invocation\` (sections $sections): $njobs shard jobs on $jobs parallel jobs, binaries of revision $revision, $elapsed s of wall time, finished $(date -u '+%F %H:%M') UTC" >> "$timing"
 
 # ------------------------------------------------------------------ merge
 concat_csv() {  # OUT FILES...: one header, rows in the order given

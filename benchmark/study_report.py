@@ -70,6 +70,10 @@ def section1(a, lines):
     table_md = run_capture(pt, [csv, "--history", os.path.join(a.out, "paper-uav", "paper-uav.history.csv"),
                                 "--plots", os.path.join(a.out, "plots")])
     lines += [table_md, ""]
+    lines += ["A mean in the hundreds of thousands or millions means that some runs ended with a path "
+              "through a threat: J2 then holds J_inf = 1e7 per colliding (threat, segment) pair (the "
+              "collisions column is the mean count); the median and the rank-sum test are not swayed by "
+              "them.", ""]
     summary = []
     for budget, by_label in data.items():
         ref = [float(r["total"]) for r in by_label.get("MCOA", [])]
@@ -86,7 +90,8 @@ def section1(a, lines):
             entry = f"{label} ({rel(means['MCOA'], means[label]):+.1f}%)"
             (w if v == "win" else l_ if v == "loss" else t).append(entry)
         summary.append(f"- UAV paper cost, budget {budget}: MCOA ranks {order.index('MCOA') + 1} of {len(order)} "
-                       f"by mean total (best: {order[0]} {means[order[0]]:.1f}, MCOA {means['MCOA']:.1f}). "
+                       f"by mean total (MCOA {means['MCOA']:.1f}"
+                       + (f", best {order[0]} {means[order[0]]:.1f}" if order[0] != "MCOA" else "") + "). "
                        f"Significantly better than: {', '.join(w) or 'none'}; no significant difference: "
                        f"{', '.join(t) or 'none'}; significantly worse than: {', '.join(l_) or 'none'} "
                        "(percent: MCOA's mean total relative to the other's; Wilcoxon rank-sum, alpha 0.05).")
