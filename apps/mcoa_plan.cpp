@@ -109,6 +109,8 @@ int main(int argc, char **argv)
     unsigned iterations = 1000, population = 50, waypoints = 8;
     bool jsonOut = false;
     std::string scenFile;      // grid: MovingAI .scen mode
+    std::vector<std::string> plannerParams;  // --param name=value
+    bool noRefiner = false;
     unsigned scenCount = 0;
 
     po::options_description opts("mcoa_plan: plan a path with MCOA or another planner.\nOptions");
@@ -128,6 +130,11 @@ int main(int argc, char **argv)
         ("goal", po::value(&goalText), "goal x,y[,z]")
         ("json", po::bool_switch(&jsonOut), "print exactly one JSON object on stdout")
         ("plot", po::value(&plotFile), "write a picture (PNG) of the world, the path and the convergence")
+        ("param", po::value(&plannerParams)->composing(),
+         "NAME=VALUE: set a planner parameter by its OMPL name (repeatable), e.g. warm_start=off, "
+         "range=5 for RRT*, opposition=init for MCOA")
+        ("no-world-refiner", po::bool_switch(&noRefiner),
+         "do not give the optimizers the world's path refiner (grids: refinement through wall corners)")
         ("list-planners", "list the planners and exit")
         ("scen", po::value(&scenFile),
          "grid: run the planner on every query of a MovingAI .scen file and report per query the length and "
@@ -239,6 +246,34 @@ int main(int argc, char **argv)
             mh->setIterations(iterations);
             mh->setWaypoints(waypoints);
             mh->setSeed(static_cast<unsigned long>(seed));
+            if (auto refiner = noRefiner ? nullptr : scenario->pathRefiner())
+                mh->setPathRefiner(std::move(refiner));
+        }
+        for (const auto &kv : plannerParams)
+        {
+            const auto eq = kv.find('=');
+            if (eq == std::string::npos || eq == 0)
+                throw std::invalid_argument("--param '" + kv + "': expected NAME=VALUE");
+            const std::string name = kv.substr(0, eq), value = kv.substr(eq + 1);
+            if (!planner->params().hasParam(name))
+            {
+                std::string known;
+                for (const auto &p : planner->params().getParams())
+                    known += (known.empty() ? "" : ", ") + p.first;
+                throw std::invalid_argument("--param: " + planner->getName() + " has no parameter '" + name +
+                                            "' (it has: " + known + ")");
+            }
+            bool ok = false;
+            try
+            {
+                ok = planner->params().setParam(name, value);
+            }
+            catch (const std::exception &e)
+            {
+                throw std::invalid_argument("--param " + name + ": " + e.what());
+            }
+            if (!ok)
+                throw std::invalid_argument("--param " + name + ": invalid value '" + value + "'");
         }
         ss->setPlanner(planner);
         ss->setup();

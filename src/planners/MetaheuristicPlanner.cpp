@@ -73,6 +73,12 @@ namespace ompl_mcoa
                                            &MetaheuristicPlanner::getWarmStartPlanner);
         Planner::declareParam<double>("warm_start_time", this, &MetaheuristicPlanner::setWarmStartTime,
                                       &MetaheuristicPlanner::getWarmStartTime, "0.:0.05:10.");
+        Planner::declareParam<unsigned int>("warm_start_runs", this, &MetaheuristicPlanner::setWarmStartRuns,
+                                            &MetaheuristicPlanner::getWarmStartRuns, "1:1:20");
+        Planner::declareParam<bool>("polish", this, &MetaheuristicPlanner::setPolish, &MetaheuristicPlanner::getPolish,
+                                    "0,1");
+        Planner::declareParam<unsigned int>("max_waypoints", this, &MetaheuristicPlanner::setMaxWaypoints,
+                                            &MetaheuristicPlanner::getMaxWaypoints, "0:1:200");
         declareOptimizerParams();
 
         addPlannerProgressProperty("best cost REAL", [this] { return realString(bestCostValue_.load()); });
@@ -284,6 +290,7 @@ namespace ompl_mcoa
             return ob::PlannerStatus::CRASH;
         }
         evaluations_.store(problem->fitnessCalls());
+        polishBest();
         return report(*goal);
     }
 
@@ -379,46 +386,153 @@ namespace ompl_mcoa
 
     std::vector<std::vector<double>> MetaheuristicPlanner::warmStartPoints(const ob::PlannerTerminationCondition &ptc)
     {
+        // The seeds are encoded at the end, once the waypoint count is settled. Several runs of
+        // the warm-start planner give routes on different sides of the obstacles; the optimizer
+        // then chooses among them (one run often commits to a poor route).
+        std::vector<std::shared_ptr<og::PathGeometric>> plannerPaths;
+        const bool lineValid = problem_->evaluate(problem_->straightLine().data()).valid;
+        const bool runPlanner = warmStart_ == "planner" || (warmStart_ == "auto" && !lineValid);
+        for (unsigned run = 0; runPlanner && warmStartTime_ > 0.0 && run < warmStartRuns_ && !ptc(); ++run)
+        {
+            auto planner = makeOmplPlanner(warmStartPlanner_, si_);
+            if (!planner)
+                break;
+            auto pd = std::make_shared<ob::ProblemDefinition>(si_);
+            pd->addStartState(problem_->start());
+            pd->setGoalState(problem_->goal());
+            pd->setOptimizationObjective(opt_);
+            planner->setProblemDefinition(pd);
+            planner->setup();
+            const auto limit =
+                ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(warmStartTime_));
+            const auto status = planner->solve(limit);
+            if (status != ob::PlannerStatus::EXACT_SOLUTION || !pd->getSolutionPath())
+            {
+                OMPL_INFORM("%s: warm start: %s found no path within %g s", getName().c_str(),
+                            warmStartPlanner_.c_str(), warmStartTime_);
+                continue;
+            }
+            auto path =
+                std::make_shared<og::PathGeometric>(*std::static_pointer_cast<og::PathGeometric>(pd->getSolutionPath()));
+            if (path->getStateCount() > problem_->waypoints() + 2)
+            {
+                // Fewer corners first, so that the seed needs as few waypoints as possible.
+                og::PathSimplifier simplifier(si_, pd->getGoal(), opt_);
+                simplifier.reduceVertices(*path);
+                simplifier.shortcutPath(*path);
+            }
+            // Each seed is polished (and refined) like a final solution, so that the optimizer
+            // compares the routes at their best rather than at the planner's first try.
+            ob::Cost seedCost = opt_->infiniteCost();
+            improvePath(*path, seedCost);
+            OMPL_INFORM("%s: warm start: a %zu-state path from %s", getName().c_str(), path->getStateCount(),
+                        warmStartPlanner_.c_str());
+            plannerPaths.push_back(path);
+        }
+
+        // Adaptive waypoint count: represent the seed exactly instead of cutting its corners.
+        std::size_t needed = 0;
+        for (const auto &p : plannerPaths)
+            needed = std::max<std::size_t>(needed, p->getStateCount() - 2);
+        if (userPath_ && userPath_->getStateCount() >= 2)
+            needed = std::max<std::size_t>(needed, userPath_->getStateCount() - 2);
+        const std::size_t k = std::min<std::size_t>(needed, maxWaypoints_);
+        if (k > problem_->waypoints())
+        {
+            auto wider = std::make_unique<WaypointProblem>(si_, opt_, encoder_, problem_->start(), problem_->goal(), k,
+                                                           frame_);
+            problem_ = std::move(wider);
+            OMPL_INFORM("%s: %zu waypoints, so that the warm-start path is represented exactly", getName().c_str(), k);
+        }
+
         std::vector<std::vector<double>> seeds;
         if (userPath_)
             seeds.push_back(problem_->encode(*userPath_));
         if (warmStart_ == "off")
             return seeds;
-        const auto line = problem_->straightLine();
-        seeds.push_back(line);
-        const bool lineValid = problem_->evaluate(line.data()).valid;
-        if (warmStart_ == "line" || (warmStart_ == "auto" && lineValid) || warmStartTime_ <= 0.0)
-            return seeds;
-
-        auto planner = makeOmplPlanner(warmStartPlanner_, si_);
-        if (!planner)
-            return seeds;
-        auto pd = std::make_shared<ob::ProblemDefinition>(si_);
-        pd->addStartState(problem_->start());
-        pd->setGoalState(problem_->goal());
-        pd->setOptimizationObjective(opt_);
-        planner->setProblemDefinition(pd);
-        planner->setup();
-        const auto limit = ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(warmStartTime_));
-        const auto status = planner->solve(limit);
-        if (status != ob::PlannerStatus::EXACT_SOLUTION || !pd->getSolutionPath())
-        {
-            OMPL_INFORM("%s: warm start: %s found no path within %g s", getName().c_str(), warmStartPlanner_.c_str(),
-                        warmStartTime_);
-            return seeds;
-        }
-        og::PathGeometric path(*std::static_pointer_cast<og::PathGeometric>(pd->getSolutionPath()));
-        if (path.getStateCount() > waypoints_ + 2)
-        {
-            // Fewer corners first, so that resampling to the waypoint count cuts less.
-            og::PathSimplifier simplifier(si_, pd->getGoal(), opt_);
-            simplifier.reduceVertices(path);
-            simplifier.shortcutPath(path);
-        }
-        OMPL_INFORM("%s: warm start: seeded a %zu-state path from %s", getName().c_str(), path.getStateCount(),
-                    warmStartPlanner_.c_str());
-        seeds.push_back(problem_->encode(path));
+        seeds.push_back(problem_->straightLine());
+        for (const auto &p : plannerPaths)
+            seeds.push_back(problem_->encode(*p));
         return seeds;
+    }
+
+    bool MetaheuristicPlanner::improvePath(og::PathGeometric &path, ob::Cost &cost) const
+    {
+        auto better = [&](const og::PathGeometric &p, ob::Cost &c) {
+            if (!p.check())
+                return false;
+            c = problem_->pathCost(p);
+            return opt_->isCostBetterThan(c, cost);
+        };
+        bool changed = false;
+        ob::Cost c;
+        if (polish_)
+        {
+            // Greedy shortcut: from each kept state, jump to the farthest later state the
+            // MotionValidator connects. Deterministic (OMPL's PathSimplifier draws from a fresh
+            // RNG, which would make the result depend on what ran before).
+            og::PathGeometric candidate(si_);
+            const auto &states = path.getStates();
+            std::size_t i = 0;
+            candidate.append(states.front());
+            while (i + 1 < states.size())
+            {
+                std::size_t j = states.size() - 1;
+                while (j > i + 1 && !si_->checkMotion(states[i], states[j]))
+                    --j;
+                candidate.append(states[j]);
+                i = j;
+            }
+            if (better(candidate, c))
+            {
+                path = candidate;
+                cost = c;
+                changed = true;
+            }
+        }
+        if (refiner_)
+        {
+            og::PathGeometric refined(path);
+            if (refiner_(refined) && better(refined, c))
+            {
+                path = refined;
+                cost = c;
+                changed = true;
+            }
+        }
+        return changed;
+    }
+
+    void MetaheuristicPlanner::polishBest()
+    {
+        std::shared_ptr<og::PathGeometric> best;
+        ob::Cost cost;
+        {
+            std::lock_guard<std::mutex> lk(bestMutex_);
+            best = best_;
+            cost = bestCost_;
+        }
+        if (!best)
+            return;
+        og::PathGeometric candidate(*best);
+        if (!improvePath(candidate, cost))
+            return;
+        auto path = std::make_shared<og::PathGeometric>(candidate);
+        {
+            std::lock_guard<std::mutex> lk(bestMutex_);
+            best_ = path;
+            bestCost_ = cost;
+        }
+        bestCostValue_.store(cost.value());
+        if (const auto &cb = pdef_->getIntermediateSolutionCallback())
+        {
+            std::vector<const ob::State *> states;
+            for (std::size_t i = 0; i < path->getStateCount(); ++i)
+                states.push_back(path->getState(static_cast<unsigned int>(i)));
+            cb(this, states, cost);
+        }
+        if (opt_->isSatisfied(cost))
+            satisfied_.store(true);
     }
 
     void MetaheuristicPlanner::onImprovement(const double *x, double value)

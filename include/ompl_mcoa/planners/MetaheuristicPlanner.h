@@ -24,8 +24,19 @@
 ///   `absolute` as plain coordinates (WaypointProblem::Frame explains why it matters).
 /// - Warm start (parameter warm_start): `off`, `line` (seed the straight line), `auto`
 ///   (default: the line, and when the line is invalid a path from warm_start_planner, default
-///   RRTConnect, found within warm_start_time seconds), `planner` (the line and always the
-///   planner's path). A path given with setWarmStartPath() is seeded in every mode.
+///   RRTConnect, run warm_start_runs = 8 times, each within warm_start_time seconds, so that
+///   routes on different sides of the obstacles are seeded), `planner` (the line and always the
+///   planner's paths). A path given with setWarmStartPath() is seeded in every mode.
+/// - Adaptive waypoint count (parameter max_waypoints, default 32): when a warm-start path,
+///   after OMPL's vertex reduction and shortcutting, still has more interior states than
+///   `waypoints`, the search uses as many waypoints as it has (at most max_waypoints), so the
+///   seed is represented exactly; resampling it onto fewer waypoints would cut its corners and
+///   usually make it invalid (measured on the grid maps, docs/planner.md).
+/// - Polish (parameter polish, default off, like SimpleSetup::simplifySolution which a user
+///   calls explicitly): before a solution is reported, the best path is shortcut greedily
+///   (deterministic); then a PathRefiner set by the user runs (setPathRefiner; the grid
+///   worlds offer one). Either result is kept only when it is valid and better under the
+///   objective. Warm-start seeds get the same treatment before they enter the population.
 /// - Parameters population_size, iterations, waypoints, seed, threads and the warm-start ones
 ///   take effect at the next fresh search (after clear() or on the first solve()), except
 ///   iterations, which applies to each solve(). The optimizer's own parameters are forwarded
@@ -34,6 +45,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -97,6 +109,23 @@ namespace ompl_mcoa
         void setWarmStartPath(const ompl::geometric::PathGeometric &path);
         void clearWarmStartPath() { userPath_.reset(); }
 
+        /// A refinement applied to the best valid path before it is reported (after the generic
+        /// polish, see parameter `polish`): it may change the path in place and returns whether it
+        /// did. The result is used only when it is valid and better under the objective, so a
+        /// refiner can never make a reported solution worse or invalid. A world that knows its
+        /// geometry can offer one (the grid worlds: refinement through wall corners).
+        using PathRefiner = std::function<bool(ompl::geometric::PathGeometric &)>;
+        void setPathRefiner(PathRefiner refiner) { refiner_ = std::move(refiner); }
+
+        unsigned int getWarmStartRuns() const { return warmStartRuns_; }
+        /// Runs of the warm-start planner (each up to warm_start_time), each seeding one path.
+        void setWarmStartRuns(unsigned int n) { warmStartRuns_ = n == 0 ? 1 : n; }
+        bool getPolish() const { return polish_; }
+        void setPolish(bool on) { polish_ = on; }
+        unsigned int getMaxWaypoints() const { return maxWaypoints_; }
+        /// Upper bound of the adaptive waypoint count (see class comment); 0 keeps `waypoints`.
+        void setMaxWaypoints(unsigned int k) { maxWaypoints_ = k; }
+
         /// The optimizer (its parameters, result and population).
         optim::Algorithm &optimizer() { return *algorithm_; }
         const optim::Algorithm &optimizer() const { return *algorithm_; }
@@ -125,6 +154,11 @@ namespace ompl_mcoa
         ompl::geometric::PathGeometric approximatePath(const double *x, const ompl::base::GoalSampleableRegion &goal,
                                                        double &distance) const;
         void declareOptimizerParams();
+        /// Generic polish and the user's refiner on a path of cost `cost`: keeps what is valid
+        /// and better under the objective (updating path and cost); returns whether it changed.
+        bool improvePath(ompl::geometric::PathGeometric &path, ompl::base::Cost &cost) const;
+        /// improvePath() on the best path; reports an improvement like any other.
+        void polishBest();
 
         optim::AlgorithmPtr algorithm_;
         std::shared_ptr<const StateEncoder> encoder_;
@@ -145,6 +179,10 @@ namespace ompl_mcoa
         double warmStartTime_{0.25};
         std::shared_ptr<ompl::geometric::PathGeometric> userPath_;
         std::uint64_t usedSeed_{0};
+        unsigned int warmStartRuns_{8};
+        bool polish_{false};
+        unsigned int maxWaypoints_{32};
+        PathRefiner refiner_;
 
         mutable std::mutex bestMutex_;  ///< guards best_ and bestCost_
         std::shared_ptr<ompl::geometric::PathGeometric> best_;

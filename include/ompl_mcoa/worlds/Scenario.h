@@ -4,6 +4,7 @@
 /// validator, start, goal, objective) plus what the command line and the benchmark need to
 /// report and draw a result. The planner never sees this type: a world is data plus OMPL objects.
 
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -44,6 +45,11 @@ namespace ompl_mcoa::worlds
 
         /// The true optimal path length when the world knows it (grids), NaN otherwise.
         virtual double optimum() const { return std::numeric_limits<double>::quiet_NaN(); }
+
+        /// A world-specific refinement of a found path (grids: through the walls' convex corners),
+        /// for planners that accept one (MetaheuristicPlanner::setPathRefiner); empty when the
+        /// world has none. It changes the path in place and returns whether it did.
+        virtual std::function<bool(ompl::geometric::PathGeometric &)> pathRefiner() const { return {}; }
 
         /// Everything a plot needs about the world (map cells or terrain and threats, the
         /// optimal path when known), as JSON.

@@ -2,6 +2,7 @@
 /// \brief Grid maps as Scenarios (built-ins, .map/.ppm/.pgm files).
 
 #include "ompl_mcoa/worlds/grid/GridScenario.h"
+#include "ompl_mcoa/worlds/grid/PathRefiner.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -169,5 +170,10 @@ namespace ompl_mcoa::worlds::grid
         const Point goal = options.goal ? cellCentre(*map, *options.goal, "goal")
                                         : cellCentre(*map, {map->width() - 1.0, 0.0}, "goal");
         return std::make_shared<GridScenario>(map, spec, start, goal);
+    }
+    std::function<bool(ompl::geometric::PathGeometric &)> GridScenario::pathRefiner() const
+    {
+        const GridValidity *v = &validity_;  // the scenario outlives the planners it configures
+        return [v](ompl::geometric::PathGeometric &path) { return refineThroughCorners(*v, path); };
     }
 }  // namespace ompl_mcoa::worlds::grid

@@ -1,9 +1,11 @@
-/// MCOA with its default settings on the paper's three maps, 10 seeds each: every run must end
-/// with a valid exact solution, and the mean ratio to the exact optimum must stay below a bound
-/// measured with the planner as it is (docs/grid.md gives the numbers). The grid corner
-/// refinement (PathRefiner.h) applied afterwards must keep the path valid and never lengthen it.
+/// MCOA with its default settings on the paper's three maps and on unseen random maps: every
+/// run must end with a valid exact solution, and the mean ratio to the exact optimum must meet
+/// the target (<= 1.01 on the paper's maps, <= 1.05 on unseen ones) with the grid's path refiner
+/// installed as mcoa_plan installs it, and stay below a measured bound without it.
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include <ompl/util/Console.h>
 
@@ -15,51 +17,74 @@ using namespace ompl_mcoa::worlds::grid;
 
 namespace
 {
-    // Runs MCOA with default settings on a paper map for seeds 1..10: every run must end with a
-    // valid exact solution; the mean raw ratio and the mean ratio after refineThroughCorners
-    // must stay below the bounds (measured means plus a margin, see docs/grid.md).
-    void checkPaperMap(const char *name, double rawBound, double refinedBound)
+    /// Mean ratio to the exact optimum of MCOA with default settings on a map, seeds 1..seeds;
+    /// with the world's path refiner installed (as mcoa_plan does) or without it. Every run must
+    /// end with a valid exact solution no shorter than the optimum.
+    double meanRatio(const GridScenario &sc, const std::string &name, int seeds, bool withRefiner)
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         ompl::RNG::setSeed(2024);
-        const auto sc = std::dynamic_pointer_cast<GridScenario>(makeGridScenario(name));
-        double raw = 0.0, refined = 0.0;
-        const int seeds = 10;
+        double sum = 0.0;
         for (int seed = 1; seed <= seeds; ++seed)
         {
-            auto ss = sc->makeSetup();
+            auto ss = sc.makeSetup();
             auto planner = std::make_shared<ompl_mcoa::MCOA>(ss->getSpaceInformation());
             planner->setSeed(static_cast<unsigned long>(seed));
+            if (withRefiner)
+                planner->setPathRefiner(sc.pathRefiner());
             ss->setPlanner(planner);
             ss->solve(30.0);  // ends when the default iteration budget is spent
-            ASSERT_TRUE(ss->haveExactSolutionPath()) << name << " seed " << seed;
-            auto path = ss->getSolutionPath();
-            ASSERT_TRUE(path.check()) << name << " seed " << seed;
-            const double len = path.length();
-            EXPECT_GE(len, sc->optimum() - 1e-9);
-            raw += len / sc->optimum();
-            refineThroughCorners(sc->validity(), path);
+            EXPECT_TRUE(ss->haveExactSolutionPath()) << name << " seed " << seed;
+            if (!ss->haveExactSolutionPath())
+                return 1e9;
+            const auto &path = ss->getSolutionPath();
             EXPECT_TRUE(path.check()) << name << " seed " << seed;
-            EXPECT_LE(path.length(), len + 1e-12);
-            EXPECT_GE(path.length(), sc->optimum() - 1e-9);
-            refined += path.length() / sc->optimum();
+            EXPECT_GE(path.length(), sc.optimum() - 1e-9) << name << " seed " << seed;
+            sum += path.length() / sc.optimum();
         }
-        raw /= seeds;
-        refined /= seeds;
-        std::cout << name << ": mean ratio raw " << raw << ", after refineThroughCorners " << refined << std::endl;
-        EXPECT_LT(raw, rawBound) << name;
-        EXPECT_LT(refined, refinedBound) << name;
+        const double mean = sum / seeds;
+        std::cout << name << (withRefiner ? " with" : " without") << " the world refiner: mean ratio " << mean
+                  << std::endl;
+        return mean;
+    }
+
+    void checkPaperMap(const char *name, double rawBound)
+    {
+        const auto sc = std::dynamic_pointer_cast<GridScenario>(makeGridScenario(name));
+        // The issue's target for the default mcoa_plan run (which installs the refiner): <= 1.01.
+        EXPECT_LE(meanRatio(*sc, name, 10, true), 1.01) << name;
+        EXPECT_LT(meanRatio(*sc, name, 5, false), rawBound) << name;
     }
 }  // namespace
 
-// Measured (docs/grid.md): raw 1.10-1.12, refined 1.01-1.02.
-TEST(GridMCOA, Grid20DefaultSettings) { checkPaperMap("grid20", 1.15, 1.05); }
+// Measured with mcoa_plan, seeds 1..10 (docs/grid.md): with the refiner 1.0000 on all three
+// maps; without it (--no-world-refiner) mean 1.043 / 1.076 / 1.172, worst 1.068 / 1.172 / 1.222.
+TEST(GridMCOA, Grid20DefaultSettings) { checkPaperMap("grid20", 1.08); }
+TEST(GridMCOA, Grid40DefaultSettings) { checkPaperMap("grid40", 1.15); }
+TEST(GridMCOA, Grid60DefaultSettings) { checkPaperMap("grid60", 1.25); }
 
-// Measured: raw 1.11-1.17, refined 1.04-1.11.
-TEST(GridMCOA, Grid40DefaultSettings) { checkPaperMap("grid40", 1.25, 1.15); }
-
-// KNOWN FAILURE of the planner's current defaults, kept visible as a disabled test (run it with
-// --gtest_also_run_disabled_tests): on grid60 MCOA ends without a valid path in 3-7 of 10 seeds
-// (the warm-start path is resampled to 8 waypoints by arc length, which cuts corners; see
-// docs/grid.md). Bounds from the successful runs: raw 1.23-1.27, refined 1.03-1.11.
-TEST(GridMCOA, DISABLED_Grid60DefaultSettings) { checkPaperMap("grid60", 1.35, 1.15); }
+// Maps the defaults were never tuned on: random block maps of the paper's sizes (about 20 %
+// blocked), seeds that connect the corners. Target <= 1.05 with the refiner.
+TEST(GridMCOA, UnseenRandomMaps)
+{
+    int checked = 0;
+    for (int size : {20, 40, 60})
+        for (std::uint64_t seed = 1; seed <= 12 && checked < 3 * (size / 20); ++seed)
+        {
+            auto map = std::make_shared<GridMap>(randomBlockMap(size, size, 0.2, 7000 + seed));
+            std::shared_ptr<GridScenario> sc;
+            try
+            {
+                sc = std::make_shared<GridScenario>(map, "random", Point{0.5, size - 0.5}, Point{size - 0.5, 0.5});
+            }
+            catch (const std::exception &)
+            {
+                continue;  // start or goal not free on this draw
+            }
+            if (!std::isfinite(sc->optimum()))
+                continue;  // corners not connected
+            ++checked;
+            EXPECT_LE(meanRatio(*sc, "random " + std::to_string(size) + " #" + std::to_string(seed), 2, true), 1.05);
+        }
+    EXPECT_GE(checked, 5);
+}

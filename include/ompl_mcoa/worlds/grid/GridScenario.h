@@ -33,6 +33,8 @@ namespace ompl_mcoa::worlds::grid
         /// {"kind","name","source","width","height","rows":[".@.."...] (top row first),
         ///  "start","goal","optimum","optimal_path":[[x,y]...],"y_axis":"down"}.
         nlohmann::json describe() const override;
+        /// refineThroughCorners() within 2 cells of the path (PathRefiner.h).
+        std::function<bool(ompl::geometric::PathGeometric &)> pathRefiner() const override;
 
         const GridMap &map() const { return validity_.map(); }
         const GridValidity &validity() const { return validity_; }
