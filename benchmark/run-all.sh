@@ -20,6 +20,7 @@
 #                data is in OUT, so sections can be run one at a time into the same OUT
 #   --grid-time S  time limit of the OMPL planners on the grids (default 1)
 #   --cap S      time cap of the metaheuristics under the paper budget (default 10)
+#   --only REGEX only the planner experiments (sections 2, 3) whose name matches, e.g. uav-5s-long
 #   --revision R the source revision the binaries were built from, for the report (default:
 #                git describe of this checkout, "-dirty" when it has uncommitted changes)
 # Environment: PYTHON (default /usr/bin/python3, with Debian's numpy, scipy, matplotlib).
@@ -41,6 +42,7 @@ grid_time=1
 cap=10
 sections="1,2,3,4"
 revision=""
+only=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --quick) quick=1 ;;
@@ -55,6 +57,7 @@ while [[ $# -gt 0 ]]; do
     --cap) cap="$2"; shift ;;
     --sections) sections="$2"; shift ;;
     --revision) revision="$2"; shift ;;
+    --only) only="$2"; shift ;;
     -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
     *) echo "run-all.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -102,16 +105,19 @@ mkdir -p "$out"
 out="$(cd "$out" && pwd)"
 jobsfile="$out/jobs.txt"
 : > "$jobsfile"
+has() { [[ ",$sections," == *",$1,"* ]]; }
 # commands.md and timing.md collect what every invocation ran, section by section, so that
 # sections can be (re)run separately into the same --out and the report still names them all.
 cmdlog="$out/commands.md"
 timing="$out/timing.md"
 touch "$cmdlog" "$timing"
-for s in ${sections//,/ }; do
-  { grep -v "^- Section $s: " "$cmdlog" || true; } > "$cmdlog.tmp"
+forget() {  # drop the recorded commands matching a fixed string (they are being run again)
+  { grep -vF -- "$1" "$cmdlog" || true; } > "$cmdlog.tmp"
   mv "$cmdlog.tmp" "$cmdlog"
+}
+for s in 1 4; do
+  if has "$s"; then forget "- Section $s: "; fi
 done
-has() { [[ ",$sections," == *",$1,"* ]]; }
 q() { printf '%q' "$1"; }
 
 # Shards "a:b" covering 0..n-1 in chunks.
@@ -166,10 +172,24 @@ fi
 if has 3; then
   for t in $UAV_TIMES; do
     experiments+=("3|uav-${t/./_}s|uav|$UAV_PLANNERS|$t|time|$uav_runs|")
+    # MCOA's schedule is 1000 iterations (about 0.9 s here): for longer limits, also MCOA with a
+    # schedule that fills the time (about 1150 iterations per second on this world).
+    if awk "BEGIN { exit !($t >= 2) }"; then
+      experiments+=("3|uav-${t/./_}s-long|uav|MCOA/iterations=$(awk "BEGIN { printf \"%d\", 1150 * $t }")|$t|time|$uav_runs|")
+    fi
   done
+fi
+if [[ -n "$only" ]]; then
+  kept=()
+  for e in "${experiments[@]}"; do
+    IFS='|' read -r _ name _ <<< "$e"
+    [[ "$name" =~ $only ]] && kept+=("$e")
+  done
+  experiments=("${kept[@]}")
 fi
 for e in "${experiments[@]}"; do
   IFS='|' read -r sec name scen planners t budget n extra <<< "$e"
+  forget "--name $name\`"
   mkdir -p "$out/$name"
   echo "- Section $sec: \`mcoa_benchmark --scenario $scen --planners $planners --runs $n --time $t --budget $budget --seed 1 $extra --name $name\` (shards of $chunk runs, merged with merge_logs.py)" >> "$cmdlog"
   for r in $(shards "$n" "$chunk"); do

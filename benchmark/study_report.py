@@ -195,20 +195,30 @@ def section3(a, lines):
     lines += ["The UAV world as an OMPL problem (UavScenario: 3-D state, exact threat check, terrain "
               "check along motions; objective the additive J1-J3 of docs/uav.md), each planner under a "
               "time limit only (MCOA: budget `time`, its 1000-iteration schedule or the time limit, whichever "
-              "ends first). Cost shown: **raw**. Time to first solution: the first intermediate solution "
+              "ends first: the schedule takes about 0.9 s here, so at 5 s MCOA stops early; the row "
+              "`MCOA(iterations=5750)` is MCOA with a schedule that fills the 5 s). Cost shown: **raw**. Time to first solution: the first intermediate solution "
               "the planner reported; for planners that report none (PRM*, RRTConnect) the run's time when "
               "solved (an upper bound). Under a time limit the results depend on this machine's speed; the "
               "runs are seeded, but not reproducible bit for bit.", ""]
     summary = []
     cells = {}
     planners = []
+    runs_by_time = {}
     for t in times:
         name = f"uav-{t.replace('.', '_')}s"
         e = bt.from_log(os.path.join(a.out, name, name + ".log"))
-        lines += [f"### {t} s", "", f"- {exp_command(a, name)}", ""]
-        lines += bt.cost_table(e, "MCOA", "raw", False)
+        lines += [f"### {t} s", "", f"- {exp_command(a, name)}"]
+        # MCOA with a schedule that fills the time limit (run-all.sh's "-long" experiment).
+        long_log = os.path.join(a.out, name + "-long", name + "-long.log")
+        both = e
+        if os.path.exists(long_log):
+            both = combine([e, bt.from_log(long_log)], name)
+            lines.append(f"- {exp_command(a, name + '-long')}")
+        lines.append("")
+        runs_by_time[t] = both
+        lines += bt.cost_table(both, "MCOA", "raw", False)
         lines += [""]
-        lines += bt.quality_table(e, "raw")
+        lines += bt.quality_table(both, "raw")
         lines.append("")
         pngs = []
         for kind, fn in (("time", lambda p: bt.convergence_plot(e, "time", p, f"{e.name}: best cost vs time")),
@@ -219,17 +229,20 @@ def section3(a, lines):
                 pngs.append(os.path.relpath(p, a.root))
         if pngs:
             lines += ["Plots (under results/): " + ", ".join(f"`{x}`" for x in pngs), ""]
-        for label, sr, m, p in bt.summary_rows(e, "MCOA", "raw"):
+        for label, sr, m, p in bt.summary_rows(both, "MCOA", "raw"):
             if label not in planners:
                 planners.append(label)
-            cells[(label, t)] = (sr, m, p, bt.mean_of([r for r in e.runs[label] if r.get("solved", 0) == 1],
+            cells[(label, t)] = (sr, m, p, bt.mean_of([r for r in both.runs[label] if r.get("solved", 0) == 1],
                                                       "first_solution_time"))
     head = ["Planner"] + [f"{t} s: cost / success / first s / p" for t in times]
     lines += ["### Summary over the time limits", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for label in planners:
         row = [label]
         for t in times:
-            sr, m, p, f = cells.get((label, t), (math.nan,) * 4)
+            if (label, t) not in cells:
+                row.append("(not run)")
+                continue
+            sr, m, p, f = cells[(label, t)]
             row.append(f"{bt.fmt(m)} / {100 * sr:.0f}% / {bt.fmt(f)} / {bt.fmt(p, 3)}")
         lines.append("| " + " | ".join(row) + " |")
     lines.append("")
@@ -247,6 +260,21 @@ def section3(a, lines):
             (w if v == "win" else l_ if v == "loss" else ti).append(entry)
         summary.append(f"- OMPL-native UAV at {t} s: MCOA cost {ref[1]:.1f} (success {100 * ref[0]:.0f}%). Better than: "
                        f"{', '.join(w) or 'none'}; tie: {', '.join(ti) or 'none'}; worse than: {', '.join(l_) or 'none'}.")
+        # MCOA with a schedule that fills the time limit, against the OMPL planners.
+        for label in planners:
+            if not label.startswith("MCOA(") or (label, t) not in cells:
+                continue
+            e2 = runs_by_time[t]
+            mine = bt.per_run_cost(e2.runs[label], "raw")
+            parts = []
+            for other in planners:
+                if other.startswith("MCOA") or (other, t) not in cells:
+                    continue
+                p = bt.pvalue(mine, bt.per_run_cost(e2.runs[other], "raw"))
+                m_l, m_o = cells[(label, t)][1], cells[(other, t)][1]
+                parts.append(f"{other} {rel(m_l, m_o):+.1f}% ({verdict(p, m_l, m_o)}, p={p:.2g})")
+            summary.append(f"- OMPL-native UAV at {t} s, {label} (schedule filling the time limit): cost "
+                           f"{cells[(label, t)][1]:.1f}; against " + "; ".join(parts) + ".")
     return summary
 
 
