@@ -109,12 +109,14 @@ def plots(csv_path, history_path, outdir, ref):
         for budget in data:
             fig, ax = plt.subplots(figsize=(7, 4.5))
             drawn = 0
+            finals, xmaxes = [], []
             for label in data[budget]:
                 runs = hist.get((budget, label))
                 if not runs:
                     continue
                 xmax = max(max(e for e, _ in pts) for pts in runs.values())
-                grid = np.linspace(0, xmax, 200)
+                xmaxes.append(xmax)
+                grid = np.geomspace(1, xmax, 300)
                 Y = []
                 for pts in runs.values():
                     pts.sort()
@@ -129,9 +131,16 @@ def plots(csv_path, history_path, outdir, ref):
                     q3 = np.nanpercentile(Y, 75, axis=0)
                 line, = ax.plot(grid, med, label=label, lw=2.0 if label == ref else 1.0)
                 ax.fill_between(grid, q1, q3, color=line.get_color(), alpha=0.15)
+                finals.append((float(q1[-1]), float(med[-1])))
                 drawn += 1
             if drawn:
                 ax.set_yscale("log")
+                # The first evaluations cost ~1e7 (collisions): zoom on where the runs end.
+                lo = min(f[0] for f in finals if np.isfinite(f[0]))
+                hi = max(f[1] for f in finals if np.isfinite(f[1]))
+                ax.set_ylim(0.95 * lo, 1.6 * hi)
+                if max(xmaxes) > 5 * min(xmaxes):  # HEOA's 2.5 M next to LEA's 1,000 evaluations
+                    ax.set_xscale("log")
                 ax.set_xlabel("evaluations")
                 ax.set_ylabel("best total cost (median, quartiles)")
                 ax.set_title(f"paper UAV cost, budget {budget}: convergence")
