@@ -357,10 +357,16 @@ namespace ompl_mcoa
                         getName().c_str(), starts.size(), goals.size());
         problem_ = std::move(chosen);
 
-        usedSeed_ = seed_ != 0 ? seed_
-                               : (static_cast<std::uint64_t>(rng_.uniformInt(0, std::numeric_limits<int>::max()))
-                                  << 31) ^
-                                     static_cast<std::uint64_t>(rng_.uniformInt(1, std::numeric_limits<int>::max()));
+        // Seed 0: draw from an ompl::RNG created now, so that ompl::RNG::setSeed() before a run
+        // (as Benchmark's pre-run events do) fixes this search's seed whatever ran before.
+        if (seed_ != 0)
+            usedSeed_ = seed_;
+        else
+        {
+            ompl::RNG rng;
+            usedSeed_ = (static_cast<std::uint64_t>(rng.uniformInt(0, std::numeric_limits<int>::max())) << 31) ^
+                        static_cast<std::uint64_t>(rng.uniformInt(1, std::numeric_limits<int>::max()));
+        }
         algorithm_->setPopulationSize(populationSize_);
         algorithm_->setThreads(threads_);
         algorithm_->setSeed(usedSeed_);

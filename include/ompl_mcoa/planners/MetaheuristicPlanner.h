@@ -165,7 +165,6 @@ namespace ompl_mcoa
         std::string unsupported_;
         ompl::base::OptimizationObjectivePtr opt_;
         std::unique_ptr<WaypointProblem> problem_;
-        ompl::RNG rng_;
 
         unsigned int populationSize_{50};
         unsigned int iterations_{1000};
