@@ -128,8 +128,10 @@ def section2(a, lines):
     lines += ["## 2. The paper's grid maps: every optimizer and the OMPL planners, exact model", ""]
     lines += ["Path length on the paper's maps under the exact validity model (no corner cutting, see "
               "docs/grid.md), start bottom-left, goal top-right. Metaheuristics: the planner "
-              "MetaheuristicPlanner with its defaults (8 waypoints, warm start `auto`: the straight line, "
-              "and an RRTConnect path of at most 0.25 s when the line is blocked), paper budget "
+              "MetaheuristicPlanner with its defaults (8 waypoints, more when a warm-start path needs them, "
+              "up to 32; warm start `auto`: the straight line, and 8 RRTConnect paths of at most 0.25 s each "
+              "when the line is blocked; no world refiner, so this is the planner alone: the default "
+              "`mcoa_plan` run adds the grid's corner refinement, see docs/grid.md), paper budget "
               "(population 50, 1000 iterations) under a time cap; OMPL planners: time limit. Cost shown: "
               "**raw** (the path as the planner returned it; the simplified cost is beside it). Ratio = "
               "length / exact optimum. Success = exact solution whose path passes the independent "

@@ -521,11 +521,18 @@ namespace ompl_mcoa
         if (!best)
             return;
         og::PathGeometric candidate(*best);
-        if (!improvePath(candidate, cost))
-            return;
-        auto path = std::make_shared<og::PathGeometric>(candidate);
+        if (improvePath(candidate, cost))
+            acceptBest(std::make_shared<og::PathGeometric>(candidate), cost);
+    }
+
+    void MetaheuristicPlanner::acceptBest(std::shared_ptr<og::PathGeometric> path, const ob::Cost &cost)
+    {
         {
             std::lock_guard<std::mutex> lk(bestMutex_);
+            // Never report a worse cost: a polished or refined best can be better than anything
+            // the population holds.
+            if (best_ && opt_->isCostBetterThan(bestCost_, cost))
+                return;
             best_ = path;
             bestCost_ = cost;
         }
@@ -547,23 +554,7 @@ namespace ompl_mcoa
             return;
         auto path = std::make_shared<og::PathGeometric>(problem_->decode(x));
         const ob::Cost cost = problem_->pathCost(*path);
-        {
-            std::lock_guard<std::mutex> lk(bestMutex_);
-            if (best_ && opt_->isCostBetterThan(bestCost_, cost))
-                return;  // never report a worse cost (cannot happen: the fitness is monotone)
-            best_ = path;
-            bestCost_ = cost;
-        }
-        bestCostValue_.store(cost.value());
-        if (const auto &cb = pdef_->getIntermediateSolutionCallback())
-        {
-            std::vector<const ob::State *> states;
-            for (std::size_t i = 0; i < path->getStateCount(); ++i)
-                states.push_back(path->getState(static_cast<unsigned int>(i)));
-            cb(this, states, cost);
-        }
-        if (opt_->isSatisfied(cost))
-            satisfied_.store(true);
+        acceptBest(std::move(path), cost);
     }
 
     ob::PlannerStatus MetaheuristicPlanner::report(const ob::GoalSampleableRegion &goal)

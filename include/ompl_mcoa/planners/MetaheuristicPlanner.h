@@ -159,6 +159,9 @@ namespace ompl_mcoa
         bool improvePath(ompl::geometric::PathGeometric &path, ompl::base::Cost &cost) const;
         /// improvePath() on the best path; reports an improvement like any other.
         void polishBest();
+        /// Makes `path` the best unless the current best is better; reports it (progress value,
+        /// intermediate-solution callback, satisfied flag).
+        void acceptBest(std::shared_ptr<ompl::geometric::PathGeometric> path, const ompl::base::Cost &cost);
 
         optim::AlgorithmPtr algorithm_;
         std::shared_ptr<const StateEncoder> encoder_;
