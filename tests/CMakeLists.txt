@@ -7,6 +7,7 @@ function(ompl_mcoa_test name)
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main ompl_mcoa_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     OMPL_MCOA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     OMPL_MCOA_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

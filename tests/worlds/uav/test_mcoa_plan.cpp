@@ -3,6 +3,8 @@
 // with code 2 and prints nothing on stdout.
 #include <gtest/gtest.h>
 
+#include "common/RunCommand.h"
+
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -20,30 +22,9 @@ namespace ob = ompl::base;
 
 namespace
 {
-    struct PlanRun
-    {
-        int rc;
-        std::string out, err;
-    };
+    using PlanRun = ompl_mcoa::testing::CommandRun;
 
-    PlanRun run(const std::string &args)
-    {
-        const std::string errFile = ::testing::TempDir() + "/mcoa_plan_stderr.txt";
-        const std::string cmd = std::string(MCOA_PLAN_EXE) + " " + args + " 2>" + errFile;
-        PlanRun r{-1, "", ""};
-        FILE *p = popen(cmd.c_str(), "r");
-        if (!p)
-            return r;
-        std::array<char, 4096> buf;
-        std::size_t n;
-        while ((n = fread(buf.data(), 1, buf.size(), p)) > 0)
-            r.out.append(buf.data(), n);
-        const int st = pclose(p);
-        r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-        std::ifstream e(errFile);
-        r.err.assign(std::istreambuf_iterator<char>(e), {});
-        return r;
-    }
+    PlanRun run(const std::string &args) { return ompl_mcoa::testing::runCommand(std::string(MCOA_PLAN_EXE) + " " + args); }
 }  // namespace
 
 TEST(McoaPlan, JsonParsesAndMatchesTheWorld)
