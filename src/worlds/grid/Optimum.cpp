@@ -5,6 +5,8 @@
 
 #include "ompl_mcoa/worlds/grid/PathRefiner.h"
 
+#include "CornerGraph.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -23,43 +25,17 @@ namespace ompl_mcoa::worlds::grid
 
     namespace
     {
-        struct Corner
-        {
-            Point p;
-            int qx{0}, qy{0};  // direction of the blocked cell from the vertex (0 for start/goal)
-        };
+        using detail::CornerNode;
 
-        std::vector<Corner> cornerNodes(const GridMap &g)
+        std::vector<CornerNode> cornerNodes(const GridMap &g)
         {
-            std::vector<Corner> out;
+            std::vector<CornerNode> out;
+            CornerNode cn;
             for (long m = 0; m <= g.height(); ++m)
                 for (long k = 0; k <= g.width(); ++k)
-                {
-                    const bool a = g.blocked(k - 1, m - 1), b = g.blocked(k, m - 1);
-                    const bool c = g.blocked(k - 1, m), d = g.blocked(k, m);
-                    if (int(a) + int(b) + int(c) + int(d) != 1)
-                        continue;
-                    Corner cn;
-                    cn.p = {static_cast<double>(k), static_cast<double>(m)};
-                    cn.qx = (a || c) ? -1 : 1;
-                    cn.qy = (a || b) ? -1 : 1;
-                    out.push_back(cn);
-                }
+                    if (detail::convexCornerAt(g, k, m, cn))
+                        out.push_back(cn);
             return out;
-        }
-
-        inline int sgn(double v) { return v > 0 ? 1 : (v < 0 ? -1 : 0); }
-
-        // The line through a corner in direction (dx, dy) is tangent to the corner's blocked cell
-        // unless the direction points strictly into that cell's quadrant or its opposite.
-        inline bool tangent(const Corner &cn, double dx, double dy)
-        {
-            if (cn.qx == 0)
-                return true;
-            const int sx = sgn(dx), sy = sgn(dy);
-            if (sx == 0 || sy == 0)
-                return true;
-            return !((sx == cn.qx && sy == cn.qy) || (sx == -cn.qx && sy == -cn.qy));
         }
     }  // namespace
 
@@ -120,9 +96,9 @@ namespace ompl_mcoa::worlds::grid
             result.length = polylineLength(result.points);
             return result;
         }
-        std::vector<Corner> nodes;
-        nodes.push_back(Corner{start, 0, 0});
-        nodes.push_back(Corner{goal, 0, 0});
+        std::vector<CornerNode> nodes;
+        nodes.push_back(CornerNode{start, 0, 0});
+        nodes.push_back(CornerNode{goal, 0, 0});
         // Only corners inside the ellipse |s v| + |v g| <= an upper bound can lie on a shortest
         // path; the bound comes from a valid 8-connected path pulled tight (exactly safe: the
         // tolerance only keeps more corners).
@@ -132,9 +108,15 @@ namespace ompl_mcoa::worlds::grid
             if (!(std::hypot(c.p[0] - start[0], c.p[1] - start[1]) + std::hypot(c.p[0] - goal[0], c.p[1] - goal[1]) >
                   limit))
                 nodes.push_back(c);
+        return detail::shortestThroughNodes(validity, nodes);
+    }
+
+    GridPath detail::shortestThroughNodes(const GridValidity &validity, const std::vector<CornerNode> &nodes)
+    {
+        GridPath result;
         const std::size_t n = nodes.size();
-        const double inf = std::numeric_limits<double>::infinity();
-        std::vector<double> g(n, inf);
+        const Point goal = nodes[1].p;
+        std::vector<double> g(n, std::numeric_limits<double>::infinity());
         std::vector<long> parent(n, -1);
         std::vector<char> closed(n, 0);
         auto h = [&](std::size_t i) { return std::hypot(nodes[i].p[0] - goal[0], nodes[i].p[1] - goal[1]); };
@@ -144,7 +126,7 @@ namespace ompl_mcoa::worlds::grid
         open.push({h(0), 0});
         while (!open.empty())
         {
-            const auto [f, u] = open.top();
+            const std::size_t u = open.top().second;
             open.pop();
             if (closed[u])
                 continue;
@@ -154,14 +136,14 @@ namespace ompl_mcoa::worlds::grid
             const Point &pu = nodes[u].p;
             for (std::size_t v = 0; v < n; ++v)
             {
-                if (closed[v] || v == u)
+                if (closed[v])
                     continue;
                 const Point &pv = nodes[v].p;
                 const double dx = pv[0] - pu[0], dy = pv[1] - pu[1];
                 const double w = std::hypot(dx, dy);
                 if (!(g[u] + w < g[v]))
                     continue;
-                if (!tangent(nodes[u], dx, dy) || !tangent(nodes[v], dx, dy))
+                if (!detail::tangent(nodes[u], dx, dy) || !detail::tangent(nodes[v], dx, dy))
                     continue;
                 if (!validity.segmentValid(pu[0], pu[1], pv[0], pv[1]))
                     continue;

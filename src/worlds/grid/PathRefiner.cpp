@@ -3,6 +3,8 @@
 
 #include "ompl_mcoa/worlds/grid/PathRefiner.h"
 
+#include "CornerGraph.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -143,27 +145,12 @@ namespace ompl_mcoa::worlds::grid
             return std::hypot(p[0] - (a[0] + t * dx), p[1] - (a[1] + t * dy));
         }
 
-        struct Node
-        {
-            Point p;
-            int qx{0}, qy{0};  // blocked quadrant of a corner; 0 for path vertices
-        };
-
-        inline int sgn(double v) { return v > 0 ? 1 : (v < 0 ? -1 : 0); }
-        inline bool tangent(const Node &n, double dx, double dy)
-        {
-            if (n.qx == 0)
-                return true;
-            const int sx = sgn(dx), sy = sgn(dy);
-            if (sx == 0 || sy == 0)
-                return true;
-            return !((sx == n.qx && sy == n.qy) || (sx == -n.qx && sy == -n.qy));
-        }
+        using detail::CornerNode;
 
         GridPath corridorPass(const GridValidity &v, const std::vector<Point> &path, double corridor)
         {
             const GridMap &g = v.map();
-            std::vector<Node> nodes;
+            std::vector<CornerNode> nodes;
             nodes.push_back({path.front()});
             nodes.push_back({path.back()});
             for (std::size_t i = 1; i + 1 < path.size(); ++i)
@@ -185,62 +172,19 @@ namespace ompl_mcoa::worlds::grid
                                                static_cast<std::size_t>(k);
                         if (seen[id])
                             continue;
-                        const bool ba = g.blocked(k - 1, m - 1), bb = g.blocked(k, m - 1);
-                        const bool bc = g.blocked(k - 1, m), bd = g.blocked(k, m);
-                        if (int(ba) + int(bb) + int(bc) + int(bd) != 1)
+                        CornerNode cn;
+                        if (!detail::convexCornerAt(g, k, m, cn))
                         {
                             seen[id] = 1;
                             continue;
                         }
-                        const Point p{double(k), double(m)};
-                        if (pointSegmentDistance(p, a, b) > corridor)
+                        if (pointSegmentDistance(cn.p, a, b) > corridor)
                             continue;
                         seen[id] = 1;
-                        nodes.push_back({p, (ba || bc) ? -1 : 1, (ba || bb) ? -1 : 1});
+                        nodes.push_back(cn);
                     }
             }
-            const std::size_t n = nodes.size();
-            const Point goal = path.back();
-            std::vector<double> gc(n, std::numeric_limits<double>::infinity());
-            std::vector<long> parent(n, -1);
-            std::vector<char> closed(n, 0);
-            auto h = [&](std::size_t i) { return std::hypot(nodes[i].p[0] - goal[0], nodes[i].p[1] - goal[1]); };
-            using Item = std::pair<double, std::size_t>;
-            std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-            gc[0] = 0.0;
-            open.push({h(0), 0});
-            while (!open.empty())
-            {
-                const std::size_t u = open.top().second;
-                open.pop();
-                if (closed[u])
-                    continue;
-                closed[u] = 1;
-                if (u == 1)
-                    break;
-                for (std::size_t w = 0; w < n; ++w)
-                {
-                    if (closed[w])
-                        continue;
-                    const double dx = nodes[w].p[0] - nodes[u].p[0], dy = nodes[w].p[1] - nodes[u].p[1];
-                    const double c = gc[u] + std::hypot(dx, dy);
-                    if (!(c < gc[w]) || !tangent(nodes[u], dx, dy) || !tangent(nodes[w], dx, dy))
-                        continue;
-                    if (!v.segmentValid(nodes[u].p[0], nodes[u].p[1], nodes[w].p[0], nodes[w].p[1]))
-                        continue;
-                    gc[w] = c;
-                    parent[w] = static_cast<long>(u);
-                    open.push({c + h(w), w});
-                }
-            }
-            GridPath out;
-            if (!closed[1])
-                return out;
-            for (long i = 1; i >= 0; i = parent[static_cast<std::size_t>(i)])
-                out.points.push_back(nodes[static_cast<std::size_t>(i)].p);
-            std::reverse(out.points.begin(), out.points.end());
-            out.length = polylineLength(out.points);
-            return out;
+            return detail::shortestThroughNodes(v, nodes);
         }
     }  // namespace
 
