@@ -16,6 +16,7 @@ PACKAGES=(
   libpagmo-dev
   python3-matplotlib python3-numpy python3-scipy
   parallel
+  slurm-wlm munge
 )
 
 missing=()

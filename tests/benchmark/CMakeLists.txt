@@ -9,4 +9,10 @@ if(OMPL_MCOA_BUILD_BENCHMARKS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_quick.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/quick)
   set_tests_properties(benchmark.shards_equal_single benchmark.run_all_quick PROPERTIES TIMEOUT 300)
+  # benchmark/slurm/ on a private one-node Slurm cluster the test starts and stops itself
+  # (about 40 s; skipped when not root). Select it with `ctest -L slurm`.
+  add_test(NAME benchmark.slurm_array_equals_single
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm.py
+                   $<TARGET_FILE:mcoa_benchmark> ${CMAKE_CURRENT_BINARY_DIR}/slurm)
+  set_tests_properties(benchmark.slurm_array_equals_single PROPERTIES TIMEOUT 300 LABELS slurm SKIP_RETURN_CODE 77)
 endif()
