@@ -1,0 +1,2 @@
+#include "ompl_mcoa/planners/MetaheuristicPlanner.h"
+#include <ompl/base/State.h>

@@ -1,0 +1,2 @@
+add_library(ompl_mcoa_planners x.cpp)
+target_link_libraries(ompl_mcoa_planners PUBLIC ompl_mcoa_uav)
