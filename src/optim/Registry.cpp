@@ -1,7 +1,6 @@
 #include "ompl_mcoa/optim/Registry.h"
+#include "ompl_mcoa/optim/Strings.h"
 
-#include <algorithm>
-#include <cctype>
 #include <functional>
 #include <stdexcept>
 
@@ -25,44 +24,41 @@ namespace ompl_mcoa::optim
 {
     namespace
     {
+        /// Name and description are read from one instance, so that each algorithm's constructor
+        /// is the one source of both (the table only lists which algorithms exist).
         struct Entry
         {
-            const char *name;
-            const char *description;
+            std::string name;
+            std::string description;
             std::function<AlgorithmPtr()> make;
         };
 
         template <class A>
-        Entry entry(const char *name, const char *description)
+        Entry entry()
         {
-            return Entry{name, description, [] { return AlgorithmPtr(new A()); }};
+            const A instance;
+            return Entry{instance.name(), instance.description(), [] { return AlgorithmPtr(new A()); }};
         }
 
         const std::vector<Entry> &table()
         {
             static const std::vector<Entry> t = {
-                entry<MCOA>("MCOA", "Multi-strategy enhanced Crayfish Optimization (Wang et al. 2025)"),
-                entry<COA>("COA", "Crayfish Optimization Algorithm (Jia et al. 2023)"),
-                entry<DBO>("DBO", "Dung Beetle Optimizer (Xue & Shen 2023)"),
-                entry<WOA>("WOA", "Whale Optimization Algorithm (Mirjalili & Lewis 2016)"),
-                entry<NRBO>("NRBO", "Newton-Raphson-Based Optimizer (Sowmya et al. 2024)"),
-                entry<LEA>("LEA", "Love Evolution Algorithm (Gao et al. 2024); T = evaluation budget by default"),
-                entry<HLOA>("HLOA", "Horned Lizard Optimization Algorithm (Peraza-Vazquez et al. 2024)"),
-                entry<HEOA>("HEOA", "Human Evolutionary Optimization Algorithm (Lian & Hui 2024); N^2 evaluations per iteration by default"),
-                entry<GOOSE>("GOOSE", "GOOSE algorithm (Hamad & Rashid 2024)"),
-                entry<CPO>("CPO", "Crested Porcupine Optimizer (Abdel-Basset et al. 2024)"),
-                entry<GWO>("GWO", "Grey Wolf Optimizer, standard (Mirjalili et al. 2014)"),
-                entry<BKA>("BKA", "Black-winged Kite Algorithm (Wang et al. 2024)"),
-                entry<PSO>("PSO", "Particle Swarm Optimization, inertia weight 0.9 -> 0.4 (Shi & Eberhart 1998)"),
-                entry<DE>("DE", "Differential Evolution DE/rand/1/bin (Storn & Price 1997)"),
+                entry<MCOA>(),
+                entry<COA>(),
+                entry<DBO>(),
+                entry<WOA>(),
+                entry<NRBO>(),
+                entry<LEA>(),
+                entry<HLOA>(),
+                entry<HEOA>(),
+                entry<GOOSE>(),
+                entry<CPO>(),
+                entry<GWO>(),
+                entry<BKA>(),
+                entry<PSO>(),
+                entry<DE>(),
             };
             return t;
-        }
-
-        std::string lower(std::string s)
-        {
-            std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-            return s;
         }
     }  // namespace
 
@@ -76,22 +72,22 @@ namespace ompl_mcoa::optim
 
     std::string canonicalAlgorithmName(const std::string &name)
     {
-        const std::string key = lower(name);
+        const std::string key = toLower(name);
         for (const auto &e : table())
-            if (lower(e.name) == key)
+            if (toLower(e.name) == key)
                 return e.name;
         return "";
     }
 
     AlgorithmPtr createAlgorithm(const std::string &name)
     {
-        const std::string key = lower(name);
+        const std::string key = toLower(name);
         for (const auto &e : table())
-            if (lower(e.name) == key)
+            if (toLower(e.name) == key)
                 return e.make();
         std::string valid;
         for (const auto &e : table())
-            valid += (valid.empty() ? "" : ", ") + std::string(e.name);
+            valid += (valid.empty() ? "" : ", ") + e.name;
         throw std::invalid_argument("unknown optimizer '" + name + "'; valid names: " + valid);
     }
 }  // namespace ompl_mcoa::optim

@@ -338,6 +338,8 @@ TEST(Registry, CreatesByNameCaseInsensitivelyAndListsValidNamesOnError)
         EXPECT_FALSE(i.description.empty()) << i.name;
         EXPECT_TRUE(names.insert(i.name).second) << "duplicate " << i.name;
         EXPECT_EQ(createAlgorithm(i.name)->name(), i.name);
+        // One source for each description: the list shows what the algorithm says of itself.
+        EXPECT_EQ(createAlgorithm(i.name)->description(), i.description) << i.name;
     }
     const std::string msg = thrownMessage([] { createAlgorithm("RRTstar"); });
     EXPECT_NE(msg.find("unknown optimizer 'RRTstar'"), std::string::npos);

@@ -5,7 +5,7 @@
 
 namespace ompl_mcoa::optim
 {
-    HEOA::HEOA() : Algorithm("HEOA", "Human Evolutionary Optimization Algorithm (Lian & Hui 2024)")
+    HEOA::HEOA() : Algorithm("HEOA", "Human Evolutionary Optimization Algorithm (Lian & Hui 2024); N^2 evaluations per iteration by default")
     {
         declare().add("warning", "warning value A of the leaders' rule", warning_, 0.0, 1.0);
         declare().add("leader_fraction", "share of leaders", leaders_, 0.0, 1.0);

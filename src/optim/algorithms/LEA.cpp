@@ -29,7 +29,7 @@ namespace ompl_mcoa::optim
         }
     }  // namespace
 
-    LEA::LEA() : Algorithm("LEA", "Love Evolution Algorithm (Gao et al. 2024)")
+    LEA::LEA() : Algorithm("LEA", "Love Evolution Algorithm (Gao et al. 2024); T = evaluation budget by default")
     {
         declare().add("h_max", "largest role-phase offset h (start of the schedule)", hMax_, 0.0, 10.0);
         declare().add("h_min", "smallest role-phase offset h (end of the schedule)", hMin_, 0.0, 10.0);

@@ -1,0 +1,18 @@
+#pragma once
+/// \file Strings.h
+/// \brief Small string helpers every layer uses (names are matched case-insensitively across
+/// the library: algorithms, planners, parameters' choices, file extensions).
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+
+namespace ompl_mcoa::optim
+{
+    /// ASCII lower case (names and keywords only; no locale).
+    inline std::string toLower(std::string s)
+    {
+        std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        return s;
+    }
+}  // namespace ompl_mcoa::optim
