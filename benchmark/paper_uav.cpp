@@ -2,6 +2,9 @@
 // 5-UAV cost (PaperCost, dimension 120), seeded runs, J1..J4, total, evaluations and wall time
 // (wall and CPU) per run, one CSV row per run. benchmark/paper_uav_table.py turns the CSV into the Markdown
 // table (beside the paper's numbers) and the Wilcoxon rank-sum test of MCOA against the others.
+// --history adds the convergence (total and per UAV), --paths the decoded paths of each run's
+// best point and --world the world's description: scripts/plot/plot_paper_uav.py draws the
+// paper's figures from them.
 //
 //   paper_uav --algorithms all --runs 30 --budget paper --out results/paper-uav-paper.csv
 //   paper_uav --algorithms all --runs 30 --budget evals=50000 --out results/paper-uav-evals.csv
@@ -29,6 +32,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -36,6 +40,7 @@
 
 #include "ompl_mcoa/optim/Registry.h"
 #include "ompl_mcoa/worlds/uav/PaperCost.h"
+#include "ompl_mcoa/worlds/uav/UavScenario.h"
 #include "ompl_mcoa/worlds/uav/World.h"
 
 namespace po = boost::program_options;
@@ -143,7 +148,7 @@ int main(int argc, char **argv)
     std::size_t runs = 30, population = 50, iterations = 1000, historyPoints = 100;
     unsigned uavs = 5;
     std::uint64_t seed = 1;
-    std::string algorithms = "all", budgetText = "paper", out, history, range;
+    std::string algorithms = "all", budgetText = "paper", out, history, range, pathsFile, worldFile;
     po::options_description desc(
         "paper_uav: the paper's 5-UAV cost, every optimizer, seeded runs -> CSV\nOptions");
     desc.add_options()("help,h", "this help")("list", "list the optimizers and their parameters")(
@@ -158,7 +163,9 @@ int main(int argc, char **argv)
         "iterations", po::value(&iterations)->default_value(1000), "iterations of the paper budget")(
         "uavs", po::value(&uavs)->default_value(5), "UAVs optimised jointly (paper: 5)")(
         "out", po::value(&out), "CSV of the runs (default: stdout)")(
-        "history", po::value(&history), "CSV of the convergence (evaluations, best) of each run")(
+        "history", po::value(&history), "CSV of the convergence (evaluations, best, best's cost per UAV) of each run")(
+        "paths", po::value(&pathsFile), "CSV of the decoded paths (start, waypoints, goal) of each run's best point")(
+        "world", po::value(&worldFile), "JSON description of the world (terrain grid, threats, start, goal) for plots")(
         "history-points", po::value(&historyPoints)->default_value(100), "history entries kept per run");
     try
     {
@@ -212,7 +219,7 @@ int main(int argc, char **argv)
         const auto world = worlds::uav::World::paper();
         const worlds::uav::PaperCost problem(world, uavs);
 
-        std::ofstream fout, hout;
+        std::ofstream fout, hout, pout;
         if (!out.empty())
         {
             fout.open(out);
@@ -225,7 +232,25 @@ int main(int argc, char **argv)
             hout.open(history);
             if (!hout)
                 throw std::runtime_error("cannot write '" + history + "'");
-            hout << "algorithm,budget,run,iteration,evaluations,best\n";
+            hout << "algorithm,budget,run,iteration,evaluations,best";
+            for (unsigned u = 1; u <= problem.uavs(); ++u)
+                hout << ",uav" << u;
+            hout << '\n';
+        }
+        if (!pathsFile.empty())
+        {
+            pout.open(pathsFile);
+            if (!pout)
+                throw std::runtime_error("cannot write '" + pathsFile + "'");
+            pout << "algorithm,budget,run,uav,point,x,y,z_rel,z_abs\n";
+            pout.precision(10);
+        }
+        if (!worldFile.empty())
+        {
+            std::ofstream wout(worldFile);
+            wout << worlds::uav::UavScenario(world, "paper-uav").describe().dump() << '\n';
+            if (!wout)
+                throw std::runtime_error("cannot write '" + worldFile + "'");
         }
         csv << "algorithm,optimizer,budget,run,seed,population,schedule_T,iterations,evaluations,stop,"
                "J1,J2,J3,J4,total,collisions,time_s,cpu_s\n";
@@ -241,6 +266,35 @@ int main(int argc, char **argv)
             for (std::size_t r = first; r < last; ++r)
             {
                 auto alg = make(spec, population, seed + r);
+                // Per-UAV cost of the best point after each history entry: the improvement
+                // callback keeps the best point, the iteration callback (one call per entry)
+                // scores it when it changed. Only observes: the run is the same without it.
+                std::vector<double> best;
+                bool changed = false;
+                std::vector<std::vector<double>> uavCosts;
+                if (hout.is_open())
+                {
+                    alg->setImprovementCallback([&](const double *x, double) {
+                        best.assign(x, x + problem.dimension());
+                        changed = true;
+                    });
+                    alg->setIterationCallback([&](const optim::HistoryEntry &) {
+                        if (changed || uavCosts.empty())
+                        {
+                            std::vector<double> c(problem.uavs(), std::numeric_limits<double>::quiet_NaN());
+                            if (!best.empty())
+                            {
+                                const auto terms = problem.evaluateAll(best.data());
+                                for (std::size_t u = 0; u < c.size(); ++u)
+                                    c[u] = terms[u].cost;
+                            }
+                            uavCosts.push_back(std::move(c));
+                            changed = false;
+                        }
+                        else
+                            uavCosts.push_back(uavCosts.back());
+                    });
+                }
                 optim::Budget b;
                 b.iterations = T;
                 b.evaluations = evalBudget;
@@ -265,9 +319,20 @@ int main(int argc, char **argv)
                         {
                             const auto &h = res.history[k];
                             hout << spec.label << ',' << budgetName << ',' << r << ',' << h.iteration << ','
-                                 << h.evaluations << ',' << h.best << '\n';
+                                 << h.evaluations << ',' << h.best;
+                            for (std::size_t u = 0; u < problem.uavs(); ++u)
+                                hout << ',' << (k < uavCosts.size() ? uavCosts[k][u] : std::nan(""));
+                            hout << '\n';
                         }
                 }
+                if (pout.is_open() && !res.bestPoint.empty())
+                    for (unsigned u = 0; u < problem.uavs(); ++u)
+                    {
+                        const auto pts = problem.decode(res.bestPoint.data() + u * problem.blockSize());
+                        for (std::size_t k = 0; k < pts.size(); ++k)
+                            pout << spec.label << ',' << budgetName << ',' << r << ',' << u + 1 << ',' << k << ','
+                                 << pts[k].x << ',' << pts[k].y << ',' << pts[k].zrel << ',' << pts[k].zabs << '\n';
+                    }
                 std::cerr << '.' << std::flush;
             }
             std::cerr << '\n';

@@ -5,18 +5,25 @@ evaluations and wall time per run beside the paper's MATLAB time, and the two-si
 rank-sum p-value (scipy.stats.ranksums) of the reference optimizer (MCOA) against each other.
 
     /usr/bin/python3 benchmark/paper_uav_table.py results/paper-uav/paper.csv \\
-        [--history results/paper-uav/paper.history.csv] [--plots DIR] [--ref MCOA] [--no-paper]
+        [--history results/paper-uav/paper.history.csv] [--paths ....paths.csv --world world.json]
+        [--plots DIR] [--ref MCOA] [--no-paper]
 
-One table per budget found in the CSV. The paper's row for MCOA (J1..J4 from its text) is
+One table per budget found in the CSV. With --plots: box plots of the final costs, and through
+scripts/plot/plot_paper_uav.py the convergence (total and per UAV) and, with --paths and
+--world, the 3-D and top views of the best MCOA run's five paths. The paper's row for MCOA (J1..J4 from its text) is
 printed under the table; the paper's times are per run in MATLAB on the authors' machine."""
 import argparse
 import csv
 import math
 import os
-from collections import OrderedDict, defaultdict
+import sys
+from collections import OrderedDict
 
 import numpy as np
 from scipy.stats import ranksums
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scripts", "plot"))
+import plot_paper_uav as pictures  # noqa: E402  (the convergence and paths figures)
 
 # ../shared/docs/mcoa-reference.md section 2 (seconds per run, MATLAB).
 PAPER_TIME = {"DBO": 14.33, "WOA": 13.84, "NRBO": 15.51, "LEA": 16.32, "HLOA": 17.59, "HEOA": 181.14,
@@ -75,7 +82,7 @@ def table(rows_by_label, ref, paper):
     return out
 
 
-def plots(csv_path, history_path, outdir, ref):
+def plots(csv_path, history_path, outdir, ref, paths_path=None, world_path=None):
     import warnings
     warnings.simplefilter("ignore", RuntimeWarning)
     import matplotlib
@@ -90,7 +97,7 @@ def plots(csv_path, history_path, outdir, ref):
         fig, ax = plt.subplots(figsize=(max(6, 0.6 * len(by_label) + 2), 4.5))
         ax.boxplot([[float(r["total"]) for r in rows] for rows in by_label.values()])
         ax.set_xticks(range(1, len(by_label) + 1))
-        ax.set_xticklabels(list(by_label), rotation=35, ha="right", fontsize=8)
+        ax.set_xticklabels(list(by_label), rotation=35, ha="right", fontsize=9)
         ax.set_yscale("log")
         ax.set_ylabel("final total cost (log scale)")
         ax.set_title(f"paper UAV cost, budget {budget}")
@@ -101,56 +108,9 @@ def plots(csv_path, history_path, outdir, ref):
         plt.close(fig)
         made.append(p)
     if history_path and os.path.exists(history_path):
-        hist = defaultdict(lambda: defaultdict(list))  # (budget, label) -> run -> [(evals, best)]
-        with open(history_path) as f:
-            for row in csv.DictReader(f):
-                hist[(row["budget"], row["algorithm"])][row["run"]].append(
-                    (float(row["evaluations"]), float(row["best"])))
-        for budget in data:
-            fig, ax = plt.subplots(figsize=(7, 4.5))
-            drawn = 0
-            finals, xmaxes = [], []
-            for label in data[budget]:
-                runs = hist.get((budget, label))
-                if not runs:
-                    continue
-                xmax = max(max(e for e, _ in pts) for pts in runs.values())
-                xmaxes.append(xmax)
-                grid = np.geomspace(1, xmax, 300)
-                Y = []
-                for pts in runs.values():
-                    pts.sort()
-                    e = np.array([p[0] for p in pts])
-                    b = np.minimum.accumulate(np.array([p[1] for p in pts]))
-                    idx = np.searchsorted(e, grid, side="right") - 1
-                    Y.append(np.where(idx >= 0, b[np.clip(idx, 0, None)], np.nan))
-                Y = np.array(Y)
-                with np.errstate(all="ignore"):
-                    med = np.nanmedian(Y, axis=0)
-                    q1 = np.nanpercentile(Y, 25, axis=0)
-                    q3 = np.nanpercentile(Y, 75, axis=0)
-                line, = ax.plot(grid, med, label=label, lw=2.0 if label == ref else 1.0)
-                ax.fill_between(grid, q1, q3, color=line.get_color(), alpha=0.15)
-                finals.append((float(q1[-1]), float(med[-1])))
-                drawn += 1
-            if drawn:
-                ax.set_yscale("log")
-                # The first evaluations cost ~1e7 (collisions): zoom on where the runs end.
-                lo = min(f[0] for f in finals if np.isfinite(f[0]))
-                hi = max(f[1] for f in finals if np.isfinite(f[1]))
-                ax.set_ylim(0.95 * lo, 1.6 * hi)
-                if max(xmaxes) > 5 * min(xmaxes):  # HEOA's 2.5 M next to LEA's 1,000 evaluations
-                    ax.set_xscale("log")
-                ax.set_xlabel("evaluations")
-                ax.set_ylabel("best total cost (median, quartiles)")
-                ax.set_title(f"paper UAV cost, budget {budget}: convergence")
-                ax.grid(alpha=0.3)
-                ax.legend(fontsize=7, ncol=2)
-                fig.tight_layout()
-                p = os.path.join(outdir, f"{stem}-{budget.replace('=', '')}-convergence.png")
-                fig.savefig(p, dpi=110)
-                made.append(p)
-            plt.close(fig)
+        made += pictures.convergence(csv_path, history_path, outdir, ref, stem)
+    if paths_path and world_path and os.path.exists(paths_path) and os.path.exists(world_path):
+        made += pictures.paths_figures(csv_path, paths_path, world_path, outdir, ref=ref, stem=stem)
     return made
 
 
@@ -158,6 +118,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("csv")
     ap.add_argument("--history", help="paper_uav --history CSV (for the convergence plot)")
+    ap.add_argument("--paths", help="paper_uav --paths CSV (with --world: the best run's paths figure)")
+    ap.add_argument("--world", help="paper_uav --world JSON")
     ap.add_argument("--plots", help="directory for PNG plots")
     ap.add_argument("--ref", default="MCOA")
     ap.add_argument("--no-paper", action="store_true", help="no paper columns (ablation tables)")
@@ -181,7 +143,7 @@ def main():
                    "authors' machine.")
         out.append("")
     if args.plots:
-        made = plots(args.csv, args.history, args.plots, args.ref)
+        made = plots(args.csv, args.history, args.plots, args.ref, args.paths, args.world)
         if made:
             out.append("Plots: " + ", ".join(f"`{p}`" for p in made))
             out.append("")

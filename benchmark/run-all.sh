@@ -142,7 +142,10 @@ if has 1; then
     for a in "${alist[@]}"; do
       for r in $(shards "$runs" "$chunk"); do
         f="$out/paper-uav/$tag.$a.${r/:/-}"
-        echo "$(q "$paper") --algorithms $(q "$a") --runs $runs --run-range $r --seed 1 ${PAPER_ITER[*]:-} --budget $budget --out $(q "$f.csv") --history $(q "$f.history.csv") 2>/dev/null" >> "$jobsfile"
+        # The world's description (for the paths figure) once, from the first shard.
+        world=""
+        [[ ! -s "$jobsfile" ]] && world="--world $(q "$out/paper-uav/world.json")"
+        echo "$(q "$paper") --algorithms $(q "$a") --runs $runs --run-range $r --seed 1 ${PAPER_ITER[*]:-} --budget $budget --out $(q "$f.csv") --history $(q "$f.history.csv") --paths $(q "$f.paths.csv") $world 2>/dev/null" >> "$jobsfile"
       done
     done
   done
@@ -222,17 +225,20 @@ concat_csv() {  # OUT FILES...: one header, rows in the order given
 }
 if has 1; then
   for budget in paper "evals$EVALS"; do
-    files=(); hfiles=()
+    files=(); hfiles=(); pfiles=()
     for a in "${alist[@]}"; do
       for r in $(shards "$runs" "$chunk"); do
-        files+=("$out/paper-uav/$budget.$a.${r/:/-}.csv"); hfiles+=("$out/paper-uav/$budget.$a.${r/:/-}.history.csv")
+        f="$out/paper-uav/$budget.$a.${r/:/-}"
+        files+=("$f.csv"); hfiles+=("$f.history.csv"); pfiles+=("$f.paths.csv")
       done
     done
     concat_csv "$out/paper-uav/$budget.csv" "${files[@]}"
     concat_csv "$out/paper-uav/$budget.history.csv" "${hfiles[@]}"
+    concat_csv "$out/paper-uav/$budget.paths.csv" "${pfiles[@]}"
   done
-  concat_csv "$out/paper-uav/paper-uav.csv" "$out/paper-uav/paper.csv" "$out/paper-uav/evals$EVALS.csv"
-  concat_csv "$out/paper-uav/paper-uav.history.csv" "$out/paper-uav/paper.history.csv" "$out/paper-uav/evals$EVALS.history.csv"
+  for kind in "" .history .paths; do
+    concat_csv "$out/paper-uav/paper-uav$kind.csv" "$out/paper-uav/paper$kind.csv" "$out/paper-uav/evals$EVALS$kind.csv"
+  done
 fi
 if has 4; then
   files=(); hfiles=()

@@ -68,6 +68,8 @@ def section1(a, lines):
     lines += ["Command: " + [l for l in a.commands if "Section 1" in l][0][len("- Section 1: "):] if any(
         "Section 1" in l for l in a.commands) else "", ""]
     table_md = run_capture(pt, [csv, "--history", os.path.join(a.out, "paper-uav", "paper-uav.history.csv"),
+                                "--paths", os.path.join(a.out, "paper-uav", "paper-uav.paths.csv"),
+                                "--world", os.path.join(a.out, "paper-uav", "world.json"),
                                 "--plots", os.path.join(a.out, "plots")])
     lines += [table_md, ""]
     lines += ["A mean in the hundreds of thousands or millions means that some runs ended with a path "

@@ -3,9 +3,10 @@
 
 IN.json holds mcoa_plan's JSON result plus "world" (UavScenario::describe(): terrain grid,
 threats, start, goal, altitude band) and "convergence" (improved solutions: time_s, cost,
-evaluations). The picture has three panels: a top view (terrain contours, threats with their
-danger band, the path), a side profile (altitude and the altitude band against the terrain
-under the path) and the convergence curve.
+evaluations). The picture has four panels: a 3-D view (terrain surface, threat cylinders, the
+path), a top view (terrain contours, threats with their danger band, the path), a side profile
+(altitude and the altitude band against the terrain under the path) and the convergence curve.
+The terrain and threat drawing is shared with plot_paper_uav.py (uav_draw.py).
 """
 import json
 import sys
@@ -15,8 +16,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.patches import Circle  # noqa: E402
 from scipy.interpolate import RegularGridInterpolator  # noqa: E402
+
+import uav_draw  # noqa: E402
 
 
 def main(inp, out):
@@ -28,8 +30,8 @@ def main(inp, out):
     height = RegularGridInterpolator((ys, xs), H, bounds_error=False, fill_value=None)
     path = np.array(d.get("waypoints") or [], dtype=float).reshape(-1, 3)
 
-    fig = plt.figure(figsize=(15, 5.2), constrained_layout=True)
-    gs = fig.add_gridspec(1, 3, width_ratios=[1.15, 1.25, 0.9])
+    fig = plt.figure(figsize=(14, 11), constrained_layout=True)
+    gs = fig.add_gridspec(2, 2, width_ratios=[1.25, 1], height_ratios=[1.15, 0.85])
     title = "%s on %s (seed %s): " % (d.get("planner"), d.get("scenario"), d.get("seed"))
     if d.get("solved"):
         title += "%s, cost %.1f, length %.1f, %.2f s, %d evaluations" % (
@@ -39,36 +41,19 @@ def main(inp, out):
         title += "no solution"
     fig.suptitle(title)
 
-    # --- Top view ------------------------------------------------------------------------
-    ax = fig.add_subplot(gs[0])
-    cf = ax.contourf(xs, ys, H, levels=20, cmap="terrain")
-    ax.contour(xs, ys, H, levels=20, colors="k", linewidths=0.3, alpha=0.5)
-    fig.colorbar(cf, ax=ax, shrink=0.8, label="terrain height")
-    band = w.get("drone_radius", 0) + w.get("danger_margin", 0)
-    for i, c in enumerate(w["threats"]):
-        finite = "zmin" in c or "zmax" in c  # a threat with a z range: hatched
-        ax.add_patch(Circle((c["x"], c["y"]), c["radius"] + band, fill=False, ls="--", ec="darkred", lw=0.8))
-        ax.add_patch(Circle((c["x"], c["y"]), c["radius"], fc="orange" if finite else "red", ec="darkred",
-                            alpha=0.45, hatch="//" if finite else None))
-        if len(w["threats"]) <= 30:
-            label = str(i + 1)
-            if finite:
-                label += "\nz %g..%g" % (c.get("zmin", float("-inf")), c.get("zmax", float("inf")))
-            ax.annotate(label, (c["x"], c["y"]), ha="center", va="center", fontsize=7)
-    if len(path):
-        ax.plot(path[:, 0], path[:, 1], "-o", color="blue", ms=3, lw=1.6, label="path")
-    ax.plot(*w["start"][:2], "g^", ms=10, label="start")
-    ax.plot(*w["goal"][:2], "m*", ms=13, label="goal")
-    ax.set_xlim(w["bounds"]["x"])
-    ax.set_ylim(w["bounds"]["y"])
-    ax.set_aspect("equal")
-    ax.set_xlabel("x")
-    ax.set_ylabel("y")
+    # --- 3-D view and top view -----------------------------------------------------------
+    paths = [path] if len(path) else []
+    ax = uav_draw.new_3d_axes(fig, gs[0, 0])
+    uav_draw.draw_3d(ax, w, paths, labels=["path"])
+    ax.set_title("3-D view (threat cylinders in red)")
+    ax.legend(loc="upper left", fontsize=9)
+    ax = fig.add_subplot(gs[0, 1])
+    uav_draw.draw_top(ax, fig, w, paths, labels=["path"])
     ax.set_title("top view (threats: radius, dashed = danger band,\nhatched = finite z range)", fontsize=10)
-    ax.legend(loc="lower right", fontsize=8)
+    ax.legend(loc="best", fontsize=9, framealpha=0.85)
 
     # --- Side profile ----------------------------------------------------------------------
-    ax = fig.add_subplot(gs[1])
+    ax = fig.add_subplot(gs[1, 0])
     if len(path) >= 2:
         seg = np.linalg.norm(np.diff(path[:, :2], axis=0), axis=1)
         s_nodes = np.concatenate([[0], np.cumsum(seg)])
@@ -80,17 +65,19 @@ def main(inp, out):
         ax.fill_between(s, 0, ground, color="saddlebrown", alpha=0.55, label="terrain under the path")
         ax.fill_between(s, ground + lo, ground + hi, color="skyblue", alpha=0.35,
                         label="altitude band [%g, %g] above ground" % (lo, hi))
-        ax.plot(s, pz, color="blue", lw=1.6, label="flight altitude")
-        ax.plot(s_nodes, path[:, 2], "o", color="blue", ms=3)
+        ax.plot(s, pz, color=uav_draw.PATH_COLORS[0], lw=1.6, label="flight altitude")
+        ax.plot(s_nodes, path[:, 2], "o", color=uav_draw.PATH_COLORS[0], ms=3)
         ax.set_xlim(0, s_nodes[-1])
         ax.set_ylim(bottom=min(0, ground.min()))
+        ax.legend(loc="upper left", fontsize=8)
+    else:
+        ax.text(0.5, 0.5, "no path", ha="center", va="center", transform=ax.transAxes)
     ax.set_xlabel("distance along the path (x-y)")
     ax.set_ylabel("altitude above the terrain's zero level")
     ax.set_title("side profile")
-    ax.legend(loc="upper left", fontsize=8)
 
     # --- Convergence ---------------------------------------------------------------------
-    ax = fig.add_subplot(gs[2])
+    ax = fig.add_subplot(gs[1, 1])
     conv = d.get("convergence") or []
     if conv:
         use_evals = all("evaluations" in e for e in conv)
