@@ -157,8 +157,9 @@ def wait_final(job, env, timeout):
 def write_config(tmp, ports, env):
     # The node as slurmd sees the hardware (CPUs, sockets, cores, RealMemory), under our name.
     r = run(["slurmd", "-C"], env, timeout=20)
-    hw = r.stdout.splitlines()[0] if r.returncode == 0 and r.stdout else "CPUs=1 RealMemory=1024"
-    hw = re.sub(r"^NodeName=\S+\s*", "", hw)
+    if r.returncode != 0 or "RealMemory=" not in r.stdout:
+        raise RuntimeError(f"slurmd -C did not describe the node: {r.stdout.strip()} {r.stderr.strip()}")
+    hw = re.sub(r"^NodeName=\S+\s*", "", r.stdout.splitlines()[0])
     conf = os.path.join(tmp, "slurm.conf")
     host = socket.gethostname().split(".")[0]
     with open(conf, "w") as f:
