@@ -24,14 +24,9 @@ namespace ompl_mcoa::optim
     {
         params_.add("population_size", "number of individuals N", populationSize_, 1, 1000000);
         params_.add("seed", "seed of the algorithm's random engine", seed_);
-        params_.add(Param{"threads", "evaluation threads (the result does not depend on it)", "1:1:64",
-                          [this](const std::string &v) {
-                              const auto n = parseUnsigned("parameter 'threads'", v);
-                              if (n < 1 || n > 1024)
-                                  throw std::invalid_argument("parameter 'threads': " + v + " is outside [1, 1024]");
-                              setThreads(static_cast<unsigned>(n));
-                          },
-                          [this] { return std::to_string(threads_); }});
+        params_.add(unsignedParam(
+            "threads", "evaluation threads (the result does not depend on it)", 1, 256,
+            [this](std::uint64_t n) { setThreads(static_cast<unsigned>(n)); }, [this] { return threads_; }));
     }
 
     Algorithm::~Algorithm() = default;

@@ -4,5 +4,6 @@ ompl_mcoa_layer(ompl_mcoa_planners
   WaypointProblem.cpp
   MetaheuristicPlanner.cpp
   PlannerFactory.cpp
+  ValidatedParam.cpp
 )
 target_link_libraries(ompl_mcoa_planners PUBLIC ompl_mcoa_optim ompl_mcoa_ompl)

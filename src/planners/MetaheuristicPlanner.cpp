@@ -13,6 +13,7 @@
 
 #include "ompl_mcoa/optim/Registry.h"
 #include "ompl_mcoa/planners/PlannerFactory.h"
+#include "ompl_mcoa/planners/ValidatedParam.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -53,32 +54,32 @@ namespace ompl_mcoa
         specs_.multithreaded = false;
         specs_.directed = true;
 
-        Planner::declareParam<unsigned int>("population_size", this, &MetaheuristicPlanner::setPopulationSize,
-                                            &MetaheuristicPlanner::getPopulationSize, "2:1:1000");
-        Planner::declareParam<unsigned int>("iterations", this, &MetaheuristicPlanner::setIterations,
-                                            &MetaheuristicPlanner::getIterations, "1:1:100000");
-        Planner::declareParam<unsigned long>("max_evaluations", this, &MetaheuristicPlanner::setMaxEvaluations,
-                                             &MetaheuristicPlanner::getMaxEvaluations);
-        Planner::declareParam<unsigned int>("waypoints", this, &MetaheuristicPlanner::setWaypoints,
-                                            &MetaheuristicPlanner::getWaypoints, "1:1:100");
-        Planner::declareParam<unsigned long>("seed", this, &MetaheuristicPlanner::setSeed,
-                                             &MetaheuristicPlanner::getSeed);
-        Planner::declareParam<unsigned int>("threads", this, &MetaheuristicPlanner::setThreads,
-                                            &MetaheuristicPlanner::getThreads, "1:1:64");
-        Planner::declareParam<std::string>("frame", this, &MetaheuristicPlanner::setFrame,
-                                           &MetaheuristicPlanner::getFrame, "line,absolute");
-        Planner::declareParam<std::string>("warm_start", this, &MetaheuristicPlanner::setWarmStart,
-                                           &MetaheuristicPlanner::getWarmStart, "off,line,auto,planner");
-        Planner::declareParam<std::string>("warm_start_planner", this, &MetaheuristicPlanner::setWarmStartPlanner,
-                                           &MetaheuristicPlanner::getWarmStartPlanner);
-        Planner::declareParam<double>("warm_start_time", this, &MetaheuristicPlanner::setWarmStartTime,
-                                      &MetaheuristicPlanner::getWarmStartTime, "0.:0.05:10.");
-        Planner::declareParam<unsigned int>("warm_start_runs", this, &MetaheuristicPlanner::setWarmStartRuns,
-                                            &MetaheuristicPlanner::getWarmStartRuns, "1:1:20");
-        Planner::declareParam<bool>("polish", this, &MetaheuristicPlanner::setPolish, &MetaheuristicPlanner::getPolish,
-                                    "0,1");
-        Planner::declareParam<unsigned int>("max_waypoints", this, &MetaheuristicPlanner::setMaxWaypoints,
-                                            &MetaheuristicPlanner::getMaxWaypoints, "0:1:200");
+        // Strict parsing and range checks (ValidatedParam); the suggestion shown by Planner
+        // Arena is the accepted range. Limits: see docs/bad-input.md.
+        using P = MetaheuristicPlanner;
+        const auto minPopulation = std::max<std::uint64_t>(2, algorithm_->minPopulationSize());
+        params().add(makeValidatedParam("population_size", this, &P::setPopulationSize, &P::getPopulationSize,
+                                        minPopulation, 100000));
+        params().add(makeValidatedParam("iterations", this, &P::setIterations, &P::getIterations, 1, 100000000));
+        params().add(makeValidatedParam("max_evaluations", this, &P::setMaxEvaluations, &P::getMaxEvaluations, 0,
+                                        1000000000000ULL));
+        params().add(makeValidatedParam("waypoints", this, &P::setWaypoints, &P::getWaypoints, 1, 1000));
+        params().add(makeValidatedParam("seed", this, &P::setSeed, &P::getSeed, 0,
+                                        std::numeric_limits<unsigned long>::max()));
+        params().add(makeValidatedParam("threads", this, &P::setThreads, &P::getThreads, 1, 256));
+        params().add(makeValidatedParam("frame", this, &P::setFrame, &P::getFrame, {"line", "absolute"}));
+        params().add(
+            makeValidatedParam("warm_start", this, &P::setWarmStart, &P::getWarmStart, {"off", "line", "auto", "planner"}));
+        std::vector<std::string> omplPlanners;
+        for (const auto &p : listPlanners())
+            if (!p.metaheuristic)
+                omplPlanners.push_back(p.name);
+        params().add(makeValidatedParam("warm_start_planner", this, &P::setWarmStartPlanner, &P::getWarmStartPlanner,
+                                        omplPlanners));
+        params().add(makeValidatedParam("warm_start_time", this, &P::setWarmStartTime, &P::getWarmStartTime, 0.0, 3600.0));
+        params().add(makeValidatedParam("warm_start_runs", this, &P::setWarmStartRuns, &P::getWarmStartRuns, 1, 1000));
+        params().add(makeValidatedParam("polish", this, &P::setPolish, &P::getPolish));
+        params().add(makeValidatedParam("max_waypoints", this, &P::setMaxWaypoints, &P::getMaxWaypoints, 0, 1000));
         declareOptimizerParams();
 
         addPlannerProgressProperty("best cost REAL", [this] { return realString(bestCostValue_.load()); });
@@ -98,11 +99,12 @@ namespace ompl_mcoa
             const std::string key = params().hasParam(p.name) ? "optimizer_" + p.name : p.name;
             optim::Algorithm *alg = algorithm_.get();
             const std::string name = p.name;
-            params().declareParam<std::string>(
-                key, [alg, name](std::string v) { alg->params().set(name, v); },
-                [alg, name] { return alg->params().get(name); });
-            if (!p.range.empty())
-                params()[key].setRangeSuggestion(p.range);
+            // The optimizer's own strict parser and range check (optim::ParamSet) decide.
+            auto param = std::make_shared<ValidatedParam>(optim::Param{
+                name, p.description, p.range, [alg, name](const std::string &v) { alg->params().set(name, v); },
+                [alg, name] { return alg->params().get(name); }});
+            param->setName(key);
+            params().add(param);
         }
     }
 
