@@ -57,7 +57,10 @@ namespace ompl_mcoa::optim
         {
             return "accepted range [" + formatReal(lo) + ", " + formatReal(hi) + "]";
         }
-        std::string paramWhat(const std::string &name) { return "parameter '" + name + "'"; }
+        std::string paramWhat(const std::string &name)
+        {
+            return "parameter '" + name + "'";
+        }
     }  // namespace
 
     std::string formatReal(double v)
@@ -74,7 +77,8 @@ namespace ompl_mcoa::optim
 
     std::string realRange(double lo, double hi)
     {
-        const auto real = [](double v) {
+        const auto real = [](double v)
+        {
             std::string s = formatReal(v);
             if (s.find('.') == std::string::npos)
             {
@@ -89,15 +93,18 @@ namespace ompl_mcoa::optim
     double parseDouble(const std::string &what, const std::string &text)
     {
         const std::string t = trim(text);
-        const bool decimal = !t.empty() && std::all_of(t.begin(), t.end(), [](unsigned char c) {
-            return std::isdigit(c) || c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E';
-        });
+        const bool decimal = !t.empty() && std::all_of(t.begin(), t.end(),
+                                                       [](unsigned char c) {
+                                                           return std::isdigit(c) || c == '.' || c == '-' || c == '+' ||
+                                                                  c == 'e' || c == 'E';
+                                                       });
         const char *first = t.c_str();
         const char *last = first + t.size();
         if (decimal && *first == '+')
             ++first;
         double v = 0.0;
-        const auto r = decimal ? std::from_chars(first, last, v) : std::from_chars_result{first, std::errc::invalid_argument};
+        const auto r =
+            decimal ? std::from_chars(first, last, v) : std::from_chars_result{first, std::errc::invalid_argument};
         if (r.ec == std::errc::result_out_of_range)
             throw std::invalid_argument(what + ": " + quote(text) + " is out of the range of a double");
         if (r.ec != std::errc() || r.ptr != last || !std::isfinite(v))
@@ -129,7 +136,8 @@ namespace ompl_mcoa::optim
             throw std::invalid_argument(std::string(e.what()) + "; " + unsignedInterval(lo, hi));
         }
         if (v < lo || v > hi)
-            throw std::invalid_argument(what + ": " + quote(trim(text)) + " is outside the " + unsignedInterval(lo, hi));
+            throw std::invalid_argument(what + ": " + quote(trim(text)) + " is outside the " +
+                                        unsignedInterval(lo, hi));
         return v;
     }
 
@@ -183,7 +191,8 @@ namespace ompl_mcoa::optim
     Param boolParam(const std::string &name, const std::string &description, std::function<void(bool)> set,
                     std::function<bool()> get)
     {
-        return Param{name, description, "0,1", [name, set](const std::string &v) { set(parseBool(paramWhat(name), v)); },
+        return Param{name, description, "0,1",
+                     [name, set](const std::string &v) { set(parseBool(paramWhat(name), v)); },
                      [get] { return std::string(get() ? "1" : "0"); }};
     }
 
@@ -194,7 +203,8 @@ namespace ompl_mcoa::optim
         for (const auto &c : choices)
             range += (range.empty() ? "" : ",") + c;
         return Param{name, description + " (" + range + ")", range,
-                     [choices, set, name, range](const std::string &v) {
+                     [choices, set, name, range](const std::string &v)
+                     {
                          const std::string t = lower(trim(v));
                          for (std::size_t i = 0; i < choices.size(); ++i)
                              if (t == choices[i])
@@ -214,33 +224,36 @@ namespace ompl_mcoa::optim
     void ParamSet::add(const std::string &name, const std::string &description, double &ref, double lo, double hi)
     {
         double *r = &ref;
-        add(realParam(name, description, lo, hi, [r](double x) { *r = x; }, [r] { return *r; }));
+        add(realParam(
+            name, description, lo, hi, [r](double x) { *r = x; }, [r] { return *r; }));
     }
 
     void ParamSet::add(const std::string &name, const std::string &description, std::size_t &ref, std::size_t lo,
                        std::size_t hi)
     {
         std::size_t *r = &ref;
-        add(unsignedParam(name, description, lo, hi, [r](std::uint64_t x) { *r = static_cast<std::size_t>(x); },
-                          [r] { return static_cast<std::uint64_t>(*r); }));
+        add(unsignedParam(
+            name, description, lo, hi, [r](std::uint64_t x) { *r = static_cast<std::size_t>(x); },
+            [r] { return static_cast<std::uint64_t>(*r); }));
     }
 
     void ParamSet::add(const std::string &name, const std::string &description, std::uint64_t &ref)
     {
         std::uint64_t *r = &ref;
-        add(unsignedParam(name, description, 0, std::numeric_limits<std::uint64_t>::max(),
-                          [r](std::uint64_t x) { *r = x; }, [r] { return *r; }));
+        add(unsignedParam(
+            name, description, 0, std::numeric_limits<std::uint64_t>::max(), [r](std::uint64_t x) { *r = x; },
+            [r] { return *r; }));
     }
 
     void ParamSet::add(const std::string &name, const std::string &description, bool &ref)
     {
         bool *r = &ref;
-        add(boolParam(name, description, [r](bool x) { *r = x; }, [r] { return *r; }));
+        add(boolParam(
+            name, description, [r](bool x) { *r = x; }, [r] { return *r; }));
     }
 
-    void ParamSet::addChoice(const std::string &name, const std::string &description,
-                             std::vector<std::string> choices, std::function<void(std::size_t)> set,
-                             std::function<std::size_t()> get)
+    void ParamSet::addChoice(const std::string &name, const std::string &description, std::vector<std::string> choices,
+                             std::function<void(std::size_t)> set, std::function<std::size_t()> get)
     {
         add(choiceParam(name, description, std::move(choices), std::move(set), std::move(get)));
     }
@@ -261,6 +274,12 @@ namespace ompl_mcoa::optim
         throw std::invalid_argument("unknown parameter " + quote(name) + " (known: " + known + ")");
     }
 
-    void ParamSet::set(const std::string &name, const std::string &value) { find(name).set(value); }
-    std::string ParamSet::get(const std::string &name) const { return find(name).get(); }
+    void ParamSet::set(const std::string &name, const std::string &value)
+    {
+        find(name).set(value);
+    }
+    std::string ParamSet::get(const std::string &name) const
+    {
+        return find(name).get();
+    }
 }  // namespace ompl_mcoa::optim

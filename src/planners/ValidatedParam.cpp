@@ -33,12 +33,14 @@ namespace ompl_mcoa
             lastError_ = "parameter '" + name_ + "': " + lastError_;
         // A setter's own refusal may not state what it accepts; the suggestion does.
         if (!param_.range.empty() && lastError_.find("accepted") == std::string::npos &&
-            lastError_.find("not one of") == std::string::npos &&
-            lastError_.find(param_.range) == std::string::npos)
+            lastError_.find("not one of") == std::string::npos && lastError_.find(param_.range) == std::string::npos)
             lastError_ += " (accepted: " + param_.range + ")";
         OMPL_ERROR("%s", lastError_.c_str());
         return false;
     }
 
-    std::string ValidatedParam::getValue() const { return param_.get ? param_.get() : ""; }
+    std::string ValidatedParam::getValue() const
+    {
+        return param_.get ? param_.get() : "";
+    }
 }  // namespace ompl_mcoa

@@ -23,8 +23,14 @@ namespace
     class CaptureLog : public ompl::msg::OutputHandler
     {
     public:
-        CaptureLog() : previous_(ompl::msg::getOutputHandler()) { ompl::msg::useOutputHandler(this); }
-        ~CaptureLog() override { ompl::msg::useOutputHandler(previous_); }
+        CaptureLog() : previous_(ompl::msg::getOutputHandler())
+        {
+            ompl::msg::useOutputHandler(this);
+        }
+        ~CaptureLog() override
+        {
+            ompl::msg::useOutputHandler(previous_);
+        }
         void log(const std::string &text, ompl::msg::LogLevel level, const char *, int) override
         {
             if (level == ompl::msg::LOG_ERROR)
@@ -38,26 +44,50 @@ namespace
 
     struct Owner
     {
-        void setCount(unsigned int n) { count = n; }
-        unsigned int getCount() const { return count; }
-        void setRate(double r) { rate = r; }
-        double getRate() const { return rate; }
-        void setOn(bool b) { on = b; }
-        bool getOn() const { return on; }
+        void setCount(unsigned int n)
+        {
+            count = n;
+        }
+        unsigned int getCount() const
+        {
+            return count;
+        }
+        void setRate(double r)
+        {
+            rate = r;
+        }
+        double getRate() const
+        {
+            return rate;
+        }
+        void setOn(bool b)
+        {
+            on = b;
+        }
+        bool getOn() const
+        {
+            return on;
+        }
         void setMode(const std::string &m)
         {
             if (m != "a" && m != "b")
                 throw std::invalid_argument("mode must be a or b");
             mode = m;
         }
-        std::string getMode() const { return mode; }
+        std::string getMode() const
+        {
+            return mode;
+        }
         void setOdd(unsigned int n)
         {
             if (n % 2 == 0)
                 throw std::invalid_argument("parameter 'odd': must be odd");
             odd = n;
         }
-        unsigned int getOdd() const { return odd; }
+        unsigned int getOdd() const
+        {
+            return odd;
+        }
         unsigned int count{7}, odd{1};
         double rate{0.5};
         bool on{false};
@@ -109,8 +139,8 @@ TEST(ValidatedParam, RealRefusesNanInfinityAndOutOfRange)
     EXPECT_TRUE(ps.setParam("rate", "2e0"));
     EXPECT_EQ(o.rate, 2.0);
     EXPECT_TRUE(ps.setParam("rate", "+0.5"));
-    for (const char *bad : {"nan", "NaN", "inf", "-inf", "infinity", "1e999", "-0.001", "2.0000001", "0x1p0", "1,5",
-                            "1.5.", "abc", ""})
+    for (const char *bad :
+         {"nan", "NaN", "inf", "-inf", "infinity", "1e999", "-0.001", "2.0000001", "0x1p0", "1,5", "1.5.", "abc", ""})
     {
         CaptureLog log;
         EXPECT_FALSE(ps.setParam("rate", bad)) << bad;
@@ -156,12 +186,18 @@ TEST(ValidatedParam, WideTypesKeepTheirFullRange)
 {
     struct Wide
     {
-        void set(unsigned long v) { value = v; }
-        unsigned long get() const { return value; }
+        void set(unsigned long v)
+        {
+            value = v;
+        }
+        unsigned long get() const
+        {
+            return value;
+        }
         unsigned long value{0};
     } w;
-    auto p = ompl_mcoa::makeValidatedParam("seed", &w, &Wide::set, &Wide::get, 0,
-                                           std::numeric_limits<unsigned long>::max());
+    auto p =
+        ompl_mcoa::makeValidatedParam("seed", &w, &Wide::set, &Wide::get, 0, std::numeric_limits<unsigned long>::max());
     EXPECT_TRUE(p->setValue("18446744073709551615"));
     EXPECT_EQ(w.value, std::numeric_limits<unsigned long>::max());
     EXPECT_FALSE(p->setValue("18446744073709551616"));
@@ -179,13 +215,14 @@ TEST(ValidatedParam, PlannerRefusesTheIssuesValues)
     {
         const char *name, *value, *range;
     };
-    for (const Case &c : {Case{"population_size", "-5", "[2, 100000]"}, Case{"population_size", "99999999", "[2, 100000]"},
-                          Case{"population_size", "1", "[2, 100000]"}, Case{"population_size", "0", "[2, 100000]"},
-                          Case{"waypoints", "-2", "[1, 1000]"}, Case{"waypoints", "100000", "[1, 1000]"},
-                          Case{"seed", "-1", "[0, 18446744073709551615]"}, Case{"threads", "0", "[1, 256]"},
-                          Case{"iterations", "0", "[1, 100000000]"}, Case{"warm_start_time", "nan", "[0, 3600]"},
-                          Case{"warm_start_time", "-1", "[0, 3600]"}, Case{"warm_start_runs", "-1", "[1, 1000]"},
-                          Case{"max_evaluations", "-1", "[0, 1000000000000]"}, Case{"max_waypoints", "5000", "[0, 1000]"}})
+    for (const Case &c :
+         {Case{"population_size", "-5", "[2, 100000]"}, Case{"population_size", "99999999", "[2, 100000]"},
+          Case{"population_size", "1", "[2, 100000]"}, Case{"population_size", "0", "[2, 100000]"},
+          Case{"waypoints", "-2", "[1, 1000]"}, Case{"waypoints", "100000", "[1, 1000]"},
+          Case{"seed", "-1", "[0, 18446744073709551615]"}, Case{"threads", "0", "[1, 256]"},
+          Case{"iterations", "0", "[1, 100000000]"}, Case{"warm_start_time", "nan", "[0, 3600]"},
+          Case{"warm_start_time", "-1", "[0, 3600]"}, Case{"warm_start_runs", "-1", "[1, 1000]"},
+          Case{"max_evaluations", "-1", "[0, 1000000000000]"}, Case{"max_waypoints", "5000", "[0, 1000]"}})
     {
         CaptureLog log;
         EXPECT_FALSE(p->params().setParam(c.name, c.value)) << c.name << "=" << c.value;

@@ -68,7 +68,10 @@ namespace ompl_mcoa::optim
         std::string get(const std::string &name) const;
         /// The parameter called `name`; throws std::invalid_argument listing the known names.
         const Param &find(const std::string &name) const;
-        const std::vector<Param> &all() const { return params_; }
+        const std::vector<Param> &all() const
+        {
+            return params_;
+        }
 
     private:
         std::vector<Param> params_;

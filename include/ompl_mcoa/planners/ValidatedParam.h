@@ -43,7 +43,10 @@ namespace ompl_mcoa
         std::string getValue() const override;
 
         /// The message of the last refused value ("" after a successful set).
-        const std::string &lastError() const { return lastError_; }
+        const std::string &lastError() const
+        {
+            return lastError_;
+        }
 
     private:
         optim::Param param_;
@@ -54,11 +57,10 @@ namespace ompl_mcoa
 
     /// An unsigned integer parameter in [lo, hi] bound to a setter and getter of `owner`.
     template <typename Owner, typename T>
-    ValidatedParamPtr makeValidatedParam(const std::string &name, Owner *owner, void (Owner::*set)(T),
-                                         T (Owner::*get)() const, std::uint64_t lo, std::uint64_t hi,
-                                         std::enable_if_t<std::is_integral_v<T> && std::is_unsigned_v<T> &&
-                                                              !std::is_same_v<T, bool>,
-                                                          int> = 0)
+    ValidatedParamPtr makeValidatedParam(
+        const std::string &name, Owner *owner, void (Owner::*set)(T), T (Owner::*get)() const, std::uint64_t lo,
+        std::uint64_t hi,
+        std::enable_if_t<std::is_integral_v<T> && std::is_unsigned_v<T> && !std::is_same_v<T, bool>, int> = 0)
     {
         static_assert(sizeof(T) <= sizeof(std::uint64_t));
         return std::make_shared<ValidatedParam>(optim::unsignedParam(
@@ -87,15 +89,14 @@ namespace ompl_mcoa
     /// A string parameter whose setter validates (throws std::invalid_argument) and whose
     /// accepted values are `choices` (shown as the range suggestion "a,b,c").
     template <typename Owner>
-    ValidatedParamPtr makeValidatedParam(const std::string &name, Owner *owner,
-                                         void (Owner::*set)(const std::string &), std::string (Owner::*get)() const,
-                                         const std::vector<std::string> &choices)
+    ValidatedParamPtr makeValidatedParam(const std::string &name, Owner *owner, void (Owner::*set)(const std::string &),
+                                         std::string (Owner::*get)() const, const std::vector<std::string> &choices)
     {
         std::string range;
         for (const auto &c : choices)
             range += (range.empty() ? "" : ",") + c;
-        return std::make_shared<ValidatedParam>(optim::Param{
-            name, "", range, [owner, set](const std::string &v) { (owner->*set)(v); },
-            [owner, get] { return (owner->*get)(); }});
+        return std::make_shared<ValidatedParam>(optim::Param{name, "", range,
+                                                             [owner, set](const std::string &v) { (owner->*set)(v); },
+                                                             [owner, get] { return (owner->*get)(); }});
     }
 }  // namespace ompl_mcoa
