@@ -9,6 +9,12 @@ if(OMPL_MCOA_BUILD_BENCHMARKS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_quick.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/quick)
   set_tests_properties(benchmark.shards_equal_single benchmark.run_all_quick PROPERTIES TIMEOUT 300)
+  # mcoa_hypercube (narrow passages, issue 13): one 0.5 s run of MCOA and PRM in 4-D, the log,
+  # table and database checked for structure, bad input for exit code 2 (a few seconds).
+  add_test(NAME benchmark.hypercube_smoke
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_hypercube.py
+                   $<TARGET_FILE:mcoa_hypercube> ${CMAKE_CURRENT_BINARY_DIR}/hypercube)
+  set_tests_properties(benchmark.hypercube_smoke PROPERTIES TIMEOUT 120)
   # benchmark/slurm/ on a private one-node Slurm cluster the test starts and stops itself
   # (about 40 s; skipped when not root). Select it with `ctest -L slurm`.
   add_test(NAME benchmark.slurm_array_equals_single

@@ -1,0 +1,570 @@
+// mcoa_hypercube: the narrow-passage problem of OMPL's HypercubeBenchmark demo (Debian
+// ompl-demos, /usr/share/ompl/demos/HypercubeBenchmark.cpp), rewritten for this project, with
+// every planner of the project's factory (the MCOA planner, any optimizer of the registry, the
+// OMPL planners it knows) plus OMPL's feasibility planners the demo uses (PRM, KPIECE1, RRT,
+// EST, ...), through ompl::tools::Benchmark. See docs/benchmark.md, "mcoa_hypercube".
+//
+//   mcoa_hypercube --dimension 6 --runs 3 --time 10 --planners MCOA,PRM,KPIECE1,RRT,RRTConnect
+//                  --seed 1 --out results/hypercube_6.log
+//
+// The problem, as the demo states it: the unit hypercube [0,1]^n; a state is valid when it lies
+// in a corridor of width w = 0.1 along a chain of n edges from the origin corner (0,...,0) to the
+// opposite corner (1,...,1): there is an axis k such that every coordinate before k is within w
+// of 1 and every coordinate after k is within w of 0 (coordinate k itself is free). The start is
+// the origin corner, the goal the opposite one; motions are checked every 0.001 of the space's
+// extent (setStateValidityCheckingResolution(0.001)), and planners with a "range" parameter get
+// range w / 2, as in the demo. The free volume is n * w^(n-1): 6e-5 of the cube in 6-D.
+//
+// Departure from the demo, decided here: the problem definition gets an explicit objective, path
+// length with an infinite cost threshold (any exact solution satisfies it). The demo sets none,
+// and then each planner picks its own default; the MetaheuristicPlanner writes its default (path
+// length, threshold 0) into the shared problem definition, after which PRM would optimise until
+// the time limit instead of stopping at its first path, so the results would depend on the
+// planners' order. With the explicit objective every planner solves the same feasibility problem
+// and may stop at its first exact path.
+//
+// Per run the log adds: run index, seed, "first exact solution time" (the first intermediate
+// solution the planner reports, else the run's time when it returned an exact path: planners
+// that report none stop at their first path here) and "gave up early" (returned before the time
+// limit without an exact solution). The table printed at the end summarises them per planner.
+#include <boost/program_options.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/config.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/est/BiEST.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/geometric/planners/stride/STRIDE.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "ompl_mcoa/planners/MetaheuristicPlanner.h"
+#include "ompl_mcoa/planners/PlannerFactory.h"
+
+namespace po = boost::program_options;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+namespace fs = std::filesystem;
+
+namespace
+{
+    constexpr int kExitOk = 0;
+    constexpr int kExitFailure = 1;
+    constexpr int kExitBadInput = 2;
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+    constexpr unsigned kMinDimension = 2, kMaxDimension = 32;
+    constexpr unsigned kMaxRuns = 100000;
+    constexpr double kMaxSeconds = 86400.0;
+    constexpr std::uint64_t kMaxSeed = 4294967295ULL;  // ompl::RNG takes 32 bits; 0 is "unseeded"
+    constexpr double kResolution = 0.001;              // the demo's state validity checking resolution
+
+    /// Bad input: the message names the option and its accepted range; exit code 2.
+    struct BadInput : std::invalid_argument
+    {
+        using std::invalid_argument::invalid_argument;
+    };
+
+    /// The corridor of the demo. With p the number of leading coordinates >= 1 - w and q the
+    /// number of trailing coordinates <= w, an axis k with [0, k) near 1 and (k, n) near 0 exists
+    /// exactly when p + q >= n - 1 (k may be any of n-1-q .. p). Bounds are left to the state
+    /// space, as in the demo (samples and straight motions between them stay in the cube).
+    class CorridorValidityChecker : public ob::StateValidityChecker
+    {
+    public:
+        CorridorValidityChecker(const ob::SpaceInformationPtr &si, unsigned n, double width)
+          : ob::StateValidityChecker(si), n_(n), width_(width)
+        {
+        }
+
+        bool isValid(const ob::State *state) const override
+        {
+            const double *x = state->as<ob::RealVectorStateSpace::StateType>()->values;
+            unsigned p = 0, q = 0;
+            while (p < n_ && x[p] >= 1.0 - width_)
+                ++p;
+            while (q < n_ && x[n_ - 1 - q] <= width_)
+                ++q;
+            return p + q + 1 >= n_;
+        }
+
+    private:
+        unsigned n_;
+        double width_;
+    };
+
+    std::vector<std::string> split(const std::string &s, char sep)
+    {
+        std::vector<std::string> out;
+        std::stringstream ss(s);
+        for (std::string item; std::getline(ss, item, sep);)
+            if (!item.empty())
+                out.push_back(item);
+        return out;
+    }
+
+    std::string lower(std::string s)
+    {
+        std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+        return s;
+    }
+
+    std::string num(double v)
+    {
+        if (std::isnan(v))
+            return "nan";
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.10g", v);
+        return buf;
+    }
+
+    /// An integer in [lo, hi], digits only; otherwise BadInput naming the option and the range.
+    std::uint64_t parseInteger(const std::string &option, const std::string &text, std::uint64_t lo, std::uint64_t hi)
+    {
+        const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+        const bool digits = !text.empty() && text.size() <= 19 &&
+                            std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
+        if (!digits)
+            throw BadInput(option + ": '" + text + "' is not an integer in " + range);
+        const std::uint64_t v = std::stoull(text);
+        if (v < lo || v > hi)
+            throw BadInput(option + ": " + text + " is outside " + range);
+        return v;
+    }
+
+    /// A finite real in (lo, hi]; otherwise BadInput naming the option and the range.
+    double parseReal(const std::string &option, const std::string &text, double lo, double hi)
+    {
+        const std::string range = "(" + num(lo) + ", " + num(hi) + "]";
+        std::size_t used = 0;
+        double v = kNaN;
+        try
+        {
+            v = std::stod(text, &used);
+        }
+        catch (const std::exception &)
+        {
+            used = 0;
+        }
+        if (text.empty() || used != text.size() || !std::isfinite(v))
+            throw BadInput(option + ": '" + text + "' is not a number in " + range);
+        if (!(v > lo && v <= hi))
+            throw BadInput(option + ": " + text + " is outside " + range);
+        return v;
+    }
+
+    /// OMPL's feasibility planners that the project's factory does not list (the demo's STRIDE,
+    /// EST, KPIECE1, RRT, PRM and their relatives). Names are matched case-insensitively.
+    struct ExtraPlanner
+    {
+        const char *name;
+        std::function<ob::PlannerPtr(const ob::SpaceInformationPtr &)> make;
+    };
+
+    template <class P>
+    ExtraPlanner extra(const char *name)
+    {
+        return {name, [](const ob::SpaceInformationPtr &si) { return std::make_shared<P>(si); }};
+    }
+
+    const std::vector<ExtraPlanner> &extraPlanners()
+    {
+        static const std::vector<ExtraPlanner> t = {
+            extra<og::PRM>("PRM"),           extra<og::LazyPRM>("LazyPRM"),     extra<og::KPIECE1>("KPIECE1"),
+            extra<og::BKPIECE1>("BKPIECE1"), extra<og::LBKPIECE1>("LBKPIECE1"), extra<og::RRT>("RRT"),
+            extra<og::EST>("EST"),           extra<og::BiEST>("BiEST"),         extra<og::SBL>("SBL"),
+            extra<og::STRIDE>("STRIDE"),
+        };
+        return t;
+    }
+
+    std::string validPlannerNames()
+    {
+        std::string valid;
+        for (const auto &p : ompl_mcoa::listPlanners())
+            valid += (valid.empty() ? "" : ", ") + p.name;
+        for (const auto &e : extraPlanners())
+            valid += std::string(", ") + e.name;
+        return valid;
+    }
+
+    /// A planner of the command line: NAME or NAME/param=value/... .
+    struct PlannerSpec
+    {
+        std::string name, label;
+        std::vector<std::pair<std::string, std::string>> params;
+    };
+
+    PlannerSpec parseSpec(const std::string &text)
+    {
+        const auto parts = split(text, '/');
+        PlannerSpec s;
+        s.name = ompl_mcoa::canonicalPlannerName(parts.at(0));
+        for (const auto &e : extraPlanners())
+            if (s.name.empty() && lower(e.name) == lower(parts[0]))
+                s.name = e.name;
+        if (s.name.empty())
+            throw BadInput("--planners: unknown planner '" + parts[0] + "'; valid names: " + validPlannerNames());
+        s.label = s.name;
+        for (std::size_t i = 1; i < parts.size(); ++i)
+        {
+            const auto eq = parts[i].find('=');
+            if (eq == std::string::npos || eq == 0)
+                throw BadInput("--planners: in '" + text + "', '" + parts[i] + "' is not param=value");
+            s.params.emplace_back(parts[i].substr(0, eq), parts[i].substr(eq + 1));
+            s.label += (i == 1 ? "(" : ",") + parts[i];
+        }
+        if (parts.size() > 1)
+            s.label += ")";
+        return s;
+    }
+
+    ob::PlannerPtr makeAnyPlanner(const PlannerSpec &spec, const ob::SpaceInformationPtr &si)
+    {
+        for (const auto &e : extraPlanners())
+            if (e.name == spec.name)
+                return e.make(si);
+        return ompl_mcoa::makePlanner(spec.name, si);
+    }
+
+    /// OMPL_VERSION is empty in Debian's build, so the log's first line reads "OMPL version ":
+    /// write the version the headers declare (ompl_benchmark_statistics reads it).
+    void fixVersionLine(const std::string &file)
+    {
+        std::ifstream in(file);
+        std::stringstream all;
+        all << in.rdbuf();
+        in.close();
+        std::string text = all.str();
+        const auto eol = text.find('\n');
+        if (text.rfind("OMPL version", 0) != 0 || eol == std::string::npos)
+            return;
+        std::ofstream out(file);
+        out << "OMPL version " << OMPL_MAJOR_VERSION << "." << OMPL_MINOR_VERSION << "." << OMPL_PATCH_VERSION
+            << text.substr(eol);
+    }
+
+    bool onPath(const std::string &program)
+    {
+        const char *path = std::getenv("PATH");
+        for (const auto &dir : split(path ? path : "", ':'))
+        {
+            std::error_code ec;
+            if (fs::is_regular_file(fs::path(dir) / program, ec))
+                return true;
+        }
+        return false;
+    }
+
+    std::string shellQuote(const std::string &s)
+    {
+        std::string out = "'";
+        for (char c : s)
+            out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        return out + "'";
+    }
+
+    /// What the table needs of one run.
+    struct RunRecord
+    {
+        bool exact{false}, approximate{false}, early{false};
+        double time{kNaN}, firstExact{kNaN};
+    };
+
+    void printTable(std::ostream &os, const std::vector<std::string> &labels,
+                    const std::map<std::string, std::vector<RunRecord>> &records)
+    {
+        char line[256];
+        std::snprintf(line, sizeof line, "%-28s %8s %8s %8s %14s %18s\n", "planner", "exact", "approx", "early",
+                      "mean time [s]", "mean 1st exact [s]");
+        os << line;
+        for (const auto &label : labels)
+        {
+            const auto it = records.find(label);
+            if (it == records.end())
+                continue;
+            const auto &runs = it->second;
+            std::size_t exact = 0, approx = 0, early = 0, firstCount = 0;
+            double time = 0, first = 0;
+            for (const auto &r : runs)
+            {
+                exact += r.exact;
+                approx += r.approximate;
+                early += r.early;
+                time += r.time;
+                if (r.exact && std::isfinite(r.firstExact))
+                {
+                    first += r.firstExact;
+                    ++firstCount;
+                }
+            }
+            const std::string n = "/" + std::to_string(runs.size());
+            char firstText[32] = "-";
+            if (firstCount > 0)
+                std::snprintf(firstText, sizeof firstText, "%.3f", first / static_cast<double>(firstCount));
+            std::snprintf(line, sizeof line, "%-28s %8s %8s %8s %14.3f %18s\n", label.c_str(),
+                          (std::to_string(exact) + n).c_str(), (std::to_string(approx) + n).c_str(),
+                          (std::to_string(early) + n).c_str(), time / static_cast<double>(runs.size()), firstText);
+            os << line;
+        }
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    std::string dimensionText = "6", runsText = "3", timeText = "10", seedText = "1", widthText = "0.1", rangeText,
+                memoryText = "4096", plannersText = "MCOA,PRM,KPIECE1,RRT,RRTConnect", out;
+    bool quiet = false, noDb = false, verbose = false;
+
+    po::options_description desc("mcoa_hypercube: OMPL's narrow-passage hypercube (HypercubeBenchmark demo) "
+                                 "through ompl::tools::Benchmark\nOptions");
+    desc.add_options()("help,h", "this help")("list", "list the planners")(
+        "dimension", po::value(&dimensionText)->default_value("6"), "dimension n of the hypercube, 2..32")(
+        "width", po::value(&widthText)->default_value("0.1"), "corridor width w, in (0, 0.5)")(
+        "planners", po::value(&plannersText)->default_value(plannersText),
+        "comma-separated planners NAME[/param=value...] (see --list)")("runs", po::value(&runsText)->default_value("3"),
+                                                                       "runs per planner, 1..100000")(
+        "time", po::value(&timeText)->default_value("10"), "time limit per run, seconds, (0, 86400]")(
+        "seed", po::value(&seedText)->default_value("1"), "base seed, 1..4294967295: run r uses seed + r")(
+        "range", po::value(&rangeText), "\"range\" of the planners that have one (default w / 2, as the demo)")(
+        "memory", po::value(&memoryText)->default_value("4096"), "memory limit per run, MB")(
+        "out", po::value(&out), "log file (default hypercube_N.log); the database is written beside it (.db)")(
+        "no-db", po::bool_switch(&noDb), "do not call ompl_benchmark_statistics")(
+        "verbose,v", po::bool_switch(&verbose), "OMPL's informational messages (default: warnings only)")(
+        "quiet,q", po::bool_switch(&quiet), "no progress display");
+    try
+    {
+        po::variables_map vm;
+        try
+        {
+            po::store(po::parse_command_line(argc, argv, desc), vm);
+            po::notify(vm);
+        }
+        catch (const po::error &e)
+        {
+            throw BadInput(e.what());
+        }
+        if (vm.count("help"))
+        {
+            std::cout << desc << "\n";
+            return kExitOk;
+        }
+        if (vm.count("list"))
+        {
+            for (const auto &p : ompl_mcoa::listPlanners())
+                std::cout << p.name << (p.metaheuristic ? " [metaheuristic]" : "") << ": " << p.description << "\n";
+            for (const auto &e : extraPlanners())
+                std::cout << e.name << ": OMPL " << e.name << " (feasibility planner of the demo's family)\n";
+            return kExitOk;
+        }
+        const auto n = static_cast<unsigned>(parseInteger("--dimension", dimensionText, kMinDimension, kMaxDimension));
+        const auto runs = static_cast<unsigned>(parseInteger("--runs", runsText, 1, kMaxRuns));
+        const double maxTime = parseReal("--time", timeText, 0.0, kMaxSeconds);
+        const std::uint64_t seed = parseInteger("--seed", seedText, 1, kMaxSeed);
+        if (seed + runs - 1 > kMaxSeed)
+            throw BadInput("--seed: run r uses seed + r, so --seed + --runs - 1 must be at most " +
+                           std::to_string(kMaxSeed));
+        const double width = parseReal("--width", widthText, 0.0, 0.5);
+        if (width >= 0.5)
+            throw BadInput("--width: " + widthText + " is outside (0, 0.5) (the corridors of the edges would meet)");
+        const double extent = std::sqrt(static_cast<double>(n));
+        const double range = rangeText.empty() ? width / 2 : parseReal("--range", rangeText, 0.0, extent);
+        const double memory = parseReal("--memory", memoryText, 0.0, 1048576.0);
+        if (out.empty())
+            out = "hypercube_" + std::to_string(n) + ".log";
+        if (fs::is_directory(out))
+            throw BadInput("--out: '" + out + "' is a directory; give the log file's name");
+
+        std::vector<PlannerSpec> specs;
+        std::vector<std::string> labels;
+        for (const auto &text : split(plannersText, ','))
+        {
+            specs.push_back(parseSpec(text));
+            if (std::find(labels.begin(), labels.end(), specs.back().label) != labels.end())
+                throw BadInput("--planners: '" + specs.back().label + "' is listed twice");
+            labels.push_back(specs.back().label);
+        }
+        if (specs.empty())
+            throw BadInput("--planners: names no planner; valid names: " + validPlannerNames());
+
+        ompl::msg::setLogLevel(verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+        // The global seed before any OMPL generator exists, so the log's "random seed" is it.
+        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
+
+        auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+        space->setBounds(0.0, 1.0);
+        og::SimpleSetup ss(space);
+        const auto si = ss.getSpaceInformation();
+        ss.setStateValidityChecker(std::make_shared<CorridorValidityChecker>(si, n, width));
+        si->setStateValidityCheckingResolution(kResolution);
+        ob::ScopedState<> start(space), goal(space);
+        for (unsigned i = 0; i < n; ++i)
+        {
+            start[i] = 0.0;
+            goal[i] = 1.0;
+        }
+        ss.setStartAndGoalStates(start, goal);
+        auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+        objective->setCostThreshold(objective->infiniteCost());  // feasibility: any exact path will do
+        ss.setOptimizationObjective(objective);
+        si->setup();
+
+        ompl::tools::Benchmark b(ss, "Hypercube");
+        b.addExperimentParameter("num_dims", "INTEGER", std::to_string(n));
+        b.addExperimentParameter("corridor_width", "REAL", num(width));
+        b.addExperimentParameter("range", "REAL", num(range));
+        b.addExperimentParameter("base_seed", "INTEGER", std::to_string(seed));
+        b.addExperimentParameter("objective", "VARCHAR(64)", "path length, any exact path satisfies it");
+
+        for (const auto &spec : specs)
+        {
+            auto planner = makeAnyPlanner(spec, si);
+            if (planner->params().hasParam("range"))
+                planner->params().setParam("range", num(range));
+            for (const auto &[k, v] : spec.params)
+            {
+                bool ok = false;
+                try
+                {
+                    ok = planner->params().setParam(k, v);
+                }
+                catch (const std::exception &e)
+                {
+                    throw BadInput("--planners: " + spec.name + ": parameter '" + k + "': " + e.what());
+                }
+                if (!ok)
+                    throw BadInput("--planners: " + spec.name + ": cannot set parameter '" + k + "' to '" + v +
+                                   "' (unknown name or bad value)");
+            }
+            planner->setName(spec.label);
+            b.addPlanner(planner);
+        }
+
+        // Per-run state shared by the events.
+        unsigned runIndex = 0;
+        auto t0 = std::chrono::steady_clock::now();
+        std::atomic<double> firstExact{kNaN};
+        std::map<std::string, std::vector<RunRecord>> records;
+        ss.getProblemDefinition()->setIntermediateSolutionCallback(
+            [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost)
+            {
+                // Intermediate solutions are exact paths (RRT*, the metaheuristic planners).
+                const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                double expected = kNaN;
+                if (std::isnan(firstExact.load()))
+                    firstExact.compare_exchange_strong(expected, now);
+            });
+        b.setPlannerSwitchEvent([&](const ob::PlannerPtr &) { runIndex = 0; });
+        b.setPreRunEvent(
+            [&](const ob::PlannerPtr &p)
+            {
+                const auto s = seed + runIndex;
+                const auto level = ompl::msg::getLogLevel();
+                ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // "Random number generation already started"
+                ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(s));
+                ompl::msg::setLogLevel(level);
+                if (auto *mp = dynamic_cast<ompl_mcoa::MetaheuristicPlanner *>(p.get()))
+                    mp->setSeed(s);
+                firstExact.store(kNaN);
+                t0 = std::chrono::steady_clock::now();
+            });
+        b.setPostRunEvent(
+            [&](const ob::PlannerPtr &p, ompl::tools::Benchmark::RunProperties &run)
+            {
+                const auto pdef = ss.getProblemDefinition();
+                RunRecord r;
+                r.exact = pdef->hasExactSolution();
+                r.approximate = pdef->hasSolution() && !r.exact;
+                const auto t = run.find("time REAL");
+                r.time = t != run.end() ? std::stod(t->second) : kNaN;
+                r.firstExact = r.exact ? (std::isnan(firstExact.load()) ? r.time : firstExact.load()) : kNaN;
+                // Benchmark stops a run at the limit or a little after; a run that ended before it
+                // was ended by the planner itself.
+                r.early = !r.exact && r.time < 0.99 * maxTime;
+                run["run index INTEGER"] = std::to_string(runIndex);
+                run["seed INTEGER"] = std::to_string(seed + runIndex);
+                run["first exact solution time REAL"] = num(r.firstExact);
+                run["gave up early BOOLEAN"] = r.early ? "1" : "0";
+                records[p->getName()].push_back(r);
+                ++runIndex;
+            });
+
+        std::cout << "Hypercube " << n << "-D, corridor width " << num(width) << ", range " << num(range) << ", "
+                  << runs << " run(s) per planner, " << num(maxTime) << " s limit, seed " << seed << "\n";
+        ompl::tools::Benchmark::Request req(maxTime, memory, runs, 0.05, !quiet, false, true);
+        b.benchmark(req);
+
+        if (fs::path(out).has_parent_path())
+            fs::create_directories(fs::path(out).parent_path());
+        if (!b.saveResultsToFile(out.c_str()))
+            throw std::runtime_error("cannot write the log '" + out + "'");
+        fixVersionLine(out);
+
+        std::cout << "\n";
+        printTable(std::cout, labels, records);
+        std::cout << "(exact: solved exactly; approx: returned an approximate path; early: returned before the "
+                     "limit without an exact path)\nlog: "
+                  << out << "\n";
+
+        if (noDb)
+            return kExitOk;
+        if (!onPath("ompl_benchmark_statistics"))
+        {
+            std::cout << "ompl_benchmark_statistics is not on PATH (Debian package ompl-demos): no database; the "
+                         "log is kept\n";
+            return kExitOk;
+        }
+        const fs::path stem = fs::path(out).replace_extension();
+        const std::string db = stem.string() + ".db";
+        std::error_code ec;
+        fs::remove(db, ec);  // a fresh database, not this experiment appended to an old one
+        const std::string cmd = "ompl_benchmark_statistics " + shellQuote(out) + " -d " + shellQuote(db) + " > " +
+                                shellQuote(stem.string() + ".statistics.txt") + " 2>&1";
+        if (std::system(cmd.c_str()) != 0)
+        {
+            std::cerr << "mcoa_hypercube: ompl_benchmark_statistics failed (see " << stem.string()
+                      << ".statistics.txt); the log is kept\n";
+            return kExitFailure;
+        }
+        std::cout << "database: " << db << "\n";
+        return kExitOk;
+    }
+    catch (const BadInput &e)
+    {
+        std::cerr << "mcoa_hypercube: " << e.what() << "\n";
+        return kExitBadInput;
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "mcoa_hypercube: " << e.what() << "\n";
+        return kExitFailure;
+    }
+}
