@@ -302,10 +302,14 @@ namespace
     void printTable(std::ostream &os, const std::vector<std::string> &labels,
                     const std::map<std::string, std::vector<RunRecord>> &records)
     {
-        char line[256];
-        std::snprintf(line, sizeof line, "%-28s %8s %8s %8s %14s %18s\n", "planner", "exact", "approx", "early",
-                      "mean time [s]", "mean 1st exact [s]");
-        os << line;
+        std::size_t width = 12;
+        for (const auto &label : labels)
+            width = std::max(width, label.size() + 1);
+        auto pad = [width](const std::string &text) { return text + std::string(width - text.size(), ' '); };
+        char line[128];
+        std::snprintf(line, sizeof line, "%8s %8s %8s %14s %18s\n", "exact", "approx", "early", "mean time [s]",
+                      "mean 1st exact [s]");
+        os << pad("planner") << line;
         for (const auto &label : labels)
         {
             const auto it = records.find(label);
@@ -330,10 +334,10 @@ namespace
             char firstText[32] = "-";
             if (firstCount > 0)
                 std::snprintf(firstText, sizeof firstText, "%.3f", first / static_cast<double>(firstCount));
-            std::snprintf(line, sizeof line, "%-28s %8s %8s %8s %14.3f %18s\n", label.c_str(),
-                          (std::to_string(exact) + n).c_str(), (std::to_string(approx) + n).c_str(),
-                          (std::to_string(early) + n).c_str(), time / static_cast<double>(runs.size()), firstText);
-            os << line;
+            std::snprintf(line, sizeof line, "%8s %8s %8s %14.3f %18s\n", (std::to_string(exact) + n).c_str(),
+                          (std::to_string(approx) + n).c_str(), (std::to_string(early) + n).c_str(),
+                          time / static_cast<double>(runs.size()), firstText);
+            os << pad(label) << line;
         }
     }
 }  // namespace
@@ -358,8 +362,9 @@ int main(int argc, char **argv)
         "memory", po::value(&memoryText)->default_value("4096"), "memory limit per run, MB")(
         "out", po::value(&out), "log file (default hypercube_N.log); the database is written beside it (.db)")(
         "no-db", po::bool_switch(&noDb), "do not call ompl_benchmark_statistics")(
-        "verbose,v", po::bool_switch(&verbose), "OMPL's informational messages (default: warnings only)")(
-        "quiet,q", po::bool_switch(&quiet), "no progress display");
+        "verbose,v", po::bool_switch(&verbose),
+        "OMPL's informational messages (default: warnings only); during the runs Benchmark writes them to "
+        "ompl_HOST_DATE.console in the working directory")("quiet,q", po::bool_switch(&quiet), "no progress display");
     try
     {
         po::variables_map vm;
@@ -519,7 +524,7 @@ int main(int argc, char **argv)
 
         std::cout << "Hypercube " << n << "-D, corridor width " << num(width) << ", range " << num(range) << ", "
                   << runs << " run(s) per planner, " << num(maxTime) << " s limit, seed " << seed << "\n";
-        ompl::tools::Benchmark::Request req(maxTime, memory, runs, 0.05, !quiet, false, true);
+        ompl::tools::Benchmark::Request req(maxTime, memory, runs, 0.05, !quiet, verbose, true);
         b.benchmark(req);
 
         if (fs::path(out).has_parent_path())
