@@ -181,8 +181,9 @@ namespace
         return v;
     }
 
-    /// OMPL's feasibility planners that the project's factory does not list (the demo's STRIDE,
-    /// EST, KPIECE1, RRT, PRM and their relatives). Names are matched case-insensitively.
+    /// OMPL's feasibility planners of the demo's family (STRIDE, EST, KPIECE1, RRT, PRM and their
+    /// relatives), used only for the names the project's factory does not know: the factory's
+    /// planner wins where both have one. Names are matched case-insensitively.
     struct ExtraPlanner
     {
         const char *name;
@@ -212,7 +213,8 @@ namespace
         for (const auto &p : ompl_mcoa::listPlanners())
             valid += (valid.empty() ? "" : ", ") + p.name;
         for (const auto &e : extraPlanners())
-            valid += std::string(", ") + e.name;
+            if (ompl_mcoa::canonicalPlannerName(e.name).empty())
+                valid += std::string(", ") + e.name;
         return valid;
     }
 
@@ -249,10 +251,12 @@ namespace
 
     ob::PlannerPtr makeAnyPlanner(const PlannerSpec &spec, const ob::SpaceInformationPtr &si)
     {
+        if (!ompl_mcoa::canonicalPlannerName(spec.name).empty())
+            return ompl_mcoa::makePlanner(spec.name, si);
         for (const auto &e : extraPlanners())
             if (e.name == spec.name)
                 return e.make(si);
-        return ompl_mcoa::makePlanner(spec.name, si);
+        throw std::logic_error("planner '" + spec.name + "' is in no table");
     }
 
     /// OMPL_VERSION is empty in Debian's build, so the log's first line reads "OMPL version ":
@@ -387,7 +391,8 @@ int main(int argc, char **argv)
             for (const auto &p : ompl_mcoa::listPlanners())
                 std::cout << p.name << (p.metaheuristic ? " [metaheuristic]" : "") << ": " << p.description << "\n";
             for (const auto &e : extraPlanners())
-                std::cout << e.name << ": OMPL " << e.name << " (feasibility planner of the demo's family)\n";
+                if (ompl_mcoa::canonicalPlannerName(e.name).empty())
+                    std::cout << e.name << ": OMPL " << e.name << " (feasibility planner of the demo's family)\n";
             return kExitOk;
         }
         const auto n = static_cast<unsigned>(parseInteger("--dimension", dimensionText, kMinDimension, kMaxDimension));
