@@ -2,6 +2,9 @@
 ompl_mcoa_layer(ompl_mcoa_planners
   StateEncoder.cpp
   WaypointProblem.cpp
+  PathPolish.cpp
+  OmplPlanners.cpp
+  WarmStart.cpp
   MetaheuristicPlanner.cpp
   PlannerFactory.cpp
   ValidatedParam.cpp

@@ -8,11 +8,11 @@
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
-#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/util/Console.h>
 
 #include "ompl_mcoa/optim/Registry.h"
-#include "ompl_mcoa/planners/PlannerFactory.h"
+#include "ompl_mcoa/planners/OmplPlanners.h"
+#include "ompl_mcoa/planners/PathPolish.h"
 #include "ompl_mcoa/planners/ValidatedParam.h"
 
 namespace ob = ompl::base;
@@ -71,9 +71,8 @@ namespace ompl_mcoa
         params().add(
             makeValidatedParam("warm_start", this, &P::setWarmStart, &P::getWarmStart, {"off", "line", "auto", "planner"}));
         std::vector<std::string> omplPlanners;
-        for (const auto &p : listPlanners())
-            if (!p.metaheuristic)
-                omplPlanners.push_back(p.name);
+        for (const auto &p : listOmplPlanners())
+            omplPlanners.push_back(p.name);
         params().add(makeValidatedParam("warm_start_planner", this, &P::setWarmStartPlanner, &P::getWarmStartPlanner,
                                         omplPlanners));
         params().add(makeValidatedParam("warm_start_time", this, &P::setWarmStartTime, &P::getWarmStartTime, 0.0, 3600.0));
@@ -133,12 +132,14 @@ namespace ompl_mcoa
 
     void MetaheuristicPlanner::setWarmStart(const std::string &mode)
     {
-        std::string m = mode;
-        std::transform(m.begin(), m.end(), m.begin(), [](unsigned char c) { return std::tolower(c); });
-        if (m != "off" && m != "line" && m != "auto" && m != "planner")
-            throw std::invalid_argument(getName() + ": parameter 'warm_start': '" + mode +
-                                        "' is not one of off, line, auto, planner");
-        warmStart_ = m;
+        try
+        {
+            warmStart_ = warmStartModeFromString(mode);
+        }
+        catch (const std::invalid_argument &e)
+        {
+            throw std::invalid_argument(getName() + ": parameter 'warm_start': " + e.what());
+        }
     }
 
     void MetaheuristicPlanner::setFrame(const std::string &frame)
@@ -155,16 +156,10 @@ namespace ompl_mcoa
 
     void MetaheuristicPlanner::setWarmStartPlanner(const std::string &name)
     {
-        const std::string c = canonicalPlannerName(name);
-        if (c.empty() || optim::canonicalAlgorithmName(c) == c)
-        {
-            std::string valid;
-            for (const auto &p : listPlanners())
-                if (!p.metaheuristic)
-                    valid += (valid.empty() ? "" : ", ") + p.name;
+        const std::string c = canonicalOmplPlannerName(name);
+        if (c.empty())
             throw std::invalid_argument(getName() + ": parameter 'warm_start_planner': '" + name +
-                                        "' is not an OMPL planner of the factory (" + valid + ")");
-        }
+                                        "' is not an OMPL planner of the factory (" + omplPlannerNames() + ")");
         warmStartPlanner_ = c;
     }
 
@@ -280,8 +275,8 @@ namespace ompl_mcoa
             return satisfied_.load() || ptc();
         };
         OMPL_INFORM("%s: %s search (%u individuals, %u waypoints, %u iterations per schedule)", getName().c_str(),
-                    algorithm_->result().evaluations == 0 ? "starting" : "resuming", populationSize_, waypoints_,
-                    iterations_);
+                    algorithm_->result().evaluations == 0 ? "starting" : "resuming", populationSize_,
+                    static_cast<unsigned>(problem->waypoints()), iterations_);
         try
         {
             algorithm_->resume(budget);
@@ -296,10 +291,11 @@ namespace ompl_mcoa
         return report(*goal);
     }
 
-    ob::PlannerStatus MetaheuristicPlanner::startSearch(const ob::PlannerTerminationCondition &ptc,
-                                                        const ob::GoalSampleableRegion &goal)
+    ob::PlannerStatus MetaheuristicPlanner::collectEndpoints(const ob::PlannerTerminationCondition &ptc,
+                                                             const ob::GoalSampleableRegion &goal,
+                                                             std::vector<const ob::State *> &starts,
+                                                             std::vector<ob::ScopedState<>> &goals)
     {
-        std::vector<const ob::State *> starts;
         while (const ob::State *s = pis_.nextStart())
             starts.push_back(s);
         if (starts.empty())
@@ -310,69 +306,96 @@ namespace ompl_mcoa
         // Goal samples available now (a GoalState or GoalStates is exhausted after its states;
         // a region is sampled up to kGoalSampleAttempts times). Only a goal that cannot sample
         // yet but could later (GoalLazySamples) is waited for, under ptc.
-        std::vector<ob::State *> goals;
         for (unsigned attempt = 0; attempt < kGoalSampleAttempts && goals.size() < kGoalSamples; ++attempt)
         {
             if (const ob::State *g = pis_.nextGoal())
-                goals.push_back(si_->cloneState(g));
+                goals.emplace_back(si_->getStateSpace(), g);
             else if (!(pis_.getSampledGoalsCount() < goal.maxSampleCount() && goal.canSample()))
                 break;
         }
         if (goals.empty() && !goal.canSample() && goal.couldSample())
             if (const ob::State *g = pis_.nextGoal(ptc))
-                goals.push_back(si_->cloneState(g));
+                goals.emplace_back(si_->getStateSpace(), g);
         if (goals.empty())
         {
             OMPL_ERROR("%s: Unable to sample any valid states for goal tree", getName().c_str());
             return ob::PlannerStatus::INVALID_GOAL;
         }
+        return ob::PlannerStatus::UNKNOWN;
+    }
 
-        // Pick the (start, goal) pair whose straight line ranks best.
+    std::unique_ptr<WaypointProblem> MetaheuristicPlanner::chooseEndpoints(
+        const std::vector<const ob::State *> &starts, const std::vector<ob::ScopedState<>> &goals) const
+    {
         std::unique_ptr<WaypointProblem> chosen;
         double chosenFitness = std::numeric_limits<double>::infinity();
-        try
-        {
-            for (const auto *s : starts)
-                for (const auto *g : goals)
+        for (const auto *s : starts)
+            for (const auto &g : goals)
+            {
+                auto p = std::make_unique<WaypointProblem>(si_, opt_, encoder_, s, g.get(), waypoints_, frame_);
+                const double f = p->evaluate(p->straightLine().data()).fitness;
+                if (!chosen || f < chosenFitness)
                 {
-                    auto p = std::make_unique<WaypointProblem>(si_, opt_, encoder_, s, g, waypoints_, frame_);
-                    const auto line = p->straightLine();
-                    const double f = p->evaluate(line.data()).fitness;
-                    if (!chosen || f < chosenFitness)
-                    {
-                        chosen = std::move(p);
-                        chosenFitness = f;
-                    }
+                    chosen = std::move(p);
+                    chosenFitness = f;
                 }
-        }
-        catch (const std::exception &e)
-        {
-            for (auto *g : goals)
-                si_->freeState(g);
-            OMPL_ERROR("%s: %s", getName().c_str(), e.what());
-            return ob::PlannerStatus::ABORT;
-        }
-        for (auto *g : goals)
-            si_->freeState(g);
+            }
         if (starts.size() > 1 || goals.size() > 1)
             OMPL_INFORM("%s: %zu starts and %zu goal samples; optimising the pair whose straight line ranks best",
                         getName().c_str(), starts.size(), goals.size());
-        problem_ = std::move(chosen);
+        return chosen;
+    }
 
+    std::uint64_t MetaheuristicPlanner::drawSeed() const
+    {
+        if (seed_ != 0)
+            return seed_;
         // Seed 0: draw from an ompl::RNG created now, so that ompl::RNG::setSeed() before a run
         // (as Benchmark's pre-run events do) fixes this search's seed whatever ran before.
-        if (seed_ != 0)
-            usedSeed_ = seed_;
-        else
+        ompl::RNG rng;
+        return (static_cast<std::uint64_t>(rng.uniformInt(0, std::numeric_limits<int>::max())) << 31) ^
+               static_cast<std::uint64_t>(rng.uniformInt(1, std::numeric_limits<int>::max()));
+    }
+
+    ob::PlannerStatus MetaheuristicPlanner::startSearch(const ob::PlannerTerminationCondition &ptc,
+                                                        const ob::GoalSampleableRegion &goal)
+    {
+        std::vector<const ob::State *> starts;
+        std::vector<ob::ScopedState<>> goals;
+        const auto status = collectEndpoints(ptc, goal, starts, goals);
+        if (status != ob::PlannerStatus::UNKNOWN)
+            return status;
+        try
         {
-            ompl::RNG rng;
-            usedSeed_ = (static_cast<std::uint64_t>(rng.uniformInt(0, std::numeric_limits<int>::max())) << 31) ^
-                        static_cast<std::uint64_t>(rng.uniformInt(1, std::numeric_limits<int>::max()));
+            problem_ = chooseEndpoints(starts, goals);
         }
+        catch (const std::exception &e)
+        {
+            OMPL_ERROR("%s: %s", getName().c_str(), e.what());
+            return ob::PlannerStatus::ABORT;
+        }
+
+        usedSeed_ = drawSeed();
         algorithm_->setPopulationSize(populationSize_);
         algorithm_->setThreads(threads_);
         algorithm_->setSeed(usedSeed_);
-        algorithm_->setInitialPoints(warmStartPoints(ptc));
+
+        // The seeds are encoded once the waypoint count is settled: the adaptive count
+        // represents every seed exactly instead of cutting its corners.
+        const auto paths = warmStartPaths(ptc);
+        std::vector<const og::PathGeometric *> seedPaths;
+        for (const auto &p : paths)
+            seedPaths.push_back(&p);
+        if (userPath_)
+            seedPaths.push_back(userPath_.get());
+        const std::size_t k = adaptiveWaypointCount(problem_->waypoints(), maxWaypoints_, seedPaths);
+        if (k > problem_->waypoints())
+        {
+            problem_ = std::make_unique<WaypointProblem>(si_, opt_, encoder_, problem_->start(), problem_->goal(), k,
+                                                         frame_);
+            OMPL_INFORM("%s: %zu waypoints, so that the warm-start path is represented exactly", getName().c_str(), k);
+        }
+        algorithm_->setInitialPoints(encodeSeeds(paths));
         algorithm_->setImprovementCallback([this](const double *x, double v) { onImprovement(x, v); });
         algorithm_->setIterationCallback(
             [this](const optim::HistoryEntry &h) { iterationCount_.store(h.iteration); });
@@ -386,81 +409,41 @@ namespace ompl_mcoa
             problem_.reset();
             return ob::PlannerStatus::ABORT;
         }
-        OMPL_INFORM("%s: searching %zu reals (%s x %u waypoints), seed %llu", getName().c_str(),
-                    problem_->dimension(), encoder_->description().c_str(), waypoints_,
+        OMPL_INFORM("%s: searching %zu reals (%s x %zu waypoints), seed %llu", getName().c_str(),
+                    problem_->dimension(), encoder_->description().c_str(), problem_->waypoints(),
                     static_cast<unsigned long long>(usedSeed_));
         return ob::PlannerStatus::UNKNOWN;
     }
 
-    std::vector<std::vector<double>> MetaheuristicPlanner::warmStartPoints(const ob::PlannerTerminationCondition &ptc)
+    std::vector<og::PathGeometric> MetaheuristicPlanner::warmStartPaths(const ob::PlannerTerminationCondition &ptc)
     {
-        // The seeds are encoded at the end, once the waypoint count is settled. Several runs of
-        // the warm-start planner give routes on different sides of the obstacles; the optimizer
-        // then chooses among them (one run often commits to a poor route).
-        std::vector<std::shared_ptr<og::PathGeometric>> plannerPaths;
         const bool lineValid = problem_->evaluate(problem_->straightLine().data()).valid;
-        const bool runPlanner = warmStart_ == "planner" || (warmStart_ == "auto" && !lineValid);
-        for (unsigned run = 0; runPlanner && warmStartTime_ > 0.0 && run < warmStartRuns_ && !ptc(); ++run)
-        {
-            auto planner = makeOmplPlanner(warmStartPlanner_, si_);
-            if (!planner)
-                break;
-            auto pd = std::make_shared<ob::ProblemDefinition>(si_);
-            pd->addStartState(problem_->start());
-            pd->setGoalState(problem_->goal());
-            pd->setOptimizationObjective(opt_);
-            planner->setProblemDefinition(pd);
-            planner->setup();
-            const auto limit =
-                ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(warmStartTime_));
-            const auto status = planner->solve(limit);
-            if (status != ob::PlannerStatus::EXACT_SOLUTION || !pd->getSolutionPath())
-            {
-                OMPL_INFORM("%s: warm start: %s found no path within %g s", getName().c_str(),
-                            warmStartPlanner_.c_str(), warmStartTime_);
-                continue;
-            }
-            auto path =
-                std::make_shared<og::PathGeometric>(*std::static_pointer_cast<og::PathGeometric>(pd->getSolutionPath()));
-            if (path->getStateCount() > problem_->waypoints() + 2)
-            {
-                // Fewer corners first, so that the seed needs as few waypoints as possible.
-                og::PathSimplifier simplifier(si_, pd->getGoal(), opt_);
-                simplifier.reduceVertices(*path);
-                simplifier.shortcutPath(*path);
-            }
-            // Each seed is polished (and refined) like a final solution, so that the optimizer
-            // compares the routes at their best rather than at the planner's first try.
-            ob::Cost seedCost = opt_->infiniteCost();
-            improvePath(*path, seedCost);
-            OMPL_INFORM("%s: warm start: a %zu-state path from %s", getName().c_str(), path->getStateCount(),
-                        warmStartPlanner_.c_str());
-            plannerPaths.push_back(path);
-        }
+        if (!runsPlanner(warmStart_, lineValid))
+            return {};
+        // Several runs give routes on different sides of the obstacles; the optimizer then
+        // chooses among them (one run often commits to a poor route).
+        const std::string name = warmStartPlanner_;
+        WarmStart ws(si_, opt_, [name](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(name, si); },
+                     getName() + ": " + name);
+        ws.setRuns(warmStartRuns_);
+        ws.setRunTime(warmStartTime_);
+        return ws.paths(problem_->start(), problem_->goal(), problem_->waypoints() + 2, ptc,
+                        [this](og::PathGeometric &p) {
+                            ob::Cost c = opt_->infiniteCost();
+                            improvePath(p, c);
+                        });
+    }
 
-        // Adaptive waypoint count: represent the seed exactly instead of cutting its corners.
-        std::size_t needed = 0;
-        for (const auto &p : plannerPaths)
-            needed = std::max<std::size_t>(needed, p->getStateCount() - 2);
-        if (userPath_ && userPath_->getStateCount() >= 2)
-            needed = std::max<std::size_t>(needed, userPath_->getStateCount() - 2);
-        const std::size_t k = std::min<std::size_t>(needed, maxWaypoints_);
-        if (k > problem_->waypoints())
-        {
-            auto wider = std::make_unique<WaypointProblem>(si_, opt_, encoder_, problem_->start(), problem_->goal(), k,
-                                                           frame_);
-            problem_ = std::move(wider);
-            OMPL_INFORM("%s: %zu waypoints, so that the warm-start path is represented exactly", getName().c_str(), k);
-        }
-
+    std::vector<std::vector<double>> MetaheuristicPlanner::encodeSeeds(const std::vector<og::PathGeometric> &paths) const
+    {
         std::vector<std::vector<double>> seeds;
         if (userPath_)
             seeds.push_back(problem_->encode(*userPath_));
-        if (warmStart_ == "off")
+        if (warmStart_ == WarmStartMode::Off)
             return seeds;
         seeds.push_back(problem_->straightLine());
-        for (const auto &p : plannerPaths)
-            seeds.push_back(problem_->encode(*p));
+        for (const auto &p : paths)
+            seeds.push_back(problem_->encode(p));
         return seeds;
     }
 
@@ -476,21 +459,9 @@ namespace ompl_mcoa
         ob::Cost c;
         if (polish_)
         {
-            // Greedy shortcut: from each kept state, jump to the farthest later state the
-            // MotionValidator connects. Deterministic (OMPL's PathSimplifier draws from a fresh
-            // RNG, which would make the result depend on what ran before).
-            og::PathGeometric candidate(si_);
-            const auto &states = path.getStates();
-            std::size_t i = 0;
-            candidate.append(states.front());
-            while (i + 1 < states.size())
-            {
-                std::size_t j = states.size() - 1;
-                while (j > i + 1 && !si_->checkMotion(states[i], states[j]))
-                    --j;
-                candidate.append(states[j]);
-                i = j;
-            }
+            // Deterministic greedy shortcut (PathPolish.h): OMPL's PathSimplifier draws from a
+            // fresh RNG, which would make the result depend on what ran before.
+            og::PathGeometric candidate = greedyShortcut(path);
             if (better(candidate, c))
             {
                 path = candidate;
@@ -599,10 +570,8 @@ namespace ompl_mcoa
         const og::PathGeometric cand = problem_->decode(x);
         const auto space = si_->getStateSpace();
         const double step = std::max(space->getLongestValidSegmentLength(), 1e-12);
-        ob::State *last = si_->allocState();
-        ob::State *probe = si_->allocState();
-        ob::State *cut = si_->allocState();
-        si_->copyState(cut, cand.getState(0));
+        ob::ScopedState<> last(si_), probe(si_), cut(si_);
+        si_->copyState(cut.get(), cand.getState(0));
         std::size_t cutSegment = 0;  // the path is states[0..cutSegment] then `cut`
         double cutT = 0.0;
         distance = goal.distanceGoal(cand.getState(0));
@@ -610,7 +579,7 @@ namespace ompl_mcoa
         {
             const ob::State *a = cand.getState(static_cast<unsigned int>(i));
             const ob::State *b = cand.getState(static_cast<unsigned int>(i + 1));
-            std::pair<ob::State *, double> lastValid(last, 0.0);
+            std::pair<ob::State *, double> lastValid(last.get(), 0.0);
             const bool ok = si_->checkMotion(a, b, lastValid);
             const double tEnd = ok ? 1.0 : std::min(1.0, std::max(0.0, lastValid.second));
             const double len = si_->distance(a, b) * tEnd;
@@ -618,14 +587,14 @@ namespace ompl_mcoa
             for (std::size_t j = 1; j <= n; ++j)
             {
                 const double t = tEnd * static_cast<double>(j) / static_cast<double>(n);
-                space->interpolate(a, b, t, probe);
-                const double d = goal.distanceGoal(probe);
-                if (d < distance && si_->checkMotion(a, probe))
+                space->interpolate(a, b, t, probe.get());
+                const double d = goal.distanceGoal(probe.get());
+                if (d < distance && si_->checkMotion(a, probe.get()))
                 {
                     distance = d;
                     cutSegment = i;
                     cutT = t;
-                    si_->copyState(cut, probe);
+                    si_->copyState(cut.get(), probe.get());
                 }
             }
             if (!ok)
@@ -635,10 +604,7 @@ namespace ompl_mcoa
         for (std::size_t i = 0; i <= cutSegment; ++i)
             path.append(cand.getState(static_cast<unsigned int>(i)));
         if (cutT > 0.0)
-            path.append(cut);
-        si_->freeState(last);
-        si_->freeState(probe);
-        si_->freeState(cut);
+            path.append(cut.get());
         return path;
     }
 

@@ -3,3 +3,6 @@ ompl_mcoa_test(test_planners_waypoint_problem test_waypoint_problem.cpp LIBS omp
 ompl_mcoa_test(test_planners_planner test_planner.cpp LIBS ompl_mcoa_planners)
 ompl_mcoa_test(test_planners_factory test_factory.cpp LIBS ompl_mcoa_planners)
 ompl_mcoa_test(test_planners_validated_param test_validated_param.cpp LIBS ompl_mcoa_planners)
+ompl_mcoa_test(test_planners_polish test_polish.cpp LIBS ompl_mcoa_planners)
+ompl_mcoa_test(test_planners_docs test_docs.cpp LIBS ompl_mcoa_planners)
+target_compile_definitions(test_planners_docs PRIVATE OMPL_MCOA_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")

@@ -1,6 +1,7 @@
 // PlannerFactory: every name, case-insensitivity, the error listing valid names, and the
 // Benchmark-safe BIT*/ABIT*.
 #include <sstream>
+#include <type_traits>
 
 #include <gtest/gtest.h>
 #include <ompl/tools/benchmark/Benchmark.h>
@@ -8,7 +9,7 @@
 
 #include "TestWorlds.h"
 #include "ompl_mcoa/optim/Registry.h"
-#include "ompl_mcoa/planners/MCOA.h"
+#include "ompl_mcoa/planners/MCOA.h"  // the alias MCOA = MCOAPlanner, kept for source compatibility
 #include "ompl_mcoa/planners/PlannerFactory.h"
 
 namespace ob = ompl::base;
@@ -47,7 +48,8 @@ TEST(PlannerFactory, CreatesEveryNameCaseInsensitively)
         EXPECT_EQ(canonicalPlannerName(lower), info.name);
         EXPECT_EQ(dynamic_cast<MetaheuristicPlanner *>(p.get()) != nullptr, info.metaheuristic) << info.name;
     }
-    EXPECT_NE(std::dynamic_pointer_cast<MCOA>(makePlanner("mcoa", ss->getSpaceInformation())), nullptr);
+    EXPECT_NE(std::dynamic_pointer_cast<MCOAPlanner>(makePlanner("mcoa", ss->getSpaceInformation())), nullptr);
+    static_assert(std::is_same_v<MCOA, MCOAPlanner>, "MCOA.h keeps the former name");
     EXPECT_EQ(makeOmplPlanner("MCOA", ss->getSpaceInformation()), nullptr);
 }
 

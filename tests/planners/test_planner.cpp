@@ -17,7 +17,7 @@
 
 #include "TestWorlds.h"
 #include "ompl_mcoa/optim/Registry.h"
-#include "ompl_mcoa/planners/MCOA.h"
+#include "ompl_mcoa/planners/MCOAPlanner.h"
 #include "ompl_mcoa/planners/MetaheuristicPlanner.h"
 
 namespace ob = ompl::base;
@@ -60,7 +60,7 @@ TEST(Planner, NameIsTheOptimizersAndUnknownNamesListValidOnes)
 {
     auto ss = testworlds::free({1, 1}, {9, 9});
     EXPECT_EQ(MetaheuristicPlanner(ss->getSpaceInformation(), "coa").getName(), "COA");
-    EXPECT_EQ(ompl_mcoa::MCOA(ss->getSpaceInformation()).getName(), "MCOA");
+    EXPECT_EQ(ompl_mcoa::MCOAPlanner(ss->getSpaceInformation()).getName(), "MCOA");
     try
     {
         MetaheuristicPlanner p(ss->getSpaceInformation(), "NoSuchThing");
@@ -413,7 +413,7 @@ TEST(Planner, SeveralStartsAndGoals)
 TEST(Planner, ParametersThroughDeclareParam)
 {
     auto ss = testworlds::free({1, 1}, {9, 9});
-    auto p = std::make_shared<ompl_mcoa::MCOA>(ss->getSpaceInformation());
+    auto p = std::make_shared<ompl_mcoa::MCOAPlanner>(ss->getSpaceInformation());
     EXPECT_EQ(p->getWaypoints(), 8u);
     EXPECT_TRUE(p->params().setParam("population_size", "80"));
     EXPECT_EQ(p->getPopulationSize(), 80u);
@@ -467,7 +467,7 @@ TEST(Planner, UserWarmStartPathIsSeeded)
 TEST(Planner, RunsInsideOmplBenchmarkWithItsProgressProperties)
 {
     auto ss = testworlds::discWorld();
-    auto p = std::make_shared<ompl_mcoa::MCOA>(ss->getSpaceInformation());
+    auto p = std::make_shared<ompl_mcoa::MCOAPlanner>(ss->getSpaceInformation());
     p->setPopulationSize(200);
     p->setIterations(100000);
     ompl::tools::Benchmark bench(*ss, "planner-test");

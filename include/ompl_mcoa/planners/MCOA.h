@@ -1,24 +1,12 @@
 #pragma once
 /// \file MCOA.h
-/// \brief The drop-in planner: MetaheuristicPlanner with the MCOA optimizer.
-///
-/// \code
-/// #include <ompl_mcoa/planners/MCOA.h>
-/// ss.setPlanner(std::make_shared<ompl_mcoa::MCOA>(ss.getSpaceInformation()));
-/// ss.solve(1.0);
-/// \endcode
-///
-/// Parameters: those of MetaheuristicPlanner plus MCOA's strategy switches `opposition`
-/// (every | init | off), `centroid` (0/1) and `competition` (0/1), and
-/// `opposition_updates_best`, all through params().setParam(name, value).
+/// \brief Source compatibility: the planner is ompl_mcoa::MCOAPlanner (MCOAPlanner.h), named
+/// apart from the algorithm ompl_mcoa::optim::MCOA. `ompl_mcoa::MCOA` remains an alias of it.
 
-#include "ompl_mcoa/planners/MetaheuristicPlanner.h"
+#include "ompl_mcoa/planners/MCOAPlanner.h"
 
 namespace ompl_mcoa
 {
-    class MCOA : public MetaheuristicPlanner
-    {
-    public:
-        explicit MCOA(const ompl::base::SpaceInformationPtr &si) : MetaheuristicPlanner(si, "MCOA") {}
-    };
+    /// The planner under its former name (prefer MCOAPlanner).
+    using MCOA = MCOAPlanner;
 }  // namespace ompl_mcoa

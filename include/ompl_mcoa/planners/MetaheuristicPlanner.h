@@ -15,18 +15,19 @@
 /// - Several starts or goals: every valid start and up to 10 goal samples are collected on the
 ///   first solve(); the (start, goal) pair whose straight line ranks best (feasible first, then
 ///   by cost, else by invalid fraction) is optimised. The pair is kept until clear().
-/// - solve(ptc) runs Algorithm::resume() with Budget{iterations, unlimited, ptc || satisfied};
-///   the stop predicate is checked before every evaluation. A second solve() without clear()
+/// - solve(ptc) runs Algorithm::resume() with Budget{iterations, max_evaluations left (0: no
+///   limit), ptc || satisfied}; the stop predicate is checked before every evaluation. A second solve() without clear()
 ///   continues the same population. The reported cost never gets worse.
 /// - Exact solution when a valid path was found; otherwise an approximate one: the longest
 ///   valid prefix of the best candidate, cut where it comes nearest the goal.
 /// - Parameter frame: `line` (default) poses the waypoints as offsets from the straight line,
 ///   `absolute` as plain coordinates (WaypointProblem::Frame explains why it matters).
-/// - Warm start (parameter warm_start): `off`, `line` (seed the straight line), `auto`
-///   (default: the line, and when the line is invalid a path from warm_start_planner, default
-///   RRTConnect, run warm_start_runs = 8 times, each within warm_start_time seconds, so that
-///   routes on different sides of the obstacles are seeded), `planner` (the line and always the
-///   planner's paths). A path given with setWarmStartPath() is seeded in every mode.
+/// - Warm start (parameter warm_start, WarmStartMode; WarmStart.h runs the planner): `off`,
+///   `line` (seed the straight line), `auto` (default: the line, and when the line is invalid a
+///   path from warm_start_planner, default RRTConnect, run warm_start_runs = 8 times, each
+///   within warm_start_time seconds, so that routes on different sides of the obstacles are
+///   seeded), `planner` (the line and always the planner's paths). A path given with
+///   setWarmStartPath() is seeded in every mode.
 /// - Adaptive waypoint count (parameter max_waypoints, default 32): when a warm-start path,
 ///   after OMPL's vertex reduction and shortcutting, still has more interior states than
 ///   `waypoints`, the search uses as many waypoints as it has (at most max_waypoints), so the
@@ -51,12 +52,14 @@
 #include <vector>
 
 #include <ompl/base/Planner.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include "ompl_mcoa/optim/Algorithm.h"
 #include "ompl_mcoa/planners/StateEncoder.h"
+#include "ompl_mcoa/planners/WarmStart.h"
 #include "ompl_mcoa/planners/WaypointProblem.h"
 
 namespace ompl_mcoa
@@ -92,11 +95,13 @@ namespace ompl_mcoa
         void setSeed(unsigned long s) { seed_ = s; }
         unsigned int getThreads() const { return threads_; }
         void setThreads(unsigned int n);
-        std::string getWarmStart() const { return warmStart_; }
-        /// off | line | auto | planner
+        std::string getWarmStart() const { return toString(warmStart_); }
+        /// off | line | auto | planner (case-insensitive)
         void setWarmStart(const std::string &mode);
+        WarmStartMode getWarmStartMode() const { return warmStart_; }
+        void setWarmStartMode(WarmStartMode mode) { warmStart_ = mode; }
         std::string getWarmStartPlanner() const { return warmStartPlanner_; }
-        /// An OMPL planner name of PlannerFactory (RRTConnect, RRTstar, ...).
+        /// An OMPL planner name of OmplPlanners.h (RRTConnect, RRTstar, ...).
         void setWarmStartPlanner(const std::string &name);
         std::string getFrame() const { return frame_ == WaypointProblem::Frame::Line ? "line" : "absolute"; }
         /// line (default: decision vector = offsets from the straight line) | absolute
@@ -147,7 +152,23 @@ namespace ompl_mcoa
     private:
         ompl::base::PlannerStatus startSearch(const ompl::base::PlannerTerminationCondition &ptc,
                                               const ompl::base::GoalSampleableRegion &goal);
-        std::vector<std::vector<double>> warmStartPoints(const ompl::base::PlannerTerminationCondition &ptc);
+        /// Every valid start and the goal samples available now (see the class comment); the
+        /// status to return when there is none of either, else UNKNOWN.
+        ompl::base::PlannerStatus collectEndpoints(const ompl::base::PlannerTerminationCondition &ptc,
+                                                   const ompl::base::GoalSampleableRegion &goal,
+                                                   std::vector<const ompl::base::State *> &starts,
+                                                   std::vector<ompl::base::ScopedState<>> &goals);
+        /// The problem of the (start, goal) pair whose straight line ranks best, with `waypoints`
+        /// waypoints. Throws what WaypointProblem throws.
+        std::unique_ptr<WaypointProblem> chooseEndpoints(const std::vector<const ompl::base::State *> &starts,
+                                                         const std::vector<ompl::base::ScopedState<>> &goals) const;
+        /// The seed of a fresh search: `seed`, or one drawn from an ompl::RNG created now.
+        std::uint64_t drawSeed() const;
+        /// The warm-start planner's paths between the problem's endpoints when the mode asks
+        /// for them (WarmStart), each polished like a final solution.
+        std::vector<ompl::geometric::PathGeometric> warmStartPaths(const ompl::base::PlannerTerminationCondition &ptc);
+        /// The decision vectors of the user path, the line and the warm-start paths, as the mode says.
+        std::vector<std::vector<double>> encodeSeeds(const std::vector<ompl::geometric::PathGeometric> &paths) const;
         void onImprovement(const double *x, double value);
         ompl::base::PlannerStatus report(const ompl::base::GoalSampleableRegion &goal);
         /// The longest valid prefix of the candidate x, cut nearest the goal; its distance.
@@ -176,7 +197,7 @@ namespace ompl_mcoa
         unsigned long seed_{0};
         unsigned int threads_{1};
         WaypointProblem::Frame frame_{WaypointProblem::Frame::Line};
-        std::string warmStart_{"auto"};
+        WarmStartMode warmStart_{WarmStartMode::Auto};
         std::string warmStartPlanner_{"RRTConnect"};
         double warmStartTime_{0.25};
         std::shared_ptr<ompl::geometric::PathGeometric> userPath_;

@@ -1,8 +1,9 @@
 #pragma once
 /// \file PathRefiner.h
-/// \brief Post-processing of a found path: a generic tautening that only uses the
-/// SpaceInformation's MotionValidator, and a grid-specific refinement through the visibility of
-/// the walls' convex corners. Both only ever return a valid path no longer than their input.
+/// \brief Post-processing of a found path: the generic tautening of the planner layer
+/// (tautenPath, planners/PathPolish.h: it only uses the SpaceInformation's MotionValidator), and
+/// a grid-specific refinement through the visibility of the walls' convex corners. Both only
+/// ever return a valid path no longer than their input.
 ///
 /// Why two: the optimizer (MCOA, or any planner) decides the route - which side of each wall
 /// the path passes; it converges only slowly to the exact corner positions, so its raw length
@@ -13,17 +14,13 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include "ompl_mcoa/planners/PathPolish.h"
 #include "ompl_mcoa/worlds/grid/Optimum.h"
 
 namespace ompl_mcoa::worlds::grid
 {
-    /// Generic: shortcut (greedy farthest-visible vertex) then, for `rounds` rounds, cut every
-    /// interior vertex's corner as deep as the MotionValidator allows (bisection) and shortcut
-    /// again; stops early once a round gains less than `tolerance` (relative). Requires the
-    /// path to be valid (returns false and leaves it untouched otherwise). Returns true when
-    /// the path got shorter.
-    bool tautenPath(const ompl::base::SpaceInformationPtr &si, ompl::geometric::PathGeometric &path,
-                    unsigned int rounds = 20, double tolerance = 1e-9);
+    /// The generic tautening lives once, in the planner layer (PathPolish.h).
+    using ompl_mcoa::tautenPath;
 
     /// Grid-specific: the shortest path through the path's own vertices and the convex corners
     /// within `corridor` cells of it (A* with exact visibility), repeated while it improves (at

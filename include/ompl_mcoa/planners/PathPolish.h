@@ -1,0 +1,27 @@
+#pragma once
+/// \file PathPolish.h
+/// \brief Generic, deterministic path tightening for any OMPL space: it uses only the
+/// SpaceInformation's MotionValidator and the state space's interpolate(). The planners'
+/// polish (parameter `polish`) and the worlds' post-processing share these, so each lives once.
+///
+/// Deterministic on purpose: OMPL's PathSimplifier draws from a fresh ompl::RNG, which makes
+/// its result depend on what ran before in the process.
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+
+namespace ompl_mcoa
+{
+    /// Greedy shortcut: from each kept state, jump to the farthest later state the
+    /// MotionValidator connects to it. The endpoints are kept; the result has a subset of the
+    /// path's states, in order.
+    ompl::geometric::PathGeometric greedyShortcut(const ompl::geometric::PathGeometric &path);
+
+    /// Shortcut (greedyShortcut) then, for `rounds` rounds, cut every interior vertex's corner as
+    /// deep as the MotionValidator allows (bisection) and shortcut again; stops early once a
+    /// round gains less than `tolerance` (relative length). Requires a valid path (returns false
+    /// and leaves it untouched otherwise). Returns true when the path got shorter (by
+    /// `si->distance`) and is valid.
+    bool tautenPath(const ompl::base::SpaceInformationPtr &si, ompl::geometric::PathGeometric &path,
+                    unsigned int rounds = 20, double tolerance = 1e-9);
+}  // namespace ompl_mcoa

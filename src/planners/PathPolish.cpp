@@ -1,0 +1,151 @@
+#include "ompl_mcoa/planners/PathPolish.h"
+
+#include <vector>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace ompl_mcoa
+{
+    namespace
+    {
+        /// The indices greedyShortcut keeps.
+        template <class StatePtr>
+        std::vector<std::size_t> shortcutIndices(const ob::SpaceInformation &si, const std::vector<StatePtr> &s)
+        {
+            std::vector<std::size_t> keep;
+            if (s.empty())
+                return keep;
+            keep.push_back(0);
+            std::size_t i = 0;
+            while (i + 1 < s.size())
+            {
+                std::size_t j = s.size() - 1;
+                while (j > i + 1 && !si.checkMotion(s[i], s[j]))
+                    --j;
+                keep.push_back(j);
+                i = j;
+            }
+            return keep;
+        }
+
+        /// greedyShortcut on owned states: the dropped ones go to `drop`.
+        std::vector<ob::State *> shortcut(const ob::SpaceInformation &si, const std::vector<ob::State *> &in,
+                                          std::vector<ob::State *> &drop)
+        {
+            std::vector<ob::State *> out;
+            std::size_t next = 0;
+            for (std::size_t k : shortcutIndices(si, in))
+            {
+                for (; next < k; ++next)
+                    drop.push_back(in[next]);
+                out.push_back(in[k]);
+                next = k + 1;
+            }
+            return out;
+        }
+
+        double length(const ob::SpaceInformation &si, const std::vector<ob::State *> &s)
+        {
+            double L = 0.0;
+            for (std::size_t i = 1; i < s.size(); ++i)
+                L += si.distance(s[i - 1], s[i]);
+            return L;
+        }
+    }  // namespace
+
+    og::PathGeometric greedyShortcut(const og::PathGeometric &path)
+    {
+        og::PathGeometric out(path.getSpaceInformation());
+        std::vector<const ob::State *> states;
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+            states.push_back(path.getState(static_cast<unsigned int>(i)));
+        for (std::size_t k : shortcutIndices(*path.getSpaceInformation(), states))
+            out.append(states[k]);
+        return out;
+    }
+
+    bool tautenPath(const ob::SpaceInformationPtr &si, og::PathGeometric &path, unsigned int rounds, double tolerance)
+    {
+        if (path.getStateCount() < 2 || !path.check())
+            return false;
+        const double before = path.length();
+        // Work on our own copies of the states; `path` owns its states and frees them.
+        std::vector<ob::State *> states;
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+            states.push_back(si->cloneState(path.getState(i)));
+        std::vector<ob::State *> drop;
+        states = shortcut(*si, states, drop);
+        double current = length(*si, states);
+        for (unsigned int round = 0; round < rounds && states.size() > 2; ++round)
+        {
+            std::vector<ob::State *> next{states.front()};
+            for (std::size_t k = 1; k + 1 < states.size(); ++k)
+            {
+                ob::State *a = next.back(), *v = states[k], *b = states[k + 1];
+                if (si->checkMotion(a, b))
+                {
+                    drop.push_back(v);
+                    continue;  // the corner is not needed at all
+                }
+                ob::State *pa = si->allocState(), *pb = si->allocState();
+                ob::State *ta = si->allocState(), *tb = si->allocState();
+                double lo = 0.0, hi = 1.0;
+                for (int it = 0; it < 30; ++it)
+                {
+                    const double mid = 0.5 * (lo + hi);
+                    si->getStateSpace()->interpolate(v, a, mid, ta);
+                    si->getStateSpace()->interpolate(v, b, mid, tb);
+                    // The cut's own chord and, since interpolated states may be rounded and leave
+                    // a segment that grazes an obstacle, the two remaining pieces too.
+                    if (si->checkMotion(ta, tb) && si->checkMotion(a, ta) && si->checkMotion(tb, b))
+                    {
+                        lo = mid;
+                        si->copyState(pa, ta);
+                        si->copyState(pb, tb);
+                    }
+                    else
+                        hi = mid;
+                }
+                si->freeState(ta);
+                si->freeState(tb);
+                if (lo > 0.0)
+                {
+                    drop.push_back(v);
+                    next.push_back(pa);
+                    next.push_back(pb);
+                }
+                else
+                {
+                    si->freeState(pa);
+                    si->freeState(pb);
+                    next.push_back(v);
+                }
+            }
+            next.push_back(states.back());
+            states = shortcut(*si, next, drop);
+            const double now = length(*si, states);
+            const bool small = current - now <= tolerance * current;
+            current = now;
+            if (small)
+                break;
+        }
+        bool improved = false;
+        if (current < before)
+        {
+            og::PathGeometric out(si);
+            for (ob::State *s : states)
+                out.append(s);
+            if (out.check())
+            {
+                path = out;
+                improved = true;
+            }
+        }
+        for (ob::State *s : states)
+            si->freeState(s);
+        for (ob::State *s : drop)
+            si->freeState(s);
+        return improved;
+    }
+}  // namespace ompl_mcoa
