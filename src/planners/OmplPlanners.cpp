@@ -37,7 +37,8 @@ namespace ompl_mcoa
         template <class P>
         Entry entry(const char *name, const char *description)
         {
-            return Entry{{name, description}, [](const ob::SpaceInformationPtr &si) { return std::make_shared<P>(si); }};
+            return Entry{{name, description},
+                         [](const ob::SpaceInformationPtr &si) { return std::make_shared<P>(si); }};
         }
 
         const std::vector<Entry> &table()
@@ -87,7 +88,8 @@ namespace ompl_mcoa
 
     const std::vector<OmplPlannerInfo> &listOmplPlanners()
     {
-        static const std::vector<OmplPlannerInfo> list = [] {
+        static const std::vector<OmplPlannerInfo> list = []
+        {
             std::vector<OmplPlannerInfo> l;
             for (const auto &e : table())
                 l.push_back(e.info);

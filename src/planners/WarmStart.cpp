@@ -46,7 +46,10 @@ namespace ompl_mcoa
 
     WarmStart::WarmStart(ob::SpaceInformationPtr si, ob::OptimizationObjectivePtr objective,
                          ob::PlannerAllocator allocator, std::string plannerName)
-      : si_(std::move(si)), opt_(std::move(objective)), allocator_(std::move(allocator)), plannerName_(std::move(plannerName))
+      : si_(std::move(si))
+      , opt_(std::move(objective))
+      , allocator_(std::move(allocator))
+      , plannerName_(std::move(plannerName))
     {
     }
 

@@ -21,6 +21,8 @@ namespace ompl_mcoa
     class MCOAPlanner : public MetaheuristicPlanner
     {
     public:
-        explicit MCOAPlanner(const ompl::base::SpaceInformationPtr &si) : MetaheuristicPlanner(si, "MCOA") {}
+        explicit MCOAPlanner(const ompl::base::SpaceInformationPtr &si) : MetaheuristicPlanner(si, "MCOA")
+        {
+        }
     };
 }  // namespace ompl_mcoa

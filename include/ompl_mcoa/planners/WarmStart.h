@@ -48,8 +48,14 @@ namespace ompl_mcoa
                   ompl::base::PlannerAllocator allocator, std::string plannerName);
 
         /// Runs of the planner (each seeding one path) and the time each may take.
-        void setRuns(unsigned int runs) { runs_ = runs; }
-        void setRunTime(double seconds) { runTime_ = seconds; }
+        void setRuns(unsigned int runs)
+        {
+            runs_ = runs;
+        }
+        void setRunTime(double seconds)
+        {
+            runTime_ = seconds;
+        }
 
         /// Runs the planner up to `runs` times (each within the run time and `ptc`; stops early when
         /// ptc is true). Every exact solution is kept: when it has more than `reduceAbove` states it
