@@ -25,6 +25,8 @@ namespace ompl_mcoa
         /// Goal samples collected on a fresh search (several goals: see the header).
         constexpr unsigned kGoalSamples = 10;
         constexpr unsigned kGoalSampleAttempts = 100;
+        /// Seconds the final polish may take once the termination condition is already true.
+        constexpr double kPolishGrace = 0.005;
 
         std::string canonicalOrThrow(const std::string &name)
         {
@@ -287,8 +289,28 @@ namespace ompl_mcoa
             return ob::PlannerStatus::CRASH;
         }
         evaluations_.store(problem->fitnessCalls());
-        polishBest();
+        // The polish runs after the search: under the caller's ptc while it is still false, else
+        // within a short grace period, so that solve() keeps its deadline.
+        if (ptc())
+            polishBest(ob::timedPlannerTerminationCondition(kPolishGrace));
+        else
+            polishBest(ptc);
         return report(*goal);
+    }
+
+    bool MetaheuristicPlanner::fitsMemoryLimit(std::size_t waypoints) const
+    {
+        const std::size_t dim = encoder_->dimension();
+        const double reals = static_cast<double>(populationSize_) * static_cast<double>(waypoints) * static_cast<double>(dim);
+        const double bytes = 8.0 * reals;
+        if (bytes <= static_cast<double>(kMaxSearchMemoryBytes))
+            return true;
+        OMPL_ERROR("%s: population %u x %zu waypoints x %zu reals per state x 8 bytes = %.0f bytes (%.1f MiB) exceeds "
+                   "the limit of %zu bytes (%zu MiB, kMaxSearchMemoryBytes); use a smaller population_size or "
+                   "waypoints",
+                   getName().c_str(), populationSize_, waypoints, dim, bytes, bytes / 1048576.0,
+                   kMaxSearchMemoryBytes, kMaxSearchMemoryBytes >> 20);
+        return false;
     }
 
     ob::PlannerStatus MetaheuristicPlanner::collectEndpoints(const ob::PlannerTerminationCondition &ptc,
@@ -365,6 +387,17 @@ namespace ompl_mcoa
         const auto status = collectEndpoints(ptc, goal, starts, goals);
         if (status != ob::PlannerStatus::UNKNOWN)
             return status;
+        for (const auto *s : starts)
+            if (goal.isSatisfied(s))
+            {
+                // Nothing to search: the start is already in the goal region.
+                OMPL_INFORM("%s: the start state satisfies the goal; the solution is start -> goal", getName().c_str());
+                auto path = std::make_shared<og::PathGeometric>(si_, s, s);
+                acceptBest(path, WaypointProblem(si_, opt_, encoder_, s, s, 1, frame_).pathCost(*path));
+                return report(goal);
+            }
+        if (!fitsMemoryLimit(waypoints_))
+            return ob::PlannerStatus::ABORT;
         try
         {
             problem_ = chooseEndpoints(starts, goals);
@@ -388,7 +421,9 @@ namespace ompl_mcoa
             seedPaths.push_back(&p);
         if (userPath_)
             seedPaths.push_back(userPath_.get());
-        const std::size_t k = adaptiveWaypointCount(problem_->waypoints(), maxWaypoints_, seedPaths);
+        std::size_t k = adaptiveWaypointCount(problem_->waypoints(), maxWaypoints_, seedPaths);
+        while (k > problem_->waypoints() && !fitsMemoryLimit(k))
+            --k;  // the seeds are then resampled (corners may be cut) rather than refused
         if (k > problem_->waypoints())
         {
             problem_ = std::make_unique<WaypointProblem>(si_, opt_, encoder_, problem_->start(), problem_->goal(), k,
@@ -482,8 +517,10 @@ namespace ompl_mcoa
         return changed;
     }
 
-    void MetaheuristicPlanner::polishBest()
+    void MetaheuristicPlanner::polishBest(const ob::PlannerTerminationCondition &ptc)
     {
+        if (ptc())
+            return;
         std::shared_ptr<og::PathGeometric> best;
         ob::Cost cost;
         {

@@ -254,22 +254,26 @@ namespace ompl_mcoa
             std::vector<ob::State *> states;
             for (auto *s : path.getStates())
                 states.push_back(si_->cloneState(s));
+            // Segment lengths are cached (the first longest is split, as a fresh scan would).
+            std::vector<double> lengths;
+            for (std::size_t i = 0; i + 1 < states.size(); ++i)
+                lengths.push_back(si_->distance(states[i], states[i + 1]));
             while (states.size() < waypoints_ + 2)
             {
                 std::size_t best = 0;
                 double longest = -1.0;
-                for (std::size_t i = 0; i + 1 < states.size(); ++i)
-                {
-                    const double len = si_->distance(states[i], states[i + 1]);
-                    if (len > longest)
+                for (std::size_t i = 0; i < lengths.size(); ++i)
+                    if (lengths[i] > longest)
                     {
-                        longest = len;
+                        longest = lengths[i];
                         best = i;
                     }
-                }
                 ob::State *mid = si_->allocState();
                 space->interpolate(states[best], states[best + 1], 0.5, mid);
                 states.insert(states.begin() + static_cast<std::ptrdiff_t>(best) + 1, mid);
+                lengths[best] = si_->distance(states[best], mid);
+                lengths.insert(lengths.begin() + static_cast<std::ptrdiff_t>(best) + 1,
+                               si_->distance(mid, states[best + 2]));
             }
             for (std::size_t i = 0; i < waypoints_; ++i)
                 encoder_->encode(states[i + 1], x.data() + i * d);

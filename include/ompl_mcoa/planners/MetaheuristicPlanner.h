@@ -18,6 +18,8 @@
 /// - solve(ptc) runs Algorithm::resume() with Budget{iterations, max_evaluations left (0: no
 ///   limit), ptc || satisfied}; the stop predicate is checked before every evaluation. A second solve() without clear()
 ///   continues the same population. The reported cost never gets worse.
+/// - Start equal to the goal (the goal is satisfied by the start state): the exact solution
+///   start -> goal at once, without a search.
 /// - Exact solution when a valid path was found; otherwise an approximate one: the longest
 ///   valid prefix of the best candidate, cut where it comes nearest the goal.
 /// - Parameter frame: `line` (default) poses the waypoints as offsets from the straight line,
@@ -64,6 +66,16 @@
 
 namespace ompl_mcoa
 {
+    /// The largest search a MetaheuristicPlanner accepts: population x waypoints x state
+    /// dimension reals of 8 bytes (the population's decision vectors) must not exceed this
+    /// (1 MiB, 131,072 reals; e.g. population 1000 x 65 waypoints in 2-D, 50 x 436 in SE3). A
+    /// larger search is refused before anything is allocated (ABORT, OMPL_ERROR with the figure).
+    /// Why this size and not more: the core builds the initial population in one pass that no
+    /// termination condition interrupts, and its set-up grows faster than linearly with the
+    /// size; measured with mcoa_plan on grid20 at a 50 ms limit: 131,072 reals returned after
+    /// 62 ms, 262,144 after 73 ms, 524,288 after 126 ms (docs/planner.md, "Deadlines").
+    constexpr std::size_t kMaxSearchMemoryBytes = std::size_t(1) << 20;
+
     class MetaheuristicPlanner : public ompl::base::Planner
     {
     public:
@@ -171,6 +183,8 @@ namespace ompl_mcoa
         std::vector<std::vector<double>> encodeSeeds(const std::vector<ompl::geometric::PathGeometric> &paths) const;
         void onImprovement(const double *x, double value);
         ompl::base::PlannerStatus report(const ompl::base::GoalSampleableRegion &goal);
+        /// Whether a search of `waypoints` waypoints fits kMaxSearchMemoryBytes (OMPL_ERROR when not).
+        bool fitsMemoryLimit(std::size_t waypoints) const;
         /// The longest valid prefix of the candidate x, cut nearest the goal; its distance.
         ompl::geometric::PathGeometric approximatePath(const double *x, const ompl::base::GoalSampleableRegion &goal,
                                                        double &distance) const;
@@ -178,8 +192,9 @@ namespace ompl_mcoa
         /// Generic polish and the user's refiner on a path of cost `cost`: keeps what is valid
         /// and better under the objective (updating path and cost); returns whether it changed.
         bool improvePath(ompl::geometric::PathGeometric &path, ompl::base::Cost &cost) const;
-        /// improvePath() on the best path; reports an improvement like any other.
-        void polishBest();
+        /// improvePath() on the best path; reports an improvement like any other. Runs only while
+        /// `ptc` is false.
+        void polishBest(const ompl::base::PlannerTerminationCondition &ptc);
         /// Makes `path` the best unless the current best is better; reports it (progress value,
         /// intermediate-solution callback, satisfied flag).
         void acceptBest(std::shared_ptr<ompl::geometric::PathGeometric> path, const ompl::base::Cost &cost);
