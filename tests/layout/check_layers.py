@@ -19,6 +19,7 @@ RANK = {name: i for i, name in enumerate(ORDER)}
 TARGET_LAYER = {
     "ompl_mcoa_optim": "optim",
     "ompl_mcoa_planners": "planners",
+    "ompl_mcoa_images": "worlds",
     "ompl_mcoa_uav": "worlds",
     "ompl_mcoa_grid": "worlds",
     "ompl_mcoa_scenarios": "worlds",

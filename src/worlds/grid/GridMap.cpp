@@ -10,8 +10,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <ompl/util/Exception.h>
-#include <ompl/util/PPM.h>
+#include "ompl_mcoa/optim/Params.h"
+#include "ompl_mcoa/worlds/Image.h"
+
 
 namespace ompl_mcoa::worlds::grid
 {
@@ -81,19 +82,23 @@ namespace ompl_mcoa::worlds::grid
             return s;
         }
 
-        // "key value" header line; returns the value as a positive integer.
+        // "key value" header line; returns the value, an integer in [1, kMaxImageSide].
         int headerInt(const std::string &name, int lineNo, const std::string &line, const std::string &key)
         {
             std::istringstream ss(line);
-            std::string k, extra;
-            long long v = 0;
+            std::string k, v, extra;
             if (!(ss >> k) || k != key)
-                fail(name, lineNo, "bad header: expected \"" + key + " <N>\", got \"" + line + "\"");
+                fail(name, lineNo, "bad header: expected \"" + key + " <N>\", got \"" + line.substr(0, 64) + "\"");
             if (!(ss >> v) || (ss >> extra))
-                fail(name, lineNo, "bad header: \"" + key + "\" needs one integer, got \"" + line + "\"");
-            if (v <= 0 || v > 100000)
-                fail(name, lineNo, "bad header: " + key + " " + std::to_string(v) + " is out of range 1..100000");
-            return static_cast<int>(v);
+                fail(name, lineNo, "bad header: \"" + key + "\" needs one integer, got \"" + line.substr(0, 64) + "\"");
+            try
+            {
+                return static_cast<int>(optim::parseUnsigned("bad header: " + key, v, 1, kMaxImageSide));
+            }
+            catch (const std::invalid_argument &e)
+            {
+                fail(name, lineNo, e.what());
+            }
         }
 
         std::string lower(std::string s)
@@ -133,15 +138,20 @@ namespace ompl_mcoa::worlds::grid
             std::string k, v, extra;
             ss >> k >> v;
             if (k != "type" || v != "octile" || (ss >> extra))
-                fail(name, lineNo, "bad header: expected \"type octile\", got \"" + line + "\"");
+                fail(name, lineNo, "bad header: expected \"type octile\", got \"" + line.substr(0, 64) + "\"");
         }
         next("\"height <N>\"");
         const int height = headerInt(name, lineNo, line, "height");
         next("\"width <N>\"");
         const int width = headerInt(name, lineNo, line, "width");
+        if (static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) > kMaxMapCells)
+            fail(name, lineNo,
+                 "map of width " + std::to_string(width) + " x height " + std::to_string(height) + " = " +
+                     std::to_string(static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height)) +
+                     " cells exceeds the limit of " + std::to_string(kMaxMapCells) + " cells (4096 x 4096)");
         next("\"map\"");
         if (line != "map")
-            fail(name, lineNo, "bad header: expected \"map\", got \"" + line + "\"");
+            fail(name, lineNo, "bad header: expected \"map\", got \"" + line.substr(0, 64) + "\"");
         const int firstRowLine = lineNo + 1;
         std::vector<std::uint8_t> cells;
         cells.reserve(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
@@ -182,150 +192,28 @@ namespace ompl_mcoa::worlds::grid
         return parseMovingAIMap(in, path, options);
     }
 
-    namespace
-    {
-        // One whitespace-separated token of a PNM header, skipping '#' comments.
-        bool pnmToken(std::istream &in, std::string &tok)
-        {
-            tok.clear();
-            int ch;
-            while ((ch = in.get()) != EOF)
-            {
-                if (ch == '#')
-                {
-                    while ((ch = in.get()) != EOF && ch != '\n')
-                    {
-                    }
-                    continue;
-                }
-                if (std::isspace(ch))
-                {
-                    if (!tok.empty())
-                        return true;
-                    continue;
-                }
-                tok.push_back(static_cast<char>(ch));
-            }
-            return !tok.empty();
-        }
-
-        int pnmInt(std::istream &in, const std::string &path, const char *what)
-        {
-            std::string tok;
-            if (!pnmToken(in, tok))
-                throw std::runtime_error(path + ": PGM header: missing " + std::string(what));
-            try
-            {
-                std::size_t used = 0;
-                const long v = std::stol(tok, &used);
-                if (used != tok.size() || v <= 0 || v > 100000)
-                    throw std::out_of_range("");
-                return static_cast<int>(v);
-            }
-            catch (const std::exception &)
-            {
-                throw std::runtime_error(path + ": PGM header: bad " + std::string(what) + " \"" + tok + "\"");
-            }
-        }
-
-        GridMap readPGM(const std::string &path, const MapReadOptions &options)
-        {
-            std::ifstream in(path, std::ios::binary);
-            if (!in)
-                throw std::runtime_error(path + ": cannot open the image file");
-            std::string magic;
-            if (!pnmToken(in, magic) || (magic != "P5" && magic != "P2"))
-                throw std::runtime_error(path + ": not a PGM image (expected magic P5 or P2, got \"" + magic + "\")");
-            const int width = pnmInt(in, path, "width");
-            const int height = pnmInt(in, path, "height");
-            const int maxval = pnmInt(in, path, "maximum value");
-            if (maxval > 65535)
-                throw std::runtime_error(path + ": PGM maximum value " + std::to_string(maxval) + " exceeds 65535");
-            const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-            std::vector<std::uint8_t> cells(n);
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                long v = 0;
-                if (magic == "P5")
-                {
-                    const int hi = in.get();
-                    if (hi == EOF)
-                        throw std::runtime_error(path + ": image data ends after " + std::to_string(i) + " of " +
-                                                 std::to_string(n) + " pixels");
-                    v = hi;
-                    if (maxval > 255)
-                    {
-                        const int lo = in.get();
-                        if (lo == EOF)
-                            throw std::runtime_error(path + ": image data ends early");
-                        v = (v << 8) | lo;
-                    }
-                }
-                else
-                {
-                    std::string tok;
-                    if (!pnmToken(in, tok))
-                        throw std::runtime_error(path + ": image data ends after " + std::to_string(i) + " of " +
-                                                 std::to_string(n) + " pixels");
-                    try
-                    {
-                        v = std::stol(tok);
-                    }
-                    catch (const std::exception &)
-                    {
-                        throw std::runtime_error(path + ": bad pixel value \"" + tok + "\"");
-                    }
-                }
-                const double scaled = 255.0 * static_cast<double>(v) / static_cast<double>(maxval);
-                cells[i] = scaled >= options.threshold ? 0 : 1;
-            }
-            return GridMap(width, height, std::move(cells), path);
-        }
-
-        GridMap readPPM(const std::string &path, const MapReadOptions &options)
-        {
-            ompl::PPM ppm;
-            try
-            {
-                ppm.loadFile(path.c_str());
-            }
-            catch (const std::exception &e)
-            {
-                throw std::runtime_error(path + ": cannot read the PPM image (ompl::PPM: " + e.what() + ")");
-            }
-            const int width = static_cast<int>(ppm.getWidth());
-            const int height = static_cast<int>(ppm.getHeight());
-            std::vector<std::uint8_t> cells(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
-            for (int r = 0; r < height; ++r)
-                for (int c = 0; c < width; ++c)
-                {
-                    const auto &px = ppm.getPixel(r, c);
-                    const int sum = px.red + px.green + px.blue;
-                    cells[static_cast<std::size_t>(r) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c)] =
-                        sum >= 3 * options.threshold ? 0 : 1;
-                }
-            return GridMap(width, height, std::move(cells), path);
-        }
-    }  // namespace
-
     GridMap readImageMap(const std::string &path, const MapReadOptions &options)
     {
-        const std::string ext = extension(path);
-        if (ext == ".pgm")
-            return readPGM(path, options);
-        return readPPM(path, options);
+        const GreyImage img = readGreyImage(path);
+        std::vector<std::uint8_t> cells(img.grey.size());
+        for (std::size_t i = 0; i < cells.size(); ++i)
+            cells[i] = 255.0 * img.grey[i] / img.maxval >= options.threshold ? 0 : 1;
+        return GridMap(static_cast<int>(img.width), static_cast<int>(img.height), std::move(cells), path);
     }
 
     bool isMapFile(const std::string &path)
     {
         const std::string ext = extension(path);
-        return ext == ".map" || ext == ".ppm" || ext == ".pgm";
+        return ext == ".map" || ext == ".ppm" || ext == ".pgm" || ext == ".pnm" || ext == ".png";
     }
 
     GridMap randomBlockMap(int width, int height, double density, std::uint64_t seed)
     {
         if (width < 4 || height < 4 || !(density >= 0.0 && density < 0.9))
             throw std::invalid_argument("randomBlockMap: needs width, height >= 4 and density in [0, 0.9)");
+        if (static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height) > kMaxMapCells)
+            throw std::invalid_argument("randomBlockMap: " + std::to_string(width) + " x " + std::to_string(height) +
+                                        " cells exceeds the limit of " + std::to_string(kMaxMapCells) + " cells");
         std::mt19937_64 rng(seed);
         std::vector<std::uint8_t> cells(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
         auto keepFree = [&](int c, int r) {
@@ -358,8 +246,9 @@ namespace ompl_mcoa::worlds::grid
         const std::string ext = extension(path);
         if (ext == ".map")
             return readMovingAIMap(path, options);
-        if (ext == ".ppm" || ext == ".pgm")
+        if (ext == ".ppm" || ext == ".pgm" || ext == ".pnm" || ext == ".png")
             return readImageMap(path, options);
-        throw std::invalid_argument(path + ": unknown map format '" + ext + "' (expected .map, .ppm or .pgm)");
+        throw std::invalid_argument(path + ": unknown map format '" + ext +
+                                    "' (expected .map, .ppm, .pgm, .pnm or .png)");
     }
 }  // namespace ompl_mcoa::worlds::grid

@@ -11,6 +11,9 @@
 #include <stdexcept>
 #include <sys/stat.h>
 
+#include "ompl_mcoa/optim/Params.h"
+#include "ompl_mcoa/worlds/Image.h"
+
 namespace ompl_mcoa::worlds::grid
 {
     namespace
@@ -54,11 +57,8 @@ namespace ompl_mcoa::worlds::grid
         }
     }  // namespace
 
-    ScenFile readScen(const std::string &path)
+    ScenFile parseScen(std::istream &in, const std::string &path)
     {
-        std::ifstream in(path);
-        if (!in)
-            throw std::runtime_error(path + ": cannot open the scenario file");
         ScenFile scen;
         scen.path = path;
         std::string line;
@@ -70,52 +70,69 @@ namespace ompl_mcoa::worlds::grid
                 line.pop_back();
             if (line.empty())
                 continue;
+            const std::string at = path + ":" + std::to_string(lineNo) + ": ";
             if (lineNo == 1 && line.rfind("version", 0) == 0)
             {
                 std::istringstream ss(line);
-                std::string k, v;
+                std::string k, v, extra;
                 ss >> k >> v;
-                if (v != "1" && v != "1.0")
-                    throw std::runtime_error(path + ":1: unsupported scenario version \"" + v + "\" (expected 1)");
+                if (k != "version" || (v != "1" && v != "1.0") || (ss >> extra))
+                    throw std::runtime_error(at + "version: unsupported scenario version \"" + line.substr(0, 64) +
+                                             "\" (accepted: version 1, version 1.0)");
                 continue;
             }
             const auto f = split(line);
             if (f.size() != 9)
-                throw std::runtime_error(path + ":" + std::to_string(lineNo) + ": expected 9 fields (bucket map width height "
-                                         "start-x start-y goal-x goal-y optimal-length), got " +
+                throw std::runtime_error(at + "expected 9 fields (bucket map width height start-x start-y goal-x "
+                                              "goal-y optimal-length), got " +
                                          std::to_string(f.size()));
             ScenQuery q;
             q.line = lineNo;
             q.map = f[1];
+            if (q.map.empty())
+                throw std::runtime_error(at + "map: empty file name");
+            // optim's strict parsers: no sign, no trailing text, no NaN or infinity; every
+            // message names the field and the accepted range.
+            auto field = [&](const char *name, const std::string &text, std::uint64_t lo, std::uint64_t hi) {
+                try
+                {
+                    return static_cast<int>(optim::parseUnsigned(name, text, lo, hi));
+                }
+                catch (const std::invalid_argument &e)
+                {
+                    throw std::runtime_error(at + e.what());
+                }
+            };
+            q.bucket = field("bucket", f[0], 0, 1000000);
+            q.mapWidth = field("width", f[2], 1, kMaxImageSide);
+            q.mapHeight = field("height", f[3], 1, kMaxImageSide);
+            q.startCol = field("start-x", f[4], 0, static_cast<std::uint64_t>(q.mapWidth - 1));
+            q.startRow = field("start-y", f[5], 0, static_cast<std::uint64_t>(q.mapHeight - 1));
+            q.goalCol = field("goal-x", f[6], 0, static_cast<std::uint64_t>(q.mapWidth - 1));
+            q.goalRow = field("goal-y", f[7], 0, static_cast<std::uint64_t>(q.mapHeight - 1));
+            // The longest octile path through a map is below 2 * cells; anything beyond is garbage.
+            const double maxLength = 2.0 * static_cast<double>(q.mapWidth) * static_cast<double>(q.mapHeight);
             try
             {
-                std::size_t used = 0;
-                auto toInt = [&](const std::string &s) {
-                    const int v = std::stoi(s, &used);
-                    if (used != s.size())
-                        throw std::invalid_argument(s);
-                    return v;
-                };
-                q.bucket = toInt(f[0]);
-                q.mapWidth = toInt(f[2]);
-                q.mapHeight = toInt(f[3]);
-                q.startCol = toInt(f[4]);
-                q.startRow = toInt(f[5]);
-                q.goalCol = toInt(f[6]);
-                q.goalRow = toInt(f[7]);
-                q.octileOptimum = std::stod(f[8], &used);
-                if (used != f[8].size())
-                    throw std::invalid_argument(f[8]);
+                q.octileOptimum = optim::parseDouble("optimal-length", f[8], 0.0, maxLength);
             }
-            catch (const std::exception &)
+            catch (const std::invalid_argument &e)
             {
-                throw std::runtime_error(path + ":" + std::to_string(lineNo) + ": a field is not a number: \"" + line + "\"");
+                throw std::runtime_error(at + e.what());
             }
             scen.queries.push_back(q);
         }
         if (scen.queries.empty())
             throw std::runtime_error(path + ": no queries");
         return scen;
+    }
+
+    ScenFile readScen(const std::string &path)
+    {
+        std::ifstream in(path);
+        if (!in)
+            throw std::runtime_error(path + ": cannot open the scenario file");
+        return parseScen(in, path);
     }
 
     std::string resolveScenMap(const ScenFile &scen, const ScenQuery &query, const std::string &mapOverride)

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <png.h>
+#include "ompl_mcoa/worlds/Image.h"
 
 namespace ompl_mcoa::worlds::uav
 {
@@ -144,102 +144,6 @@ namespace ompl_mcoa::worlds::uav
         {
             throw std::runtime_error("height map '" + path + "': " + what);
         }
-
-        /// Grey values row by row, top row first; maxval set.
-        void readPng(const std::string &path, std::size_t &w, std::size_t &h, std::vector<double> &grey,
-                     double &maxval)
-        {
-            png_image image{};
-            image.version = PNG_IMAGE_VERSION;
-            if (!png_image_begin_read_from_file(&image, path.c_str()))
-                imageError(path, std::string("cannot read PNG: ") + image.message);
-            // 16-bit files are read as 16-bit grey (libpng treats their samples as linear), 8-bit
-            // files as 8-bit grey, so a grey height map's values come through unchanged. libpng
-            // converts colour to grey (luminance) and drops alpha.
-            const bool wide = (image.format & PNG_FORMAT_FLAG_LINEAR) != 0;
-            image.format = wide ? PNG_FORMAT_LINEAR_Y : PNG_FORMAT_GRAY;
-            w = image.width;
-            h = image.height;
-            std::vector<unsigned char> buf(PNG_IMAGE_SIZE(image));
-            if (!png_image_finish_read(&image, nullptr, buf.data(), 0, nullptr))
-            {
-                const std::string msg = image.message;
-                png_image_free(&image);
-                imageError(path, "cannot decode PNG: " + msg);
-            }
-            grey.resize(w * h);
-            for (std::size_t i = 0; i < w * h; ++i)
-                grey[i] = wide ? reinterpret_cast<const png_uint_16 *>(buf.data())[i] : buf[i];
-            maxval = wide ? 65535.0 : 255.0;
-        }
-
-        void readPgm(const std::string &path, std::size_t &w, std::size_t &h, std::vector<double> &grey,
-                     double &maxval)
-        {
-            std::ifstream in(path, std::ios::binary);
-            if (!in)
-                imageError(path, "cannot open");
-            auto token = [&]() {
-                std::string t;
-                char c;
-                while (in.get(c))
-                {
-                    if (c == '#')
-                    {
-                        std::string rest;
-                        std::getline(in, rest);
-                        continue;
-                    }
-                    if (std::isspace(static_cast<unsigned char>(c)))
-                    {
-                        if (!t.empty())
-                            break;
-                        continue;
-                    }
-                    t += c;
-                }
-                return t;
-            };
-            const std::string magic = token();
-            if (magic != "P5" && magic != "P2")
-                imageError(path, "not a PGM image (magic '" + magic + "', expected P5 or P2)");
-            long W = 0, H = 0, M = 0;
-            try
-            {
-                W = std::stol(token());
-                H = std::stol(token());
-                M = std::stol(token());
-            }
-            catch (const std::exception &)
-            {
-                imageError(path, "malformed PGM header");
-            }
-            if (W <= 0 || H <= 0 || M <= 0 || M > 65535)
-                imageError(path, "bad PGM size or maxval");
-            w = static_cast<std::size_t>(W);
-            h = static_cast<std::size_t>(H);
-            maxval = static_cast<double>(M);
-            grey.resize(w * h);
-            if (magic == "P2")
-            {
-                for (auto &g : grey)
-                {
-                    long v;
-                    if (!(in >> v))
-                        imageError(path, "truncated PGM data");
-                    g = static_cast<double>(v);
-                }
-            }
-            else
-            {
-                const std::size_t bytes = M > 255 ? 2 : 1;
-                std::vector<unsigned char> raw(w * h * bytes);
-                if (!in.read(reinterpret_cast<char *>(raw.data()), static_cast<std::streamsize>(raw.size())))
-                    imageError(path, "truncated PGM data");
-                for (std::size_t i = 0; i < w * h; ++i)
-                    grey[i] = bytes == 1 ? raw[i] : raw[2 * i] * 256.0 + raw[2 * i + 1];
-            }
-        }
     }  // namespace
 
     TerrainPtr Terrain::paperPeaks()
@@ -263,19 +167,21 @@ namespace ompl_mcoa::worlds::uav
             imageError(path, "scale must be finite and >= 0");
         if (!(xmax > xmin) || !(ymax > ymin))
             imageError(path, "empty map bounds");
-        std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
-        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-        std::size_t w = 0, h = 0;
-        std::vector<double> grey;
-        double maxval = 1;
-        if (ext == ".png")
-            readPng(path, w, h, grey, maxval);
-        else if (ext == ".pgm")
-            readPgm(path, w, h, grey, maxval);
-        else
-            imageError(path, "unknown image type (expected .png or .pgm)");
+        GreyImage img;
+        try
+        {
+            img = readGreyImage(path);
+        }
+        catch (const std::runtime_error &e)
+        {
+            throw std::runtime_error(std::string("height map ") + e.what());  // the message names the file
+        }
+        const std::size_t w = img.width, h = img.height;
+        const double maxval = img.maxval;
+        const auto &grey = img.grey;
         if (w < 2 || h < 2)
-            imageError(path, "image must be at least 2 x 2 pixels");
+            imageError(path, "image must be at least 2 x 2 pixels (got " + std::to_string(w) + " x " +
+                                 std::to_string(h) + ")");
         // Row 0 of the terrain is the smallest y, i.e. the image's bottom row.
         std::vector<double> heights(w * h);
         for (std::size_t r = 0; r < h; ++r)

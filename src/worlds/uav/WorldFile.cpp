@@ -1,11 +1,14 @@
 #include "ompl_mcoa/worlds/uav/WorldFile.h"
 
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <fstream>
 #include <map>
-#include <sstream>
 
 #include <yaml-cpp/yaml.h>
+
+#include "ompl_mcoa/optim/Params.h"
 
 namespace ompl_mcoa::worlds::uav
 {
@@ -19,6 +22,57 @@ namespace ompl_mcoa::worlds::uav
 
     namespace
     {
+        /// Limits of the format (docs/uav.md, docs/bad-input.md): coordinates and lengths in map
+        /// units, cost weights, the number of threats, the size and nesting of the text.
+        constexpr double kCoord = 1e7;
+        constexpr double kWeight = 1e6;
+        constexpr std::size_t kMaxThreats = 10000;
+        constexpr std::size_t kMaxBytes = 1 << 20;
+        constexpr int kMaxNesting = 64;
+
+        std::string interval(double lo, double hi)
+        {
+            return "[" + optim::formatReal(lo) + ", " + optim::formatReal(hi) + "]";
+        }
+
+        /// optim's messages start with "FIELD: "; WorldFileError says the field already.
+        std::string withoutPrefix(const std::string &msg, const std::string &field)
+        {
+            return msg.rfind(field + ": ", 0) == 0 ? msg.substr(field.size() + 2) : msg;
+        }
+
+        /// The deepest nesting of flow collections ([...] and {...}) outside quotes and comments: yaml-cpp
+        /// parses recursively, and a few thousand '[' would overflow the stack.
+        int flowNesting(const std::string &text)
+        {
+            int depth = 0, deepest = 0;
+            char quote = 0;
+            bool comment = false;
+            for (char c : text)
+            {
+                if (comment)
+                {
+                    comment = c != '\n';
+                    continue;
+                }
+                if (quote)
+                {
+                    if (c == quote || c == '\n')
+                        quote = 0;
+                    continue;
+                }
+                if (c == '#')
+                    comment = true;
+                else if (c == '"' || c == '\'')
+                    quote = c;
+                else if (c == '[' || c == '{')
+                    deepest = std::max(deepest, ++depth);
+                else if ((c == ']' || c == '}') && depth > 0)
+                    --depth;
+            }
+            return deepest;
+        }
+
         struct Parser
         {
             std::string origin, dir;
@@ -40,39 +94,83 @@ namespace ompl_mcoa::worlds::uav
                 return n;
             }
 
-            double number(const YAML::Node &n, const std::string &field)
+            /// A number in [lo, hi], parsed by optim's strict parser (no .inf/.nan, no hex, no
+            /// trailing text); the message says the accepted range.
+            double number(const YAML::Node &n, const std::string &field, double lo, double hi)
             {
                 if (!n.IsScalar())
-                    fail(n, field, "expected a number");
+                    fail(n, field, "expected a number in " + interval(lo, hi));
                 lines.emplace(field, lineOf(n));
-                double v;
                 try
                 {
-                    v = n.as<double>();
+                    return optim::parseDouble(field, n.Scalar(), lo, hi);
                 }
-                catch (const YAML::Exception &)
+                catch (const std::invalid_argument &e)
                 {
-                    fail(n, field, "expected a number, got '" + n.Scalar() + "'");
+                    fail(n, field, withoutPrefix(e.what(), field));
                 }
-                if (!std::isfinite(v))
-                    fail(n, field, "must be finite");
-                return v;
             }
 
-            double optNumber(const YAML::Node &parent, const std::string &key, const std::string &field, double dflt)
+            /// An integer in [lo, hi].
+            unsigned integer(const YAML::Node &n, const std::string &field, unsigned lo, unsigned hi)
+            {
+                if (!n.IsScalar())
+                    fail(n, field, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+                lines.emplace(field, lineOf(n));
+                try
+                {
+                    return static_cast<unsigned>(optim::parseUnsigned(field, n.Scalar(), lo, hi));
+                }
+                catch (const std::invalid_argument &e)
+                {
+                    fail(n, field, withoutPrefix(e.what(), field));
+                }
+            }
+
+            std::string text(const YAML::Node &n, const std::string &field)
+            {
+                if (!n.IsScalar())
+                    fail(n, field, "expected a text");
+                lines.emplace(field, lineOf(n));
+                return n.Scalar();
+            }
+
+            double optNumber(const YAML::Node &parent, const std::string &key, const std::string &field, double dflt,
+                             double lo, double hi)
             {
                 const YAML::Node n = parent[key];
-                return n ? number(n, field) : dflt;
+                return n ? number(n, field, lo, hi) : dflt;
             }
 
-            std::vector<double> list(const YAML::Node &n, const std::string &field, std::size_t size)
+            /// Refuses keys of a mapping that the format does not know (a misspelt optional field
+            /// would otherwise be ignored in silence).
+            void onlyKnown(const YAML::Node &map, const std::string &field, std::initializer_list<const char *> known)
+            {
+                for (const auto &kv : map)
+                {
+                    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
+                    bool ok = false;
+                    std::string list;
+                    for (const char *k : known)
+                    {
+                        ok = ok || key == k;
+                        list += (list.empty() ? "" : ", ") + std::string(k);
+                    }
+                    if (!ok)
+                        fail(kv.first, field.empty() ? key : field + "." + key,
+                             "unknown field '" + key.substr(0, 64) + "' (known: " + list + ")");
+                }
+            }
+
+            std::vector<double> list(const YAML::Node &n, const std::string &field, std::size_t size, double lo = -kCoord,
+                                     double hi = kCoord)
             {
                 if (!n.IsSequence() || n.size() != size)
-                    fail(n, field, "expected a list of " + std::to_string(size) + " numbers");
+                    fail(n, field, "expected a list of " + std::to_string(size) + " numbers in " + interval(lo, hi));
                 lines[field] = lineOf(n);
                 std::vector<double> v;
                 for (std::size_t i = 0; i < size; ++i)
-                    v.push_back(number(n[i], field + "[" + std::to_string(i) + "]"));
+                    v.push_back(number(n[i], field + "[" + std::to_string(i) + "]", lo, hi));
                 return v;
             }
 
@@ -89,29 +187,28 @@ namespace ompl_mcoa::worlds::uav
             {
                 if (!root.IsMap())
                     fail(root, "(top level)", "expected a mapping of fields");
+                onlyKnown(root, "",
+                          {"name", "bounds", "terrain", "threats", "start", "goal", "altitude", "drone_radius",
+                           "danger_margin", "terrain_clearance", "j_inf", "weights", "paper_cost"});
                 World w = World::paper();  // defaults for the optional fields
                 w.threats.clear();
-                if (root["name"])
-                    w.name = root["name"].as<std::string>();
-                else
-                    w.name = origin;
+                w.name = root["name"] ? text(root["name"], "name") : origin;
 
                 const YAML::Node bounds = need(root, "bounds", "bounds");
                 if (!bounds.IsMap())
                     fail(bounds, "bounds", "expected {x: [min, max], y: [min, max]}");
+                onlyKnown(bounds, "bounds", {"x", "y"});
                 range(need(bounds, "x", "bounds.x"), "bounds.x", w.xmin, w.xmax);
                 range(need(bounds, "y", "bounds.y"), "bounds.y", w.ymin, w.ymax);
 
                 const YAML::Node terrain = need(root, "terrain", "terrain");
                 if (!terrain.IsMap())
                     fail(terrain, "terrain", "expected a mapping with 'type'");
-                const YAML::Node type = need(terrain, "type", "terrain.type");
-                const std::string kind = type.as<std::string>();
+                const std::string kind = text(need(terrain, "type", "terrain.type"), "terrain.type");
                 if (kind == "peaks")
                 {
-                    const double scale = optNumber(terrain, "scale", "terrain.scale", 30);
-                    if (scale < 0)
-                        fail(terrain["scale"], "terrain.scale", "must be >= 0");
+                    onlyKnown(terrain, "terrain", {"type", "scale"});
+                    const double scale = optNumber(terrain, "scale", "terrain.scale", 30, 0, kCoord);
                     w.terrainSource = TerrainSource{"peaks", "", scale, 0};
                     auto peaks = Terrain::paperPeaks();
                     if (scale == 30)
@@ -127,13 +224,12 @@ namespace ompl_mcoa::worlds::uav
                 }
                 else if (kind == "image")
                 {
+                    onlyKnown(terrain, "terrain", {"type", "file", "scale"});
                     const YAML::Node file = need(terrain, "file", "terrain.file");
-                    std::string path = file.as<std::string>();
+                    std::string path = text(file, "terrain.file");
                     if (!path.empty() && path[0] != '/')
                         path = dir + "/" + path;
-                    const double scale = number(need(terrain, "scale", "terrain.scale"), "terrain.scale");
-                    if (scale < 0)
-                        fail(terrain["scale"], "terrain.scale", "must be >= 0");
+                    const double scale = number(need(terrain, "scale", "terrain.scale"), "terrain.scale", 0, kCoord);
                     w.terrainSource = TerrainSource{"image", path, scale, 0};
                     try
                     {
@@ -146,29 +242,33 @@ namespace ompl_mcoa::worlds::uav
                 }
                 else if (kind == "flat")
                 {
-                    const double h = optNumber(terrain, "height", "terrain.height", 0);
+                    onlyKnown(terrain, "terrain", {"type", "height"});
+                    const double h = optNumber(terrain, "height", "terrain.height", 0, -kCoord, kCoord);
                     w.terrainSource = TerrainSource{"flat", "", 1, h};
                     w.terrain = Terrain::flat(h, w.xmin, w.xmax, w.ymin, w.ymax);
                 }
                 else
-                    fail(type, "terrain.type", "unknown terrain type '" + kind + "' (peaks, image or flat)");
+                    fail(terrain["type"], "terrain.type",
+                         "unknown terrain type '" + kind.substr(0, 64) + "' (accepted: peaks, image, flat)");
 
                 const YAML::Node threats = need(root, "threats", "threats");
                 if (!threats.IsSequence())
                     fail(threats, "threats", "expected a list of {x, y, radius[, z: [min, max]]}");
+                if (threats.size() > kMaxThreats)
+                    fail(threats, "threats",
+                         std::to_string(threats.size()) + " threats exceed the limit of " + std::to_string(kMaxThreats));
                 for (std::size_t i = 0; i < threats.size(); ++i)
                 {
                     const YAML::Node t = threats[i];
                     const std::string f = "threats[" + std::to_string(i) + "]";
                     if (!t.IsMap())
                         fail(t, f, "expected {x, y, radius[, z: [min, max]]}");
+                    onlyKnown(t, f, {"x", "y", "radius", "z"});
                     lines[f] = lineOf(t);
                     Cylinder c;
-                    c.x = number(need(t, "x", f + ".x"), f + ".x");
-                    c.y = number(need(t, "y", f + ".y"), f + ".y");
-                    c.radius = number(need(t, "radius", f + ".radius"), f + ".radius");
-                    if (c.radius < 0)
-                        fail(t["radius"], f + ".radius", "must be >= 0 (got " + t["radius"].Scalar() + ")");
+                    c.x = number(need(t, "x", f + ".x"), f + ".x", -kCoord, kCoord);
+                    c.y = number(need(t, "y", f + ".y"), f + ".y", -kCoord, kCoord);
+                    c.radius = number(need(t, "radius", f + ".radius"), f + ".radius", 0, kCoord);
                     if (t["z"])
                     {
                         const auto z = list(t["z"], f + ".z", 2);
@@ -188,39 +288,36 @@ namespace ompl_mcoa::worlds::uav
                 const YAML::Node alt = need(root, "altitude", "altitude");
                 if (!alt.IsMap())
                     fail(alt, "altitude", "expected {min: ..., max: ...} (above the terrain)");
-                w.altitudeMin = number(need(alt, "min", "altitude.min"), "altitude.min");
-                w.altitudeMax = number(need(alt, "max", "altitude.max"), "altitude.max");
+                onlyKnown(alt, "altitude", {"min", "max"});
+                w.altitudeMin = number(need(alt, "min", "altitude.min"), "altitude.min", -kCoord, kCoord);
+                w.altitudeMax = number(need(alt, "max", "altitude.max"), "altitude.max", -kCoord, kCoord);
                 if (!(w.altitudeMax >= w.altitudeMin))
                     fail(alt, "altitude", "needs min <= max");
 
-                w.droneRadius = number(need(root, "drone_radius", "drone_radius"), "drone_radius");
-                if (w.droneRadius < 0)
-                    fail(root["drone_radius"], "drone_radius", "must be >= 0");
-                w.dangerMargin = optNumber(root, "danger_margin", "danger_margin", 10 * w.droneRadius);
-                w.terrainClearance = optNumber(root, "terrain_clearance", "terrain_clearance", w.droneRadius);
-                w.jInf = optNumber(root, "j_inf", "j_inf", 1e7);
+                w.droneRadius = number(need(root, "drone_radius", "drone_radius"), "drone_radius", 0, kCoord);
+                w.dangerMargin = optNumber(root, "danger_margin", "danger_margin", 10 * w.droneRadius, 0, kCoord);
+                w.terrainClearance = optNumber(root, "terrain_clearance", "terrain_clearance", w.droneRadius, 0, kCoord);
+                w.jInf = optNumber(root, "j_inf", "j_inf", 1e7, 1, 1e15);
 
                 if (const YAML::Node wt = root["weights"])
                 {
                     lines["weights"] = lineOf(wt);
                     if (!wt.IsMap())
                         fail(wt, "weights", "expected {length, threat, altitude, smoothness}");
-                    w.weights.length = optNumber(wt, "length", "weights.length", 5);
-                    w.weights.threat = optNumber(wt, "threat", "weights.threat", 1);
-                    w.weights.altitude = optNumber(wt, "altitude", "weights.altitude", 10);
-                    w.weights.smoothness = optNumber(wt, "smoothness", "weights.smoothness", 1);
+                    onlyKnown(wt, "weights", {"length", "threat", "altitude", "smoothness"});
+                    w.weights.length = optNumber(wt, "length", "weights.length", 5, 0, kWeight);
+                    w.weights.threat = optNumber(wt, "threat", "weights.threat", 1, 0, kWeight);
+                    w.weights.altitude = optNumber(wt, "altitude", "weights.altitude", 10, 0, kWeight);
+                    w.weights.smoothness = optNumber(wt, "smoothness", "weights.smoothness", 1, 0, kWeight);
                 }
                 if (const YAML::Node p = root["paper_cost"])
                 {
                     lines["paper_cost"] = lineOf(p);
-                    const double n = optNumber(p, "waypoints", "waypoints", 8);
-                    const double u = optNumber(p, "uavs", "uavs", 5);
-                    if (n < 1 || n > 64 || n != std::floor(n))
-                        fail(p, "paper_cost.waypoints", "must be an integer in 1..64");
-                    if (u < 1 || u > 1000 || u != std::floor(u))
-                        fail(p, "paper_cost.uavs", "must be an integer >= 1");
-                    w.waypoints = static_cast<unsigned>(n);
-                    w.uavs = static_cast<unsigned>(u);
+                    if (!p.IsMap())
+                        fail(p, "paper_cost", "expected {waypoints, uavs}");
+                    onlyKnown(p, "paper_cost", {"waypoints", "uavs"});
+                    w.waypoints = p["waypoints"] ? integer(p["waypoints"], "paper_cost.waypoints", 1, 64) : 8;
+                    w.uavs = p["uavs"] ? integer(p["uavs"], "paper_cost.uavs", 1, 1000) : 5;
                 }
 
                 // Semantic checks (start inside a threat, under the terrain, ...): name the field
@@ -256,6 +353,14 @@ namespace ompl_mcoa::worlds::uav
 
     World parseWorld(const std::string &text, const std::string &origin, const std::string &dir)
     {
+        if (text.size() > kMaxBytes)
+            throw WorldFileError(origin, 0, "(file)",
+                                 "larger than the limit of " + std::to_string(kMaxBytes) +
+                                     " bytes (1 MiB) of a world file");
+        if (const int depth = flowNesting(text); depth > kMaxNesting)
+            throw WorldFileError(origin, 0, "(syntax)",
+                                 "lists and mappings nested " + std::to_string(depth) + " deep exceed the limit of " +
+                                     std::to_string(kMaxNesting));
         YAML::Node root;
         try
         {
@@ -282,12 +387,15 @@ namespace ompl_mcoa::worlds::uav
 
     World loadWorldFile(const std::string &path)
     {
-        std::ifstream in(path);
+        std::ifstream in(path, std::ios::binary);
         if (!in)
             throw WorldFileError(path, 0, "(file)", "cannot open the world file");
-        std::stringstream ss;
-        ss << in.rdbuf();
+        // Read one byte more than the limit, so that parseWorld refuses an oversized file
+        // without this reading gigabytes first.
+        std::string text(kMaxBytes + 1, '\0');
+        in.read(text.data(), static_cast<std::streamsize>(text.size()));
+        text.resize(static_cast<std::size_t>(in.gcount()));
         const auto slash = path.find_last_of('/');
-        return parseWorld(ss.str(), path, slash == std::string::npos ? "." : path.substr(0, slash));
+        return parseWorld(text, path, slash == std::string::npos ? "." : path.substr(0, slash));
     }
 }  // namespace ompl_mcoa::worlds::uav

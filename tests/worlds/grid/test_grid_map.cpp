@@ -76,7 +76,7 @@ TEST(GridMap, ParsesFromAStreamWithCRLF)
     EXPECT_TRUE(m.blocked(1, 0));
 }
 
-TEST(GridMap, ReadsPPMThroughOMPLAndPGM)
+TEST(GridMap, ReadsPPMAndPGM)
 {
     for (const char *file : {"small.ppm", "small.pgm"})
     {

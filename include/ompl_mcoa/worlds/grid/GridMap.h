@@ -12,8 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "ompl_mcoa/worlds/Image.h"
+
 namespace ompl_mcoa::worlds::grid
 {
+    /// The largest map any reader accepts, in cells (as many as an image may have pixels:
+    /// 4096 x 4096); larger ones are refused before anything is allocated.
+    constexpr std::size_t kMaxMapCells = kMaxImagePixels;
+
     /// How a map file is turned into free and blocked cells.
     struct MapReadOptions
     {
@@ -81,15 +87,16 @@ namespace ompl_mcoa::worlds::grid
     /// The same from a stream; \p name is used in error messages.
     GridMap parseMovingAIMap(std::istream &in, const std::string &name, const MapReadOptions &options = {});
 
-    /// Reads a binary PPM (P6, through ompl::PPM) or a PGM (P5 binary or P2 text) image; one
-    /// pixel is one cell, image row 0 is map row 0. Throws std::runtime_error naming the file.
+    /// Reads a PGM/PPM/PNM (P2, P3, P5, P6) or PNG image (worlds/Image.h); one pixel is one
+    /// cell, image row 0 is map row 0, a pixel is free when its grey value scaled to 0..255 is
+    /// >= MapReadOptions::threshold. Throws std::runtime_error naming the file.
     GridMap readImageMap(const std::string &path, const MapReadOptions &options = {});
 
-    /// Dispatches on the extension: .map -> MovingAI, .ppm/.pgm -> image. Throws
+    /// Dispatches on the extension: .map -> MovingAI, .ppm/.pgm/.pnm/.png -> image. Throws
     /// std::invalid_argument for another extension, std::runtime_error for a malformed file.
     GridMap readMap(const std::string &path, const MapReadOptions &options = {});
 
-    /// True when \p path ends in .map, .ppm or .pgm (case-insensitive).
+    /// True when \p path ends in .map, .ppm, .pgm, .pnm or .png (case-insensitive).
     bool isMapFile(const std::string &path);
 
     /// A random map like the paper's: axis-aligned blocks of 1..4 x 1..4 cells dropped at random

@@ -6,6 +6,7 @@
 /// to it below 1 is expected for any-angle planners.
 
 #include <functional>
+#include <istream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -34,8 +35,12 @@ namespace ompl_mcoa::worlds::grid
     };
 
     /// Reads a .scen file ("version 1" or "version 1.0" header optional). Throws
-    /// std::runtime_error "FILE:LINE: problem" on a malformed line.
+    /// std::runtime_error "FILE:LINE: FIELD: problem; accepted range [lo, hi]" on a malformed
+    /// line: 9 fields, integers without sign, width and height in [1, 65535], start and goal
+    /// cells inside the stated map size, the optimal length finite in [0, 2 * width * height].
     ScenFile readScen(const std::string &path);
+    /// The same from a stream; \p path names it in messages and resolves relative map paths.
+    ScenFile parseScen(std::istream &in, const std::string &path);
 
     /// The map file of a query: \p mapOverride when not empty; else the query's map path taken
     /// relative to the .scen file's directory, or, if that does not exist, its file name in that

@@ -37,11 +37,11 @@ namespace ompl_mcoa::worlds::uav
         static std::shared_ptr<const Terrain> flat(double height, double xmin, double xmax, double ymin, double ymax);
 
         /// A height map from a PNG (libpng; grey or colour, 8 or 16 bit; libpng turns colour into
-        /// grey luminance) or
-        /// a binary/ASCII PGM (P5/P2) image. Pixel value v in [0, maxval] becomes the height
-        /// scale * v / maxval. The image's top row is the map's largest y (as a picture is
-        /// seen from above); its pixels are spread evenly over [xmin, xmax] x [ymin, ymax].
-        /// Throws std::runtime_error naming the file and the problem.
+        /// grey luminance) or a PGM/PPM/PNM image (P2, P3, P5, P6; colour becomes the mean of the
+        /// channels), read by worlds/Image.h (at most kMaxImagePixels). Pixel value v in
+        /// [0, maxval] becomes the height scale * v / maxval. The image's top row is the map's
+        /// largest y (as a picture is seen from above); its pixels are spread evenly over
+        /// [xmin, xmax] x [ymin, ymax]. Throws std::runtime_error naming the file and the problem.
         static std::shared_ptr<const Terrain> fromImage(const std::string &path, double scale, double xmin,
                                                         double xmax, double ymin, double ymax);
 
