@@ -1,8 +1,8 @@
 // mcoa_hypercube: the narrow-passage problem of OMPL's HypercubeBenchmark demo (Debian
 // ompl-demos, /usr/share/ompl/demos/HypercubeBenchmark.cpp), rewritten for this project, with
 // every planner of the project's factory (the MCOA planner, any optimizer of the registry, the
-// OMPL planners it knows) plus OMPL's feasibility planners the demo uses (PRM, KPIECE1, RRT,
-// EST, ...), through ompl::tools::Benchmark. See docs/benchmark.md, "mcoa_hypercube".
+// OMPL planners it knows: PRM, KPIECE1, RRT, RRTConnect, ...) plus the demo's other feasibility
+// planners (EST, STRIDE, ...), through ompl::tools::Benchmark. See docs/benchmark.md, "mcoa_hypercube".
 //
 //   mcoa_hypercube --dimension 6 --runs 3 --time 10 --planners MCOA,PRM,KPIECE1,RRT,RRTConnect
 //                  --seed 1 --out results/hypercube_6.log
@@ -54,12 +54,8 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
-#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
-#include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
 #include <ompl/geometric/planners/prm/LazyPRM.h>
-#include <ompl/geometric/planners/prm/PRM.h>
-#include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
 #include <ompl/tools/benchmark/Benchmark.h>
@@ -181,9 +177,9 @@ namespace
         return v;
     }
 
-    /// OMPL's feasibility planners of the demo's family (STRIDE, EST, KPIECE1, RRT, PRM and their
-    /// relatives), used only for the names the project's factory does not know: the factory's
-    /// planner wins where both have one. Names are matched case-insensitively.
+    /// OMPL's feasibility planners of the demo's family that the project's factory does not list
+    /// (it has PRM, KPIECE1, BKPIECE1, RRT, RRTConnect): the demo's STRIDE and EST, and relatives.
+    /// The factory's planner wins should it gain one of these names. Matched case-insensitively.
     struct ExtraPlanner
     {
         const char *name;
@@ -199,10 +195,9 @@ namespace
     const std::vector<ExtraPlanner> &extraPlanners()
     {
         static const std::vector<ExtraPlanner> t = {
-            extra<og::PRM>("PRM"),           extra<og::LazyPRM>("LazyPRM"),     extra<og::KPIECE1>("KPIECE1"),
-            extra<og::BKPIECE1>("BKPIECE1"), extra<og::LBKPIECE1>("LBKPIECE1"), extra<og::RRT>("RRT"),
-            extra<og::EST>("EST"),           extra<og::BiEST>("BiEST"),         extra<og::SBL>("SBL"),
-            extra<og::STRIDE>("STRIDE"),
+            extra<og::LazyPRM>("LazyPRM"), extra<og::LBKPIECE1>("LBKPIECE1"),
+            extra<og::EST>("EST"),         extra<og::BiEST>("BiEST"),
+            extra<og::SBL>("SBL"),         extra<og::STRIDE>("STRIDE"),
         };
         return t;
     }
