@@ -2,11 +2,11 @@
 // planner) and report it as text, JSON (--json) or a picture (--plot). See docs/uav.md.
 //
 // Exit codes: 0 solved, 1 no solution found (or the plot failed), 2 bad input (unknown
-// planner, bad option value, malformed world file). With --json, stdout carries exactly one
-// JSON object or nothing; every message goes to stderr.
+// planner, bad option value, malformed world file), 130 interrupted by SIGINT (the best path
+// found so far is reported). With --json, stdout carries exactly one JSON object or nothing;
+// every message goes to stderr.
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -15,9 +15,6 @@
 #include <string>
 #include <vector>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 #include <ompl/base/Planner.h>
@@ -25,50 +22,38 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "ompl_mcoa/planners/MetaheuristicPlanner.h"
-#include "ompl_mcoa/planners/PathCostObjective.h"
 #include "ompl_mcoa/planners/PlannerFactory.h"
+#include "ompl_mcoa/programs/Cli.h"
+#include "ompl_mcoa/programs/Interrupt.h"
+#include "ompl_mcoa/programs/PathMetrics.h"
+#include "ompl_mcoa/programs/PlannerBuilder.h"
+#include "ompl_mcoa/programs/PlannerSpec.h"
+#include "ompl_mcoa/programs/Plot.h"
+#include "ompl_mcoa/programs/Scen.h"
 #include "ompl_mcoa/worlds/Scenario.h"
-#include "ompl_mcoa/worlds/grid/Scen.h"
-
-#ifndef OMPL_MCOA_PLOT_DIR
-#define OMPL_MCOA_PLOT_DIR "scripts/plot"
-#endif
 
 namespace po = boost::program_options;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
+namespace pr = ompl_mcoa::programs;
 using nlohmann::json;
 
 namespace
 {
-    struct BadInput : std::runtime_error
-    {
-        using std::runtime_error::runtime_error;
-    };
-
     std::vector<double> parseCoordinates(const std::string &option, const std::string &text)
     {
         std::vector<double> v;
         std::stringstream ss(text);
-        std::string item;
-        while (std::getline(ss, item, ','))
+        for (std::string item; std::getline(ss, item, ',');)
         {
-            std::size_t used = 0;
-            double x;
-            try
-            {
-                x = std::stod(item, &used);
-            }
-            catch (const std::exception &)
-            {
-                throw BadInput("--" + option + ": '" + item + "' is not a number (expected x,y[,z])");
-            }
-            if (used != item.size() || !std::isfinite(x))
-                throw BadInput("--" + option + ": '" + item + "' is not a finite number (expected x,y[,z])");
+            char *end = nullptr;
+            const double x = std::strtod(item.c_str(), &end);
+            if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(x))
+                throw pr::BadInput("--" + option + ": '" + item + "' is not a finite number (expected x,y[,z])");
             v.push_back(x);
         }
         if (v.size() < 2 || v.size() > 3)
-            throw BadInput("--" + option + ": expected 2 or 3 comma-separated numbers, got '" + text + "'");
+            throw pr::BadInput("--" + option + ": expected 2 or 3 comma-separated numbers, got '" + text + "'");
         return v;
     }
 
@@ -81,210 +66,185 @@ namespace
         return s;
     }
 
-    /// Runs /usr/bin/python3 script in out; returns its exit status.
-    int runPlotScript(const std::string &script, const std::string &in, const std::string &out)
+    /// The command line, checked.
+    struct Request
     {
-        const pid_t pid = fork();
-        if (pid < 0)
-            return -1;
-        if (pid == 0)
-        {
-            // The child must not write to our stdout (the JSON): send its output to stderr.
-            dup2(2, 1);
-            execl("/usr/bin/python3", "python3", script.c_str(), in.c_str(), out.c_str(), static_cast<char *>(nullptr));
-            _exit(127);
-        }
-        int status = 0;
-        if (waitpid(pid, &status, 0) < 0)
-            return -1;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        pr::PlannerSpec spec;
+        pr::PlannerSettings settings;
+        std::string scenario, plotFile, scenFile;
+        ompl_mcoa::worlds::ScenarioOptions options;
+        std::uint64_t seed{1};
+        double seconds{10};
+        std::size_t scenCount{0};
+        bool json{false};
+    };
+
+    /// Evaluations and iterations a planner spent: the metaheuristics count them; for OMPL
+    /// planners the motion checks stand for evaluations, and the iterations come from the
+    /// planner's progress property when it has one.
+    std::pair<std::size_t, std::size_t> effort(const ob::Planner &planner, const ob::SpaceInformation &si)
+    {
+        if (const auto *mh = dynamic_cast<const ompl_mcoa::MetaheuristicPlanner *>(&planner))
+            return {mh->evaluationCount(), mh->iterationCount()};
+        const auto mv = si.getMotionValidator();
+        std::size_t iterations = 0;
+        const auto &props = planner.getPlannerProgressProperties();
+        const auto it = props.find("iterations INTEGER");
+        if (it != props.end())
+            iterations = std::strtoull(it->second().c_str(), nullptr, 10);
+        return {mv->getValidMotionCount() + mv->getInvalidMotionCount(), iterations};
+    }
+
+    int runScen(const Request &rq)
+    {
+        const pr::ScenFile scen = pr::readScen(rq.scenFile);
+        auto make = [&](const ompl_mcoa::worlds::Scenario &sc, const ob::SpaceInformationPtr &si) {
+            return pr::buildPlanner(rq.spec, sc, si, rq.settings);
+        };
+        auto print = [&](const pr::ScenResult &r) {
+            if (rq.json)
+                return;
+            std::cout << rq.scenFile << ":" << r.query.line << " (" << r.query.startCol << "," << r.query.startRow
+                      << ")->(" << r.query.goalCol << "," << r.query.goalRow << "): ";
+            if (!r.exact)
+                std::cout << "no solution\n";
+            else
+                std::cout << "length " << r.length << ", ratio " << r.length / r.query.octileOptimum
+                          << " to the stored octile optimum " << r.query.octileOptimum
+                          << " (8-connected, no corner cutting), ratio " << r.length / r.optimum
+                          << " to the exact any-angle optimum " << r.optimum << "\n";
+        };
+        const auto results = pr::runScen(scen, make, rq.seconds, rq.scenCount, "", print, pr::interrupted);
+        auto report = pr::scenReport(scen, results);
+        if (pr::interrupted())
+            report["interrupted"] = true;
+        if (rq.json)
+            std::cout << report.dump() << std::endl;
+        else
+            std::cout << "solved " << report["solved"] << " of " << report["count"]
+                      << "; mean ratio to the stored octile optimum (8-connected, no corner cutting) "
+                      << report["mean_ratio_octile"] << ", to the exact any-angle optimum " << report["mean_ratio"]
+                      << "\n";
+        if (pr::interrupted())
+            return pr::kExitInterrupted;
+        return report["solved"].get<std::size_t>() == results.size() ? pr::kExitOk : pr::kExitNoSolution;
     }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    std::string scenarioSpec, plannerName, plotFile, startText, goalText;
-    unsigned long long seed = 1;
-    double timeLimit = 10;
-    unsigned iterations = 1000, population = 50, waypoints = 8;
-    bool jsonOut = false;
-    std::string scenFile;      // grid: MovingAI .scen mode
-    std::vector<std::string> plannerParams;  // --param name=value
+    std::string plannerText, seedText, timeText, iterationsText, populationText, waypointsText, startText, goalText,
+        scenCountText;
+    std::vector<std::string> removedParam;
     bool noRefiner = false;
-    unsigned scenCount = 0;
+    Request rq;
 
     po::options_description opts("mcoa_plan: plan a path with MCOA or another planner.\nOptions");
     opts.add_options()("help,h", "this help")
-        ("scenario", po::value(&scenarioSpec)->default_value("uav"),
+        ("scenario", po::value(&rq.scenario)->default_value("uav"),
          "uav (the paper's world, default), a UAV world file (.yaml/.yml/.json) or another built-in scenario")
-        ("planner", po::value(&plannerName)->default_value("MCOA"),
-         "an optimizer of the core (MCOA, COA, GWO, ...) or an OMPL planner (RRTstar, PRMstar, InformedRRTstar, "
-         "BITstar, RRTConnect, ...); see --list-planners")
-        ("seed", po::value(&seed)->default_value(1), "random seed (optimizer and OMPL)")
-        ("time", po::value(&timeLimit)->default_value(10.0),
-         "time limit in seconds (the budget of OMPL planners; a cap for the optimizers)")
-        ("iterations", po::value(&iterations)->default_value(1000), "optimizer iterations T")
-        ("population", po::value(&population)->default_value(50), "optimizer population N")
-        ("waypoints", po::value(&waypoints)->default_value(8), "free waypoints of the optimizers' paths")
+        ("planner", po::value(&plannerText)->default_value("MCOA"),
+         "NAME[/param=value...]: an optimizer of the core (MCOA, COA, GWO, ...) or an OMPL planner (RRTstar, "
+         "PRMstar, InformedRRTstar, BITstar, RRTConnect, ...), with planner parameters by their OMPL names, e.g. "
+         "MCOA/opposition=init/warm_start=off or RRTstar/range=5; see --list-planners and docs/planner.md")
+        ("seed", po::value(&seedText)->default_value("1"), "random seed (optimizer and OMPL), 1..4294967295")
+        ("time", po::value(&timeText)->default_value("10"),
+         "time limit in seconds, (0, 86400] (the budget of OMPL planners; a cap for the optimizers)")
+        ("iterations", po::value(&iterationsText)->default_value("1000"), "optimizer iterations T")
+        ("population", po::value(&populationText)->default_value("50"), "optimizer population N")
+        ("waypoints", po::value(&waypointsText)->default_value("8"), "free waypoints of the optimizers' paths")
         ("start", po::value(&startText), "start x,y[,z] (UAV: z above the terrain; grid: cell c,r)")
         ("goal", po::value(&goalText), "goal x,y[,z]")
-        ("json", po::bool_switch(&jsonOut), "print exactly one JSON object on stdout")
-        ("plot", po::value(&plotFile), "write a picture (PNG) of the world, the path and the convergence")
-        ("param", po::value(&plannerParams)->composing(),
-         "NAME=VALUE: set a planner parameter by its OMPL name (repeatable), e.g. warm_start=off, "
-         "range=5 for RRT*, opposition=init for MCOA")
+        ("json", po::bool_switch(&rq.json), "print exactly one JSON object on stdout")
+        ("plot", po::value(&rq.plotFile), "write a picture (PNG) of the world, the path and the convergence")
         ("no-world-refiner", po::bool_switch(&noRefiner),
          "do not give the optimizers the world's path refiner (grids: refinement through wall corners)")
         ("list-planners", "list the planners and exit")
-        ("scen", po::value(&scenFile),
+        ("scen", po::value(&rq.scenFile),
          "grid: run the planner on every query of a MovingAI .scen file and report per query the length and "
          "its ratio to the file's stored optimum (an 8-connected, no-corner-cutting length) and to the exact "
          "any-angle optimum")
-        ("scen-count", po::value(&scenCount)->default_value(0), "with --scen: at most this many queries (0: all)");
+        ("scen-count", po::value(&scenCountText)->default_value("0"),
+         "with --scen: at most this many queries (0: all)");
+    po::options_description hidden;
+    hidden.add_options()("param", po::value(&removedParam)->composing());
+    po::options_description all;
+    all.add(opts).add(hidden);
 
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // OMPL's info messages would go to stdout
     ompl_mcoa::worlds::ScenarioPtr scenario;
-    ob::PlannerPtr planner;
-    std::string canonical;
-    po::variables_map vm;
     try
     {
-        po::store(po::parse_command_line(argc, argv, opts), vm);
+        po::variables_map vm;
+        po::store(po::parse_command_line(argc, argv, all), vm);
         po::notify(vm);
         if (vm.count("help"))
         {
-            std::cout << opts << "\nExit codes: 0 solved, 1 no solution, 2 bad input.\n";
-            return 0;
+            std::cout << opts << "\nExit codes: 0 solved, 1 no solution, 2 bad input, 130 interrupted (SIGINT).\n";
+            return pr::kExitOk;
         }
         if (vm.count("list-planners"))
         {
             std::cout << plannerList();
-            return 0;
+            return pr::kExitOk;
         }
-        if (!(timeLimit > 0) || !std::isfinite(timeLimit))
-            throw BadInput("--time must be a positive number of seconds");
-        if (population < 1)
-            throw BadInput("--population must be at least 1");
-        if (waypoints < 1)
-            throw BadInput("--waypoints must be at least 1");
-        canonical = ompl_mcoa::canonicalPlannerName(plannerName);
-        if (canonical.empty())
-            throw BadInput("unknown planner '" + plannerName + "'; valid planners:\n" + plannerList());
-        ompl_mcoa::worlds::ScenarioOptions so;
+        if (!removedParam.empty())
+            throw pr::BadInput("--param is replaced by the planner spec: write --planner NAME/" + removedParam.front() +
+                               " (docs/planner.md)");
+        rq.seed = pr::parseSeed("--seed", seedText);
+        rq.seconds = pr::parseReal("--time", timeText, 0.0, pr::kMaxSeconds, true);
+        rq.settings.iterations = static_cast<unsigned>(pr::parsePlannerCount("--iterations", iterationsText, "iterations"));
+        rq.settings.population =
+            static_cast<unsigned>(pr::parsePlannerCount("--population", populationText, "population_size"));
+        rq.settings.waypoints = static_cast<unsigned>(pr::parsePlannerCount("--waypoints", waypointsText, "waypoints"));
+        rq.settings.seed = rq.seed;
+        rq.settings.worldRefiner = !noRefiner;
+        rq.scenCount = pr::parseInteger("--scen-count", scenCountText, 0, 10000000);
+        rq.spec = pr::parsePlannerSpec(plannerText);
         if (vm.count("start"))
-            so.start = parseCoordinates("start", startText);
+            rq.options.start = parseCoordinates("start", startText);
         if (vm.count("goal"))
-            so.goal = parseCoordinates("goal", goalText);
-        if (!plotFile.empty())
+            rq.options.goal = parseCoordinates("goal", goalText);
+        if (!rq.plotFile.empty())
         {
-            std::ofstream probe(plotFile, std::ios::app);
+            std::ofstream probe(rq.plotFile, std::ios::app);
             if (!probe)
-                throw BadInput("--plot: cannot write '" + plotFile + "'");
+                throw pr::BadInput("--plot: cannot write '" + rq.plotFile + "'");
         }
-        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
-        if (!scenFile.empty())
-        {
-            // MovingAI .scen mode (grid world, docs/grid.md): each query with a fresh planner.
-            namespace grid = ompl_mcoa::worlds::grid;
-            const grid::ScenFile scen = grid::readScen(scenFile);
-            auto make = [&](const ob::SpaceInformationPtr &si) {
-                auto p = ompl_mcoa::makePlanner(canonical, si);
-                if (auto *m = dynamic_cast<ompl_mcoa::MetaheuristicPlanner *>(p.get()))
-                {
-                    m->setPopulationSize(population);
-                    m->setIterations(iterations);
-                    m->setWaypoints(waypoints);
-                    m->setSeed(static_cast<unsigned long>(seed));
-                }
-                return p;
-            };
-            auto print = [&](const grid::ScenResult &r) {
-                if (jsonOut)
-                    return;
-                std::cout << scenFile << ":" << r.query.line << " (" << r.query.startCol << "," << r.query.startRow
-                          << ")->(" << r.query.goalCol << "," << r.query.goalRow << "): ";
-                if (!r.exact)
-                    std::cout << "no solution\n";
-                else
-                    std::cout << "length " << r.length << ", ratio " << r.length / r.query.octileOptimum
-                              << " to the stored octile optimum " << r.query.octileOptimum
-                              << " (8-connected, no corner cutting), ratio " << r.length / r.optimum
-                              << " to the exact any-angle optimum " << r.optimum << "\n";
-            };
-            const auto results = grid::runScen(scen, make, timeLimit, scenCount, "", print);
-            const auto report = grid::scenReport(scen, results);
-            if (jsonOut)
-                std::cout << report.dump() << std::endl;
-            else
-                std::cout << "solved " << report["solved"] << " of " << report["count"]
-                          << "; mean ratio to the stored octile optimum (8-connected, no corner cutting) "
-                          << report["mean_ratio_octile"] << ", to the exact any-angle optimum "
-                          << report["mean_ratio"] << "\n";
-            return report["solved"].get<std::size_t>() == results.size() ? 0 : 1;
-        }
-        scenario = ompl_mcoa::worlds::makeScenario(scenarioSpec, so);
+        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(rq.seed));
+        pr::installInterruptHandler();
+        if (!rq.scenFile.empty())
+            return runScen(rq);
+        scenario = ompl_mcoa::worlds::makeScenario(rq.scenario, rq.options);
     }
     catch (const po::error &e)
     {
         std::cerr << "mcoa_plan: " << e.what() << "\n" << opts;
-        return 2;
+        return pr::kExitBadInput;
     }
     catch (const std::exception &e)
     {
         std::cerr << "mcoa_plan: " << e.what() << "\n";
-        return 2;
+        return pr::kExitBadInput;
     }
 
+    // Build.
     og::SimpleSetupPtr ss;
+    ob::PlannerPtr planner;
     try
     {
         ss = scenario->makeSetup();
-        planner = ompl_mcoa::makePlanner(canonical, ss->getSpaceInformation());
-        if (auto *mh = dynamic_cast<ompl_mcoa::MetaheuristicPlanner *>(planner.get()))
-        {
-            mh->setPopulationSize(population);
-            mh->setIterations(iterations);
-            mh->setWaypoints(waypoints);
-            mh->setSeed(static_cast<unsigned long>(seed));
-            if (auto refiner = noRefiner ? nullptr : scenario->pathRefiner())
-                mh->setPathRefiner(std::move(refiner));
-        }
-        for (const auto &kv : plannerParams)
-        {
-            const auto eq = kv.find('=');
-            if (eq == std::string::npos || eq == 0)
-                throw std::invalid_argument("--param '" + kv + "': expected NAME=VALUE");
-            const std::string name = kv.substr(0, eq), value = kv.substr(eq + 1);
-            if (!planner->params().hasParam(name))
-            {
-                std::string known;
-                for (const auto &p : planner->params().getParams())
-                    known += (known.empty() ? "" : ", ") + p.first;
-                throw std::invalid_argument("--param: " + planner->getName() + " has no parameter '" + name +
-                                            "' (it has: " + known + ")");
-            }
-            bool ok = false;
-            try
-            {
-                ok = planner->params().setParam(name, value);
-            }
-            catch (const std::exception &e)
-            {
-                throw std::invalid_argument("--param " + name + ": " + e.what());
-            }
-            if (!ok)
-                throw std::invalid_argument("--param " + name + ": invalid value '" + value + "'");
-        }
+        planner = pr::buildPlanner(rq.spec, *scenario, ss->getSpaceInformation(), rq.settings);
         ss->setPlanner(planner);
         ss->setup();
     }
     catch (const std::exception &e)
     {
         std::cerr << "mcoa_plan: " << e.what() << "\n";
-        return 2;
+        return pr::kExitBadInput;
     }
 
-    // Convergence: every improved solution the planner reports (time, cost, evaluations).
+    // Solve, recording every improved solution the planner reports (time, cost, evaluations).
     json curve = json::array();
     std::mutex curveMutex;
     const auto t0 = std::chrono::steady_clock::now();
@@ -298,67 +258,47 @@ int main(int argc, char **argv)
                 e["evaluations"] = mh->evaluationCount();
             curve.push_back(e);
         });
-
     ob::PlannerStatus status;
     try
     {
-        status = ss->solve(timeLimit);
+        status = ss->solve(ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(rq.seconds),
+                                                             pr::interruptCondition()));
     }
     catch (const std::exception &e)
     {
         std::cerr << "mcoa_plan: planner failed: " << e.what() << "\n";
-        return 1;
+        return pr::kExitNoSolution;
     }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const bool interrupted = pr::interrupted();
 
+    // Report.
     const bool solved = status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
     const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
     json out;
-    out["planner"] = canonical;
+    out["planner"] = rq.spec.name;
     out["scenario"] = scenario->name();
-    out["seed"] = seed;
+    out["seed"] = rq.seed;
     out["solved"] = solved;
     out["exact"] = exact;
+    if (interrupted)
+        out["interrupted"] = true;
     json wps = json::array();
     double cost = std::numeric_limits<double>::quiet_NaN(), length = cost;
     if (solved && ss->haveSolutionPath())
     {
         const og::PathGeometric &path = ss->getSolutionPath();
-        std::vector<const ob::State *> states;
         for (std::size_t i = 0; i < path.getStateCount(); ++i)
-        {
-            states.push_back(path.getState(static_cast<unsigned>(i)));
-            wps.push_back(scenario->toWorld(states.back()));
-        }
-        const auto obj = ss->getOptimizationObjective();
-        if (const auto *pc = dynamic_cast<const ompl_mcoa::PathCostObjective *>(obj.get()))
-            cost = pc->pathCost(states).value();
-        else
-            cost = path.cost(obj).value();
+            wps.push_back(scenario->toWorld(path.getState(static_cast<unsigned>(i))));
+        cost = pr::pathCost(ss->getOptimizationObjective(), path);
         length = scenario->pathLength(path);
     }
     out["cost"] = std::isfinite(cost) ? json(cost) : json(nullptr);
     out["length"] = std::isfinite(length) ? json(length) : json(nullptr);
     out["time_s"] = elapsed;
-    std::size_t evaluations = 0, iters = 0;
-    if (mh)
-    {
-        evaluations = mh->evaluationCount();
-        iters = mh->iterationCount();
-    }
-    else
-    {
-        // OMPL planners: motion checks stand for evaluations; iterations from the planner's
-        // progress property when it has one.
-        const auto mv = ss->getSpaceInformation()->getMotionValidator();
-        evaluations = mv->getValidMotionCount() + mv->getInvalidMotionCount();
-        const auto &props = planner->getPlannerProgressProperties();
-        auto it = props.find("iterations INTEGER");
-        if (it != props.end())
-            iters = std::strtoull(it->second().c_str(), nullptr, 10);
-    }
+    const auto [evaluations, iterations] = effort(*planner, *ss->getSpaceInformation());
     out["evaluations"] = evaluations;
-    out["iterations"] = iters;
+    out["iterations"] = iterations;
     out["waypoints"] = wps;
     const double opt = scenario->optimum();
     if (!std::isnan(opt))
@@ -367,42 +307,32 @@ int main(int argc, char **argv)
         out["ratio"] = std::isfinite(length) ? json(length / opt) : json(nullptr);
     }
 
-    int rc = solved ? 0 : 1;
-    if (!plotFile.empty())
+    int rc = interrupted ? pr::kExitInterrupted : solved ? pr::kExitOk : pr::kExitNoSolution;
+    if (!rq.plotFile.empty())
     {
         json plot = out;
-        plot["world"] = scenario->describe();
         plot["convergence"] = curve;
-        char tmpl[] = "/tmp/mcoa_plan_XXXXXX.json";
-        const int fd = mkstemps(tmpl, 5);
-        bool ok = fd >= 0;
-        if (ok)
+        const std::string failure = pr::plotResult(*scenario, plot, rq.plotFile);
+        if (!failure.empty())
         {
-            const std::string text = plot.dump();
-            ok = write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
-            close(fd);
+            std::cerr << "mcoa_plan: plotting failed (" << failure << ")\n";
+            if (rc == pr::kExitOk)
+                rc = pr::kExitNoSolution;
         }
-        const std::string script = std::string(OMPL_MCOA_PLOT_DIR) + "/plot_" + scenario->kind() + ".py";
-        const int st = ok ? runPlotScript(script, tmpl, plotFile) : -1;
-        std::remove(tmpl);
-        if (st != 0)
-        {
-            std::cerr << "mcoa_plan: plotting failed (" << script << " exited with " << st << ")\n";
-            rc = 1;
-        }
-        else if (!jsonOut)
-            std::cerr << "mcoa_plan: wrote " << plotFile << "\n";
+        else if (!rq.json)
+            std::cerr << "mcoa_plan: wrote " << rq.plotFile << "\n";
     }
 
-    if (jsonOut)
+    if (rq.json)
         std::cout << out.dump() << std::endl;
     else
     {
-        std::cout << canonical << " on " << scenario->name() << " (seed " << seed << "): "
-                  << (exact ? "exact solution" : solved ? "approximate solution" : "no solution") << "\n";
+        std::cout << rq.spec.name << " on " << scenario->name() << " (seed " << rq.seed << "): "
+                  << (exact ? "exact solution" : solved ? "approximate solution" : "no solution")
+                  << (interrupted ? " (interrupted: the best path found so far)" : "") << "\n";
         if (solved)
             std::cout << "  cost " << cost << ", length " << length << ", " << wps.size() << " states\n";
-        std::cout << "  time " << elapsed << " s, evaluations " << evaluations << ", iterations " << iters << "\n";
+        std::cout << "  time " << elapsed << " s, evaluations " << evaluations << ", iterations " << iterations << "\n";
         if (!std::isnan(opt))
             std::cout << "  optimum " << opt << (std::isfinite(length) ? ", ratio " + std::to_string(length / opt) : "")
                       << "\n";

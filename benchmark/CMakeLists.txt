@@ -9,14 +9,14 @@ if(pagmo_FOUND)
   target_compile_definitions(bench_core PRIVATE OMPL_MCOA_HAVE_PAGMO=1)
   # MCOA vs COA on CEC2014 (pagmo ships the suite): raw errors to CSV, statistics in Python.
   add_executable(mcoa_cec2014 cec2014.cpp)
-  target_link_libraries(mcoa_cec2014 PRIVATE ompl_mcoa_optim Pagmo::pagmo Boost::program_options ompl_mcoa_warnings)
+  target_link_libraries(mcoa_cec2014 PRIVATE ompl_mcoa_programs Pagmo::pagmo Boost::program_options ompl_mcoa_warnings)
 endif()
 
 # --- planner benchmarks and the paper's tables (bch) ---
 add_executable(paper_uav paper_uav.cpp)
-target_link_libraries(paper_uav PRIVATE ompl_mcoa_uav ompl_mcoa_optim Boost::program_options ompl_mcoa_warnings)
+target_link_libraries(paper_uav PRIVATE ompl_mcoa_programs Boost::program_options ompl_mcoa_warnings)
 add_executable(mcoa_benchmark mcoa_benchmark.cpp)
-target_link_libraries(mcoa_benchmark PRIVATE ompl_mcoa Boost::program_options nlohmann_json::nlohmann_json ompl_mcoa_warnings)
+target_link_libraries(mcoa_benchmark PRIVATE ompl_mcoa_programs Boost::program_options nlohmann_json::nlohmann_json ompl_mcoa_warnings)
 
 # --- evaluations per optimizer under the paper's budget (bla) ---
 add_executable(mcoa_count_evaluations count_evaluations.cpp)

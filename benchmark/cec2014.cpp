@@ -18,8 +18,11 @@
 #include <sstream>
 
 #include "ompl_mcoa/optim/Registry.h"
+#include "ompl_mcoa/programs/Cli.h"
+#include "ompl_mcoa/programs/PlannerSpec.h"
 
 namespace po = boost::program_options;
+namespace pr = ompl_mcoa::programs;
 using namespace ompl_mcoa::optim;
 
 namespace
@@ -51,17 +54,16 @@ namespace
 
 int main(int argc, char **argv)
 {
-    unsigned dim = 10, runs = 51, first = 1, last = 30;
-    std::size_t pop = 50;
-    std::string algorithms = "MCOA,COA", out;
+    std::string algorithms = "MCOA,COA", out, dimText, runsText, firstText, lastText, popText;
     po::options_description desc("mcoa_cec2014 options");
-    desc.add_options()("help,h", "this help")("dim", po::value(&dim)->default_value(10), "dimension (10, 20, 30, 50, 100)")(
-        "runs", po::value(&runs)->default_value(51), "runs per function")(
-        "first", po::value(&first)->default_value(1), "first function")("last", po::value(&last)->default_value(30),
-                                                                          "last function")(
-        "population", po::value(&pop)->default_value(50), "population size")(
-        "algorithms", po::value(&algorithms)->default_value("MCOA,COA"), "comma-separated optimizer names")(
-        "out", po::value(&out), "CSV file (default: stdout)");
+    desc.add_options()("help,h", "this help")("dim", po::value(&dimText)->default_value("10"),
+                                              "dimension (2, 10, 20, 30, 50, 100)")(
+        "runs", po::value(&runsText)->default_value("51"), "runs per function, 1..1000")(
+        "first", po::value(&firstText)->default_value("1"), "first function, 1..30")(
+        "last", po::value(&lastText)->default_value("30"), "last function, first..30")(
+        "population", po::value(&popText)->default_value("50"), "population size")(
+        "algorithms", po::value(&algorithms)->default_value("MCOA,COA"),
+        "comma-separated optimizer specs NAME[/param=value...]")("out", po::value(&out), "CSV file (default: stdout)");
     try
     {
         po::variables_map vm;
@@ -72,12 +74,24 @@ int main(int argc, char **argv)
             return 0;
         }
         po::notify(vm);
-        if (first < 1 || last > 30 || first > last)
-            throw std::invalid_argument("functions must satisfy 1 <= first <= last <= 30");
-        std::vector<std::string> names;
-        std::stringstream ss(algorithms);
-        for (std::string n; std::getline(ss, n, ',');)
-            names.push_back(createAlgorithm(n)->name());
+        const auto dim = static_cast<unsigned>(pr::parseInteger("--dim", dimText, 2, 100));
+        if (dim != 2 && dim != 10 && dim != 20 && dim != 30 && dim != 50 && dim != 100)
+            throw pr::BadInput("--dim: " + dimText + " is not one of 2, 10, 20, 30, 50, 100 (the dimensions of "
+                                                     "CEC2014's data)");
+        const auto runs = static_cast<unsigned>(pr::parseInteger("--runs", runsText, 1, 1000));
+        const auto first = static_cast<unsigned>(pr::parseInteger("--first", firstText, 1, 30));
+        const auto last = static_cast<unsigned>(pr::parseInteger("--last", lastText, first, 30));
+        const std::size_t pop = pr::parseOptimizerCount("--population", popText, "population_size");
+        pr::checkPopulationMemory(pop, dim);
+        if (pop >= 10000u * dim)
+            throw pr::BadInput("--population: " + popText + " is not below the budget of 10000 x " + dimText +
+                               " evaluations");
+        const auto specs = pr::parseOptimizerSpecs(algorithms, "--algorithms");
+        for (const auto &spec : specs)
+        {
+            auto a = createAlgorithm(spec.name);
+            pr::applyParams(*a, spec);  // refuses a bad parameter before anything runs
+        }
 
         std::ofstream file;
         if (!out.empty())
@@ -92,15 +106,18 @@ int main(int argc, char **argv)
         for (unsigned f = first; f <= last; ++f)
         {
             Cec2014Problem p(f, dim);
-            for (const auto &name : names)
+            for (const auto &spec : specs)
             {
-                const double perIter = name == "MCOA"  ? 108.3 / 50.0 * double(pop)
-                                       : name == "COA" ? 83.3 / 50.0 * double(pop)
-                                                       : double(pop);
+                // The row's label: the canonical name, with the parameters as written.
+                const std::string label = spec.params.empty() ? spec.name : spec.name + spec.text.substr(spec.text.find('/'));
+                const double perIter = spec.name == "MCOA"  ? 108.3 / 50.0 * double(pop)
+                                       : spec.name == "COA" ? 83.3 / 50.0 * double(pop)
+                                                            : double(pop);
                 for (unsigned r = 0; r < runs; ++r)
                 {
-                    auto a = createAlgorithm(name);
+                    auto a = createAlgorithm(spec.name);
                     a->setPopulationSize(pop);
+                    pr::applyParams(*a, spec);
                     const std::uint64_t seed = 100000u * f + r + 1;
                     a->setSeed(seed);
                     Budget b;
@@ -108,18 +125,18 @@ int main(int argc, char **argv)
                     b.iterations = static_cast<std::size_t>(double(budget - pop) / perIter) + 1;
                     const Result res = a->run(p, b);
                     char line[256];
-                    std::snprintf(line, sizeof line, "%s,%u,%u,%llu,%.10e,%zu\n", name.c_str(), f, r,
+                    std::snprintf(line, sizeof line, "%s,%u,%u,%llu,%.10e,%zu\n", label.c_str(), f, r,
                                   static_cast<unsigned long long>(seed), res.bestValue, res.evaluations);
                     os << line;
                 }
-                std::fprintf(stderr, "F%u %s done\n", f, name.c_str());
+                std::fprintf(stderr, "F%u %s done\n", f, label.c_str());
             }
         }
     }
     catch (const std::exception &e)
     {
-        std::cerr << "error: " << e.what() << "\n";
-        return 2;
+        std::cerr << "mcoa_cec2014: " << e.what() << "\n";
+        return pr::kExitBadInput;
     }
     return 0;
 }

@@ -15,13 +15,14 @@
 //   as many evaluations as its update rules make (about 109 per iteration for MCOA, 50 for GWO).
 // - evals=N: every optimizer gets N function evaluations. Its schedule length T (the t/T of
 //   MCOA's C = 2 - t/T, GWO's a = 2 - 2t/T, ...) is set so that the schedule ends when the
-//   budget does: a pilot run of the paper schedule (seed 0, at most 200,000 evaluations, not
-//   reported) measures the initial evaluations e0 and the mean evaluations per iteration e,
-//   and T = (N - e0) / e.
+//   budget does (programs::scheduleFor, the rule every program uses): a pilot run of the paper
+//   schedule (its own seed, at most 200,000 evaluations, not reported) measures the initial
+//   evaluations e0 and the mean evaluations per iteration e, and T = (N - e0) / e.
 //   The evaluation limit is never exceeded; the CSV reports what each run actually spent.
 //
 // Optimizer specs: NAME or NAME/param=value/param=value (any parameter of the optimizer, as
-// listed by --list); the spec is the row's label, so ablation variants are plain specs.
+// listed by --list; the syntax of every program, programs/PlannerSpec.h); the spec as written
+// is the row's label, so ablation variants are plain specs.
 // Seeds: run r of every optimizer uses seed base + r, so --run-range shards concatenate into
 // exactly the single-process result (the optimizers' streams do not depend on time).
 #include <boost/program_options.hpp>
@@ -39,83 +40,28 @@
 #include <vector>
 
 #include "ompl_mcoa/optim/Registry.h"
+#include "ompl_mcoa/programs/Cli.h"
+#include "ompl_mcoa/programs/PlannerSpec.h"
+#include "ompl_mcoa/programs/Schedule.h"
 #include "ompl_mcoa/worlds/uav/PaperCost.h"
 #include "ompl_mcoa/worlds/uav/UavScenario.h"
 #include "ompl_mcoa/worlds/uav/World.h"
 
 namespace po = boost::program_options;
 using namespace ompl_mcoa;
+namespace pr = ompl_mcoa::programs;
 
 namespace
 {
-    struct Spec
-    {
-        std::string label, name;
-        std::vector<std::pair<std::string, std::string>> params;
-    };
-
-    std::vector<std::string> split(const std::string &s, char sep)
-    {
-        std::vector<std::string> out;
-        std::stringstream ss(s);
-        for (std::string item; std::getline(ss, item, sep);)
-            if (!item.empty())
-                out.push_back(item);
-        return out;
-    }
-
-    Spec parseSpec(const std::string &text)
-    {
-        auto parts = split(text, '/');
-        if (parts.empty())
-            throw std::invalid_argument("empty optimizer spec");
-        Spec s;
-        s.label = text;
-        s.name = optim::canonicalAlgorithmName(parts[0]);
-        if (s.name.empty())
-            optim::createAlgorithm(parts[0]);  // throws with the list of valid names
-        for (std::size_t i = 1; i < parts.size(); ++i)
-        {
-            auto eq = parts[i].find('=');
-            if (eq == std::string::npos || eq == 0)
-                throw std::invalid_argument("optimizer spec '" + text + "': '" + parts[i] +
-                                            "' is not param=value");
-            s.params.emplace_back(parts[i].substr(0, eq), parts[i].substr(eq + 1));
-        }
-        return s;
-    }
-
-    optim::AlgorithmPtr make(const Spec &s, std::size_t population, std::uint64_t seed)
+    /// The optimizer of a spec, configured: population, the spec's parameters, seed, one thread.
+    optim::AlgorithmPtr make(const pr::PlannerSpec &s, std::size_t population, std::uint64_t seed)
     {
         auto a = optim::createAlgorithm(s.name);
         a->setPopulationSize(population);
-        for (const auto &[k, v] : s.params)
-            a->params().set(k, v);  // throws naming the parameter
+        pr::applyParams(*a, s);  // throws naming the parameter and its range
         a->setSeed(seed);
         a->setThreads(1);
         return a;
-    }
-
-    /// Schedule length T that spends `evals` evaluations (see the file comment): a pilot run
-    /// of the paper's schedule (T = paperIterations, seed 0, at most 200,000 evaluations) gives
-    /// the initial evaluations e0 and the mean evaluations per iteration e over the iterations
-    /// it completed; T = (evals - e0) / e.
-    std::size_t scheduleFor(const Spec &s, const optim::Problem &problem, std::size_t population,
-                            std::size_t paperIterations, std::size_t evals)
-    {
-        auto a = make(s, population, 0);
-        optim::Budget b;
-        b.iterations = paperIterations;
-        b.evaluations = 200000;
-        const auto res = a->run(problem, b);
-        if (res.history.size() < 2 || res.history.back().iteration == 0)
-            return 1;
-        const double e0 = static_cast<double>(res.history.front().evaluations);
-        const double perIteration = (static_cast<double>(res.history.back().evaluations) - e0) /
-                                    static_cast<double>(res.history.back().iteration);
-        if (static_cast<double>(evals) <= e0 || perIteration <= 0)
-            return 1;
-        return std::max<std::size_t>(1, static_cast<std::size_t>((static_cast<double>(evals) - e0) / perIteration));
     }
 
     /// CPU time of the calling thread, seconds: unlike wall time, it hardly changes when other
@@ -133,40 +79,39 @@ namespace
             return {0, runs};
         auto colon = text.find(':');
         if (colon == std::string::npos)
-            throw std::invalid_argument("--run-range '" + text + "': expected a:b (runs a..b-1)");
-        const auto a = optim::parseUnsigned("--run-range start", text.substr(0, colon));
-        const auto b = optim::parseUnsigned("--run-range end", text.substr(colon + 1));
-        if (a >= b || b > runs)
-            throw std::invalid_argument("--run-range '" + text + "': need 0 <= a < b <= --runs (" +
-                                        std::to_string(runs) + ")");
+            throw pr::BadInput("--run-range '" + text + "': expected a:b (runs a..b-1)");
+        const auto a = pr::parseInteger("--run-range start", text.substr(0, colon), 0, runs);
+        const auto b = pr::parseInteger("--run-range end", text.substr(colon + 1), 0, runs);
+        if (a >= b)
+            throw pr::BadInput("--run-range '" + text + "': need 0 <= a < b <= --runs (" + std::to_string(runs) + ")");
         return {a, b};
     }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    std::size_t runs = 30, population = 50, iterations = 1000, historyPoints = 100;
-    unsigned uavs = 5;
-    std::uint64_t seed = 1;
-    std::string algorithms = "all", budgetText = "paper", out, history, range, pathsFile, worldFile;
+    std::string algorithms = "all", budgetText = "paper", out, history, range, pathsFile, worldFile, runsText,
+                populationText, iterationsText, uavsText, seedText, historyPointsText;
     po::options_description desc(
         "paper_uav: the paper's 5-UAV cost, every optimizer, seeded runs -> CSV\nOptions");
     desc.add_options()("help,h", "this help")("list", "list the optimizers and their parameters")(
         "algorithms", po::value(&algorithms)->default_value("all"),
         "comma-separated optimizer specs NAME[/param=value...], or 'all'")(
-        "runs", po::value(&runs)->default_value(30), "runs per optimizer")(
+        "runs", po::value(&runsText)->default_value("30"), "runs per optimizer, 1..100000")(
         "run-range", po::value(&range), "a:b: only runs a..b-1 (shards; seeds stay base + run)")(
-        "seed", po::value(&seed)->default_value(1), "base seed: run r uses seed + r")(
+        "seed", po::value(&seedText)->default_value("1"),
+        "base seed: run r uses seed + r; seed + runs - 1 must not exceed 4294967295")(
         "budget", po::value(&budgetText)->default_value("paper"),
         "paper (population x iterations) or evals=N (N evaluations each)")(
-        "population", po::value(&population)->default_value(50), "population size")(
-        "iterations", po::value(&iterations)->default_value(1000), "iterations of the paper budget")(
-        "uavs", po::value(&uavs)->default_value(5), "UAVs optimised jointly (paper: 5)")(
+        "population", po::value(&populationText)->default_value("50"), "population size")(
+        "iterations", po::value(&iterationsText)->default_value("1000"), "iterations of the paper budget, 1..1000000")(
+        "uavs", po::value(&uavsText)->default_value("5"), "UAVs optimised jointly (paper: 5), 1..50")(
         "out", po::value(&out), "CSV of the runs (default: stdout)")(
         "history", po::value(&history), "CSV of the convergence (evaluations, best, best's cost per UAV) of each run")(
         "paths", po::value(&pathsFile), "CSV of the decoded paths (start, waypoints, goal) of each run's best point")(
         "world", po::value(&worldFile), "JSON description of the world (terrain grid, threats, start, goal) for plots")(
-        "history-points", po::value(&historyPoints)->default_value(100), "history entries kept per run");
+        "history-points", po::value(&historyPointsText)->default_value("100"),
+        "history entries kept per run, 1..1000000");
     try
     {
         po::variables_map vm;
@@ -188,36 +133,38 @@ int main(int argc, char **argv)
             }
             return 0;
         }
-        if (runs == 0)
-            throw std::invalid_argument("--runs must be at least 1");
+        const std::size_t runs = pr::parseInteger("--runs", runsText, 1, 100000);
+        const std::uint64_t seed = pr::parseInteger("--seed", seedText, pr::kMinSeed, pr::kMaxSeed - (runs - 1));
+        const std::size_t population = pr::parseOptimizerCount("--population", populationText, "population_size");
+        const std::size_t iterations = pr::parseInteger("--iterations", iterationsText, 1, 1000000);
+        const auto uavs = static_cast<unsigned>(pr::parseInteger("--uavs", uavsText, 1, 50));
+        const std::size_t historyPoints = pr::parseInteger("--history-points", historyPointsText, 1, 1000000);
         const auto [first, last] = parseRange(range, runs);
 
-        std::vector<Spec> specs;
+        std::vector<pr::PlannerSpec> specs;
         if (algorithms == "all")
             for (const auto &info : optim::listAlgorithms())
-                specs.push_back(parseSpec(info.name));
+                specs.push_back(pr::parseOptimizerSpec(info.name));
         else
-            for (const auto &s : split(algorithms, ','))
-                specs.push_back(parseSpec(s));
-        if (specs.empty())
-            throw std::invalid_argument("--algorithms names no optimizer");
-        for (const auto &spec : specs)
-            make(spec, population, seed);  // refuses a bad parameter before anything is written
+            specs = pr::parseOptimizerSpecs(algorithms, "--algorithms");
 
         std::size_t evalBudget = optim::Budget::unlimited;
         std::string budgetName = "paper";
         if (budgetText.rfind("evals=", 0) == 0)
         {
-            evalBudget = optim::parseUnsigned("--budget evals", budgetText.substr(6));
-            if (evalBudget == 0)
-                throw std::invalid_argument("--budget evals=N needs N >= 1");
+            evalBudget = pr::parseInteger("--budget evals", budgetText.substr(6), 1, 1000000000000ULL);
             budgetName = budgetText;
         }
         else if (budgetText != "paper")
-            throw std::invalid_argument("--budget '" + budgetText + "': expected paper or evals=N");
+            throw pr::BadInput("--budget '" + budgetText + "': expected paper or evals=N");
 
         const auto world = worlds::uav::World::paper();
         const worlds::uav::PaperCost problem(world, uavs);
+        for (const auto &spec : specs)
+        {
+            // Refuses a bad parameter or a population too large before anything is written.
+            pr::checkPopulationMemory(make(spec, population, seed)->populationSize(), problem.dimension());
+        }
 
         std::ofstream fout, hout, pout;
         if (!out.empty())
@@ -259,9 +206,10 @@ int main(int argc, char **argv)
 
         for (const auto &spec : specs)
         {
-            const std::size_t T =
-                evalBudget == optim::Budget::unlimited ? iterations : scheduleFor(spec, problem, population, iterations, evalBudget);
-            std::cerr << spec.label << " (" << budgetName << ", T = " << T << "): runs " << first << ".."
+            const std::size_t T = evalBudget == optim::Budget::unlimited
+                                      ? iterations
+                                      : pr::scheduleFor(*make(spec, population, seed), problem, iterations, evalBudget);
+            std::cerr << spec.text << " (" << budgetName << ", T = " << T << "): runs " << first << ".."
                       << last - 1 << std::flush;
             for (std::size_t r = first; r < last; ++r)
             {
@@ -306,7 +254,7 @@ int main(int argc, char **argv)
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                 const auto terms = res.bestPoint.empty() ? worlds::uav::PaperCostTerms{}
                                                          : problem.evaluate(res.bestPoint.data());
-                csv << spec.label << ',' << spec.name << ',' << budgetName << ',' << r << ',' << seed + r << ','
+                csv << spec.text << ',' << spec.name << ',' << budgetName << ',' << r << ',' << seed + r << ','
                     << population << ',' << T << ',' << res.iterations << ',' << res.evaluations << ','
                     << optim::toString(res.reason) << ',' << terms.J1 << ',' << terms.J2 << ',' << terms.J3 << ','
                     << terms.J4 << ',' << res.bestValue << ',' << terms.collisions << ',' << secs << ',' << cpu << '\n';
@@ -318,7 +266,7 @@ int main(int argc, char **argv)
                         if (k % stride == 0 || k + 1 == n)
                         {
                             const auto &h = res.history[k];
-                            hout << spec.label << ',' << budgetName << ',' << r << ',' << h.iteration << ','
+                            hout << spec.text << ',' << budgetName << ',' << r << ',' << h.iteration << ','
                                  << h.evaluations << ',' << h.best;
                             for (std::size_t u = 0; u < problem.uavs(); ++u)
                                 hout << ',' << (k < uavCosts.size() ? uavCosts[k][u] : std::nan(""));
@@ -330,7 +278,7 @@ int main(int argc, char **argv)
                     {
                         const auto pts = problem.decode(res.bestPoint.data() + u * problem.blockSize());
                         for (std::size_t k = 0; k < pts.size(); ++k)
-                            pout << spec.label << ',' << budgetName << ',' << r << ',' << u + 1 << ',' << k << ','
+                            pout << spec.text << ',' << budgetName << ',' << r << ',' << u + 1 << ',' << k << ','
                                  << pts[k].x << ',' << pts[k].y << ',' << pts[k].zrel << ',' << pts[k].zabs << '\n';
                     }
                 std::cerr << '.' << std::flush;
@@ -340,9 +288,19 @@ int main(int argc, char **argv)
         }
         return 0;
     }
+    catch (const pr::BadInput &e)
+    {
+        std::cerr << "paper_uav: " << e.what() << "\n";
+        return pr::kExitBadInput;
+    }
+    catch (const po::error &e)
+    {
+        std::cerr << "paper_uav: " << e.what() << "\n";
+        return pr::kExitBadInput;
+    }
     catch (const std::exception &e)
     {
         std::cerr << "paper_uav: " << e.what() << "\n";
-        return 1;
+        return pr::kExitNoSolution;
     }
 }

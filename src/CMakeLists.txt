@@ -2,3 +2,4 @@
 add_subdirectory(optim)
 add_subdirectory(planners)
 add_subdirectory(worlds)
+add_subdirectory(programs)

@@ -3,6 +3,7 @@
 /// \brief A ready-to-solve world: an OMPL SimpleSetup (space, validity checker, motion
 /// validator, start, goal, objective) plus what the command line and the benchmark need to
 /// report and draw a result. The planner never sees this type: a world is data plus OMPL objects.
+/// The clearance of a state (for reports) is the validity checker's clearance().
 
 #include <functional>
 #include <limits>
@@ -31,7 +32,8 @@ namespace ompl_mcoa::worlds
 
         /// "uav", "grid20", or the file it was read from.
         virtual std::string name() const = 0;
-        /// "uav" or "grid": selects the plot script and the report's fields.
+        /// "uav" or "grid": a label for logs and the plot data. Behaviour never depends on it:
+        /// what differs between worlds is asked of the virtual methods below.
         virtual std::string kind() const = 0;
 
         /// A fresh SimpleSetup with start, goal and objective set; no planner chosen.
@@ -50,6 +52,10 @@ namespace ompl_mcoa::worlds
         /// for planners that accept one (MetaheuristicPlanner::setPathRefiner); empty when the
         /// world has none. It changes the path in place and returns whether it did.
         virtual std::function<bool(ompl::geometric::PathGeometric &)> pathRefiner() const { return {}; }
+
+        /// The script under scripts/plot/ that draws this world and a result on it
+        /// ("plot_grid.py"); programs run it through programs::plotResult().
+        virtual std::string plotScript() const = 0;
 
         /// Everything a plot needs about the world (map cells or terrain and threats, the
         /// optimal path when known), as JSON.

@@ -4,7 +4,6 @@ ompl_mcoa_layer(ompl_mcoa_grid
   GridValidity.cpp
   Optimum.cpp
   GridScenario.cpp
-  Scen.cpp
   PathRefiner.cpp
 )
 # The planner layer: the generic path tightening (planners/PathPolish.h); the image reader.

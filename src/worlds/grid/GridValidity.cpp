@@ -3,7 +3,9 @@
 
 #include "ompl_mcoa/worlds/grid/GridValidity.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 #include <ompl/base/SpaceInformation.h>
@@ -269,6 +271,35 @@ namespace ompl_mcoa::worlds::grid
         }
     }  // namespace
 
+    double GridValidity::clearance(double x, double y) const
+    {
+        const GridMap &g = *map_;
+        const long w = g.width(), h = g.height();
+        double best = std::min({x, y, static_cast<double>(w) - x, static_cast<double>(h) - y});
+        if (!(best > 0))
+            return 0.0;  // on or outside the border (or NaN)
+        const long cx = static_cast<long>(std::floor(x)), cy = static_cast<long>(std::floor(y));
+        for (long k = 0; k < std::max(w, h); ++k)
+        {
+            // Every cell of ring k is at least k - 1 away from the point.
+            if (k >= 1 && static_cast<double>(k - 1) >= best)
+                break;
+            for (long r = cy - k; r <= cy + k; ++r)
+                for (long c = cx - k; c <= cx + k; ++c)
+                {
+                    if (std::max(std::labs(r - cy), std::labs(c - cx)) != k)
+                        continue;
+                    // Cells outside the map are already covered by the border distance.
+                    if (c < 0 || r < 0 || c >= w || r >= h || g.free(c, r))
+                        continue;
+                    const double dx = std::max({static_cast<double>(c) - x, 0.0, x - static_cast<double>(c + 1)});
+                    const double dy = std::max({static_cast<double>(r) - y, 0.0, y - static_cast<double>(r + 1)});
+                    best = std::min(best, std::hypot(dx, dy));
+                }
+        }
+        return best;
+    }
+
     GridStateValidityChecker::GridStateValidityChecker(const ompl::base::SpaceInformationPtr &si,
                                                        GridValidity validity)
       : ompl::base::StateValidityChecker(si), validity_(std::move(validity))
@@ -279,6 +310,12 @@ namespace ompl_mcoa::worlds::grid
     {
         const double *v = xy(state);
         return validity_.pointValid(v[0], v[1]);
+    }
+
+    double GridStateValidityChecker::clearance(const ompl::base::State *state) const
+    {
+        const double *v = xy(state);
+        return validity_.clearance(v[0], v[1]);
     }
 
     GridMotionValidator::GridMotionValidator(const ompl::base::SpaceInformationPtr &si, GridValidity validity)

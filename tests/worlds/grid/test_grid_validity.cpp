@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <random>
 
@@ -249,4 +251,37 @@ TEST(GridValidity, SymmetricUnderReversalAndTransposition)
         ASSERT_EQ(a, v.segmentValid(x1, y1, x0, y0));
         ASSERT_EQ(a, vt.segmentValid(y0, x0, y1, x1));
     }
+}
+
+TEST(GridValidity, ClearanceIsTheDistanceToTheNearestBlockedCellOrTheBorder)
+{
+    const GridValidity v = make({
+        ".......",  // 0
+        ".......",  // 1
+        ".......",  // 2
+        "...@...",  // 3
+        ".......",  // 4
+        ".......",  // 5
+        ".......",  // 6
+    });
+    // The centre of the cell above the block: half a cell to its top edge.
+    EXPECT_DOUBLE_EQ(v.clearance(3.5, 2.5), 0.5);
+    // Diagonal to the block's corner (3, 3): sqrt(0.5^2 + 0.5^2).
+    EXPECT_DOUBLE_EQ(v.clearance(2.5, 2.5), std::sqrt(0.5));
+    // Far from the block, nearer the border: the border counts as blocked.
+    EXPECT_DOUBLE_EQ(v.clearance(0.25, 6.0), 0.25);
+    EXPECT_DOUBLE_EQ(v.clearance(1.5, 1.5), 1.5);
+    // On the block's edge, on the border, outside: 0.
+    EXPECT_DOUBLE_EQ(v.clearance(3.5, 3.0), 0.0);
+    EXPECT_DOUBLE_EQ(v.clearance(0.0, 3.0), 0.0);
+    EXPECT_DOUBLE_EQ(v.clearance(-1.0, 3.0), 0.0);
+    // Agrees with a brute-force minimum over every blocked cell and the border.
+    for (double x = 0.05; x < 7; x += 0.3)
+        for (double y = 0.05; y < 7; y += 0.3)
+        {
+            double best = std::min({x, y, 7 - x, 7 - y});
+            const double dx = std::max({3.0 - x, 0.0, x - 4.0}), dy = std::max({3.0 - y, 0.0, y - 4.0});
+            best = std::min(best, std::hypot(dx, dy));
+            EXPECT_NEAR(v.clearance(x, y), best, 1e-12) << x << "," << y;
+        }
 }

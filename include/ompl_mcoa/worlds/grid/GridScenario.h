@@ -27,6 +27,7 @@ namespace ompl_mcoa::worlds::grid
 
         std::string name() const override { return name_; }
         std::string kind() const override { return "grid"; }
+        std::string plotScript() const override { return "plot_grid.py"; }
         ompl::geometric::SimpleSetupPtr makeSetup() const override;
         std::vector<double> toWorld(const ompl::base::State *state) const override;
         double optimum() const override { return optimal_.length; }

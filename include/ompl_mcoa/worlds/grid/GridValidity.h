@@ -57,6 +57,12 @@ namespace ompl_mcoa::worlds::grid
         /// Is the grid vertex (k, m) in free space (no two diagonally opposite blocked cells)?
         bool vertexValid(long k, long m) const;
 
+        /// Euclidean distance from (x, y) to the nearest blocked cell (cells outside the map
+        /// count as blocked, so it is at most the distance to the map's border); 0 on or outside
+        /// the border. Searches square rings of cells outward from the point's cell and stops
+        /// when no farther ring can be nearer: time proportional to the clearance squared.
+        double clearance(double x, double y) const;
+
     private:
         bool axisSegmentValid(double fixed, double a0, double a1, bool vertical, std::size_t *steps) const;
 
@@ -70,6 +76,8 @@ namespace ompl_mcoa::worlds::grid
     public:
         GridStateValidityChecker(const ompl::base::SpaceInformationPtr &si, GridValidity validity);
         bool isValid(const ompl::base::State *state) const override;
+        /// GridValidity::clearance() of the state: the distance to the nearest blocked cell.
+        double clearance(const ompl::base::State *state) const override;
 
     private:
         GridValidity validity_;

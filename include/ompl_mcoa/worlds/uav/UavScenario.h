@@ -20,6 +20,7 @@ namespace ompl_mcoa::worlds::uav
 
         std::string name() const override { return name_; }
         std::string kind() const override { return "uav"; }
+        std::string plotScript() const override { return "plot_uav.py"; }
         ompl::geometric::SimpleSetupPtr makeSetup() const override;
         /// (x, y, absolute z): the state itself.
         std::vector<double> toWorld(const ompl::base::State *state) const override;

@@ -1,8 +1,9 @@
 /// \file Scen.cpp
-/// \brief MovingAI .scen reader.
+/// \brief MovingAI .scen files: the reader and the runner of mcoa_plan --scen (Scen.h).
 
-#include "ompl_mcoa/worlds/grid/Scen.h"
+#include "ompl_mcoa/programs/Scen.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -11,11 +12,15 @@
 #include <stdexcept>
 #include <sys/stat.h>
 
+#include <ompl/base/PlannerTerminationCondition.h>
+
 #include "ompl_mcoa/optim/Params.h"
 #include "ompl_mcoa/worlds/Image.h"
 
-namespace ompl_mcoa::worlds::grid
+namespace ompl_mcoa::programs
 {
+    using namespace worlds::grid;
+
     namespace
     {
         bool exists(const std::string &p)
@@ -172,13 +177,14 @@ namespace ompl_mcoa::worlds::grid
 
     std::vector<ScenResult> runScen(const ScenFile &scen, const PlannerMaker &make, double seconds,
                                     std::size_t maxQueries, const std::string &mapOverride,
-                                    const std::function<void(const ScenResult &)> &onResult)
+                                    const std::function<void(const ScenResult &)> &onResult,
+                                    const std::function<bool()> &interrupted)
     {
         std::map<std::string, GridMapPtr> maps;
         std::vector<ScenResult> out;
         for (const auto &q : scen.queries)
         {
-            if (maxQueries != 0 && out.size() >= maxQueries)
+            if ((maxQueries != 0 && out.size() >= maxQueries) || (interrupted && interrupted()))
                 break;
             ScenResult r;
             r.query = q;
@@ -189,9 +195,14 @@ namespace ompl_mcoa::worlds::grid
             const auto sc = makeScenQueryScenario(map, scen, q);
             r.optimum = sc->optimum();
             auto ss = sc->makeSetup();
-            ss->setPlanner(make(ss->getSpaceInformation()));
+            ss->setPlanner(make(*sc, ss->getSpaceInformation()));
             const auto t0 = std::chrono::steady_clock::now();
-            ss->solve(seconds);
+            if (interrupted)
+                ss->solve(ompl::base::plannerOrTerminationCondition(
+                    ompl::base::timedPlannerTerminationCondition(seconds, std::min(seconds / 100.0, 0.1)),
+                    ompl::base::PlannerTerminationCondition(interrupted)));
+            else
+                ss->solve(seconds);
             r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             r.exact = ss->haveExactSolutionPath();
             if (r.exact)
@@ -249,4 +260,4 @@ namespace ompl_mcoa::worlds::grid
         j["queries"] = qs;
         return j;
     }
-}  // namespace ompl_mcoa::worlds::grid
+}  // namespace ompl_mcoa::programs

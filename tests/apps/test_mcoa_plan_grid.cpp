@@ -19,7 +19,7 @@ using namespace ompl_mcoa::worlds::grid;
 
 namespace
 {
-    const std::string kData = OMPL_MCOA_TEST_DATA_DIR;
+    const std::string kData = OMPL_MCOA_GRID_TEST_DATA_DIR;
 
     using PlanRun = ompl_mcoa::testing::CommandRun;
 

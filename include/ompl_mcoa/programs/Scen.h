@@ -1,7 +1,8 @@
 #pragma once
 /// \file Scen.h
-/// \brief MovingAI scenario (.scen) files: a list of start/goal queries on a map with each
-/// query's stored optimal length. That stored length is an OCTILE length (8-connected moves of
+/// \brief MovingAI scenario (.scen) files, a benchmark harness over the grid world: a list of
+/// start/goal queries on a map with each query's stored optimal length, and the runner behind
+/// `mcoa_plan --scen`. That stored length is an OCTILE length (8-connected moves of
 /// 1 and sqrt(2) between cell centres, no corner cutting), not an any-angle optimum, so a ratio
 /// to it below 1 is expected for any-angle planners.
 
@@ -16,8 +17,11 @@
 
 #include "ompl_mcoa/worlds/grid/GridScenario.h"
 
-namespace ompl_mcoa::worlds::grid
+namespace ompl_mcoa::programs
 {
+    using worlds::grid::GridMapPtr;
+    using worlds::grid::GridScenario;
+
     struct ScenQuery
     {
         int bucket{0};
@@ -64,15 +68,19 @@ namespace ompl_mcoa::worlds::grid
         double seconds{0.0};
     };
 
-    using PlannerMaker = std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr &)>;
+    /// A fresh planner for one query's scenario (which offers its path refiner) and setup.
+    using PlannerMaker =
+        std::function<ompl::base::PlannerPtr(const worlds::Scenario &, const ompl::base::SpaceInformationPtr &)>;
 
     /// Solves the queries of \p scen in file order (at most \p maxQueries, 0 = all), each with a
     /// fresh planner from \p make and \p seconds of time; maps are read once. \p onResult is
-    /// called after each query. Throws std::runtime_error for a missing/malformed map or a bad
-    /// query (naming the .scen file and line).
+    /// called after each query. When \p interrupted becomes true, the running query stops (as at
+    /// its time limit) and no further query starts. Throws std::runtime_error for a
+    /// missing/malformed map or a bad query (naming the .scen file and line).
     std::vector<ScenResult> runScen(const ScenFile &scen, const PlannerMaker &make, double seconds,
                                     std::size_t maxQueries = 0, const std::string &mapOverride = "",
-                                    const std::function<void(const ScenResult &)> &onResult = {});
+                                    const std::function<void(const ScenResult &)> &onResult = {},
+                                    const std::function<bool()> &interrupted = {});
 
     /// The run as JSON: {"scen", "note", "count", "solved", "mean_ratio_octile", "mean_ratio",
     /// "queries": [{"line","map","start","goal","solved","length","octile_optimum",
@@ -80,4 +88,4 @@ namespace ompl_mcoa::worlds::grid
     /// 8-connected (octile, no corner cutting) length; ratio is to the exact any-angle optimum.
     nlohmann::json scenReport(const ScenFile &scen, const std::vector<ScenResult> &results);
 
-}  // namespace ompl_mcoa::worlds::grid
+}  // namespace ompl_mcoa::programs

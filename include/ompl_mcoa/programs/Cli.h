@@ -1,0 +1,76 @@
+#pragma once
+/// \file Cli.h
+/// \brief What every command-line program of the project shares about its options: the exit
+/// codes, the error type for bad input, and strict conversions of option text to numbers.
+///
+/// Options are read as text and converted here, never by boost::program_options' typed values:
+/// those wrap "-2" around to 4294967294 for an unsigned option and accept "1e400" as infinity.
+/// Every conversion names the option and the accepted range in its message, and every range
+/// that belongs to a planner or optimizer parameter comes from that parameter's declared range
+/// (PlannerSpec.h), so it has one source.
+
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace ompl_mcoa::programs
+{
+    /// Exit codes of every program: 0 done (a path found), 1 no solution or a failure after the
+    /// input was accepted, 2 bad input, 130 interrupted by SIGINT (128 + 2, the shell's rule).
+    enum ExitCode : int
+    {
+        kExitOk = 0,
+        kExitNoSolution = 1,
+        kExitBadInput = 2,
+        kExitInterrupted = 130,
+    };
+
+    /// Bad input: a program prints "program: what()" and exits with kExitBadInput.
+    struct BadInput : std::invalid_argument
+    {
+        using std::invalid_argument::invalid_argument;
+    };
+
+    /// The seeds every program accepts: OMPL's generator takes 32 bits and treats 0 as
+    /// "unseeded", and MetaheuristicPlanner's seed 0 means "draw one from ompl::RNG".
+    constexpr std::uint64_t kMinSeed = 1;
+    constexpr std::uint64_t kMaxSeed = 4294967295ULL;
+
+    /// Longest --time a program accepts, seconds (one day): more is a typo, and OMPL's timed
+    /// termination condition would overflow its clock for absurd values.
+    constexpr double kMaxSeconds = 86400.0;
+
+    /// Most memory the population of a metaheuristic search may need before it is allocated:
+    /// 1 GiB of decision vectors (population x waypoints x state dimension doubles).
+    constexpr double kMaxSearchBytes = 1024.0 * 1024.0 * 1024.0;
+
+    /// An integer in [lo, hi] written in decimal digits (an optional '-'; no '+', fraction,
+    /// exponent or spaces). Throws BadInput "OPTION: 'TEXT' is not an integer in [lo, hi]" or
+    /// "OPTION: N is outside [lo, hi]" (negative numbers and numbers beyond 64 bits included).
+    std::uint64_t parseInteger(const std::string &option, const std::string &text, std::uint64_t lo,
+                               std::uint64_t hi);
+
+    /// A finite real number in (lo, hi] (openLow) or [lo, hi]. NaN, infinities, trailing text and
+    /// out-of-range values throw BadInput naming the option and the range.
+    double parseReal(const std::string &option, const std::string &text, double lo, double hi, bool openLow);
+
+    /// The seed option: an integer in [kMinSeed, kMaxSeed].
+    std::uint64_t parseSeed(const std::string &option, const std::string &text);
+
+    /// A range suggestion of OMPL's style, "lo:step:hi" or "lo:hi", as [lo, hi]; false when
+    /// the text is not of that form (a choice list "a,b,c", or empty).
+    bool numericRange(const std::string &suggestion, double &lo, double &hi);
+
+    /// "[lo, hi]" for a numeric suggestion, "one of a, b, c" for a choice list, "" when empty.
+    std::string describeRange(const std::string &suggestion);
+
+    /// Refuses a metaheuristic search whose decision vectors (population x waypoints x dimension
+    /// doubles) would need more than kMaxSearchBytes, before anything is allocated. The message
+    /// names the figure: "population 2000000 x 100 waypoints x 3 dimensions needs 4.47 GiB ...".
+    void checkSearchMemory(std::uint64_t population, std::uint64_t waypoints, std::uint64_t dimension);
+
+    /// The same for an optimizer on its own: population x dimension doubles ("population N x D
+    /// dimensions needs ...").
+    void checkPopulationMemory(std::uint64_t population, std::uint64_t dimension);
+}  // namespace ompl_mcoa::programs

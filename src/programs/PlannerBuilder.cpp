@@ -1,0 +1,60 @@
+// buildPlanner() (PlannerBuilder.h).
+#include "ompl_mcoa/programs/PlannerBuilder.h"
+
+#include <algorithm>
+
+#include "ompl_mcoa/planners/MetaheuristicPlanner.h"
+#include "ompl_mcoa/planners/PlannerFactory.h"
+#include "ompl_mcoa/programs/Schedule.h"
+
+namespace ob = ompl::base;
+
+namespace ompl_mcoa::programs
+{
+    ob::PlannerPtr buildPlanner(const PlannerSpec &spec, const worlds::Scenario &scenario,
+                                const ob::SpaceInformationPtr &si, const PlannerSettings &settings)
+    {
+        ob::PlannerPtr planner;
+        try
+        {
+            planner = makePlanner(spec.name, si);
+        }
+        catch (const std::invalid_argument &e)
+        {
+            throw BadInput(e.what());
+        }
+        auto *mh = dynamic_cast<MetaheuristicPlanner *>(planner.get());
+        if (mh)
+        {
+            const std::string name = planner->getName();
+            auto setCount = [&](const char *param, const std::optional<unsigned> &v) {
+                if (v)
+                    applyParam(*planner, param, std::to_string(*v));
+            };
+            setCount("population_size", settings.population);
+            setCount("iterations", settings.iterations);
+            setCount("waypoints", settings.waypoints);
+            if (settings.seed)
+                mh->setSeed(static_cast<unsigned long>(*settings.seed));
+            if (!settings.warmStart.empty())
+                applyParam(*planner, "warm_start", settings.warmStart, "--warm-start");
+            if (settings.worldRefiner)
+                if (auto refiner = scenario.pathRefiner())
+                    mh->setPathRefiner(std::move(refiner));
+        }
+        applyParams(*planner, spec);
+        if (mh)
+        {
+            if (settings.evaluationBudget > 0)
+            {
+                mh->setMaxEvaluations(static_cast<unsigned long>(settings.evaluationBudget));
+                if (!spec.find("iterations"))
+                    mh->setIterations(static_cast<unsigned>(std::min<std::size_t>(
+                        scheduleFor(*mh, settings.paperIterations, settings.evaluationBudget), 4294967295u)));
+            }
+            checkSearchMemory(mh->getPopulationSize(), std::max(mh->getWaypoints(), mh->getMaxWaypoints()),
+                              si->getStateSpace()->getDimension());
+        }
+        return planner;
+    }
+}  // namespace ompl_mcoa::programs

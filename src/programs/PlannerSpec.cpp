@@ -1,0 +1,303 @@
+// Planner specs NAME[/param=value...] and checked parameter setting (PlannerSpec.h).
+#include "ompl_mcoa/programs/PlannerSpec.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include "ompl_mcoa/optim/Registry.h"
+#include "ompl_mcoa/planners/MetaheuristicPlanner.h"
+#include "ompl_mcoa/planners/PlannerFactory.h"
+
+namespace ob = ompl::base;
+
+namespace ompl_mcoa::programs
+{
+    namespace
+    {
+        std::vector<std::string> split(const std::string &s, char sep)
+        {
+            std::vector<std::string> out;
+            std::stringstream ss(s);
+            for (std::string item; std::getline(ss, item, sep);)
+                if (!item.empty())
+                    out.push_back(item);
+            return out;
+        }
+
+        std::string lower(std::string s)
+        {
+            std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+            return s;
+        }
+
+        /// Splits "NAME/p=v/..." into a spec whose name is still as written.
+        PlannerSpec splitSpec(const std::string &text, const std::string &what)
+        {
+            const auto parts = split(text, '/');
+            if (parts.empty())
+                throw BadInput("empty " + what + " spec");
+            PlannerSpec s;
+            s.text = text;
+            s.name = parts[0];
+            for (std::size_t i = 1; i < parts.size(); ++i)
+            {
+                const auto eq = parts[i].find('=');
+                if (eq == std::string::npos || eq == 0)
+                    throw BadInput(what + " spec '" + text + "': '" + parts[i] + "' is not param=value");
+                s.params.emplace_back(parts[i].substr(0, eq), parts[i].substr(eq + 1));
+            }
+            return s;
+        }
+
+        bool isInteger(const std::string &t)
+        {
+            const std::size_t start = !t.empty() && t[0] == '-' ? 1 : 0;
+            return t.size() > start &&
+                   std::all_of(t.begin() + static_cast<long>(start), t.end(), [](unsigned char c) { return std::isdigit(c); });
+        }
+
+        bool integral(double v) { return std::floor(v) == v; }
+
+        /// Checks \p value against a range suggestion; returns "" when it fits, else the reason.
+        std::string outsideRange(const std::string &value, const std::string &range)
+        {
+            double lo = 0, hi = 0;
+            if (numericRange(range, lo, hi))
+            {
+                const auto parts = split(range, ':');
+                const bool wholeSteps = integral(lo) && integral(hi) &&
+                                        (parts.size() < 3 || integral(std::strtod(parts[1].c_str(), nullptr)));
+                char *end = nullptr;
+                errno = 0;
+                const double v = value.empty() ? 0.0 : std::strtod(value.c_str(), &end);
+                const bool parsed = !value.empty() && end == value.c_str() + value.size() &&
+                                    !std::isspace(static_cast<unsigned char>(value.front()));
+                if (!parsed || std::isnan(v) || (wholeSteps && !isInteger(value)))
+                    return "'" + value + "' is not " + (wholeSteps ? "an integer" : "a number") + " in " +
+                           describeRange(range);
+                if (!std::isfinite(v) || errno == ERANGE || v < lo || v > hi)
+                    return value + " is outside " + describeRange(range);
+                return "";
+            }
+            if (range.find(',') == std::string::npos)
+                return "";  // no suggestion, or a single value: the setter decides
+            const std::string v = lower(value);
+            if (range == "0,1")
+            {
+                for (const char *b : {"0", "1", "true", "false", "on", "off", "yes", "no"})
+                    if (v == b)
+                        return "";
+                return "'" + value + "' is not a boolean (true/false, on/off, yes/no or 1/0)";
+            }
+            for (const auto &choice : split(range, ','))
+                if (lower(choice) == v)
+                    return "";
+            return "'" + value + "' is not " + describeRange(range);
+        }
+    }  // namespace
+
+    std::string PlannerSpec::label() const
+    {
+        std::string l = name;
+        for (std::size_t i = 0; i < params.size(); ++i)
+            l += (i == 0 ? "(" : ",") + params[i].first + "=" + params[i].second;
+        return params.empty() ? l : l + ")";
+    }
+
+    const std::string *PlannerSpec::find(const std::string &param) const
+    {
+        const std::string *found = nullptr;
+        for (const auto &kv : params)
+            if (kv.first == param)
+                found = &kv.second;  // the last one wins, as when they are applied in order
+        return found;
+    }
+
+    PlannerSpec parsePlannerSpec(const std::string &text)
+    {
+        PlannerSpec s = splitSpec(text, "planner");
+        const std::string written = s.name;
+        s.name = canonicalPlannerName(written);
+        if (s.name.empty())
+        {
+            std::string valid;
+            for (const auto &p : listPlanners())
+                valid += (valid.empty() ? "" : ", ") + p.name;
+            throw BadInput("unknown planner '" + written + "'; valid planners: " + valid);
+        }
+        for (const auto &p : listPlanners())
+            if (p.name == s.name)
+                s.metaheuristic = p.metaheuristic;
+        return s;
+    }
+
+    PlannerSpec parseOptimizerSpec(const std::string &text)
+    {
+        PlannerSpec s = splitSpec(text, "optimizer");
+        const std::string written = s.name;
+        s.name = optim::canonicalAlgorithmName(written);
+        if (s.name.empty())
+        {
+            std::string valid;
+            for (const auto &a : optim::listAlgorithms())
+                valid += (valid.empty() ? "" : ", ") + a.name;
+            throw BadInput("unknown optimizer '" + written + "'; valid optimizers: " + valid);
+        }
+        s.metaheuristic = true;
+        return s;
+    }
+
+    std::vector<PlannerSpec> parsePlannerSpecs(const std::string &list, const std::string &what)
+    {
+        std::vector<PlannerSpec> out;
+        for (const auto &item : split(list, ','))
+            out.push_back(parsePlannerSpec(item));
+        if (out.empty())
+            throw BadInput(what + " names no planner");
+        return out;
+    }
+
+    std::vector<PlannerSpec> parseOptimizerSpecs(const std::string &list, const std::string &what)
+    {
+        std::vector<PlannerSpec> out;
+        for (const auto &item : split(list, ','))
+            out.push_back(parseOptimizerSpec(item));
+        if (out.empty())
+            throw BadInput(what + " names no optimizer");
+        return out;
+    }
+
+    void applyParam(ob::Planner &planner, const std::string &name, const std::string &value,
+                    const std::string &context)
+    {
+        const std::string where = context.empty() ? planner.getName() + ": parameter '" + name + "'" : context;
+        auto &ps = planner.params();
+        if (!ps.hasParam(name))
+        {
+            std::string known;
+            for (const auto &p : ps.getParams())
+                known += (known.empty() ? "" : ", ") + p.first;
+            throw BadInput(planner.getName() + " has no parameter '" + name + "' (it has: " + known + ")");
+        }
+        const std::string range = ps[name].getRangeSuggestion();
+        const std::string why = outsideRange(value, range);
+        if (!why.empty())
+            throw BadInput(where + ": " + why);
+        bool ok = false;
+        std::string reason;
+        try
+        {
+            ok = ps.setParam(name, value);
+        }
+        catch (const std::exception &e)
+        {
+            reason = e.what();
+        }
+        if (!ok)
+            throw BadInput(where + ": '" + value + "' refused" + (reason.empty() ? "" : " (" + reason + ")") +
+                           (range.empty() ? "" : "; accepted: " + describeRange(range)));
+    }
+
+    void applyParams(ob::Planner &planner, const PlannerSpec &spec)
+    {
+        for (const auto &[k, v] : spec.params)
+            applyParam(planner, k, v);
+    }
+
+    void applyParam(optim::Algorithm &algorithm, const std::string &name, const std::string &value,
+                    const std::string &context)
+    {
+        if (!algorithm.params().has(name))
+        {
+            std::string known;
+            for (const auto &p : algorithm.params().all())
+                known += (known.empty() ? "" : ", ") + p.name;
+            throw BadInput(algorithm.name() + " has no parameter '" + name + "' (it has: " + known + ")");
+        }
+        std::string range;
+        for (const auto &p : algorithm.params().all())
+            if (p.name == name)
+                range = p.range;
+        const std::string where = context.empty() ? algorithm.name() + ": parameter '" + name + "'" : context;
+        const std::string why = outsideRange(value, range);
+        if (!why.empty())
+            throw BadInput(where + ": " + why);
+        try
+        {
+            algorithm.params().set(name, value);
+        }
+        catch (const std::exception &e)
+        {
+            throw BadInput(context.empty() ? algorithm.name() + ": " + e.what() : context + ": " + e.what());
+        }
+    }
+
+    void applyParams(optim::Algorithm &algorithm, const PlannerSpec &spec)
+    {
+        for (const auto &[k, v] : spec.params)
+            applyParam(algorithm, k, v);
+    }
+
+    std::string metaheuristicParamRange(const std::string &param)
+    {
+        static std::mutex m;
+        static std::map<std::string, std::string> ranges;
+        std::lock_guard<std::mutex> lock(m);
+        if (ranges.empty())
+        {
+            // A planner on a throw-away space, only to read what it declares.
+            auto space = std::make_shared<ob::RealVectorStateSpace>(1);
+            space->setBounds(0.0, 1.0);
+            auto si = std::make_shared<ob::SpaceInformation>(space);
+            MetaheuristicPlanner planner(si, "MCOA");
+            for (const auto &[k, p] : planner.params().getParams())
+                ranges[k] = p->getRangeSuggestion();
+        }
+        const auto it = ranges.find(param);
+        return it == ranges.end() ? std::string() : it->second;
+    }
+
+    namespace
+    {
+        /// An integer option checked against a parameter's declared range; \p whose names the
+        /// parameter in the message.
+        std::uint64_t parseCountIn(const std::string &option, const std::string &text, const std::string &whose,
+                                   const std::string &range)
+        {
+            double lo = 0, hi = 0;
+            if (!numericRange(range, lo, hi))
+                return parseInteger(option, text, 0, std::numeric_limits<std::uint64_t>::max());
+            try
+            {
+                return parseInteger(option, text, static_cast<std::uint64_t>(lo), static_cast<std::uint64_t>(hi));
+            }
+            catch (const BadInput &e)
+            {
+                throw BadInput(std::string(e.what()) + " (" + whose + ")");
+            }
+        }
+    }  // namespace
+
+    std::uint64_t parsePlannerCount(const std::string &option, const std::string &text, const std::string &param)
+    {
+        return parseCountIn(option, text, "the planner parameter '" + param + "'", metaheuristicParamRange(param));
+    }
+
+    std::uint64_t parseOptimizerCount(const std::string &option, const std::string &text, const std::string &param)
+    {
+        const auto a = optim::createAlgorithm("MCOA");
+        std::string range;
+        for (const auto &p : a->params().all())
+            if (p.name == param)
+                range = p.range;
+        return parseCountIn(option, text, "the optimizer parameter '" + param + "'", range);
+    }
+}  // namespace ompl_mcoa::programs

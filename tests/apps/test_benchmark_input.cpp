@@ -1,0 +1,205 @@
+// mcoa_benchmark, paper_uav and mcoa_cec2014 refuse bad option values with exit code 2 and
+// exactly the message of docs/bad-input.md, before they write anything; mcoa_benchmark on
+// SIGINT leaves a valid log of the runs it finished and exits 130.
+#include <gtest/gtest.h>
+
+#include "common/RunCommand.h"
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+#include "ompl_mcoa/programs/Cli.h"
+#include "ompl_mcoa/programs/PlannerSpec.h"
+
+namespace fs = std::filesystem;
+
+namespace
+{
+    struct Case
+    {
+        const char *args;
+        /// The whole of stderr without "PROGRAM: " and the newline; {NAME} stands for the range
+        /// MetaheuristicPlanner declares for parameter NAME.
+        const char *message;
+    };
+
+    std::string expand(std::string message)
+    {
+        for (std::size_t a; (a = message.find('{')) != std::string::npos;)
+        {
+            const std::size_t b = message.find('}', a);
+            const std::string param = message.substr(a + 1, b - a - 1);
+            message.replace(a, b - a + 1,
+                            ompl_mcoa::programs::describeRange(ompl_mcoa::programs::metaheuristicParamRange(param)));
+        }
+        return message;
+    }
+
+    void expectRefused(const std::string &exe, const std::string &program, const std::string &fixed,
+                       const std::vector<Case> &cases)
+    {
+        for (const Case &c : cases)
+        {
+            const auto r = ompl_mcoa::testing::runCommand(exe + " " + fixed + " " + c.args);
+            EXPECT_EQ(r.rc, 2) << c.args << ": " << r.err;
+            EXPECT_EQ(r.err, program + ": " + expand(c.message) + "\n") << c.args;
+        }
+    }
+}  // namespace
+
+TEST(BenchmarkInput, McoaBenchmarkRefusesBadValues)
+{
+    const std::string out = ::testing::TempDir() + "/bench_input";
+    expectRefused(MCOA_BENCHMARK_EXE, "mcoa_benchmark", "--scenario grid20 --no-db -q --out " + out,
+                  {
+                      {"--runs 0", "--runs: 0 is outside [1, 100000]"},
+                      {"--runs -3", "--runs: -3 is outside [1, 100000]"},
+                      {"--runs 1e9", "--runs: '1e9' is not an integer in [1, 100000]"},
+                      {"--time nan", "--time: 'nan' is not a number in (0, 86400]"},
+                      {"--time 0", "--time: 0 is outside (0, 86400]"},
+                      {"--time inf", "--time: inf is outside (0, 86400]"},
+                      {"--memory -1", "--memory: -1 is outside (0, 1048576]"},
+                      {"--progress-interval 0", "--progress-interval: 0 is outside [0.001, 3600]"},
+                      {"--seed 0", "--seed: 0 is outside [1, 4294967266]"},
+                      {"--seed -1", "--seed: -1 is outside [1, 4294967266]"},
+                      {"--runs 1 --seed 4294967296", "--seed: 4294967296 is outside [1, 4294967295]"},
+                      {"--population 99999999",
+                       "--population: 99999999 is outside {population_size} (the planner parameter 'population_size')"},
+                      {"--iterations 0", "--iterations: 0 is outside {iterations} (the planner parameter 'iterations')"},
+                      {"--waypoints -2",
+                       "--waypoints: -2 is outside {waypoints} (the planner parameter 'waypoints')"},
+                      {"--budget evals=0", "--budget evals: 0 is outside [1, 1000000000000]"},
+                      {"--budget evals=-5", "--budget evals: -5 is outside [1, 1000000000000]"},
+                      {"--budget fast", "--budget 'fast': expected paper, evals=N or time"},
+                      {"--run-range 2:40", "--run-range end: 40 is outside [0, 30]"},
+                      {"--run-range 3:3", "--run-range '3:3': need 0 <= a < b <= --runs (30)"},
+                      {"--warm-start maybe", "--warm-start: 'maybe' is not one of off, line, auto, planner"},
+                      {"--planners MCOA/population_size=-5",
+                       "MCOA: parameter 'population_size': -5 is outside {population_size}"},
+                      {"--planners MCOA,MCOA", "planner 'MCOA' is listed twice"},
+                      {"--planners ,", "--planners names no planner"},
+                  });
+    EXPECT_FALSE(fs::exists(out)) << "nothing is written for bad input";
+}
+
+TEST(BenchmarkInput, PaperUavRefusesBadValues)
+{
+    expectRefused(PAPER_UAV_EXE, "paper_uav", "",
+                  {
+                      {"--runs 0", "--runs: 0 is outside [1, 100000]"},
+                      {"--seed 0", "--seed: 0 is outside [1, 4294967266]"},
+                      {"--population -5",
+                       "--population: -5 is outside [1, 1000000] (the optimizer parameter 'population_size')"},
+                      {"--iterations 0", "--iterations: 0 is outside [1, 1000000]"},
+                      {"--uavs 0", "--uavs: 0 is outside [1, 50]"},
+                      {"--history-points nan", "--history-points: 'nan' is not an integer in [1, 1000000]"},
+                      {"--budget evals=x", "--budget evals: 'x' is not an integer in [1, 1000000000000]"},
+                      {"--algorithms MCOA/opposition=sometimes",
+                       "MCOA: parameter 'opposition': 'sometimes' is not one of every, init, off"},
+                      {"--algorithms RRTstar", "unknown optimizer 'RRTstar'; valid optimizers: MCOA, COA, DBO, WOA, NRBO, "
+                                               "LEA, HLOA, HEOA, GOOSE, CPO, GWO, BKA, PSO, DE"},
+                  });
+}
+
+#ifdef CEC2014_EXE
+TEST(BenchmarkInput, Cec2014RefusesBadValues)
+{
+    expectRefused(CEC2014_EXE, "mcoa_cec2014", "",
+                  {
+                      {"--dim 7", "--dim: 7 is not one of 2, 10, 20, 30, 50, 100 (the dimensions of CEC2014's data)"},
+                      {"--dim -10", "--dim: -10 is outside [2, 100]"},
+                      {"--runs 0", "--runs: 0 is outside [1, 1000]"},
+                      {"--first 0", "--first: 0 is outside [1, 30]"},
+                      {"--first 5 --last 4", "--last: 4 is outside [5, 30]"},
+                      {"--population 100000",
+                       "--population: 100000 is not below the budget of 10000 x 10 evaluations"},
+                  });
+    const auto r = ompl_mcoa::testing::runCommand(std::string(CEC2014_EXE) + " --algorithms MCOA/nosuch=1");
+    EXPECT_EQ(r.rc, 2);
+    EXPECT_EQ(r.err.rfind("mcoa_cec2014: MCOA has no parameter 'nosuch' (it has: population_size, seed, threads, ", 0),
+              0u)
+        << r.err;
+}
+#endif
+
+TEST(BenchmarkInput, SigintLeavesAValidLogOfTheFinishedRuns)
+{
+    const std::string out = ::testing::TempDir() + "/bench_sigint";
+    fs::remove_all(out);
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0)
+    {
+        const int devnull = open("/dev/null", O_WRONLY);
+        dup2(devnull, 1);
+        dup2(devnull, 2);
+        // 200 runs of 0.3 s: a minute, far longer than the test waits.
+        execl(MCOA_BENCHMARK_EXE, MCOA_BENCHMARK_EXE, "--scenario", "grid20", "--planners", "RRTConnect,RRTstar",
+              "--runs", "200", "--time", "0.3", "--budget", "time", "--no-db", "-q", "--name", "t", "--out",
+              out.c_str(), static_cast<char *>(nullptr));
+        _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::seconds(3));
+    ASSERT_EQ(kill(pid, SIGINT), 0);
+    int status = 0;
+    pid_t done = 0;
+    for (int i = 0; i < 600 && done == 0; ++i)
+    {
+        done = waitpid(pid, &status, WNOHANG);
+        if (done == 0)
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    if (done == 0)
+    {
+        kill(pid, SIGKILL);
+        waitpid(pid, &status, 0);
+        FAIL() << "mcoa_benchmark did not stop after SIGINT";
+    }
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+
+    // The log: OMPL's format, the planners' run counts summing to the runs recorded in the
+    // paths file, fewer than asked for.
+    std::ifstream log(out + "/t.log");
+    ASSERT_TRUE(log.good());
+    std::stringstream text;
+    text << log.rdbuf();
+    const std::string s = text.str();
+    EXPECT_EQ(s.rfind("OMPL version ", 0), 0u);
+    EXPECT_NE(s.find("2 planners"), std::string::npos);
+    // Each planner's block has "N runs" before its run data, and again before the progress data
+    // (after "K progress properties for each run"): count the first.
+    std::size_t logged = 0;
+    bool progressBlock = false;
+    const std::regex runsLine("([0-9]+) runs");
+    std::istringstream lines_(s);
+    for (std::string line; std::getline(lines_, line);)
+    {
+        std::smatch m;
+        if (line.find("progress properties for each run") != std::string::npos)
+            progressBlock = true;
+        else if (std::regex_match(line, m, runsLine))
+        {
+            if (!progressBlock)
+                logged += std::stoul(m[1]);
+            progressBlock = false;
+        }
+    }
+    std::ifstream paths(out + "/t.paths.jsonl");
+    std::size_t lines = 0;
+    for (std::string line; std::getline(paths, line);)
+        ++lines;
+    EXPECT_GE(logged, 1u);
+    EXPECT_LT(logged, 400u);
+    EXPECT_EQ(logged, lines);
+}

@@ -1,0 +1,163 @@
+// mcoa_plan refuses bad option values with exit code 2, nothing on stdout and exactly the
+// message of docs/bad-input.md; on SIGINT it stops, reports the best path so far and exits 130.
+#include <gtest/gtest.h>
+
+#include "common/RunCommand.h"
+
+#include <chrono>
+#include <csignal>
+#include <fcntl.h>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "ompl_mcoa/programs/Cli.h"
+#include "ompl_mcoa/programs/PlannerSpec.h"
+
+namespace
+{
+    ompl_mcoa::testing::CommandRun run(const std::string &args)
+    {
+        return ompl_mcoa::testing::runCommand(std::string(MCOA_PLAN_EXE) + " " + args);
+    }
+
+    struct Case
+    {
+        const char *args;
+        /// The whole of stderr, without the "mcoa_plan: " prefix and the newline; {NAME} stands
+        /// for the range MetaheuristicPlanner declares for parameter NAME, e.g. [2, 1000].
+        const char *message;
+    };
+
+    std::string expand(std::string message)
+    {
+        for (std::size_t a; (a = message.find('{')) != std::string::npos;)
+        {
+            const std::size_t b = message.find('}', a);
+            const std::string param = message.substr(a + 1, b - a - 1);
+            message.replace(a, b - a + 1,
+                            ompl_mcoa::programs::describeRange(ompl_mcoa::programs::metaheuristicParamRange(param)));
+        }
+        return message;
+    }
+
+    // One row of docs/bad-input.md per case.
+    const Case kCases[] = {
+        {"--waypoints -2", "--waypoints: -2 is outside {waypoints} (the planner parameter 'waypoints')"},
+        {"--waypoints 0", "--waypoints: 0 is outside {waypoints} (the planner parameter 'waypoints')"},
+        {"--population 99999999",
+         "--population: 99999999 is outside {population_size} (the planner parameter 'population_size')"},
+        {"--population 1", "--population: 1 is outside {population_size} (the planner parameter 'population_size')"},
+        {"--population 1e3", "--population: '1e3' is not an integer in {population_size} (the planner parameter 'population_size')"},
+        {"--iterations 0", "--iterations: 0 is outside {iterations} (the planner parameter 'iterations')"},
+        {"--iterations 123456789012345678901234567890",
+         "--iterations: 123456789012345678901234567890 is outside {iterations} (the planner parameter 'iterations')"},
+        {"--seed -1", "--seed: -1 is outside [1, 4294967295]"},
+        {"--seed 0", "--seed: 0 is outside [1, 4294967295]"},
+        {"--seed 4294967296", "--seed: 4294967296 is outside [1, 4294967295]"},
+        {"--seed minus-one", "--seed: 'minus-one' is not an integer in [1, 4294967295]"},
+        {"--time -3", "--time: -3 is outside (0, 86400]"},
+        {"--time 0", "--time: 0 is outside (0, 86400]"},
+        {"--time nan", "--time: 'nan' is not a number in (0, 86400]"},
+        {"--time inf", "--time: inf is outside (0, 86400]"},
+        {"--time 1e300", "--time: 1e300 is outside (0, 86400]"},
+        {"--time 5s", "--time: '5s' is not a number in (0, 86400]"},
+        {"--scen-count -1", "--scen-count: -1 is outside [0, 10000000]"},
+        {"--planner MCOA/population_size=-5", "MCOA: parameter 'population_size': -5 is outside {population_size}"},
+        {"--planner MCOA/waypoints=100000", "MCOA: parameter 'waypoints': 100000 is outside {waypoints}"},
+        {"--planner MCOA/warm_start_time=inf", "MCOA: parameter 'warm_start_time': inf is outside {warm_start_time}"},
+        {"--planner MCOA/warm_start=maybe",
+         "MCOA: parameter 'warm_start': 'maybe' is not one of off, line, auto, planner"},
+        {"--planner MCOA/opposition", "planner spec 'MCOA/opposition': 'opposition' is not param=value"},
+        {"--param warm_start=off", "--param is replaced by the planner spec: write --planner NAME/warm_start=off "
+                                   "(docs/planner.md)"},
+        {"--start 1,nan", "--start: 'nan' is not a finite number (expected x,y[,z])"},
+    };
+}  // namespace
+
+TEST(McoaPlanInput, BadValuesExitTwoWithTheTablesMessage)
+{
+    for (const Case &c : kCases)
+    {
+        const auto r = run(std::string("--scenario grid20 --json ") + c.args);
+        EXPECT_EQ(r.rc, 2) << c.args;
+        EXPECT_TRUE(r.out.empty()) << c.args << ": " << r.out;
+        EXPECT_EQ(r.err, "mcoa_plan: " + expand(c.message) + "\n") << c.args;
+    }
+}
+
+TEST(McoaPlanInput, UnknownParameterListsTheKnownOnes)
+{
+    const auto r = run("--scenario grid20 --json --planner MCOA/no_such=1");
+    EXPECT_EQ(r.rc, 2);
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_EQ(r.err.rfind("mcoa_plan: MCOA has no parameter 'no_such' (it has: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("population_size"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("opposition"), std::string::npos) << r.err;
+}
+
+TEST(McoaPlanInput, TheSpecsParametersReachThePlanner)
+{
+    // The same seed with and without a parameter that changes the search: different results;
+    // the spec's value wins over the option (waypoints: 10 states = start, 8, goal).
+    const auto a = run("--json --iterations 30 --population 20 --seed 2");
+    const auto b = run("--json --iterations 30 --population 20 --seed 2 --planner MCOA/waypoints=5");
+    ASSERT_EQ(a.rc, 0) << a.err;
+    ASSERT_EQ(b.rc, 0) << b.err;
+    EXPECT_EQ(nlohmann::json::parse(a.out)["waypoints"].size(), 10u);
+    EXPECT_EQ(nlohmann::json::parse(b.out)["waypoints"].size(), 7u);
+}
+
+TEST(McoaPlanInput, SigintReportsTheBestPathSoFarAndExits130)
+{
+    // A search far longer than the test: 100000 iterations with a 600 s limit.
+    char outName[] = "/tmp/ompl_mcoa_sigint_XXXXXX";
+    const int outFd = mkstemp(outName);
+    ASSERT_GE(outFd, 0);
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0)
+    {
+        dup2(outFd, 1);
+        const int devnull = open("/dev/null", O_WRONLY);
+        dup2(devnull, 2);
+        execl(MCOA_PLAN_EXE, MCOA_PLAN_EXE, "--json", "--iterations", "100000", "--time", "600", "--seed", "3",
+              static_cast<char *>(nullptr));
+        _exit(127);
+    }
+    close(outFd);
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    ASSERT_EQ(kill(pid, SIGINT), 0);
+    // Wait at most 60 s (a hang would otherwise stall the suite), then kill it.
+    int status = 0;
+    pid_t done = 0;
+    for (int i = 0; i < 600 && done == 0; ++i)
+    {
+        done = waitpid(pid, &status, WNOHANG);
+        if (done == 0)
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    if (done == 0)
+    {
+        kill(pid, SIGKILL);
+        waitpid(pid, &status, 0);
+        FAIL() << "mcoa_plan did not stop after SIGINT";
+    }
+    std::ifstream f(outName);
+    const std::string out((std::istreambuf_iterator<char>(f)), {});
+    std::remove(outName);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+    nlohmann::json j;
+    ASSERT_NO_THROW(j = nlohmann::json::parse(out)) << out;
+    EXPECT_TRUE(j["interrupted"].get<bool>());
+    EXPECT_TRUE(j["solved"].get<bool>());
+    EXPECT_GE(j["waypoints"].size(), 2u);
+    EXPECT_LT(j["iterations"].get<std::size_t>(), 100000u);
+    EXPECT_LT(j["time_s"].get<double>(), 590.0);
+}
