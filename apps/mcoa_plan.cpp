@@ -98,10 +98,10 @@ namespace
     int runScen(const Request &rq)
     {
         const pr::ScenFile scen = pr::readScen(rq.scenFile);
-        auto make = [&](const ompl_mcoa::worlds::Scenario &sc, const ob::SpaceInformationPtr &si) {
-            return pr::buildPlanner(rq.spec, sc, si, rq.settings);
-        };
-        auto print = [&](const pr::ScenResult &r) {
+        auto make = [&](const ompl_mcoa::worlds::Scenario &sc, const ob::SpaceInformationPtr &si)
+        { return pr::buildPlanner(rq.spec, sc, si, rq.settings); };
+        auto print = [&](const pr::ScenResult &r)
+        {
             if (rq.json)
                 return;
             std::cout << rq.scenFile << ":" << r.query.line << " (" << r.query.startCol << "," << r.query.startRow
@@ -140,32 +140,31 @@ int main(int argc, char **argv)
     Request rq;
 
     po::options_description opts("mcoa_plan: plan a path with MCOA or another planner.\nOptions");
-    opts.add_options()("help,h", "this help")
-        ("scenario", po::value(&rq.scenario)->default_value("uav"),
-         "uav (the paper's world, default), a UAV world file (.yaml/.yml/.json) or another built-in scenario")
-        ("planner", po::value(&plannerText)->default_value("MCOA"),
-         "NAME[/param=value...]: an optimizer of the core (MCOA, COA, GWO, ...) or an OMPL planner (RRTstar, "
-         "PRMstar, InformedRRTstar, BITstar, RRTConnect, ...), with planner parameters by their OMPL names, e.g. "
-         "MCOA/opposition=init/warm_start=off or RRTstar/range=5; see --list-planners and docs/planner.md")
-        ("seed", po::value(&seedText)->default_value("1"), "random seed (optimizer and OMPL), 1..4294967295")
-        ("time", po::value(&timeText)->default_value("10"),
-         "time limit in seconds, (0, 86400] (the budget of OMPL planners; a cap for the optimizers)")
-        ("iterations", po::value(&iterationsText)->default_value("1000"), "optimizer iterations T")
-        ("population", po::value(&populationText)->default_value("50"), "optimizer population N")
-        ("waypoints", po::value(&waypointsText)->default_value("8"), "free waypoints of the optimizers' paths")
-        ("start", po::value(&startText), "start x,y[,z] (UAV: z above the terrain; grid: cell c,r)")
-        ("goal", po::value(&goalText), "goal x,y[,z]")
-        ("json", po::bool_switch(&rq.json), "print exactly one JSON object on stdout")
-        ("plot", po::value(&rq.plotFile), "write a picture (PNG) of the world, the path and the convergence")
-        ("no-world-refiner", po::bool_switch(&noRefiner),
-         "do not give the optimizers the world's path refiner (grids: refinement through wall corners)")
-        ("list-planners", "list the planners and exit")
-        ("scen", po::value(&rq.scenFile),
-         "grid: run the planner on every query of a MovingAI .scen file and report per query the length and "
-         "its ratio to the file's stored optimum (an 8-connected, no-corner-cutting length) and to the exact "
-         "any-angle optimum")
-        ("scen-count", po::value(&scenCountText)->default_value("0"),
-         "with --scen: at most this many queries (0: all)");
+    opts.add_options()("help,h", "this help")(
+        "scenario", po::value(&rq.scenario)->default_value("uav"),
+        "uav (the paper's world, default), a UAV world file (.yaml/.yml/.json) or another built-in scenario")(
+        "planner", po::value(&plannerText)->default_value("MCOA"),
+        "NAME[/param=value...]: an optimizer of the core (MCOA, COA, GWO, ...) or an OMPL planner (RRTstar, "
+        "PRMstar, InformedRRTstar, BITstar, RRTConnect, ...), with planner parameters by their OMPL names, e.g. "
+        "MCOA/opposition=init/warm_start=off or RRTstar/range=5; see --list-planners and docs/planner.md")(
+        "seed", po::value(&seedText)->default_value("1"), "random seed (optimizer and OMPL), 1..4294967295")(
+        "time", po::value(&timeText)->default_value("10"),
+        "time limit in seconds, (0, 86400] (the budget of OMPL planners; a cap for the optimizers)")(
+        "iterations", po::value(&iterationsText)->default_value("1000"), "optimizer iterations T")(
+        "population", po::value(&populationText)->default_value("50"), "optimizer population N")(
+        "waypoints", po::value(&waypointsText)->default_value("8"), "free waypoints of the optimizers' paths")(
+        "start", po::value(&startText), "start x,y[,z] (UAV: z above the terrain; grid: cell c,r)")(
+        "goal", po::value(&goalText), "goal x,y[,z]")("json", po::bool_switch(&rq.json),
+                                                      "print exactly one JSON object on stdout")(
+        "plot", po::value(&rq.plotFile), "write a picture (PNG) of the world, the path and the convergence")(
+        "no-world-refiner", po::bool_switch(&noRefiner),
+        "do not give the optimizers the world's path refiner (grids: refinement through wall corners)")(
+        "list-planners", "list the planners and exit")(
+        "scen", po::value(&rq.scenFile),
+        "grid: run the planner on every query of a MovingAI .scen file and report per query the length and "
+        "its ratio to the file's stored optimum (an 8-connected, no-corner-cutting length) and to the exact "
+        "any-angle optimum")("scen-count", po::value(&scenCountText)->default_value("0"),
+                             "with --scen: at most this many queries (0: all)");
     po::options_description hidden;
     hidden.add_options()("param", po::value(&removedParam)->composing());
     po::options_description all;
@@ -193,7 +192,8 @@ int main(int argc, char **argv)
                                " (docs/planner.md)");
         rq.seed = pr::parseSeed("--seed", seedText);
         rq.seconds = pr::parseReal("--time", timeText, 0.0, pr::kMaxSeconds, true);
-        rq.settings.iterations = static_cast<unsigned>(pr::parsePlannerCount("--iterations", iterationsText, "iterations"));
+        rq.settings.iterations =
+            static_cast<unsigned>(pr::parsePlannerCount("--iterations", iterationsText, "iterations"));
         rq.settings.population =
             static_cast<unsigned>(pr::parsePlannerCount("--population", populationText, "population_size"));
         rq.settings.waypoints = static_cast<unsigned>(pr::parsePlannerCount("--waypoints", waypointsText, "waypoints"));
@@ -250,7 +250,8 @@ int main(int argc, char **argv)
     const auto t0 = std::chrono::steady_clock::now();
     auto *mh = dynamic_cast<ompl_mcoa::MetaheuristicPlanner *>(planner.get());
     ss->getProblemDefinition()->setIntermediateSolutionCallback(
-        [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost cost) {
+        [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost cost)
+        {
             const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             std::lock_guard<std::mutex> lk(curveMutex);
             json e = {{"time_s", t}, {"cost", cost.value()}};
@@ -273,7 +274,8 @@ int main(int argc, char **argv)
     const bool interrupted = pr::interrupted();
 
     // Report.
-    const bool solved = status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
+    const bool solved =
+        status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
     const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
     json out;
     out["planner"] = rq.spec.name;
@@ -328,7 +330,9 @@ int main(int argc, char **argv)
     else
     {
         std::cout << rq.spec.name << " on " << scenario->name() << " (seed " << rq.seed << "): "
-                  << (exact ? "exact solution" : solved ? "approximate solution" : "no solution")
+                  << (exact  ? "exact solution" :
+                      solved ? "approximate solution" :
+                               "no solution")
                   << (interrupted ? " (interrupted: the best path found so far)" : "") << "\n";
         if (solved)
             std::cout << "  cost " << cost << ", length " << length << ", " << wps.size() << " states\n";

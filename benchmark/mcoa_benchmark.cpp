@@ -73,16 +73,6 @@ namespace
     {
     };
 
-    std::vector<std::string> split(const std::string &s, char sep)
-    {
-        std::vector<std::string> out;
-        std::stringstream ss(s);
-        for (std::string item; std::getline(ss, item, sep);)
-            if (!item.empty())
-                out.push_back(item);
-        return out;
-    }
-
     std::string num(double v)
     {
         if (std::isnan(v))
@@ -105,21 +95,6 @@ namespace
         run[prefix + " correct BOOLEAN"] = q.correct ? "1" : "0";
         if (knowsOptimum)
             run[prefix + " optimum ratio REAL"] = num(q.ratio);
-    }
-
-    std::pair<unsigned, unsigned> parseRange(const std::string &text, unsigned runs)
-    {
-        if (text.empty())
-            return {0, runs};
-        const auto colon = text.find(':');
-        if (colon == std::string::npos)
-            throw pr::BadInput("--run-range '" + text + "': expected a:b (runs a..b-1)");
-        const auto a = pr::parseInteger("--run-range start", text.substr(0, colon), 0, runs);
-        const auto b = pr::parseInteger("--run-range end", text.substr(colon + 1), 0, runs);
-        if (a >= b)
-            throw pr::BadInput("--run-range '" + text + "': need 0 <= a < b <= --runs (" +
-                                        std::to_string(runs) + ")");
-        return {static_cast<unsigned>(a), static_cast<unsigned>(b)};
     }
 
     /// OMPL_VERSION is empty in Debian's build, so the log's first line reads "OMPL version ":
@@ -146,7 +121,7 @@ namespace
         const char *path = std::getenv("PATH");
         if (!path)
             return false;
-        for (const auto &dir : split(path, ':'))
+        for (const auto &dir : pr::splitList(path, ':'))
         {
             std::error_code ec;
             const fs::path p = fs::path(dir) / program;
@@ -241,7 +216,9 @@ int main(int argc, char **argv)
         settings.warmStart = warmStart;
         settings.worldRefiner = worldRefiner;
         settings.paperIterations = paperIterations;
-        std::tie(first, last) = parseRange(range, runs);
+        const auto [a, b] = pr::parseRunRange(range, runs);
+        first = static_cast<unsigned>(a);
+        last = static_cast<unsigned>(b);
         shard = !range.empty();  // an explicit range is always a shard (merge_logs.py)
 
         if (budgetText.rfind("evals=", 0) == 0)

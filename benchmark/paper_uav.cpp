@@ -72,20 +72,6 @@ namespace
         clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
         return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
     }
-
-    std::pair<std::size_t, std::size_t> parseRange(const std::string &text, std::size_t runs)
-    {
-        if (text.empty())
-            return {0, runs};
-        auto colon = text.find(':');
-        if (colon == std::string::npos)
-            throw pr::BadInput("--run-range '" + text + "': expected a:b (runs a..b-1)");
-        const auto a = pr::parseInteger("--run-range start", text.substr(0, colon), 0, runs);
-        const auto b = pr::parseInteger("--run-range end", text.substr(colon + 1), 0, runs);
-        if (a >= b)
-            throw pr::BadInput("--run-range '" + text + "': need 0 <= a < b <= --runs (" + std::to_string(runs) + ")");
-        return {a, b};
-    }
 }  // namespace
 
 int main(int argc, char **argv)
@@ -139,7 +125,7 @@ int main(int argc, char **argv)
         const std::size_t iterations = pr::parseInteger("--iterations", iterationsText, 1, 1000000);
         const auto uavs = static_cast<unsigned>(pr::parseInteger("--uavs", uavsText, 1, 50));
         const std::size_t historyPoints = pr::parseInteger("--history-points", historyPointsText, 1, 1000000);
-        const auto [first, last] = parseRange(range, runs);
+        const auto [first, last] = pr::parseRunRange(range, runs);
 
         std::vector<pr::PlannerSpec> specs;
         if (algorithms == "all")

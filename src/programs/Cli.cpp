@@ -28,8 +28,7 @@ namespace ompl_mcoa::programs
         }
     }  // namespace
 
-    std::uint64_t parseInteger(const std::string &option, const std::string &text, std::uint64_t lo,
-                               std::uint64_t hi)
+    std::uint64_t parseInteger(const std::string &option, const std::string &text, std::uint64_t lo, std::uint64_t hi)
     {
         const std::size_t sign = !text.empty() && text[0] == '-' ? 1 : 0;
         const bool integer = text.size() > sign && std::all_of(text.begin() + static_cast<long>(sign), text.end(),
@@ -57,6 +56,30 @@ namespace ompl_mcoa::programs
         if (!std::isfinite(v) || errno == ERANGE || v > hi || v < lo || (openLow && v == lo))
             throw BadInput(option + ": " + text + " is outside " + range);
         return v;
+    }
+
+    std::vector<std::string> splitList(const std::string &text, char sep)
+    {
+        std::vector<std::string> out;
+        std::stringstream ss(text);
+        for (std::string item; std::getline(ss, item, sep);)
+            if (!item.empty())
+                out.push_back(item);
+        return out;
+    }
+
+    std::pair<std::uint64_t, std::uint64_t> parseRunRange(const std::string &text, std::uint64_t runs)
+    {
+        if (text.empty())
+            return {0, runs};
+        const auto colon = text.find(':');
+        if (colon == std::string::npos)
+            throw BadInput("--run-range '" + text + "': expected a:b (runs a..b-1)");
+        const auto a = parseInteger("--run-range start", text.substr(0, colon), 0, runs);
+        const auto b = parseInteger("--run-range end", text.substr(colon + 1), 0, runs);
+        if (a >= b)
+            throw BadInput("--run-range '" + text + "': need 0 <= a < b <= --runs (" + std::to_string(runs) + ")");
+        return {a, b};
     }
 
     std::uint64_t parseSeed(const std::string &option, const std::string &text)

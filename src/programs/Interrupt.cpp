@@ -26,7 +26,10 @@ namespace ompl_mcoa::programs
         sigaction(SIGINT, &sa, nullptr);
     }
 
-    bool interrupted() { return flag.load(); }
+    bool interrupted()
+    {
+        return flag.load();
+    }
 
     ompl::base::PlannerTerminationCondition interruptCondition()
     {

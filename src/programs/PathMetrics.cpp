@@ -58,7 +58,8 @@ namespace ompl_mcoa::programs
         ob::State *s = si->allocState();
         bool ok = true;
         double clearance = std::numeric_limits<double>::infinity();
-        auto visit = [&](const ob::State *st) {
+        auto visit = [&](const ob::State *st)
+        {
             if (!si->satisfiesBounds(st) || !checker->isValid(st))
                 ok = false;
             clearance = std::min(clearance, checker->clearance(st));

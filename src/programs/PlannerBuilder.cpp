@@ -27,7 +27,8 @@ namespace ompl_mcoa::programs
         if (mh)
         {
             const std::string name = planner->getName();
-            auto setCount = [&](const char *param, const std::optional<unsigned> &v) {
+            auto setCount = [&](const char *param, const std::optional<unsigned> &v)
+            {
                 if (v)
                     applyParam(*planner, param, std::to_string(*v));
             };

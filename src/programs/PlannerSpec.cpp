@@ -22,16 +22,6 @@ namespace ompl_mcoa::programs
 {
     namespace
     {
-        std::vector<std::string> split(const std::string &s, char sep)
-        {
-            std::vector<std::string> out;
-            std::stringstream ss(s);
-            for (std::string item; std::getline(ss, item, sep);)
-                if (!item.empty())
-                    out.push_back(item);
-            return out;
-        }
-
         std::string lower(std::string s)
         {
             std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -41,7 +31,7 @@ namespace ompl_mcoa::programs
         /// Splits "NAME/p=v/..." into a spec whose name is still as written.
         PlannerSpec splitSpec(const std::string &text, const std::string &what)
         {
-            const auto parts = split(text, '/');
+            const auto parts = splitList(text, '/');
             if (parts.empty())
                 throw BadInput("empty " + what + " spec");
             PlannerSpec s;
@@ -60,11 +50,14 @@ namespace ompl_mcoa::programs
         bool isInteger(const std::string &t)
         {
             const std::size_t start = !t.empty() && t[0] == '-' ? 1 : 0;
-            return t.size() > start &&
-                   std::all_of(t.begin() + static_cast<long>(start), t.end(), [](unsigned char c) { return std::isdigit(c); });
+            return t.size() > start && std::all_of(t.begin() + static_cast<long>(start), t.end(),
+                                                   [](unsigned char c) { return std::isdigit(c); });
         }
 
-        bool integral(double v) { return std::floor(v) == v; }
+        bool integral(double v)
+        {
+            return std::floor(v) == v;
+        }
 
         /// Checks \p value against a range suggestion; returns "" when it fits, else the reason.
         std::string outsideRange(const std::string &value, const std::string &range)
@@ -72,7 +65,7 @@ namespace ompl_mcoa::programs
             double lo = 0, hi = 0;
             if (numericRange(range, lo, hi))
             {
-                const auto parts = split(range, ':');
+                const auto parts = splitList(range, ':');
                 const bool wholeSteps = integral(lo) && integral(hi) &&
                                         (parts.size() < 3 || integral(std::strtod(parts[1].c_str(), nullptr)));
                 char *end = nullptr;
@@ -97,7 +90,7 @@ namespace ompl_mcoa::programs
                         return "";
                 return "'" + value + "' is not a boolean (true/false, on/off, yes/no or 1/0)";
             }
-            for (const auto &choice : split(range, ','))
+            for (const auto &choice : splitList(range, ','))
                 if (lower(choice) == v)
                     return "";
             return "'" + value + "' is not " + describeRange(range);
@@ -158,7 +151,7 @@ namespace ompl_mcoa::programs
     std::vector<PlannerSpec> parsePlannerSpecs(const std::string &list, const std::string &what)
     {
         std::vector<PlannerSpec> out;
-        for (const auto &item : split(list, ','))
+        for (const auto &item : splitList(list, ','))
             out.push_back(parsePlannerSpec(item));
         if (out.empty())
             throw BadInput(what + " names no planner");
@@ -168,15 +161,14 @@ namespace ompl_mcoa::programs
     std::vector<PlannerSpec> parseOptimizerSpecs(const std::string &list, const std::string &what)
     {
         std::vector<PlannerSpec> out;
-        for (const auto &item : split(list, ','))
+        for (const auto &item : splitList(list, ','))
             out.push_back(parseOptimizerSpec(item));
         if (out.empty())
             throw BadInput(what + " names no optimizer");
         return out;
     }
 
-    void applyParam(ob::Planner &planner, const std::string &name, const std::string &value,
-                    const std::string &context)
+    void applyParam(ob::Planner &planner, const std::string &name, const std::string &value, const std::string &context)
     {
         const std::string where = context.empty() ? planner.getName() + ": parameter '" + name + "'" : context;
         auto &ps = planner.params();

@@ -47,12 +47,11 @@ namespace ompl_mcoa::programs
                                     static_cast<double>(res.history.back().iteration);
         if (static_cast<double>(evaluations) <= e0 || perIteration <= 0)
             return 1;
-        return std::max<std::size_t>(
-            1, static_cast<std::size_t>((static_cast<double>(evaluations) - e0) / perIteration));
+        return std::max<std::size_t>(1,
+                                     static_cast<std::size_t>((static_cast<double>(evaluations) - e0) / perIteration));
     }
 
-    std::size_t scheduleFor(const MetaheuristicPlanner &planner, std::size_t paperIterations,
-                            std::size_t evaluations)
+    std::size_t scheduleFor(const MetaheuristicPlanner &planner, std::size_t paperIterations, std::size_t evaluations)
     {
         StateEncoder enc(planner.getSpaceInformation()->getStateSpace());
         std::vector<double> lo, hi;
@@ -64,12 +63,14 @@ namespace ompl_mcoa::programs
         std::vector<double> mid(lo.size());
         for (std::size_t j = 0; j < lo.size(); ++j)
             mid[j] = 0.5 * (lo[j] + hi[j]) + 0.1 * (hi[j] - lo[j]);
-        const optim::FunctionProblem sphere(lo, hi, [mid](const double *x, std::size_t d) {
-            double s = 0;
-            for (std::size_t j = 0; j < d; ++j)
-                s += (x[j] - mid[j]) * (x[j] - mid[j]);
-            return s;
-        });
+        const optim::FunctionProblem sphere(lo, hi,
+                                            [mid](const double *x, std::size_t d)
+                                            {
+                                                double s = 0;
+                                                for (std::size_t j = 0; j < d; ++j)
+                                                    s += (x[j] - mid[j]) * (x[j] - mid[j]);
+                                                return s;
+                                            });
         auto configured = optim::createAlgorithm(planner.optimizer().name());
         // The planner hands its population size to the optimizer only when a search starts.
         for (const auto &p : planner.optimizer().params().all())

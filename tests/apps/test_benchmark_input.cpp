@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "common/RunCommand.h"
+#include "apps/CommandCases.h"
 
 #include <chrono>
 #include <csignal>
@@ -18,32 +19,12 @@
 #include <thread>
 #include <unistd.h>
 
-#include "ompl_mcoa/programs/Cli.h"
-#include "ompl_mcoa/programs/PlannerSpec.h"
-
 namespace fs = std::filesystem;
 
 namespace
 {
-    struct Case
-    {
-        const char *args;
-        /// The whole of stderr without "PROGRAM: " and the newline; {NAME} stands for the range
-        /// MetaheuristicPlanner declares for parameter NAME.
-        const char *message;
-    };
-
-    std::string expand(std::string message)
-    {
-        for (std::size_t a; (a = message.find('{')) != std::string::npos;)
-        {
-            const std::size_t b = message.find('}', a);
-            const std::string param = message.substr(a + 1, b - a - 1);
-            message.replace(a, b - a + 1,
-                            ompl_mcoa::programs::describeRange(ompl_mcoa::programs::metaheuristicParamRange(param)));
-        }
-        return message;
-    }
+    using Case = ompl_mcoa::testing::BadInputCase;
+    using ompl_mcoa::testing::expandRanges;
 
     void expectRefused(const std::string &exe, const std::string &program, const std::string &fixed,
                        const std::vector<Case> &cases)
@@ -52,7 +33,7 @@ namespace
         {
             const auto r = ompl_mcoa::testing::runCommand(exe + " " + fixed + " " + c.args);
             EXPECT_EQ(r.rc, 2) << c.args << ": " << r.err;
-            EXPECT_EQ(r.err, program + ": " + expand(c.message) + "\n") << c.args;
+            EXPECT_EQ(r.err, program + ": " + expandRanges(c.message) + "\n") << c.args;
         }
     }
 }  // namespace
@@ -60,55 +41,55 @@ namespace
 TEST(BenchmarkInput, McoaBenchmarkRefusesBadValues)
 {
     const std::string out = ::testing::TempDir() + "/bench_input";
-    expectRefused(MCOA_BENCHMARK_EXE, "mcoa_benchmark", "--scenario grid20 --no-db -q --out " + out,
-                  {
-                      {"--runs 0", "--runs: 0 is outside [1, 100000]"},
-                      {"--runs -3", "--runs: -3 is outside [1, 100000]"},
-                      {"--runs 1e9", "--runs: '1e9' is not an integer in [1, 100000]"},
-                      {"--time nan", "--time: 'nan' is not a number in (0, 86400]"},
-                      {"--time 0", "--time: 0 is outside (0, 86400]"},
-                      {"--time inf", "--time: inf is outside (0, 86400]"},
-                      {"--memory -1", "--memory: -1 is outside (0, 1048576]"},
-                      {"--progress-interval 0", "--progress-interval: 0 is outside [0.001, 3600]"},
-                      {"--seed 0", "--seed: 0 is outside [1, 4294967266]"},
-                      {"--seed -1", "--seed: -1 is outside [1, 4294967266]"},
-                      {"--runs 1 --seed 4294967296", "--seed: 4294967296 is outside [1, 4294967295]"},
-                      {"--population 99999999",
-                       "--population: 99999999 is outside {population_size} (the planner parameter 'population_size')"},
-                      {"--iterations 0", "--iterations: 0 is outside {iterations} (the planner parameter 'iterations')"},
-                      {"--waypoints -2",
-                       "--waypoints: -2 is outside {waypoints} (the planner parameter 'waypoints')"},
-                      {"--budget evals=0", "--budget evals: 0 is outside [1, 1000000000000]"},
-                      {"--budget evals=-5", "--budget evals: -5 is outside [1, 1000000000000]"},
-                      {"--budget fast", "--budget 'fast': expected paper, evals=N or time"},
-                      {"--run-range 2:40", "--run-range end: 40 is outside [0, 30]"},
-                      {"--run-range 3:3", "--run-range '3:3': need 0 <= a < b <= --runs (30)"},
-                      {"--warm-start maybe", "--warm-start: 'maybe' is not one of off, line, auto, planner"},
-                      {"--planners MCOA/population_size=-5",
-                       "MCOA: parameter 'population_size': -5 is outside {population_size}"},
-                      {"--planners MCOA,MCOA", "planner 'MCOA' is listed twice"},
-                      {"--planners ,", "--planners names no planner"},
-                  });
+    expectRefused(
+        MCOA_BENCHMARK_EXE, "mcoa_benchmark", "--scenario grid20 --no-db -q --out " + out,
+        {
+            {"--runs 0", "--runs: 0 is outside [1, 100000]"},
+            {"--runs -3", "--runs: -3 is outside [1, 100000]"},
+            {"--runs 1e9", "--runs: '1e9' is not an integer in [1, 100000]"},
+            {"--time nan", "--time: 'nan' is not a number in (0, 86400]"},
+            {"--time 0", "--time: 0 is outside (0, 86400]"},
+            {"--time inf", "--time: inf is outside (0, 86400]"},
+            {"--memory -1", "--memory: -1 is outside (0, 1048576]"},
+            {"--progress-interval 0", "--progress-interval: 0 is outside [0.001, 3600]"},
+            {"--seed 0", "--seed: 0 is outside [1, 4294967266]"},
+            {"--seed -1", "--seed: -1 is outside [1, 4294967266]"},
+            {"--runs 1 --seed 4294967296", "--seed: 4294967296 is outside [1, 4294967295]"},
+            {"--population 99999999",
+             "--population: 99999999 is outside {population_size} (the planner parameter 'population_size')"},
+            {"--iterations 0", "--iterations: 0 is outside {iterations} (the planner parameter 'iterations')"},
+            {"--waypoints -2", "--waypoints: -2 is outside {waypoints} (the planner parameter 'waypoints')"},
+            {"--budget evals=0", "--budget evals: 0 is outside [1, 1000000000000]"},
+            {"--budget evals=-5", "--budget evals: -5 is outside [1, 1000000000000]"},
+            {"--budget fast", "--budget 'fast': expected paper, evals=N or time"},
+            {"--run-range 2:40", "--run-range end: 40 is outside [0, 30]"},
+            {"--run-range 3:3", "--run-range '3:3': need 0 <= a < b <= --runs (30)"},
+            {"--warm-start maybe", "--warm-start: 'maybe' is not one of off, line, auto, planner"},
+            {"--planners MCOA/population_size=-5",
+             "MCOA: parameter 'population_size': -5 is outside {population_size}"},
+            {"--planners MCOA,MCOA", "planner 'MCOA' is listed twice"},
+            {"--planners ,", "--planners names no planner"},
+        });
     EXPECT_FALSE(fs::exists(out)) << "nothing is written for bad input";
 }
 
 TEST(BenchmarkInput, PaperUavRefusesBadValues)
 {
-    expectRefused(PAPER_UAV_EXE, "paper_uav", "",
-                  {
-                      {"--runs 0", "--runs: 0 is outside [1, 100000]"},
-                      {"--seed 0", "--seed: 0 is outside [1, 4294967266]"},
-                      {"--population -5",
-                       "--population: -5 is outside [1, 1000000] (the optimizer parameter 'population_size')"},
-                      {"--iterations 0", "--iterations: 0 is outside [1, 1000000]"},
-                      {"--uavs 0", "--uavs: 0 is outside [1, 50]"},
-                      {"--history-points nan", "--history-points: 'nan' is not an integer in [1, 1000000]"},
-                      {"--budget evals=x", "--budget evals: 'x' is not an integer in [1, 1000000000000]"},
-                      {"--algorithms MCOA/opposition=sometimes",
-                       "MCOA: parameter 'opposition': 'sometimes' is not one of every, init, off"},
-                      {"--algorithms RRTstar", "unknown optimizer 'RRTstar'; valid optimizers: MCOA, COA, DBO, WOA, NRBO, "
-                                               "LEA, HLOA, HEOA, GOOSE, CPO, GWO, BKA, PSO, DE"},
-                  });
+    expectRefused(
+        PAPER_UAV_EXE, "paper_uav", "",
+        {
+            {"--runs 0", "--runs: 0 is outside [1, 100000]"},
+            {"--seed 0", "--seed: 0 is outside [1, 4294967266]"},
+            {"--population -5", "--population: -5 is outside [1, 1000000] (the optimizer parameter 'population_size')"},
+            {"--iterations 0", "--iterations: 0 is outside [1, 1000000]"},
+            {"--uavs 0", "--uavs: 0 is outside [1, 50]"},
+            {"--history-points nan", "--history-points: 'nan' is not an integer in [1, 1000000]"},
+            {"--budget evals=x", "--budget evals: 'x' is not an integer in [1, 1000000000000]"},
+            {"--algorithms MCOA/opposition=sometimes",
+             "MCOA: parameter 'opposition': 'sometimes' is not one of every, init, off"},
+            {"--algorithms RRTstar", "unknown optimizer 'RRTstar'; valid optimizers: MCOA, COA, DBO, WOA, NRBO, "
+                                     "LEA, HLOA, HEOA, GOOSE, CPO, GWO, BKA, PSO, DE"},
+        });
 }
 
 #ifdef CEC2014_EXE
@@ -121,8 +102,7 @@ TEST(BenchmarkInput, Cec2014RefusesBadValues)
                       {"--runs 0", "--runs: 0 is outside [1, 1000]"},
                       {"--first 0", "--first: 0 is outside [1, 30]"},
                       {"--first 5 --last 4", "--last: 4 is outside [5, 30]"},
-                      {"--population 100000",
-                       "--population: 100000 is not below the budget of 10000 x 10 evaluations"},
+                      {"--population 100000", "--population: 100000 is not below the budget of 10000 x 10 evaluations"},
                   });
     const auto r = ompl_mcoa::testing::runCommand(std::string(CEC2014_EXE) + " --algorithms MCOA/nosuch=1");
     EXPECT_EQ(r.rc, 2);
@@ -152,19 +132,8 @@ TEST(BenchmarkInput, SigintLeavesAValidLogOfTheFinishedRuns)
     std::this_thread::sleep_for(std::chrono::seconds(3));
     ASSERT_EQ(kill(pid, SIGINT), 0);
     int status = 0;
-    pid_t done = 0;
-    for (int i = 0; i < 600 && done == 0; ++i)
-    {
-        done = waitpid(pid, &status, WNOHANG);
-        if (done == 0)
-            std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    if (done == 0)
-    {
-        kill(pid, SIGKILL);
-        waitpid(pid, &status, 0);
-        FAIL() << "mcoa_benchmark did not stop after SIGINT";
-    }
+    if (!ompl_mcoa::testing::waitOrKill(pid, 60, status))
+        FAIL() << "mcoa_benchmark did not stop within 60 s of SIGINT";
     ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
     EXPECT_EQ(WEXITSTATUS(status), 130);
 

@@ -105,3 +105,18 @@ TEST(GridMcoaPlan, PlotWritesAPicture)
     f.read(magic, 4);
     EXPECT_EQ(std::string(magic + 1, 3), "PNG");
 }
+
+TEST(GridMcoaPlan, ScenModeBuildsThePlannersAsASingleRunDoes)
+{
+    // The spec's parameters reach every query's planner (a bad one is refused before any runs)...
+    PlanRun r = run("--scen " + kData + "/small.scen --planner MCOA/warm_start=sometimes --json");
+    EXPECT_EQ(r.rc, 2);
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_NE(r.err.find("parameter 'warm_start': 'sometimes' is not one of"), std::string::npos) << r.err;
+    // ... and the world's refiner too: with it MCOA reaches each query's exact optimum.
+    r = run("--scen " + kData + "/small.scen --planner MCOA --iterations 5 --population 10 --json");
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    for (const auto &q : j["queries"])
+        EXPECT_NEAR(q["ratio"].get<double>(), 1.0, 1e-9) << q.dump();
+}

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "common/RunCommand.h"
+#include "apps/CommandCases.h"
 
 #include <chrono>
 #include <csignal>
@@ -16,9 +17,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ompl_mcoa/programs/Cli.h"
-#include "ompl_mcoa/programs/PlannerSpec.h"
-
 namespace
 {
     ompl_mcoa::testing::CommandRun run(const std::string &args)
@@ -26,25 +24,8 @@ namespace
         return ompl_mcoa::testing::runCommand(std::string(MCOA_PLAN_EXE) + " " + args);
     }
 
-    struct Case
-    {
-        const char *args;
-        /// The whole of stderr, without the "mcoa_plan: " prefix and the newline; {NAME} stands
-        /// for the range MetaheuristicPlanner declares for parameter NAME, e.g. [2, 1000].
-        const char *message;
-    };
-
-    std::string expand(std::string message)
-    {
-        for (std::size_t a; (a = message.find('{')) != std::string::npos;)
-        {
-            const std::size_t b = message.find('}', a);
-            const std::string param = message.substr(a + 1, b - a - 1);
-            message.replace(a, b - a + 1,
-                            ompl_mcoa::programs::describeRange(ompl_mcoa::programs::metaheuristicParamRange(param)));
-        }
-        return message;
-    }
+    using Case = ompl_mcoa::testing::BadInputCase;
+    using ompl_mcoa::testing::expandRanges;
 
     // One row of docs/bad-input.md per case.
     const Case kCases[] = {
@@ -53,7 +34,8 @@ namespace
         {"--population 99999999",
          "--population: 99999999 is outside {population_size} (the planner parameter 'population_size')"},
         {"--population 1", "--population: 1 is outside {population_size} (the planner parameter 'population_size')"},
-        {"--population 1e3", "--population: '1e3' is not an integer in {population_size} (the planner parameter 'population_size')"},
+        {"--population 1e3",
+         "--population: '1e3' is not an integer in {population_size} (the planner parameter 'population_size')"},
         {"--iterations 0", "--iterations: 0 is outside {iterations} (the planner parameter 'iterations')"},
         {"--iterations 123456789012345678901234567890",
          "--iterations: 123456789012345678901234567890 is outside {iterations} (the planner parameter 'iterations')"},
@@ -87,7 +69,7 @@ TEST(McoaPlanInput, BadValuesExitTwoWithTheTablesMessage)
         const auto r = run(std::string("--scenario grid20 --json ") + c.args);
         EXPECT_EQ(r.rc, 2) << c.args;
         EXPECT_TRUE(r.out.empty()) << c.args << ": " << r.out;
-        EXPECT_EQ(r.err, "mcoa_plan: " + expand(c.message) + "\n") << c.args;
+        EXPECT_EQ(r.err, "mcoa_plan: " + expandRanges(c.message) + "\n") << c.args;
     }
 }
 
@@ -135,19 +117,8 @@ TEST(McoaPlanInput, SigintReportsTheBestPathSoFarAndExits130)
     ASSERT_EQ(kill(pid, SIGINT), 0);
     // Wait at most 60 s (a hang would otherwise stall the suite), then kill it.
     int status = 0;
-    pid_t done = 0;
-    for (int i = 0; i < 600 && done == 0; ++i)
-    {
-        done = waitpid(pid, &status, WNOHANG);
-        if (done == 0)
-            std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    if (done == 0)
-    {
-        kill(pid, SIGKILL);
-        waitpid(pid, &status, 0);
-        FAIL() << "mcoa_plan did not stop after SIGINT";
-    }
+    if (!ompl_mcoa::testing::waitOrKill(pid, 60, status))
+        FAIL() << "mcoa_plan did not stop within 60 s of SIGINT";
     std::ifstream f(outName);
     const std::string out((std::istreambuf_iterator<char>(f)), {});
     std::remove(outName);

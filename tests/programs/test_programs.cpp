@@ -40,10 +40,16 @@ namespace
         return "";
     }
 
-    bool contains(const std::string &s, const std::string &part) { return s.find(part) != std::string::npos; }
+    bool contains(const std::string &s, const std::string &part)
+    {
+        return s.find(part) != std::string::npos;
+    }
 
     /// The range MetaheuristicPlanner declares for \p param, as messages print it.
-    std::string R(const std::string &param) { return describeRange(metaheuristicParamRange(param)); }
+    std::string R(const std::string &param)
+    {
+        return describeRange(metaheuristicParamRange(param));
+    }
 }  // namespace
 
 TEST(ProgramsCli, IntegersAreDigitsInTheRange)
@@ -69,7 +75,8 @@ TEST(ProgramsCli, RealsAreFiniteAndInTheRange)
     EXPECT_EQ(refusal([] { parseReal("--time", "-3", 0, 86400, true); }), "--time: -3 is outside (0, 86400]");
     EXPECT_EQ(refusal([] { parseReal("--time", "1e300", 0, 86400, true); }), "--time: 1e300 is outside (0, 86400]");
     EXPECT_EQ(refusal([] { parseReal("--time", "inf", 0, 86400, true); }), "--time: inf is outside (0, 86400]");
-    EXPECT_EQ(refusal([] { parseReal("--time", "nan", 0, 86400, true); }), "--time: 'nan' is not a number in (0, 86400]");
+    EXPECT_EQ(refusal([] { parseReal("--time", "nan", 0, 86400, true); }),
+              "--time: 'nan' is not a number in (0, 86400]");
     EXPECT_EQ(refusal([] { parseReal("--time", "5s", 0, 86400, true); }), "--time: '5s' is not a number in (0, 86400]");
     EXPECT_DOUBLE_EQ(parseReal("--x", "0", 0, 1, false), 0.0);
 }
@@ -109,7 +116,8 @@ TEST(ProgramsSpec, OneSyntaxForPlannersAndOptimizers)
     EXPECT_FALSE(parsePlannerSpec("rrtstar").metaheuristic);
     EXPECT_EQ(parsePlannerSpec("RRTstar/range=5").label(), "RRTstar(range=5)");
 
-    EXPECT_TRUE(contains(refusal([] { parsePlannerSpec("NoSuch"); }), "unknown planner 'NoSuch'; valid planners: MCOA"));
+    EXPECT_TRUE(
+        contains(refusal([] { parsePlannerSpec("NoSuch"); }), "unknown planner 'NoSuch'; valid planners: MCOA"));
     EXPECT_TRUE(contains(refusal([] { parsePlannerSpec("MCOA/opposition"); }), "'opposition' is not param=value"));
     EXPECT_EQ(parsePlannerSpecs("MCOA,,RRTstar", "--planners").size(), 2u);
     EXPECT_TRUE(contains(refusal([] { parsePlannerSpecs(",", "--planners"); }), "--planners names no planner"));
@@ -205,10 +213,11 @@ TEST_F(ProgramsPlanner, BuilderAppliesSettingsThenTheSpecThenTheBudget)
     std::string range;
     ASSERT_TRUE(p->params().getParam("range", range));
     EXPECT_EQ(std::stod(range), 3.0);
-    EXPECT_TRUE(contains(refusal([&] {
-                             buildPlanner(parsePlannerSpec("MCOA/population_size=-5"), *scenario,
-                                          ss->getSpaceInformation(), s);
-                         }),
+    EXPECT_TRUE(contains(refusal(
+                             [&] {
+                                 buildPlanner(parsePlannerSpec("MCOA/population_size=-5"), *scenario,
+                                              ss->getSpaceInformation(), s);
+                             }),
                          R("population_size")));
 }
 
@@ -216,7 +225,8 @@ TEST_F(ProgramsPlanner, TheWorldRefinerIsInstalledWhenAsked)
 {
     // One iteration after the warm start (benchmark/RESULTS.md, "one-iteration"): the grid's
     // corner refiner takes the path to the exact optimum; without it the path stays longer.
-    auto run = [&](bool refiner) {
+    auto run = [&](bool refiner)
+    {
         PlannerSettings s;
         s.iterations = 1;
         s.seed = 3;
@@ -234,7 +244,8 @@ TEST_F(ProgramsPlanner, TheWorldRefinerIsInstalledWhenAsked)
 TEST(ProgramsSchedule, ExactForAFixedRateAndTheSameForPlannerAndAlgorithm)
 {
     const ompl_mcoa::optim::FunctionProblem sphere(std::vector<double>(4, -1.0), std::vector<double>(4, 1.0),
-                                                   [](const double *x, std::size_t d) {
+                                                   [](const double *x, std::size_t d)
+                                                   {
                                                        double s = 0;
                                                        for (std::size_t j = 0; j < d; ++j)
                                                            s += x[j] * x[j];

@@ -68,7 +68,8 @@ TEST(GridScen, RunsAPlannerOverTheQueriesAndReportsBothRatios)
     int calls = 0;
     const auto results = runScen(
         scen,
-        [](const ompl_mcoa::worlds::Scenario &, const ompl::base::SpaceInformationPtr &si) { return std::make_shared<ompl::geometric::RRTConnect>(si); },
+        [](const ompl_mcoa::worlds::Scenario &, const ompl::base::SpaceInformationPtr &si)
+        { return std::make_shared<ompl::geometric::RRTConnect>(si); },
         2.0, 0, "", [&](const ScenResult &) { ++calls; });
     ASSERT_EQ(results.size(), 2u);
     EXPECT_EQ(calls, 2);
@@ -82,7 +83,11 @@ TEST(GridScen, RunsAPlannerOverTheQueriesAndReportsBothRatios)
     EXPECT_EQ(j["solved"].get<int>(), 2);
     EXPECT_NE(j["note"].get<std::string>().find("octile"), std::string::npos);
     EXPECT_NEAR(j["queries"][0]["ratio_octile"].get<double>(), results[0].length / 5.0, 1e-12);
-    EXPECT_EQ(runScen(scen, [](const ompl_mcoa::worlds::Scenario &, const ompl::base::SpaceInformationPtr &si) {
-                  return std::make_shared<ompl::geometric::RRTConnect>(si);
-              }, 1.0, 1).size(), 1u);
+    EXPECT_EQ(runScen(
+                  scen,
+                  [](const ompl_mcoa::worlds::Scenario &, const ompl::base::SpaceInformationPtr &si)
+                  { return std::make_shared<ompl::geometric::RRTConnect>(si); },
+                  1.0, 1)
+                  .size(),
+              1u);
 }

@@ -13,6 +13,8 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace ompl_mcoa::programs
 {
@@ -48,12 +50,17 @@ namespace ompl_mcoa::programs
     /// An integer in [lo, hi] written in decimal digits (an optional '-'; no '+', fraction,
     /// exponent or spaces). Throws BadInput "OPTION: 'TEXT' is not an integer in [lo, hi]" or
     /// "OPTION: N is outside [lo, hi]" (negative numbers and numbers beyond 64 bits included).
-    std::uint64_t parseInteger(const std::string &option, const std::string &text, std::uint64_t lo,
-                               std::uint64_t hi);
+    std::uint64_t parseInteger(const std::string &option, const std::string &text, std::uint64_t lo, std::uint64_t hi);
 
     /// A finite real number in (lo, hi] (openLow) or [lo, hi]. NaN, infinities, trailing text and
     /// out-of-range values throw BadInput naming the option and the range.
     double parseReal(const std::string &option, const std::string &text, double lo, double hi, bool openLow);
+
+    /// The items of a \p sep separated list, empty items dropped.
+    std::vector<std::string> splitList(const std::string &text, char sep);
+
+    /// --run-range "a:b" (runs a..b-1 of \p runs; empty: all runs) as [a, b). Throws BadInput.
+    std::pair<std::uint64_t, std::uint64_t> parseRunRange(const std::string &text, std::uint64_t runs);
 
     /// The seed option: an integer in [kMinSeed, kMaxSeed].
     std::uint64_t parseSeed(const std::string &option, const std::string &text);

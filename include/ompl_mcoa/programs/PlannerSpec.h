@@ -26,10 +26,10 @@ namespace ompl_mcoa::programs
 {
     struct PlannerSpec
     {
-        std::string text;  ///< as written, e.g. "mcoa/opposition=off"
-        std::string name;  ///< canonical planner or optimizer name, e.g. "MCOA"
+        std::string text;                                         ///< as written, e.g. "mcoa/opposition=off"
+        std::string name;                                         ///< canonical planner or optimizer name, e.g. "MCOA"
         std::vector<std::pair<std::string, std::string>> params;  ///< in the order written
-        bool metaheuristic{false};  ///< an optimizer of the core (a MetaheuristicPlanner)
+        bool metaheuristic{false};                                ///< an optimizer of the core (a MetaheuristicPlanner)
 
         /// NAME, or NAME(p=v,q=w): a name without '/' for OMPL's benchmark logs.
         std::string label() const;

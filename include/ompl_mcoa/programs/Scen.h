@@ -25,11 +25,11 @@ namespace ompl_mcoa::programs
     struct ScenQuery
     {
         int bucket{0};
-        std::string map;         ///< the map path as written in the file
+        std::string map;  ///< the map path as written in the file
         int mapWidth{0}, mapHeight{0};
         int startCol{0}, startRow{0}, goalCol{0}, goalRow{0};  ///< cells; rows from the top
-        double octileOptimum{0.0};  ///< the file's stored (8-connected) optimal length
-        int line{0};             ///< 1-based line in the .scen file
+        double octileOptimum{0.0};                             ///< the file's stored (8-connected) optimal length
+        int line{0};                                           ///< 1-based line in the .scen file
     };
 
     struct ScenFile
@@ -63,8 +63,8 @@ namespace ompl_mcoa::programs
         ScenQuery query;
         std::string mapFile;
         bool exact{false};
-        double length{std::numeric_limits<double>::quiet_NaN()};  ///< of the exact solution
-        double optimum{std::numeric_limits<double>::quiet_NaN()}; ///< exact any-angle optimum
+        double length{std::numeric_limits<double>::quiet_NaN()};   ///< of the exact solution
+        double optimum{std::numeric_limits<double>::quiet_NaN()};  ///< exact any-angle optimum
         double seconds{0.0};
     };
 

@@ -31,6 +31,5 @@ namespace ompl_mcoa::programs
     /// bounds as its waypoint problem, minimum off-centre), which costs the same evaluations per
     /// iteration for all but the most problem-dependent update rules and needs no collision
     /// checks. The planner's space must be set up (SpaceInformation::setup()).
-    std::size_t scheduleFor(const MetaheuristicPlanner &planner, std::size_t paperIterations,
-                            std::size_t evaluations);
+    std::size_t scheduleFor(const MetaheuristicPlanner &planner, std::size_t paperIterations, std::size_t evaluations);
 }  // namespace ompl_mcoa::programs
