@@ -66,7 +66,9 @@ namespace ompl_mcoa::programs
             if (numericRange(range, lo, hi))
             {
                 const auto parts = splitList(range, ':');
-                const bool wholeSteps = integral(lo) && integral(hi) &&
+                // OMPL's convention: a real parameter's range is written with a '.' ("0.:0.05:10.").
+                const bool wholeSteps = range.find_first_of(".eE") == std::string::npos && integral(lo) &&
+                                        integral(hi) &&
                                         (parts.size() < 3 || integral(std::strtod(parts[1].c_str(), nullptr)));
                 char *end = nullptr;
                 errno = 0;
@@ -269,7 +271,10 @@ namespace ompl_mcoa::programs
                 return parseInteger(option, text, 0, std::numeric_limits<std::uint64_t>::max());
             try
             {
-                return parseInteger(option, text, static_cast<std::uint64_t>(lo), static_cast<std::uint64_t>(hi));
+                // 2^64 and more (a range up to UINT64_MAX, read as a double) cannot be converted.
+                const auto top = hi >= 18446744073709551615.0 ? std::numeric_limits<std::uint64_t>::max()
+                                                               : static_cast<std::uint64_t>(hi);
+                return parseInteger(option, text, static_cast<std::uint64_t>(std::max(lo, 0.0)), top);
             }
             catch (const BadInput &e)
             {
