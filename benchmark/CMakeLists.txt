@@ -36,4 +36,4 @@ target_link_libraries(bench_planner_deadline PRIVATE ompl_mcoa_planners benchmar
 
 # --- narrow passages: OMPL's HypercubeBenchmark problem with the project's planners (issue 13) ---
 add_executable(mcoa_hypercube hypercube.cpp)
-target_link_libraries(mcoa_hypercube PRIVATE ompl_mcoa_planners Boost::program_options ompl_mcoa_warnings)
+target_link_libraries(mcoa_hypercube PRIVATE ompl_mcoa_programs Boost::program_options ompl_mcoa_warnings)

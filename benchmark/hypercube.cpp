@@ -64,6 +64,8 @@
 
 #include "ompl_mcoa/planners/MetaheuristicPlanner.h"
 #include "ompl_mcoa/planners/PlannerFactory.h"
+#include "ompl_mcoa/programs/Cli.h"
+#include "ompl_mcoa/programs/PlannerSpec.h"
 
 namespace po = boost::program_options;
 namespace ob = ompl::base;
@@ -72,22 +74,20 @@ namespace fs = std::filesystem;
 
 namespace
 {
-    constexpr int kExitOk = 0;
-    constexpr int kExitFailure = 1;
-    constexpr int kExitBadInput = 2;
+    namespace pr = ompl_mcoa::programs;
+    constexpr int kExitOk = pr::kExitOk;
+    constexpr int kExitFailure = pr::kExitNoSolution;
+    constexpr int kExitBadInput = pr::kExitBadInput;
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
     constexpr unsigned kMinDimension = 2, kMaxDimension = 32;
     constexpr unsigned kMaxRuns = 100000;
-    constexpr double kMaxSeconds = 86400.0;
-    constexpr std::uint64_t kMaxSeed = 4294967295ULL;  // ompl::RNG takes 32 bits; 0 is "unseeded"
+    using pr::kMaxSeconds;
+    using pr::kMaxSeed;  // ompl::RNG takes 32 bits; 0 is "unseeded"
     constexpr double kResolution = 0.001;              // the demo's state validity checking resolution
 
     /// Bad input: the message names the option and its accepted range; exit code 2.
-    struct BadInput : std::invalid_argument
-    {
-        using std::invalid_argument::invalid_argument;
-    };
+    using pr::BadInput;
 
     /// The corridor of the demo. With p the number of leading coordinates >= 1 - w and q the
     /// number of trailing coordinates <= w, an axis k with [0, k) near 1 and (k, n) near 0 exists
@@ -117,15 +117,7 @@ namespace
         double width_;
     };
 
-    std::vector<std::string> split(const std::string &s, char sep)
-    {
-        std::vector<std::string> out;
-        std::stringstream ss(s);
-        for (std::string item; std::getline(ss, item, sep);)
-            if (!item.empty())
-                out.push_back(item);
-        return out;
-    }
+    using pr::splitList;
 
     std::string lower(std::string s)
     {
@@ -142,39 +134,13 @@ namespace
         return buf;
     }
 
-    /// An integer in [lo, hi], digits only; otherwise BadInput naming the option and the range.
-    std::uint64_t parseInteger(const std::string &option, const std::string &text, std::uint64_t lo, std::uint64_t hi)
-    {
-        const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-        const bool digits = !text.empty() && text.size() <= 19 &&
-                            std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
-        if (!digits)
-            throw BadInput(option + ": '" + text + "' is not an integer in " + range);
-        const std::uint64_t v = std::stoull(text);
-        if (v < lo || v > hi)
-            throw BadInput(option + ": " + text + " is outside " + range);
-        return v;
-    }
+    // Options through the programs library's strict conversions (programs/Cli.h).
+    using pr::parseInteger;
 
     /// A finite real in (lo, hi]; otherwise BadInput naming the option and the range.
     double parseReal(const std::string &option, const std::string &text, double lo, double hi)
     {
-        const std::string range = "(" + num(lo) + ", " + num(hi) + "]";
-        std::size_t used = 0;
-        double v = kNaN;
-        try
-        {
-            v = std::stod(text, &used);
-        }
-        catch (const std::exception &)
-        {
-            used = 0;
-        }
-        if (text.empty() || used != text.size() || !std::isfinite(v))
-            throw BadInput(option + ": '" + text + "' is not a number in " + range);
-        if (!(v > lo && v <= hi))
-            throw BadInput(option + ": " + text + " is outside " + range);
-        return v;
+        return pr::parseReal(option, text, lo, hi, true);
     }
 
     /// OMPL's feasibility planners of the demo's family that the project's factory does not list
@@ -222,7 +188,7 @@ namespace
 
     PlannerSpec parseSpec(const std::string &text)
     {
-        const auto parts = split(text, '/');
+        const auto parts = splitList(text, '/');
         PlannerSpec s;
         s.name = ompl_mcoa::canonicalPlannerName(parts.at(0));
         for (const auto &e : extraPlanners())
@@ -274,7 +240,7 @@ namespace
     bool onPath(const std::string &program)
     {
         const char *path = std::getenv("PATH");
-        for (const auto &dir : split(path ? path : "", ':'))
+        for (const auto &dir : splitList(path ? path : "", ':'))
         {
             std::error_code ec;
             if (fs::is_regular_file(fs::path(dir) / program, ec))
@@ -410,7 +376,7 @@ int main(int argc, char **argv)
 
         std::vector<PlannerSpec> specs;
         std::vector<std::string> labels;
-        for (const auto &text : split(plannersText, ','))
+        for (const auto &text : splitList(plannersText, ','))
         {
             specs.push_back(parseSpec(text));
             if (std::find(labels.begin(), labels.end(), specs.back().label) != labels.end())
@@ -455,20 +421,7 @@ int main(int argc, char **argv)
             if (planner->params().hasParam("range"))
                 planner->params().setParam("range", num(range));
             for (const auto &[k, v] : spec.params)
-            {
-                bool ok = false;
-                try
-                {
-                    ok = planner->params().setParam(k, v);
-                }
-                catch (const std::exception &e)
-                {
-                    throw BadInput("--planners: " + spec.name + ": parameter '" + k + "': " + e.what());
-                }
-                if (!ok)
-                    throw BadInput("--planners: " + spec.name + ": cannot set parameter '" + k + "' to '" + v +
-                                   "' (unknown name or bad value)");
-            }
+                pr::applyParam(*planner, k, v, "--planners: " + spec.name + ": parameter '" + k + "'");
             planner->setName(spec.label);
             b.addPlanner(planner);
         }

@@ -117,30 +117,17 @@ namespace ompl_mcoa::programs
         return out;
     }
 
-    namespace
-    {
-        void checkBytes(double doubles, const std::string &what)
-        {
-            const double bytes = doubles * static_cast<double>(sizeof(double));
-            if (bytes <= kMaxSearchBytes)
-                return;
-            char buf[128];
-            std::snprintf(buf, sizeof buf, " needs %.3g GiB of decision vectors, more than the limit of %.3g GiB",
-                          bytes / (1024.0 * 1024.0 * 1024.0), kMaxSearchBytes / (1024.0 * 1024.0 * 1024.0));
-            throw BadInput(what + buf);
-        }
-    }  // namespace
-
-    void checkSearchMemory(std::uint64_t population, std::uint64_t waypoints, std::uint64_t dimension)
-    {
-        checkBytes(static_cast<double>(population) * static_cast<double>(waypoints) * static_cast<double>(dimension),
-                   "population " + std::to_string(population) + " x " + std::to_string(waypoints) + " waypoints x " +
-                       std::to_string(dimension) + " dimensions");
-    }
-
     void checkPopulationMemory(std::uint64_t population, std::uint64_t dimension)
     {
-        checkBytes(static_cast<double>(population) * static_cast<double>(dimension),
-                   "population " + std::to_string(population) + " x " + std::to_string(dimension) + " dimensions");
+        const double bytes = static_cast<double>(population) * static_cast<double>(dimension) * 8.0;
+        if (bytes <= kMaxPopulationBytes)
+            return;
+        char buf[256];
+        std::snprintf(buf, sizeof buf,
+                      "population %llu x %llu dimensions needs %.3g GiB of decision vectors, more than the limit of "
+                      "%.3g GiB",
+                      static_cast<unsigned long long>(population), static_cast<unsigned long long>(dimension),
+                      bytes / (1024.0 * 1024.0 * 1024.0), kMaxPopulationBytes / (1024.0 * 1024.0 * 1024.0));
+        throw BadInput(buf);
     }
 }  // namespace ompl_mcoa::programs

@@ -2,6 +2,7 @@
 #include "ompl_mcoa/programs/PlannerBuilder.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "ompl_mcoa/planners/MetaheuristicPlanner.h"
 #include "ompl_mcoa/planners/PlannerFactory.h"
@@ -53,9 +54,24 @@ namespace ompl_mcoa::programs
                     mh->setIterations(static_cast<unsigned>(std::min<std::size_t>(
                         scheduleFor(*mh, settings.paperIterations, settings.evaluationBudget), 4294967295u)));
             }
-            checkSearchMemory(mh->getPopulationSize(), std::max(mh->getWaypoints(), mh->getMaxWaypoints()),
-                              si->getStateSpace()->getDimension());
+            checkSearchMemory(mh->getPopulationSize(), mh->getWaypoints(), si->getStateSpace()->getDimension());
         }
         return planner;
+    }
+
+    void checkSearchMemory(std::uint64_t population, std::uint64_t waypoints, std::uint64_t dimension)
+    {
+        const double bytes =
+            8.0 * static_cast<double>(population) * static_cast<double>(waypoints) * static_cast<double>(dimension);
+        if (bytes <= static_cast<double>(kMaxSearchMemoryBytes))
+            return;
+        char buf[256];
+        std::snprintf(buf, sizeof buf,
+                      "population %llu x %llu waypoints x %llu reals per state x 8 bytes = %.0f bytes (%.1f MiB) "
+                      "exceeds the planner's limit of %zu bytes (%zu MiB)",
+                      static_cast<unsigned long long>(population), static_cast<unsigned long long>(waypoints),
+                      static_cast<unsigned long long>(dimension), bytes, bytes / 1048576.0, kMaxSearchMemoryBytes,
+                      kMaxSearchMemoryBytes >> 20);
+        throw BadInput(buf);
     }
 }  // namespace ompl_mcoa::programs

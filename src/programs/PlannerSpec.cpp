@@ -272,8 +272,8 @@ namespace ompl_mcoa::programs
             try
             {
                 // 2^64 and more (a range up to UINT64_MAX, read as a double) cannot be converted.
-                const auto top = hi >= 18446744073709551615.0 ? std::numeric_limits<std::uint64_t>::max()
-                                                               : static_cast<std::uint64_t>(hi);
+                const auto top = hi >= 18446744073709551615.0 ? std::numeric_limits<std::uint64_t>::max() :
+                                                                static_cast<std::uint64_t>(hi);
                 return parseInteger(option, text, static_cast<std::uint64_t>(std::max(lo, 0.0)), top);
             }
             catch (const BadInput &e)

@@ -20,6 +20,7 @@
 namespace ompl_mcoa::programs
 {
     using namespace worlds::grid;
+    using worlds::kMaxImageSide;
 
     namespace
     {

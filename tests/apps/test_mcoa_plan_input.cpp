@@ -136,24 +136,11 @@ TEST(McoaPlanInput, SigintReportsTheBestPathSoFarAndExits130)
 
 TEST(McoaPlanInput, ASearchTooLargeForMemoryIsRefusedWithTheFigure)
 {
-    // The largest population and waypoint count the planner accepts, on a 2-D grid.
-    double popLo = 0, popHi = 0, wpLo = 0, wpHi = 0;
-    ASSERT_TRUE(ompl_mcoa::programs::numericRange(ompl_mcoa::programs::metaheuristicParamRange("population_size"),
-                                                  popLo, popHi));
-    ASSERT_TRUE(
-        ompl_mcoa::programs::numericRange(ompl_mcoa::programs::metaheuristicParamRange("waypoints"), wpLo, wpHi));
-    const auto pop = static_cast<unsigned long long>(popHi), wp = static_cast<unsigned long long>(wpHi);
-    const double gib = static_cast<double>(pop) * static_cast<double>(wp) * 2 * 8 / (1024.0 * 1024.0 * 1024.0);
-    if (gib <= 1.0)
-        GTEST_SKIP() << "the declared ranges keep every search under the 1 GiB limit";
-    const auto r = run("--scenario grid20 --json --population " + std::to_string(pop) + " --waypoints " +
-                       std::to_string(wp));
+    // 10000 x 8 waypoints x 2 reals x 8 bytes is over the planner's 1 MiB: refused before anything
+    // is allocated, exit 2 (the planner itself would return ABORT).
+    const auto r = run("--scenario grid20 --json --population 10000 --waypoints 8");
     EXPECT_EQ(r.rc, 2);
     EXPECT_TRUE(r.out.empty());
-    char expected[256];
-    std::snprintf(expected, sizeof expected,
-                  "mcoa_plan: population %llu x %llu waypoints x 2 dimensions needs %.3g GiB of decision vectors, "
-                  "more than the limit of 1 GiB\n",
-                  pop, wp, gib);
-    EXPECT_EQ(r.err, expected);
+    EXPECT_EQ(r.err, "mcoa_plan: population 10000 x 8 waypoints x 2 reals per state x 8 bytes = 1280000 bytes (1.2 "
+                     "MiB) exceeds the planner's limit of 1048576 bytes (1 MiB)\n");
 }

@@ -96,10 +96,15 @@ TEST(ProgramsCli, RangeSuggestionsAndTheMemoryLimit)
     EXPECT_EQ(describeRange("0.:0.05:10."), "[0, 10]");
     EXPECT_EQ(describeRange("off,line,auto"), "one of off, line, auto");
     EXPECT_EQ(describeRange(""), "");
-    EXPECT_NO_THROW(checkSearchMemory(1000, 200, 3));
-    const std::string msg = refusal([] { checkSearchMemory(2000000, 100, 3); });
-    EXPECT_TRUE(contains(msg, "population 2000000 x 100 waypoints x 3 dimensions needs 4.47 GiB")) << msg;
-    EXPECT_TRUE(contains(msg, "limit of 1 GiB")) << msg;
+    EXPECT_NO_THROW(checkPopulationMemory(1000000, 120));
+    std::string msg = refusal([] { checkPopulationMemory(2000000, 100); });
+    EXPECT_EQ(msg,
+              "population 2000000 x 100 dimensions needs 1.49 GiB of decision vectors, more than the limit of 1 GiB");
+    // A planner's search: the planner's limit (1 MiB = 131072 reals).
+    EXPECT_NO_THROW(checkSearchMemory(1024, 64, 2));
+    msg = refusal([] { checkSearchMemory(1024, 64, 3); });
+    EXPECT_EQ(msg, "population 1024 x 64 waypoints x 3 reals per state x 8 bytes = 1572864 bytes (1.5 MiB) exceeds "
+                   "the planner's limit of 1048576 bytes (1 MiB)");
 }
 
 TEST(ProgramsSpec, OneSyntaxForPlannersAndOptimizers)

@@ -12,7 +12,7 @@
 
 #include "ompl_mcoa/worlds/Image.h"
 #include "ompl_mcoa/worlds/grid/GridMap.h"
-#include "ompl_mcoa/worlds/grid/Scen.h"
+#include "ompl_mcoa/programs/Scen.h"  // the .scen harness lives with the programs
 #include "ompl_mcoa/worlds/uav/Terrain.h"
 #include "ompl_mcoa/worlds/uav/WorldFile.h"
 
@@ -49,7 +49,7 @@ namespace
     std::string scenError(const std::string &line)
     {
         std::istringstream in("version 1\n" + line + "\n");
-        return errorOf([&] { grid::parseScen(in, "q.scen"); });
+        return errorOf([&] { ompl_mcoa::programs::parseScen(in, "q.scen"); });
     }
 
     const std::string kWorld = R"(bounds: {x: [0, 100], y: [0, 100]}
@@ -187,7 +187,7 @@ TEST(BadScen, NegativeOutsideNonNumericNanAndHugeFields)
 {
     const std::string ok = "0\tm.map\t4\t3\t0\t2\t3\t0\t4.2";
     std::istringstream good("version 1\n" + ok + "\n");
-    EXPECT_EQ(grid::parseScen(good, "q.scen").queries.size(), 1u);
+    EXPECT_EQ(ompl_mcoa::programs::parseScen(good, "q.scen").queries.size(), 1u);
     EXPECT_HAS(scenError("0\tm.map\t4\t3\t-1\t2\t3\t0\t4.2"),
                "q.scen:2: start-x: '-1' is not a non-negative integer; accepted range [0, 3]");
     EXPECT_HAS(scenError("0\tm.map\t4\t3\t4\t2\t3\t0\t4.2"),
@@ -207,9 +207,9 @@ TEST(BadScen, NegativeOutsideNonNumericNanAndHugeFields)
     EXPECT_HAS(scenError("0\tm.map\t4\t3\t0\t2\t3\t0"), "q.scen:2: expected 9 fields");
     EXPECT_HAS(scenError("0\t\t4\t3\t0\t2\t3\t0\t4.2"), "q.scen:2: map: empty file name");
     std::istringstream v2("version 2\n" + ok + "\n");
-    EXPECT_HAS(errorOf([&] { grid::parseScen(v2, "q.scen"); }), "q.scen:1: version: unsupported scenario version");
+    EXPECT_HAS(errorOf([&] { ompl_mcoa::programs::parseScen(v2, "q.scen"); }), "q.scen:1: version: unsupported scenario version");
     std::istringstream empty("version 1\n\n");
-    EXPECT_HAS(errorOf([&] { grid::parseScen(empty, "q.scen"); }), "q.scen: no queries");
+    EXPECT_HAS(errorOf([&] { ompl_mcoa::programs::parseScen(empty, "q.scen"); }), "q.scen: no queries");
 }
 
 // ---------------------------------------------------------------------------------------------

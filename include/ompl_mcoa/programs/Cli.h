@@ -43,9 +43,11 @@ namespace ompl_mcoa::programs
     /// termination condition would overflow its clock for absurd values.
     constexpr double kMaxSeconds = 86400.0;
 
-    /// Most memory the population of a metaheuristic search may need before it is allocated:
-    /// 1 GiB of decision vectors (population x waypoints x state dimension doubles).
-    constexpr double kMaxSearchBytes = 1024.0 * 1024.0 * 1024.0;
+    /// Most memory the population of an optimizer run on its own (paper_uav, mcoa_cec2014) may
+    /// need before it is allocated: 1 GiB of decision vectors (population x dimension doubles).
+    /// A planner's search has the planner's own, smaller limit (kMaxSearchMemoryBytes,
+    /// MetaheuristicPlanner.h), which buildPlanner() applies.
+    constexpr double kMaxPopulationBytes = 1024.0 * 1024.0 * 1024.0;
 
     /// An integer in [lo, hi] written in decimal digits (an optional '-'; no '+', fraction,
     /// exponent or spaces). Throws BadInput "OPTION: 'TEXT' is not an integer in [lo, hi]" or
@@ -72,12 +74,9 @@ namespace ompl_mcoa::programs
     /// "[lo, hi]" for a numeric suggestion, "one of a, b, c" for a choice list, "" when empty.
     std::string describeRange(const std::string &suggestion);
 
-    /// Refuses a metaheuristic search whose decision vectors (population x waypoints x dimension
-    /// doubles) would need more than kMaxSearchBytes, before anything is allocated. The message
-    /// names the figure: "population 2000000 x 100 waypoints x 3 dimensions needs 4.47 GiB ...".
-    void checkSearchMemory(std::uint64_t population, std::uint64_t waypoints, std::uint64_t dimension);
-
-    /// The same for an optimizer on its own: population x dimension doubles ("population N x D
-    /// dimensions needs ...").
+    /// Refuses an optimizer run whose decision vectors (population x dimension doubles) would
+    /// need more than kMaxPopulationBytes, before anything is allocated; the message names the
+    /// figure: "population N x D dimensions needs 1.49 GiB of decision vectors, more than the
+    /// limit of 1 GiB".
     void checkPopulationMemory(std::uint64_t population, std::uint64_t dimension);
 }  // namespace ompl_mcoa::programs

@@ -34,8 +34,15 @@ namespace ompl_mcoa::programs
 
     /// Builds spec.name for \p si: the settings first, then the spec's parameters (so a spec
     /// overrides an option), then the evaluation budget's schedule, then the memory check of
-    /// the search (checkSearchMemory with the largest waypoint count the planner may use).
-    /// The planner's name is left as the planner sets it. Throws BadInput.
+    /// the search (checkSearchMemory). The planner's name is left as the planner sets it.
+    /// Throws BadInput.
     ompl::base::PlannerPtr buildPlanner(const PlannerSpec &spec, const worlds::Scenario &scenario,
                                         const ompl::base::SpaceInformationPtr &si, const PlannerSettings &settings);
+    /// Refuses, before anything is allocated, a search the planner would refuse when it starts:
+    /// population x waypoints x state dimension reals of 8 bytes above kMaxSearchMemoryBytes
+    /// (MetaheuristicPlanner.h, the one limit). The message names the figure: "population 10000 x
+    /// 8 waypoints x 2 reals per state x 8 bytes = 1280000 bytes (1.2 MiB) exceeds the planner's
+    /// limit of 1048576 bytes (1 MiB)". (A warm-start path may still make the planner use more
+    /// waypoints, up to max_waypoints; the planner checks that count itself.)
+    void checkSearchMemory(std::uint64_t population, std::uint64_t waypoints, std::uint64_t dimension);
 }  // namespace ompl_mcoa::programs
