@@ -21,29 +21,15 @@ include(CMakePackageConfigHelpers)
 # Dependencies (all from Debian bookworm packages)
 # ---------------------------------------------------------------------------
 find_package(Threads REQUIRED)
-find_package(ompl REQUIRED)              # libompl-dev: variables only, wrapped below
 find_package(fcl 0.7 REQUIRED)           # libfcl-dev
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.10 REQUIRED) # nlohmann-json3-dev: JSON output and world files
 
-# OMPL 1.5.2's config exposes OMPL_INCLUDE_DIRS / OMPL_LIBRARIES only. Wrap them once in an
-# INTERFACE target whose includes are SYSTEM, so that our -Wall -Wextra -Wpedantic reports our
-# code, not OMPL's headers.
-add_library(ompl_mcoa_ompl INTERFACE)
-target_include_directories(ompl_mcoa_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
-# Bookworm's omplConfig.cmake lists libboost_filesystem.so and libboost_system.so, dev links that
-# libompl-dev does not pull in (libompl.so already depends on the versioned Boost libraries): drop
-# listed absolute paths that do not exist instead of failing every link.
-set(_ompl_mcoa_ompl_libs "")
-foreach(_lib IN LISTS OMPL_LIBRARIES)
-  if(IS_ABSOLUTE "${_lib}" AND NOT EXISTS "${_lib}")
-    continue()
-  endif()
-  list(APPEND _ompl_mcoa_ompl_libs "${_lib}")
-endforeach()
-target_link_libraries(ompl_mcoa_ompl INTERFACE ${_ompl_mcoa_ompl_libs})
-set_target_properties(ompl_mcoa_ompl PROPERTIES EXPORT_NAME ompl)
+# OMPL 1.5 to 2.x (Debian's 1.5.2 by default; another with -DCMAKE_PREFIX_PATH=<its prefix>),
+# wrapped in the INTERFACE target ompl_mcoa_ompl. Version differences in the code:
+# include/ompl_mcoa/planners/OmplCompat.h.
+include(${PROJECT_SOURCE_DIR}/cmake/OmplMcoaOmpl.cmake)
 
 # Warnings for our own targets only.
 add_library(ompl_mcoa_warnings INTERFACE)

@@ -26,6 +26,7 @@
 #include <ompl/util/Console.h>
 
 #include "ompl_mcoa/planners/MCOA.h"
+#include "ompl_mcoa/planners/OmplCompat.h"
 #include "ompl_mcoa/planners/WaypointProblem.h"
 #include "ompl_mcoa/worlds/grid/GridScenario.h"
 #include "ompl_mcoa/worlds/grid/PathRefiner.h"
@@ -214,7 +215,7 @@ namespace
     BENCHMARK(BM_MCOA_Waypoints)->ArgsProduct({{2}, {4, 12, 16}})->Iterations(10)->Unit(benchmark::kMillisecond);
 
     // What MCOA's default warm start hands the optimizer: an RRTConnect path (0.25 s), reduced
-    // with OMPL's reduceVertices + shortcutPath when it has more than k + 2 states, encoded to
+    // with OMPL's reduceVertices + partial shortcut when it has more than k + 2 states, encoded to
     // k = 8 waypoints (WaypointProblem::encode). Counters: the fraction of seeds that are still
     // feasible, and of those that still had more than k + 2 states.
     void BM_WarmStartSeedFeasibility(benchmark::State &state)
@@ -242,7 +243,7 @@ namespace
             {
                 ompl::geometric::PathSimplifier simplifier(si, pd->getGoal(), ss->getOptimizationObjective());
                 simplifier.reduceVertices(path);
-                simplifier.shortcutPath(path);
+                ompl_mcoa::compat::partialShortcutPath(simplifier, path);
             }
             tooLong += path.getStateCount() > k + 2;
             ompl_mcoa::WaypointProblem wp(si, ss->getOptimizationObjective(), pd->getStartState(0),

@@ -11,6 +11,7 @@ PACKAGES=(
   build-essential cmake pkg-config
   libompl-dev ompl-demos libfcl-dev libeigen3-dev
   libboost-dev libboost-program-options-dev
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libgtest-dev libbenchmark-dev
   nlohmann-json3-dev libyaml-cpp-dev libpng-dev
   libpagmo-dev

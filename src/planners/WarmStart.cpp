@@ -8,6 +8,8 @@
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/util/Console.h>
 
+#include "ompl_mcoa/planners/OmplCompat.h"
+
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -82,7 +84,7 @@ namespace ompl_mcoa
                 // Fewer corners first, so that the seed needs as few waypoints as possible.
                 og::PathSimplifier simplifier(si_, pd->getGoal(), opt_);
                 simplifier.reduceVertices(path);
-                simplifier.shortcutPath(path);
+                compat::partialShortcutPath(simplifier, path);
             }
             // Each seed is polished (and refined) like a final solution, so that the optimizer
             // compares the routes at their best rather than at the planner's first try.

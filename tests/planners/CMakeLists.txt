@@ -7,3 +7,11 @@ ompl_mcoa_test(test_planners_polish test_polish.cpp LIBS ompl_mcoa_planners)
 ompl_mcoa_test(test_planners_docs test_docs.cpp LIBS ompl_mcoa_planners)
 ompl_mcoa_test(test_planners_inputs test_planner_inputs.cpp LIBS ompl_mcoa_planners)
 target_compile_definitions(test_planners_docs PRIVATE OMPL_MCOA_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+ompl_mcoa_test(test_planners_ompl_compat test_ompl_compat.cpp LIBS ompl_mcoa_planners)
+target_compile_definitions(test_planners_ompl_compat PRIVATE
+  OMPL_MCOA_EXPECTED_OMPL_VERSION="${OMPL_MCOA_OMPL_VERSION}")
+if(OMPL_MCOA_OMPL_LIBRARY AND IS_ABSOLUTE "${OMPL_MCOA_OMPL_LIBRARY}")
+  add_test(NAME planners.links_configured_ompl
+           COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:test_planners_ompl_compat>
+                   -DEXPECTED=${OMPL_MCOA_OMPL_LIBRARY} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_linked_ompl.cmake)
+endif()

@@ -59,7 +59,7 @@ namespace ompl_mcoa
 
         /// Runs the planner up to `runs` times (each within the run time and `ptc`; stops early when
         /// ptc is true). Every exact solution is kept: when it has more than `reduceAbove` states it
-        /// is first reduced (PathSimplifier: reduceVertices, shortcutPath), then `improve` runs on
+        /// is first reduced (PathSimplifier: reduceVertices, partial shortcut), then `improve` runs on
         /// it. Paths in the order found.
         std::vector<ompl::geometric::PathGeometric> paths(const ompl::base::State *start, const ompl::base::State *goal,
                                                           std::size_t reduceAbove,

@@ -1,0 +1,56 @@
+#pragma once
+/// \file OmplCompat.h
+/// \brief The one place where the project differs between the OMPL versions it supports
+/// (1.5.2, Debian bookworm's, and 2.0.2, the newest release; both built and tested by CI).
+///
+/// Everything else includes OMPL's headers and calls its API directly; where a name or a
+/// signature changed between 1.x and 2.x, the code calls the function here instead, so that a
+/// reader finds every version difference in this file and no `#if` appears anywhere else.
+/// The version numbers come from `ompl/config.h` (OMPL_MAJOR/MINOR/PATCH_VERSION; the
+/// `OMPL_VERSION` string is empty in Debian's 1.5.2 package, so it is not used).
+///
+/// Differences handled:
+/// - PathSimplifier::shortcutPath (random partial shortcuts, Geraerts & Overmars 2004) was
+///   renamed partialShortcutPath in OMPL 1.7.0, same parameters and behaviour; the
+///   ropeShortcutPath added then (RRT-Rope, deterministic) is another algorithm, no stand-in.
+
+#include <string>
+
+#include <ompl/config.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+
+/// OMPL's version as one comparable number, major * 1000000 + minor * 1000 + patch (the
+/// encoding of OMPL_VERSION_VALUE in ompl/config.h).
+#define OMPL_MCOA_OMPL_VERSION_NUMBER(major, minor, patch) ((major)*1000000 + (minor)*1000 + (patch))
+/// True when the OMPL being compiled against is at least major.minor.patch.
+#define OMPL_MCOA_OMPL_AT_LEAST(major, minor, patch)                                                                   \
+    (OMPL_MCOA_OMPL_VERSION_NUMBER(OMPL_MAJOR_VERSION, OMPL_MINOR_VERSION, OMPL_PATCH_VERSION) >=                      \
+     OMPL_MCOA_OMPL_VERSION_NUMBER(major, minor, patch))
+
+#if !OMPL_MCOA_OMPL_AT_LEAST(1, 5, 0)
+#error "ompl-mcoa needs OMPL 1.5 or newer (tested: 1.5.2 and 2.0.2)"
+#endif
+
+namespace ompl_mcoa::compat
+{
+    /// The OMPL version compiled against, "major.minor.patch" (from the numeric macros, which
+    /// every release fills in).
+    inline std::string omplVersion()
+    {
+        return std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+               std::to_string(OMPL_PATCH_VERSION);
+    }
+
+    /// Random partial shortcutting with OMPL's defaults (as many attempts as the path has
+    /// states): `shortcutPath` before OMPL 1.7, `partialShortcutPath` from 1.7 on. Returns true
+    /// if the path changed.
+    inline bool partialShortcutPath(ompl::geometric::PathSimplifier &simplifier, ompl::geometric::PathGeometric &path)
+    {
+#if OMPL_MCOA_OMPL_AT_LEAST(1, 7, 0)
+        return simplifier.partialShortcutPath(path);
+#else
+        return simplifier.shortcutPath(path);
+#endif
+    }
+}  // namespace ompl_mcoa::compat
