@@ -13,6 +13,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "ompl_mcoa/optim/Registry.h"
+#include "ompl_mcoa/optim/Strings.h"
 #include "ompl_mcoa/planners/MetaheuristicPlanner.h"
 #include "ompl_mcoa/planners/PlannerFactory.h"
 
@@ -22,11 +23,7 @@ namespace ompl_mcoa::programs
 {
     namespace
     {
-        std::string lower(std::string s)
-        {
-            std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-            return s;
-        }
+        using optim::toLower;
 
         /// Splits "NAME/p=v/..." into a spec whose name is still as written.
         PlannerSpec splitSpec(const std::string &text, const std::string &what)
@@ -84,7 +81,7 @@ namespace ompl_mcoa::programs
             }
             if (range.find(',') == std::string::npos)
                 return "";  // no suggestion, or a single value: the setter decides
-            const std::string v = lower(value);
+            const std::string v = toLower(value);
             if (range == "0,1")
             {
                 for (const char *b : {"0", "1", "true", "false", "on", "off", "yes", "no"})
@@ -93,7 +90,7 @@ namespace ompl_mcoa::programs
                 return "'" + value + "' is not a boolean (true/false, on/off, yes/no or 1/0)";
             }
             for (const auto &choice : splitList(range, ','))
-                if (lower(choice) == v)
+                if (toLower(choice) == v)
                     return "";
             return "'" + value + "' is not " + describeRange(range);
         }
