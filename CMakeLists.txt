@@ -13,6 +13,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(OMPL_MCOA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OMPL_MCOA_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(OMPL_MCOA_FUZZ "Build the fuzz targets as libFuzzer programs (clang; scripts/run-tests.sh --sanitize)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

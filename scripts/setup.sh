@@ -20,6 +20,14 @@ PACKAGES=(
   slurm-wlm munge
 )
 
+# --packages-only [EXTRA...]: install the packages (and the extra ones), do not build.
+PACKAGES_ONLY=0
+if [ "${1:-}" = "--packages-only" ]; then
+  PACKAGES_ONLY=1
+  shift
+  PACKAGES+=("$@")
+fi
+
 missing=()
 for p in "${PACKAGES[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
@@ -41,6 +49,8 @@ if [ ${#missing[@]} -gt 0 ]; then
 else
   echo "==> all required packages are installed"
 fi
+
+[ "$PACKAGES_ONLY" = 1 ] && exit 0
 
 JOBS="${JOBS:-$(nproc 2>/dev/null || echo 2)}"
 echo "==> configuring and building in $BUILD_DIR ($JOBS jobs)"

@@ -1,3 +1,4 @@
 ompl_mcoa_test(test_optim_core test_core.cpp LIBS ompl_mcoa_optim)
 ompl_mcoa_test(test_optim_crayfish test_crayfish.cpp LIBS ompl_mcoa_optim)
 ompl_mcoa_test(test_optim_algorithms test_algorithms.cpp LIBS ompl_mcoa_optim)
+ompl_mcoa_test(test_optim_params test_params.cpp LIBS ompl_mcoa_optim)

@@ -15,3 +15,4 @@ if(OMPL_MCOA_OMPL_LIBRARY AND IS_ABSOLUTE "${OMPL_MCOA_OMPL_LIBRARY}")
            COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:test_planners_ompl_compat>
                    -DEXPECTED=${OMPL_MCOA_OMPL_LIBRARY} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_linked_ompl.cmake)
 endif()
+ompl_mcoa_test(test_planners_parallel test_parallel.cpp LIBS ompl_mcoa_planners)
