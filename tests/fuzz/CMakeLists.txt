@@ -6,7 +6,7 @@
 set(OMPL_MCOA_FUZZ_SECONDS 5 CACHE STRING "Seconds of each fuzz target's ctest run")
 set(_fuzz_libs_map ompl_mcoa_grid ompl_mcoa_images)
 set(_fuzz_libs_world ompl_mcoa_uav)
-set(_fuzz_libs_scen ompl_mcoa_grid)
+set(_fuzz_libs_scen ompl_mcoa_programs)
 set(_fuzz_libs_params ompl_mcoa_planners)
 foreach(t map world scen params)
   set(src ${CMAKE_CURRENT_SOURCE_DIR})

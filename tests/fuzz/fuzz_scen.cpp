@@ -6,14 +6,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "ompl_mcoa/worlds/grid/Scen.h"
+#include "ompl_mcoa/programs/Scen.h"  // the .scen reader lives with the programs
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
     std::istringstream in(std::string(reinterpret_cast<const char *>(data), size));
     try
     {
-        const auto scen = ompl_mcoa::worlds::grid::parseScen(in, "fuzz.scen");
+        const auto scen = ompl_mcoa::programs::parseScen(in, "fuzz.scen");
         for (const auto &q : scen.queries)
             if (q.startCol < 0 || q.startCol >= q.mapWidth || q.goalRow < 0 || q.goalRow >= q.mapHeight ||
                 !(q.octileOptimum >= 0))
