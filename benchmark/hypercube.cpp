@@ -62,6 +62,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "ompl_mcoa/optim/Strings.h"
 #include "ompl_mcoa/planners/MetaheuristicPlanner.h"
 #include "ompl_mcoa/planners/PlannerFactory.h"
 #include "ompl_mcoa/programs/Cli.h"
@@ -83,8 +84,8 @@ namespace
     constexpr unsigned kMinDimension = 2, kMaxDimension = 32;
     constexpr unsigned kMaxRuns = 100000;
     using pr::kMaxSeconds;
-    using pr::kMaxSeed;  // ompl::RNG takes 32 bits; 0 is "unseeded"
-    constexpr double kResolution = 0.001;              // the demo's state validity checking resolution
+    using pr::kMaxSeed;                    // ompl::RNG takes 32 bits; 0 is "unseeded"
+    constexpr double kResolution = 0.001;  // the demo's state validity checking resolution
 
     /// Bad input: the message names the option and its accepted range; exit code 2.
     using pr::BadInput;
@@ -118,12 +119,6 @@ namespace
     };
 
     using pr::splitList;
-
-    std::string lower(std::string s)
-    {
-        std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-        return s;
-    }
 
     std::string num(double v)
     {
@@ -192,7 +187,7 @@ namespace
         PlannerSpec s;
         s.name = ompl_mcoa::canonicalPlannerName(parts.at(0));
         for (const auto &e : extraPlanners())
-            if (s.name.empty() && lower(e.name) == lower(parts[0]))
+            if (s.name.empty() && ompl_mcoa::optim::toLower(e.name) == ompl_mcoa::optim::toLower(parts[0]))
                 s.name = e.name;
         if (s.name.empty())
             throw BadInput("--planners: unknown planner '" + parts[0] + "'; valid names: " + validPlannerNames());
