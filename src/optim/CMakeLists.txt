@@ -22,5 +22,6 @@ ompl_mcoa_layer(ompl_mcoa_optim
   algorithms/BKA.cpp
   algorithms/PSO.cpp
   algorithms/DE.cpp
+  algorithms/RandomSearch.cpp
 )
 target_link_libraries(ompl_mcoa_optim PUBLIC Threads::Threads)

@@ -19,6 +19,7 @@
 #include "ompl_mcoa/optim/algorithms/BKA.h"
 #include "ompl_mcoa/optim/algorithms/PSO.h"
 #include "ompl_mcoa/optim/algorithms/DE.h"
+#include "ompl_mcoa/optim/algorithms/RandomSearch.h"
 
 namespace ompl_mcoa::optim
 {
@@ -57,6 +58,7 @@ namespace ompl_mcoa::optim
                 entry<BKA>(),
                 entry<PSO>(),
                 entry<DE>(),
+                entry<RandomSearch>(),
             };
             return t;
         }

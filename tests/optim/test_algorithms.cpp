@@ -129,6 +129,9 @@ namespace
         {"BKA", 1.1, ""},    // 1.43, 1.95
         {"PSO", 4.1, ""},    // 6.80, 6.84
         {"DE", 5.0, ""},     // 5.19, 8.40
+        // The null optimizer improves 6,000 uniform draws only by luck; 0.6 x 0.157 rounded
+        // down to 0.05 (0.1 would be above 0.6 x the second-worst seed).
+        {"Random", 0.05, ""},  // 0.149, 0.157
     };
 
     const Improvement *improvementRow(const std::string &name)
