@@ -18,6 +18,14 @@ target_link_libraries(paper_uav PRIVATE ompl_mcoa_programs Boost::program_option
 add_executable(mcoa_benchmark mcoa_benchmark.cpp)
 target_link_libraries(mcoa_benchmark PRIVATE ompl_mcoa_programs Boost::program_options nlohmann_json::nlohmann_json ompl_mcoa_warnings)
 
+# --- optimizers on the classical test functions at a fixed N and T (core) ---
+add_executable(mcoa_classic classic_functions.cpp)
+target_link_libraries(mcoa_classic PRIVATE ompl_mcoa_optim Boost::program_options ompl_mcoa_warnings)
+
+# --- the route study's seeded random block maps (core) ---
+add_executable(mcoa_route_maps route_maps.cpp)
+target_link_libraries(mcoa_route_maps PRIVATE ompl_mcoa_grid Boost::program_options ompl_mcoa_warnings)
+
 # --- evaluations per optimizer under the paper's budget (bla) ---
 add_executable(mcoa_count_evaluations count_evaluations.cpp)
 target_link_libraries(mcoa_count_evaluations PRIVATE ompl_mcoa_optim ompl_mcoa_warnings)

@@ -22,6 +22,10 @@ namespace ompl_mcoa::optim
                     return "rastrigin";
                 case TestFunction::Ackley:
                     return "ackley";
+                case TestFunction::Griewank:
+                    return "griewank";
+                case TestFunction::Schwefel226:
+                    return "schwefel2.26";
             }
             return "?";
         }
@@ -59,6 +63,20 @@ namespace ompl_mcoa::optim
                 const double n = static_cast<double>(d);
                 return -20.0 * std::exp(-0.2 * std::sqrt(s / n)) - std::exp(c / n) + 20.0 + std::exp(1.0);
             }
+            case TestFunction::Griewank:
+            {
+                double prod = 1.0;
+                for (std::size_t j = 0; j < d; ++j)
+                {
+                    s += z[j] * z[j] / 4000.0;
+                    prod *= std::cos(z[j] / std::sqrt(static_cast<double>(j + 1)));
+                }
+                return 1.0 + s - prod;
+            }
+            case TestFunction::Schwefel226:
+                for (std::size_t j = 0; j < d; ++j)
+                    s -= z[j] * std::sin(std::sqrt(std::fabs(z[j])));
+                return s;
         }
         return s;
     }

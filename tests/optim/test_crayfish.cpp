@@ -222,3 +222,46 @@ TEST(COA, IntakeFunctionHasTheReferenceValue)
     EXPECT_NEAR(crayfishIntake(25.0), 0.026596152026762178, 1e-15);
     EXPECT_NEAR(crayfishIntake(28.0), 0.026596152026762178 * std::exp(-0.5), 1e-15);
 }
+
+TEST(COA, FoodRatioIsTheReferenceQuotientWhereDefinedAndSignSafeElsewhere)
+{
+    const auto ref = FoodRatio::Reference, safe = FoodRatio::SignSafe;
+    // Positive food: both modes are the plain quotient, whatever f_i's sign.
+    EXPECT_DOUBLE_EQ(crayfishFoodRatio(5.0, 2.0, ref), 2.5);
+    EXPECT_DOUBLE_EQ(crayfishFoodRatio(5.0, 2.0, safe), 2.5);
+    EXPECT_DOUBLE_EQ(crayfishFoodRatio(-1.0, 2.0, ref), -0.5);  // sign change: 1 + (-3)/2 = -0.5 too
+    EXPECT_DOUBLE_EQ(crayfishFoodRatio(-1.0, 2.0, safe), -0.5);
+    // Both negative (Schwefel 2.26): the reference's quotient is below 1 for a worse crayfish,
+    // the sign-safe ratio above 1.
+    EXPECT_DOUBLE_EQ(crayfishFoodRatio(-8000.0, -8400.0, ref), 8000.0 / 8400.0);
+    EXPECT_DOUBLE_EQ(crayfishFoodRatio(-8000.0, -8400.0, safe), 1.0 + 400.0 / 8400.0);
+    EXPECT_DOUBLE_EQ(crayfishFoodRatio(0.0, -4.0, ref), 0.0);
+    EXPECT_DOUBLE_EQ(crayfishFoodRatio(0.0, -4.0, safe), 2.0);
+    // Sign change with negative food, and zero food: sign-safe in both modes.
+    EXPECT_DOUBLE_EQ(crayfishFoodRatio(2.0, -4.0, ref), 2.5);
+    EXPECT_DOUBLE_EQ(crayfishFoodRatio(2.0, -4.0, safe), 2.5);
+    EXPECT_TRUE(std::isfinite(crayfishFoodRatio(3.0, 0.0, ref)));
+    EXPECT_GT(crayfishFoodRatio(3.0, 0.0, ref), 1e300);
+    EXPECT_EQ(crayfishFoodRatio(3.0, 0.0, ref), crayfishFoodRatio(3.0, 0.0, safe));
+    EXPECT_EQ(crayfishFoodRatio(0.0, 0.0, ref), 1.0);
+}
+
+TEST(MCOA, FoodRatioOptionChangesOnlyRunsWithNegativeFood)
+{
+    // A positive fitness (shifted sphere): the two modes give the bit-identical run. Schwefel
+    // 2.26's negative values: they differ. Both for MCOA and COA, set by name.
+    auto sphere = makeTestProblem(TestFunction::Sphere, 6, -10, 10, testShift(6, 4));
+    auto schwefel = makeTestProblem(TestFunction::Schwefel226, 6, -500, 500);
+    for (const char *name : {"MCOA", "COA"})
+    {
+        auto a = createAlgorithm(name), b = createAlgorithm(name);
+        EXPECT_EQ(a->params().get("food_ratio"), "reference") << name;
+        b->params().set("food_ratio", "sign_safe");
+        EXPECT_EQ(run(*a, *sphere, 20, 120, 4).history.back().best, run(*b, *sphere, 20, 120, 4).history.back().best)
+            << name;
+        const Result ra = run(*a, *schwefel, 20, 120, 4), rb = run(*b, *schwefel, 20, 120, 4);
+        EXPECT_NE(ra.bestPoint, rb.bestPoint) << name;
+        EXPECT_LT(ra.bestValue, 0.0);
+        EXPECT_THROW(b->params().set("food_ratio", "quotient"), std::invalid_argument);
+    }
+}

@@ -18,7 +18,10 @@ namespace ompl_mcoa::optim
         Sphere,      ///< sum z^2, optimum 0 at z = 0
         Rosenbrock,  ///< sum 100(z_{j+1} - z_j^2)^2 + (z_j - 1)^2 with z = x - shift + 1; optimum 0 at x = shift
         Rastrigin,   ///< 10 D + sum z^2 - 10 cos(2 pi z), optimum 0 at z = 0
-        Ackley       ///< optimum 0 at z = 0
+        Ackley,      ///< optimum 0 at z = 0
+        Griewank,    ///< 1 + sum z^2 / 4000 - prod cos(z_j / sqrt(j)), optimum 0 at z = 0
+        Schwefel226  ///< -sum z_j sin(sqrt |z_j|) (the usual negative form, on [-500, 500]^D):
+                     ///< optimum -418.9829 D at z_j = 420.9687, negative wherever it is good
     };
 
     /// The function on [lo, hi]^dim with z = x - shift (shift of size dim, or empty for none).

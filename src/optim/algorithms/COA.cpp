@@ -10,14 +10,16 @@ namespace ompl_mcoa::optim
     {
         constexpr double kPi = 3.14159265358979323846;
 
-        /// f_i / f(Xfood), kept defined for any sign (see COA.h).
-        double foodRatio(double fi, double ffood)
-        {
-            if (ffood > 0.0)
-                return fi / ffood;
-            return 1.0 + (fi - ffood) / std::max(std::fabs(ffood), DBL_MIN);
-        }
+        double signSafeRatio(double fi, double ffood) { return 1.0 + (fi - ffood) / std::max(std::fabs(ffood), DBL_MIN); }
     }  // namespace
+
+    double crayfishFoodRatio(double fi, double ffood, FoodRatio mode)
+    {
+        if (mode == FoodRatio::SignSafe)
+            return ffood > 0.0 ? fi / ffood : signSafeRatio(fi, ffood);
+        const bool signChange = (fi > 0.0 && ffood < 0.0) || (fi < 0.0 && ffood > 0.0);
+        return ffood != 0.0 && !signChange ? fi / ffood : signSafeRatio(fi, ffood);
+    }
 
     double crayfishIntake(double temp)
     {
@@ -27,7 +29,15 @@ namespace ompl_mcoa::optim
 
     COA::COA() : COA("COA", "Crayfish Optimization Algorithm (Jia et al. 2023)") {}
 
-    COA::COA(std::string name, std::string description) : Algorithm(std::move(name), std::move(description)) {}
+    COA::COA(std::string name, std::string description) : Algorithm(std::move(name), std::move(description))
+    {
+        declare().addChoice(
+            "food_ratio",
+            "foraging ratio f_i / f(Xfood): reference (sign-safe only at f(Xfood) = 0 or a sign change) or "
+            "sign_safe (sign-safe whenever f(Xfood) <= 0)",
+            {"reference", "sign_safe"}, [this](std::size_t i) { foodRatio_ = static_cast<FoodRatio>(i); },
+            [this] { return static_cast<std::size_t>(foodRatio_); });
+    }
 
     void COA::reset()
     {
@@ -80,7 +90,7 @@ namespace ompl_mcoa::optim
         foodEval_ = food_;
         clamp(foodEval_.data(), ctx.lower, ctx.upper);
         const double ffood = ctx.eval.evaluate(foodEval_.data());
-        const double Q = 3.0 * r * foodRatio(pop_.f[i], ffood);
+        const double Q = 3.0 * r * crayfishFoodRatio(pop_.f[i], ffood, foodRatio_);
         if (Q > 2.0)
         {
             const double shrink = std::exp(-1.0 / Q);

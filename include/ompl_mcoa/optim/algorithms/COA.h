@@ -24,10 +24,16 @@
 /// - Xfood can leave the bounds (it is a scaled copy of XG); the core never evaluates a point
 ///   outside the bounds (a planner could not decode it), so f(Xfood) is taken at Xfood clamped
 ///   to the bounds. The unclamped Xfood still drives the moves, as in the reference.
-/// - The ratio f_i / f(Xfood) is undefined for f(Xfood) <= 0. When f(Xfood) > 0 it is used as
-///   is; otherwise ratio = 1 + (f_i - f(Xfood)) / max(|f(Xfood)|, DBL_MIN), which equals
-///   f_i / f(Xfood) for a positive denominator and keeps the meaning "how much worse than the
-///   food the crayfish is" for a fitness of any sign. A NaN ratio falls into the Q <= 2 branch.
+/// - The ratio f_i / f(Xfood) (option `food_ratio`). `reference` (default): f_i / f(Xfood) as the
+///   reference computes it wherever that is defined, and the sign-safe ratio
+///   1 + (f_i - f(Xfood)) / |f(Xfood)| only where it is not: f(Xfood) = 0 (the reference divides
+///   by zero), or f_i and f(Xfood) of opposite signs (the quotient is negative although the
+///   crayfish may be far worse than the food). `sign_safe`: the sign-safe ratio whenever
+///   f(Xfood) <= 0 (the port's rule before issue 13). Both equal f_i / f(Xfood) for
+///   f(Xfood) > 0, so they differ only for a negative food value and f_i <= 0, e.g. Schwefel 2.26
+///   in its usual negative form: there the reference's quotient is below 1 for a crayfish worse
+///   than the food (|f_i| < |f(Xfood)|), the sign-safe one above 1. A NaN ratio (inf / inf)
+///   falls into the Q <= 2 branch in both.
 /// - With every value +inf at initialisation, XG is the first individual (the reference
 ///   would use the zero vector, which may lie outside the bounds).
 /// The best point ever evaluated is what the run returns (Evaluator), whatever XG is.
@@ -38,10 +44,23 @@
 
 namespace ompl_mcoa::optim
 {
+    /// How the foraging rule's ratio f_i / f(Xfood) is computed (see the departures above).
+    enum class FoodRatio
+    {
+        Reference,  ///< f_i / f(Xfood) where defined; sign-safe at f(Xfood) = 0 or a sign change
+        SignSafe    ///< sign-safe whenever f(Xfood) <= 0
+    };
+
+    /// The foraging ratio for a crayfish of fitness fi and food of fitness ffood.
+    double crayfishFoodRatio(double fi, double ffood, FoodRatio mode);
+
     class COA : public Algorithm
     {
     public:
         COA();
+
+        FoodRatio foodRatio() const { return foodRatio_; }
+        void setFoodRatio(FoodRatio m) { foodRatio_ = m; }
         std::size_t minPopulationSize() const override { return 2; }
 
     protected:
@@ -69,6 +88,7 @@ namespace ompl_mcoa::optim
         double fg_{0.0};
 
     private:
+        FoodRatio foodRatio_{FoodRatio::Reference};
         void forage(Context &ctx, std::size_t i, double p, double *out);
         std::vector<double> xnew_, fnew_, foodEval_;
     };

@@ -1,0 +1,103 @@
+// The random block maps of the route study (benchmark/route-study.sh): COUNT maps of the grid
+// layer's randomBlockMap (the paper's kind of map: 1..4 x 1..4 blocks dropped at random), with
+// width, height and density drawn from one seeded engine, written as MovingAI .map files, with
+// an index CSV (file, width, height, density, map seed, blocked fraction, exact optimum).
+//
+//   ./build/benchmark/mcoa_route_maps --count 20 --seed 1 --out results/route-study/maps
+//
+// Map k: width and height uniform in [min-size, max-size], density uniform in [min-density,
+// max-density], map seed = 100000 * seed + 1000 * k; when the bottom-left and top-right cells
+// are not connected, or the straight line between them is free (a trivial map), the map seed is
+// increased (at most 999 times) until they are. Deterministic for a seed (std::mt19937_64).
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <random>
+
+#include "ompl_mcoa/worlds/grid/GridMap.h"
+#include "ompl_mcoa/worlds/grid/GridScenario.h"
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+using namespace ompl_mcoa::worlds::grid;
+
+int main(int argc, char **argv)
+{
+    unsigned count = 20, seed = 1;
+    int minSize = 32, maxSize = 128;
+    double minDensity = 0.15, maxDensity = 0.35;
+    std::string out;
+    po::options_description desc("mcoa_route_maps: seeded random block maps for the route study\nOptions");
+    desc.add_options()("help,h", "this help")("count", po::value(&count)->default_value(20), "maps to write (1..1000)")(
+        "seed", po::value(&seed)->default_value(1), "seed of the size/density draws and of the map seeds")(
+        "min-size", po::value(&minSize)->default_value(32), "smallest width/height, cells (8..1024)")(
+        "max-size", po::value(&maxSize)->default_value(128), "largest width/height, cells (8..1024)")(
+        "min-density", po::value(&minDensity)->default_value(0.15), "smallest blocked fraction (0..0.6)")(
+        "max-density", po::value(&maxDensity)->default_value(0.35), "largest blocked fraction (0..0.6)")(
+        "out", po::value(&out)->required(), "output directory (created); index.csv and the .map files");
+    try
+    {
+        po::variables_map vm;
+        po::store(po::parse_command_line(argc, argv, desc), vm);
+        if (vm.count("help"))
+        {
+            std::cout << desc << "\n";
+            return 0;
+        }
+        po::notify(vm);
+        if (count < 1 || count > 1000)
+            throw std::invalid_argument("--count " + std::to_string(count) + " is outside [1, 1000]");
+        if (minSize < 8 || maxSize > 1024 || minSize > maxSize)
+            throw std::invalid_argument("sizes must satisfy 8 <= --min-size <= --max-size <= 1024");
+        if (!(minDensity >= 0.0 && maxDensity <= 0.6 && minDensity <= maxDensity))
+            throw std::invalid_argument("densities must satisfy 0 <= --min-density <= --max-density <= 0.6");
+        fs::create_directories(out);
+        std::ofstream index(fs::path(out) / "index.csv");
+        if (!index)
+            throw std::runtime_error("cannot write " + (fs::path(out) / "index.csv").string());
+        index << "file,width,height,density,map_seed,blocked,optimum\n";
+        std::mt19937_64 rng(seed);
+        const auto uniform01 = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+        for (unsigned k = 0; k < count; ++k)
+        {
+            const auto span = static_cast<std::uint64_t>(maxSize - minSize + 1);
+            const int w = minSize + static_cast<int>(rng() % span), h = minSize + static_cast<int>(rng() % span);
+            const double density = minDensity + (maxDensity - minDensity) * uniform01();
+            const std::uint64_t first = 100000ull * seed + 1000ull * k;
+            for (std::uint64_t ms = first;; ++ms)
+            {
+                if (ms == first + 999)
+                    throw std::runtime_error("map " + std::to_string(k + 1) + ": no connected, non-trivial map in 999 seeds");
+                auto map = std::make_shared<GridMap>(randomBlockMap(w, h, density, ms));
+                const Point start{0.5, h - 0.5}, goal{w - 0.5, 0.5};
+                const GridScenario scenario(map, map->source(), start, goal);
+                const double line = std::hypot(goal[0] - start[0], goal[1] - start[1]);
+                if (!scenario.optimalPath().found() || scenario.optimum() <= line * (1.0 + 1e-9))
+                    continue;
+                char name[128];
+                std::snprintf(name, sizeof name, "random-%02u-%dx%d.map", k + 1, w, h);
+                std::ofstream f(fs::path(out) / name);
+                f << "type octile\nheight " << h << "\nwidth " << w << "\nmap\n";
+                for (const auto &row : map->rows())
+                    f << row << "\n";
+                if (!f)
+                    throw std::runtime_error("cannot write " + (fs::path(out) / name).string());
+                const double blocked = 1.0 - static_cast<double>(map->freeCount()) / (static_cast<double>(w) * h);
+                char line_[256];
+                std::snprintf(line_, sizeof line_, "%s,%d,%d,%.4f,%llu,%.4f,%.6f\n", name, w, h, density,
+                              static_cast<unsigned long long>(ms), blocked, scenario.optimum());
+                index << line_;
+                break;
+            }
+        }
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "error: " << e.what() << "\n";
+        return 2;
+    }
+    return 0;
+}
