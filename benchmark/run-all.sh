@@ -16,8 +16,11 @@
 #   --jobs N     parallel shards (default: the number of cores)
 #   --runs N     runs of the paper-UAV and ablation tables (default 30)
 #   --grid-runs N, --uav-runs N   runs of the planner experiments (default 30)
-#   --sections   which sections to run (default 1,2,3,4); the report covers every section whose
-#                data is in OUT, so sections can be run one at a time into the same OUT
+#   --sections   which sections to run (default 1,2,3,4,route; 1,2,3,4 with --quick); the report
+#                covers every section whose data is in OUT, so sections can be run one at a time
+#                into the same OUT. "route" is issue 13's route study, benchmark/route-study.sh
+#                (into OUT/route-study, its own block of the results file; its --quick is a ctest
+#                of its own)
 #   --grid-time S  time limit of the OMPL planners on the grids (default 1)
 #   --cap S      time cap of the metaheuristics under the paper budget (default 10)
 #   --only REGEX only the planner experiments (sections 2, 3) whose name matches, e.g. uav-5s-long
@@ -40,7 +43,7 @@ grid_runs=30
 uav_runs=30
 grid_time=1
 cap=10
-sections="1,2,3,4"
+sections=""
 revision=""
 only=""
 while [[ $# -gt 0 ]]; do
@@ -58,12 +61,13 @@ while [[ $# -gt 0 ]]; do
     --sections) sections="$2"; shift ;;
     --revision) revision="$2"; shift ;;
     --only) only="$2"; shift ;;
-    -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,29p' "$0"; exit 0 ;;
     *) echo "run-all.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
 done
 build="$(cd "$build" && pwd)"
+[[ -n "$sections" ]] || { [[ $quick == 1 ]] && sections="1,2,3,4" || sections="1,2,3,4,route"; }
 [[ -n "$revision" ]] || revision="$(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown)"
 bench="$build/benchmark/mcoa_benchmark"
 paper="$build/benchmark/paper_uav"
@@ -264,4 +268,8 @@ machine="$(nproc)-core $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed
 "$PYTHON" "$here/study_report.py" --out "$out" --results "$results" --sections "$sections" \
   --machine "$machine" --timing "$timing" --jobs "$jobs" --evals "$EVALS" $([[ $quick == 1 ]] && echo --quick) \
   --commands "$cmdlog" --grids "$GRIDS" --uav-times "$UAV_TIMES"
+if has route; then
+  "$here/route-study.sh" --build "$build" --out "$out/route-study" --jobs "$jobs" --results "$results" \
+    $([[ $quick == 1 ]] && echo --quick)
+fi
 echo "run-all.sh: done in $(( $(date +%s) - start )) s; tables in $results"

@@ -1,0 +1,127 @@
+#!/usr/bin/env bash
+# The route study of issue 13 ("Evidence"): the MCOA planner alone (no world refiner) against
+# the other optimizers through the same planner pipeline, the null optimizer, and OMPL's
+# Informed RRT*, RRT* and BIT*, at equal wall time, on maps no one tuned on (seeded random block
+# maps), the paper's three maps, two game maps (data/maps/hog2-*.map) and the UAV world.
+# Every run goes through mcoa_benchmark (ompl::tools::Benchmark logs); route_study.py reads the
+# logs (bench_tables.py / ompl_log.py) and writes the tables, the anytime plot and the ablation.
+#
+#   benchmark/route-study.sh [--quick] [--build DIR] [--out DIR] [--jobs N] [--seeds N]
+#                            [--long-seeds N] [--maps N] [--limits "0.1 0.3 1 3"]
+#                            [--parts main,ablation] [--results FILE] [--estimate]
+#
+#   --quick       a small version (2 small random maps and grid20, 3 planners, 0.1 s, 2 seeds,
+#                 a 2-variant ablation): well under a minute on 2 cores; ctest runs it
+#   --seeds N     runs (seeds 1..N) per planner, map and limit below 3 s (default 10)
+#   --long-seeds N  runs at limits of 3 s and more (default 4: the 3 s column costs 3x the rest)
+#   --maps N      random block maps (default 20; 32..128 cells a side, density 0.15..0.35)
+#   --limits L    time limits, seconds (default "0.1 0.3 1 3")
+#   --parts P     main (the planner comparison), ablation, or both (default main,ablation)
+#   --results F   also replace the route-study block of F (e.g. benchmark/RESULTS.md)
+#   --estimate    print the job list's cost (sum of time limits + overhead, / jobs) and stop
+# Environment: PYTHON (default /usr/bin/python3), ROUTE_PLANNERS, ROUTE_ABLATION (override the
+# planner lists, comma-separated mcoa_benchmark planner specs).
+set -euo pipefail
+
+invocation="benchmark/route-study.sh $*"
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/.." && pwd)"
+PYTHON="${PYTHON:-/usr/bin/python3}"
+quick=0; build="$root/build"; out=""; jobs="$(nproc 2>/dev/null || echo 2)"
+seeds=10; long_seeds=4; nmaps=20; limits="0.1 0.3 1 3"; parts="main,ablation"; results=""; estimate=0
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --quick) quick=1 ;;
+    --build) build="$2"; shift ;;
+    --out) out="$2"; shift ;;
+    --jobs) jobs="$2"; shift ;;
+    --seeds) seeds="$2"; shift ;;
+    --long-seeds) long_seeds="$2"; shift ;;
+    --maps) nmaps="$2"; shift ;;
+    --limits) limits="$2"; shift ;;
+    --parts) parts="$2"; shift ;;
+    --results) results="$2"; shift ;;
+    --estimate) estimate=1 ;;
+    -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
+    *) echo "route-study.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+for n in "$seeds" "$long_seeds" "$nmaps" "$jobs"; do
+  [[ "$n" =~ ^[1-9][0-9]*$ ]] || { echo "route-study.sh: '$n' is not a positive integer" >&2; exit 2; }
+done
+build="$(cd "$build" && pwd)"
+bench="$build/benchmark/mcoa_benchmark"
+mapgen="$build/benchmark/mcoa_route_maps"
+for exe in "$bench" "$mapgen"; do
+  [[ -x "$exe" ]] || { echo "route-study.sh: $exe is missing: cmake --build $build --target mcoa_benchmark mcoa_route_maps" >&2; exit 1; }
+done
+
+# The ablation: each switch of the MCOA planner alone (see docs/planner.md), the null optimizer
+# and one iteration in the same pipeline, COA = MCOA with its three strategies off.
+ABLATION_DEFAULT="MCOA,MCOA/warm_start=off,MCOA/iterations=1,Random,MCOA/opposition=off,MCOA/centroid=0,MCOA/competition=0,COA"
+if [[ $quick == 1 ]]; then
+  out="${out:-$root/results/route-quick}"
+  seeds=2; long_seeds=2; nmaps=2; limits="0.1"
+  map_args=(--min-size 32 --max-size 40)
+  PLANNERS="${ROUTE_PLANNERS:-MCOA,Random,RRTstar}"
+  ABLATION="${ROUTE_ABLATION:-MCOA,MCOA/iterations=1}"
+  paper_maps="grid20"; game_maps=""; uav=""
+  abl_limits="0.1"
+else
+  out="${out:-$root/results/route-study}"
+  map_args=()
+  PLANNERS="${ROUTE_PLANNERS:-MCOA,COA,GWO,PSO,Random,InformedRRTstar,RRTstar,BITstar}"
+  ABLATION="${ROUTE_ABLATION:-$ABLATION_DEFAULT}"
+  paper_maps="grid20 grid40 grid60"; game_maps="$(ls "$root"/data/maps/hog2-*.map)"; uav="uav"
+  abl_limits="0.3 1"
+fi
+mkdir -p "$out"
+out="$(cd "$out" && pwd)"
+"$mapgen" --count "$nmaps" --seed 1 "${map_args[@]}" --out "$out/maps" > /dev/null
+random_maps="$(ls "$out"/maps/random-*.map)"
+
+jobsfile="$out/jobs.txt"; : > "$jobsfile"
+q() { printf '%q' "$1"; }
+tag() { local b; b="$(basename "$1")"; echo "${b%.map}"; }
+long() { awk "BEGIN { exit !($1 >= 3) }"; }
+# One experiment per (part, scenario, limit): all planners of the part, seeds 1..n.
+add() {  # part scenario limit planners
+  local part=$1 scen=$2 t=$3 planners=$4 n=$seeds
+  long "$t" && n=$long_seeds
+  local name="$part-$(tag "$scen")-${t/./_}s"
+  mkdir -p "$out/$part"
+  echo "$(q "$bench") --scenario $(q "$scen") --planners $(q "$planners") --runs $n --time $t --budget time --seed 1 --name $name --out $(q "$out/$part") --no-db -q > $(q "$out/$part/$name.stdout") 2>&1" >> "$jobsfile"
+  echo "$n $t $(awk -F, '{print NF}' <<< "$planners")" >> "$out/cost.txt"
+}
+: > "$out/cost.txt"
+if [[ ",$parts," == *",main,"* ]]; then
+  for t in $limits; do
+    for s in $random_maps $paper_maps $game_maps $uav; do add main "$s" "$t" "$PLANNERS"; done
+  done
+fi
+if [[ ",$parts," == *",ablation,"* ]]; then
+  for t in $abl_limits; do
+    for s in $random_maps $game_maps; do add ablation "$s" "$t" "$ABLATION"; done
+  done
+fi
+# Cost: every run takes its limit plus about 0.15 s (Benchmark's 0.1 s termination check, the
+# post-run re-check and simplification of a copy, the planner's setup), measured on this study.
+est=$(awk -v j="$jobs" '{ s += $1 * $3 * ($2 + 0.15) } END { printf "%.0f", s / j }' "$out/cost.txt")
+njobs=$(wc -l < "$jobsfile")
+echo "route-study.sh: $njobs experiments, about $est s of wall time on $jobs parallel jobs ($out)"
+[[ $estimate == 1 ]] && exit 0
+
+start=$(date +%s)
+if command -v parallel > /dev/null; then
+  parallel --will-cite --halt now,fail=1 -j "$jobs" < "$jobsfile"
+else
+  bash -e "$jobsfile"
+fi
+elapsed=$(( $(date +%s) - start ))
+machine="$(nproc)-core $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $jobs parallel jobs"
+revision="$(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown)"
+echo "\`$invocation\`: $njobs experiments, $elapsed s of wall time (estimate $est s), binaries of revision $revision, $machine, finished $(date -u '+%F %H:%M') UTC" > "$out/timing.txt"
+"$PYTHON" "$here/route_study.py" --out "$out" --timing "$out/timing.txt" ${results:+--results "$results"} \
+  $([[ $quick == 1 ]] && echo --quick)
+echo "route-study.sh: done in $(( $(date +%s) - start )) s; report in $out/route-study.md"

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# benchmark/route-study.sh --quick into a scratch directory, then checks that the report has the
+# grid table with success and p-values, the ablation table and the anytime plot, and that the
+# generated block replaces (not appends to) an earlier one.
+# Usage: check_route_quick.sh SOURCE_DIR BUILD_DIR WORK_DIR
+set -euo pipefail
+src=$1 build=$2 work=$3
+rm -rf "$work"; mkdir -p "$work"
+results="$work/RESULTS.md"
+printf '# kept above\n\n<!-- BEGIN benchmark/route-study.sh (old) -->\nstale\n<!-- END benchmark/route-study.sh -->\n\n# kept below\n' > "$results"
+"$src/benchmark/route-study.sh" --quick --build "$build" --out "$work/out" --jobs 2 --results "$results" > "$work/log.txt" 2>&1 \
+  || { cat "$work/log.txt"; exit 1; }
+report="$work/out/route-study.md"
+fail=0
+for s in "## Route study" "Time limit 0.1 s" "| MCOA | " "| Random | " "| RRTstar | " "p (MCOA vs)" "success" \
+         "### Ablation" "| 0.1 s | MCOA(iterations=1) |" "Anytime plot"; do
+  grep -qF -- "$s" "$report" || { echo "FAIL: '$s' missing from $report"; fail=1; }
+done
+[[ -s "$work/out/anytime.png" ]] || { echo "FAIL: no anytime plot"; fail=1; }
+[[ $(ls "$work"/out/maps/random-*.map | wc -l) == 2 ]] || { echo "FAIL: expected 2 random maps"; fail=1; }
+# Every main-part run is counted: 3 scenarios x 2 seeds = 6 runs per planner, 3 planners.
+rows=$(grep -cE "^\| (MCOA|Random|RRTstar) \| [0-9]+/6 \|" "$report" || true)
+[[ "$rows" == 3 ]] || { echo "FAIL: $rows planner rows with 6 runs each, expected 3"; fail=1; }
+grep -qF "stale" "$results" && { echo "FAIL: the old block was not replaced"; fail=1; }
+for s in "# kept above" "# kept below" "## Route study"; do
+  grep -qF -- "$s" "$results" || { echo "FAIL: '$s' missing from $results"; fail=1; }
+done
+[[ $(grep -c "BEGIN benchmark/route-study.sh" "$results") == 1 ]] || { echo "FAIL: not exactly one block"; fail=1; }
+[[ $fail == 0 ]] && echo "route-study.sh --quick: report complete ($report)"
+exit $fail
