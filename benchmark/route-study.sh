@@ -13,8 +13,11 @@
 #   --quick       a small version (2 small random maps and grid20, 3 planners, 0.1 s, 2 seeds,
 #                 a 2-variant ablation): well under a minute on 2 cores; ctest runs it
 #   --seeds N     runs (seeds 1..N) per planner, map and limit below 3 s (default 10)
-#   --long-seeds N  runs at limits of 3 s and more (default 4: the 3 s column costs 3x the rest)
+#   --long-seeds N  runs at limits of 3 s and more (default 3: the 3 s column costs 2x the rest)
 #   --maps N      random block maps (default 20; 32..128 cells a side, density 0.15..0.35)
+#   --long-maps N   random maps also run at limits of 3 s and more (default 6; the paper's, game
+#                 and UAV scenarios always are)
+#   --ablation-maps N  random maps of the ablation (default 8; plus the game maps), at 1 s
 #   --limits L    time limits, seconds (default "0.1 0.3 1 3")
 #   --parts P     main (the planner comparison), ablation, or both (default main,ablation)
 #   --results F   also replace the route-study block of F (e.g. benchmark/RESULTS.md)
@@ -28,7 +31,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/.." && pwd)"
 PYTHON="${PYTHON:-/usr/bin/python3}"
 quick=0; build="$root/build"; out=""; jobs="$(nproc 2>/dev/null || echo 2)"
-seeds=10; long_seeds=4; nmaps=20; limits="0.1 0.3 1 3"; parts="main,ablation"; results=""; estimate=0
+seeds=10; long_seeds=3; nmaps=20; long_maps=6; abl_maps=8; limits="0.1 0.3 1 3"; parts="main,ablation"; results=""; estimate=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --quick) quick=1 ;;
@@ -38,6 +41,8 @@ while [[ $# -gt 0 ]]; do
     --seeds) seeds="$2"; shift ;;
     --long-seeds) long_seeds="$2"; shift ;;
     --maps) nmaps="$2"; shift ;;
+    --long-maps) long_maps="$2"; shift ;;
+    --ablation-maps) abl_maps="$2"; shift ;;
     --limits) limits="$2"; shift ;;
     --parts) parts="$2"; shift ;;
     --results) results="$2"; shift ;;
@@ -47,7 +52,7 @@ while [[ $# -gt 0 ]]; do
   esac
   shift
 done
-for n in "$seeds" "$long_seeds" "$nmaps" "$jobs"; do
+for n in "$seeds" "$long_seeds" "$nmaps" "$jobs" "$long_maps" "$abl_maps"; do
   [[ "$n" =~ ^[1-9][0-9]*$ ]] || { echo "route-study.sh: '$n' is not a positive integer" >&2; exit 2; }
 done
 build="$(cd "$build" && pwd)"
@@ -74,7 +79,7 @@ else
   PLANNERS="${ROUTE_PLANNERS:-MCOA,COA,GWO,PSO,Random,InformedRRTstar,RRTstar,BITstar}"
   ABLATION="${ROUTE_ABLATION:-$ABLATION_DEFAULT}"
   paper_maps="grid20 grid40 grid60"; game_maps="$(ls "$root"/data/maps/hog2-*.map)"; uav="uav"
-  abl_limits="0.3 1"
+  abl_limits="1"
 fi
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
@@ -95,14 +100,17 @@ add() {  # part scenario limit planners
   echo "$n $t $(awk -F, '{print NF}' <<< "$planners")" >> "$out/cost.txt"
 }
 : > "$out/cost.txt"
+first() { head -n "$1" <<< "$2"; }
 if [[ ",$parts," == *",main,"* ]]; then
   for t in $limits; do
-    for s in $random_maps $paper_maps $game_maps $uav; do add main "$s" "$t" "$PLANNERS"; done
+    maps="$random_maps"
+    long "$t" && maps="$(first "$long_maps" "$random_maps")"
+    for s in $maps $paper_maps $game_maps $uav; do add main "$s" "$t" "$PLANNERS"; done
   done
 fi
 if [[ ",$parts," == *",ablation,"* ]]; then
   for t in $abl_limits; do
-    for s in $random_maps $game_maps; do add ablation "$s" "$t" "$ABLATION"; done
+    for s in $(first "$abl_maps" "$random_maps") $game_maps; do add ablation "$s" "$t" "$ABLATION"; done
   done
 fi
 # Cost: every run takes its limit plus about 0.15 s (Benchmark's 0.1 s termination check, the
