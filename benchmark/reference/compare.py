@@ -18,12 +18,12 @@ import numpy as np
 from scipy.stats import mannwhitneyu
 
 
-def values(path, algorithm, fstar):
+def values(path, algorithm, fstar, ref_column="best"):
     out = []
     with open(path) as f:
         for row in csv.DictReader(f):
             if "best" in row:
-                out.append(float(row["best"]))
+                out.append(float(row[ref_column]))
             elif "total" in row:
                 if row["algorithm"] == algorithm:
                     out.append(float(row["total"]))
@@ -49,11 +49,14 @@ def main():
     ap.add_argument("--port", action="append", required=True, help="FILE or LABEL=FILE")
     ap.add_argument("--algorithm", default="MCOA", help="the port's rows (paper_uav / mcoa_classic algorithm column)")
     ap.add_argument("--port-fstar", type=float, default=0.0, help="f* added to mcoa_classic's error column")
+    ap.add_argument("--ref-column", default="best",
+                    help="best (what the reference returns, its XG) or best_evaluated (the best point it "
+                         "evaluated, what the port returns)")
     args = ap.parse_args()
-    ref = values(args.ref, None, 0.0)
+    ref = values(args.ref, None, 0.0, args.ref_column)
     print("| sample | runs | median | mean | best | worst | p (exact rank-sum vs reference) |")
     print("|---|---|---|---|---|---|---|")
-    print(line("reference (Octave)", ref))
+    print(line(f"reference (Octave), {args.ref_column}", ref))
     for spec in args.port:
         label, _, path = spec.rpartition("=")
         print(line(label or f"port {args.algorithm}", values(path, args.algorithm, args.port_fstar), ref))

@@ -225,7 +225,7 @@ TEST(COA, IntakeFunctionHasTheReferenceValue)
 
 TEST(COA, FoodRatioIsTheReferenceQuotientWhereDefinedAndSignSafeElsewhere)
 {
-    const auto ref = FoodRatio::Reference, safe = FoodRatio::SignSafe;
+    const auto ref = FoodRatio::Reference, safe = FoodRatio::SignSafe, quot = FoodRatio::Quotient;
     // Positive food: both modes are the plain quotient, whatever f_i's sign.
     EXPECT_DOUBLE_EQ(crayfishFoodRatio(5.0, 2.0, ref), 2.5);
     EXPECT_DOUBLE_EQ(crayfishFoodRatio(5.0, 2.0, safe), 2.5);
@@ -240,6 +240,11 @@ TEST(COA, FoodRatioIsTheReferenceQuotientWhereDefinedAndSignSafeElsewhere)
     // Sign change with negative food, and zero food: sign-safe in both modes.
     EXPECT_DOUBLE_EQ(crayfishFoodRatio(2.0, -4.0, ref), 2.5);
     EXPECT_DOUBLE_EQ(crayfishFoodRatio(2.0, -4.0, safe), 2.5);
+    // The reference code's plain quotient: negative at that sign change, the same elsewhere.
+    EXPECT_DOUBLE_EQ(crayfishFoodRatio(2.0, -4.0, quot), -0.5);
+    EXPECT_DOUBLE_EQ(crayfishFoodRatio(-8000.0, -8400.0, quot), 8000.0 / 8400.0);
+    EXPECT_DOUBLE_EQ(crayfishFoodRatio(5.0, 2.0, quot), 2.5);
+    EXPECT_EQ(crayfishFoodRatio(3.0, 0.0, quot), crayfishFoodRatio(3.0, 0.0, ref));
     EXPECT_TRUE(std::isfinite(crayfishFoodRatio(3.0, 0.0, ref)));
     EXPECT_GT(crayfishFoodRatio(3.0, 0.0, ref), 1e300);
     EXPECT_EQ(crayfishFoodRatio(3.0, 0.0, ref), crayfishFoodRatio(3.0, 0.0, safe));
@@ -254,14 +259,16 @@ TEST(MCOA, FoodRatioOptionChangesOnlyRunsWithNegativeFood)
     auto schwefel = makeTestProblem(TestFunction::Schwefel226, 6, -500, 500);
     for (const char *name : {"MCOA", "COA"})
     {
-        auto a = createAlgorithm(name), b = createAlgorithm(name);
+        auto a = createAlgorithm(name), b = createAlgorithm(name), c = createAlgorithm(name);
         EXPECT_EQ(a->params().get("food_ratio"), "reference") << name;
         b->params().set("food_ratio", "sign_safe");
-        EXPECT_EQ(run(*a, *sphere, 20, 120, 4).history.back().best, run(*b, *sphere, 20, 120, 4).history.back().best)
-            << name;
+        c->params().set("food_ratio", "quotient");
+        const double fa = run(*a, *sphere, 20, 120, 4).history.back().best;
+        EXPECT_EQ(fa, run(*b, *sphere, 20, 120, 4).history.back().best) << name;
+        EXPECT_EQ(fa, run(*c, *sphere, 20, 120, 4).history.back().best) << name;
         const Result ra = run(*a, *schwefel, 20, 120, 4), rb = run(*b, *schwefel, 20, 120, 4);
         EXPECT_NE(ra.bestPoint, rb.bestPoint) << name;
         EXPECT_LT(ra.bestValue, 0.0);
-        EXPECT_THROW(b->params().set("food_ratio", "quotient"), std::invalid_argument);
+        EXPECT_THROW(b->params().set("food_ratio", "ratio"), std::invalid_argument);
     }
 }

@@ -29,11 +29,16 @@
 ///   1 + (f_i - f(Xfood)) / |f(Xfood)| only where it is not: f(Xfood) = 0 (the reference divides
 ///   by zero), or f_i and f(Xfood) of opposite signs (the quotient is negative although the
 ///   crayfish may be far worse than the food). `sign_safe`: the sign-safe ratio whenever
-///   f(Xfood) <= 0 (the port's rule before issue 13). Both equal f_i / f(Xfood) for
-///   f(Xfood) > 0, so they differ only for a negative food value and f_i <= 0, e.g. Schwefel 2.26
-///   in its usual negative form: there the reference's quotient is below 1 for a crayfish worse
-///   than the food (|f_i| < |f(Xfood)|), the sign-safe one above 1. A NaN ratio (inf / inf)
-///   falls into the Q <= 2 branch in both.
+///   f(Xfood) <= 0 (the port's rule before issue 13). `quotient`: f_i / f(Xfood) whenever
+///   f(Xfood) != 0, a negative quotient at a sign change included, exactly as the reference
+///   code (sign-safe only where it would divide by zero). All three equal f_i / f(Xfood) for
+///   f(Xfood) > 0 (the sign-safe ratio is the quotient there), so they differ only for a
+///   negative food value, e.g. Schwefel 2.26 in its usual negative form. With f_i <= 0,
+///   `reference` and `quotient` give the quotient (below 1 for a crayfish worse than the food),
+///   `sign_safe` a ratio above 1. With f_i > 0 (a sign change), `reference` and `sign_safe` give
+///   2 + f_i / |f(Xfood)| > 2, so Q > 2 with probability above 2/3 and Xfood shrinks toward the
+///   origin each time, while `quotient` gives a negative Q (the other branch, Xfood unchanged).
+///   A NaN ratio (inf / inf) falls into the Q <= 2 branch in all three.
 /// - With every value +inf at initialisation, XG is the first individual (the reference
 ///   would use the zero vector, which may lie outside the bounds).
 /// The best point ever evaluated is what the run returns (Evaluator), whatever XG is.
@@ -48,7 +53,8 @@ namespace ompl_mcoa::optim
     enum class FoodRatio
     {
         Reference,  ///< f_i / f(Xfood) where defined; sign-safe at f(Xfood) = 0 or a sign change
-        SignSafe    ///< sign-safe whenever f(Xfood) <= 0
+        SignSafe,   ///< sign-safe whenever f(Xfood) <= 0
+        Quotient    ///< f_i / f(Xfood) whenever f(Xfood) != 0, sign changes included (the reference code)
     };
 
     /// The foraging ratio for a crayfish of fitness fi and food of fitness ffood.
