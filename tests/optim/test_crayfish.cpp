@@ -225,29 +225,31 @@ TEST(COA, IntakeFunctionHasTheReferenceValue)
 
 TEST(COA, FoodRatioIsTheReferenceQuotientWhereDefinedAndSignSafeElsewhere)
 {
-    const auto ref = FoodRatio::Reference, safe = FoodRatio::SignSafe, quot = FoodRatio::Quotient;
-    // Positive food: both modes are the plain quotient, whatever f_i's sign.
-    EXPECT_DOUBLE_EQ(crayfishFoodRatio(5.0, 2.0, ref), 2.5);
-    EXPECT_DOUBLE_EQ(crayfishFoodRatio(5.0, 2.0, safe), 2.5);
-    EXPECT_DOUBLE_EQ(crayfishFoodRatio(-1.0, 2.0, ref), -0.5);  // sign change: 1 + (-3)/2 = -0.5 too
-    EXPECT_DOUBLE_EQ(crayfishFoodRatio(-1.0, 2.0, safe), -0.5);
-    // Both negative (Schwefel 2.26): the reference's quotient is below 1 for a worse crayfish,
-    // the sign-safe ratio above 1.
+    const auto ref = FoodRatio::Reference, chg = FoodRatio::SignChange, safe = FoodRatio::SignSafe;
+    // Positive food: every mode is the plain quotient, whatever f_i's sign.
+    for (const auto m : {ref, chg, safe})
+    {
+        EXPECT_DOUBLE_EQ(crayfishFoodRatio(5.0, 2.0, m), 2.5);
+        EXPECT_DOUBLE_EQ(crayfishFoodRatio(-1.0, 2.0, m), -0.5);  // sign change: 1 + (-3)/2 = -0.5 too
+    }
+    // Both negative (Schwefel 2.26): the quotient is below 1 for a worse crayfish, the sign-safe
+    // ratio above 1.
     EXPECT_DOUBLE_EQ(crayfishFoodRatio(-8000.0, -8400.0, ref), 8000.0 / 8400.0);
+    EXPECT_DOUBLE_EQ(crayfishFoodRatio(-8000.0, -8400.0, chg), 8000.0 / 8400.0);
     EXPECT_DOUBLE_EQ(crayfishFoodRatio(-8000.0, -8400.0, safe), 1.0 + 400.0 / 8400.0);
     EXPECT_DOUBLE_EQ(crayfishFoodRatio(0.0, -4.0, ref), 0.0);
+    EXPECT_DOUBLE_EQ(crayfishFoodRatio(0.0, -4.0, chg), 0.0);
     EXPECT_DOUBLE_EQ(crayfishFoodRatio(0.0, -4.0, safe), 2.0);
-    // Sign change with negative food, and zero food: sign-safe in both modes.
-    EXPECT_DOUBLE_EQ(crayfishFoodRatio(2.0, -4.0, ref), 2.5);
+    // Sign change with negative food: the reference code's negative quotient; sign-safe 2.5 in
+    // the other two modes.
+    EXPECT_DOUBLE_EQ(crayfishFoodRatio(2.0, -4.0, ref), -0.5);
+    EXPECT_DOUBLE_EQ(crayfishFoodRatio(2.0, -4.0, chg), 2.5);
     EXPECT_DOUBLE_EQ(crayfishFoodRatio(2.0, -4.0, safe), 2.5);
-    // The reference code's plain quotient: negative at that sign change, the same elsewhere.
-    EXPECT_DOUBLE_EQ(crayfishFoodRatio(2.0, -4.0, quot), -0.5);
-    EXPECT_DOUBLE_EQ(crayfishFoodRatio(-8000.0, -8400.0, quot), 8000.0 / 8400.0);
-    EXPECT_DOUBLE_EQ(crayfishFoodRatio(5.0, 2.0, quot), 2.5);
-    EXPECT_EQ(crayfishFoodRatio(3.0, 0.0, quot), crayfishFoodRatio(3.0, 0.0, ref));
+    // Zero food: sign-safe (finite, huge) in every mode.
     EXPECT_TRUE(std::isfinite(crayfishFoodRatio(3.0, 0.0, ref)));
     EXPECT_GT(crayfishFoodRatio(3.0, 0.0, ref), 1e300);
     EXPECT_EQ(crayfishFoodRatio(3.0, 0.0, ref), crayfishFoodRatio(3.0, 0.0, safe));
+    EXPECT_EQ(crayfishFoodRatio(3.0, 0.0, ref), crayfishFoodRatio(3.0, 0.0, chg));
     EXPECT_EQ(crayfishFoodRatio(0.0, 0.0, ref), 1.0);
 }
 
@@ -262,7 +264,7 @@ TEST(MCOA, FoodRatioOptionChangesOnlyRunsWithNegativeFood)
         auto a = createAlgorithm(name), b = createAlgorithm(name), c = createAlgorithm(name);
         EXPECT_EQ(a->params().get("food_ratio"), "reference") << name;
         b->params().set("food_ratio", "sign_safe");
-        c->params().set("food_ratio", "quotient");
+        c->params().set("food_ratio", "sign_change");
         const double fa = run(*a, *sphere, 20, 120, 4).history.back().best;
         EXPECT_EQ(fa, run(*b, *sphere, 20, 120, 4).history.back().best) << name;
         EXPECT_EQ(fa, run(*c, *sphere, 20, 120, 4).history.back().best) << name;

@@ -17,10 +17,10 @@ namespace ompl_mcoa::optim
     {
         if (mode == FoodRatio::SignSafe)
             return ffood > 0.0 ? fi / ffood : signSafeRatio(fi, ffood);
-        if (mode == FoodRatio::Quotient)
-            return ffood != 0.0 ? fi / ffood : signSafeRatio(fi, ffood);
         const bool signChange = (fi > 0.0 && ffood < 0.0) || (fi < 0.0 && ffood > 0.0);
-        return ffood != 0.0 && !signChange ? fi / ffood : signSafeRatio(fi, ffood);
+        if (mode == FoodRatio::SignChange && signChange)
+            return signSafeRatio(fi, ffood);
+        return ffood != 0.0 ? fi / ffood : signSafeRatio(fi, ffood);
     }
 
     double crayfishIntake(double temp)
@@ -35,9 +35,9 @@ namespace ompl_mcoa::optim
     {
         declare().addChoice(
             "food_ratio",
-            "foraging ratio f_i / f(Xfood): reference (sign-safe only at f(Xfood) = 0 or a sign change), "
-            "sign_safe (sign-safe whenever f(Xfood) <= 0) or quotient (sign-safe only at f(Xfood) = 0)",
-            {"reference", "sign_safe", "quotient"}, [this](std::size_t i) { foodRatio_ = static_cast<FoodRatio>(i); },
+            "foraging ratio f_i / f(Xfood): reference (the reference code: sign-safe only at f(Xfood) = 0), "
+            "sign_change (sign-safe also at a sign change) or sign_safe (sign-safe whenever f(Xfood) <= 0)",
+            {"reference", "sign_change", "sign_safe"}, [this](std::size_t i) { foodRatio_ = static_cast<FoodRatio>(i); },
             [this] { return static_cast<std::size_t>(foodRatio_); });
     }
 

@@ -24,20 +24,20 @@
 /// - Xfood can leave the bounds (it is a scaled copy of XG); the core never evaluates a point
 ///   outside the bounds (a planner could not decode it), so f(Xfood) is taken at Xfood clamped
 ///   to the bounds. The unclamped Xfood still drives the moves, as in the reference.
-/// - The ratio f_i / f(Xfood) (option `food_ratio`). `reference` (default): f_i / f(Xfood) as the
-///   reference computes it wherever that is defined, and the sign-safe ratio
-///   1 + (f_i - f(Xfood)) / |f(Xfood)| only where it is not: f(Xfood) = 0 (the reference divides
-///   by zero), or f_i and f(Xfood) of opposite signs (the quotient is negative although the
-///   crayfish may be far worse than the food). `sign_safe`: the sign-safe ratio whenever
-///   f(Xfood) <= 0 (the port's rule before issue 13). `quotient`: f_i / f(Xfood) whenever
-///   f(Xfood) != 0, a negative quotient at a sign change included, exactly as the reference
-///   code (sign-safe only where it would divide by zero). All three equal f_i / f(Xfood) for
-///   f(Xfood) > 0 (the sign-safe ratio is the quotient there), so they differ only for a
-///   negative food value, e.g. Schwefel 2.26 in its usual negative form. With f_i <= 0,
-///   `reference` and `quotient` give the quotient (below 1 for a crayfish worse than the food),
-///   `sign_safe` a ratio above 1. With f_i > 0 (a sign change), `reference` and `sign_safe` give
-///   2 + f_i / |f(Xfood)| > 2, so Q > 2 with probability above 2/3 and Xfood shrinks toward the
-///   origin each time, while `quotient` gives a negative Q (the other branch, Xfood unchanged).
+/// - The ratio f_i / f(Xfood) (option `food_ratio`). `reference` (default): the reference
+///   code's quotient f_i / f(Xfood) whenever f(Xfood) != 0, a negative quotient at a sign change
+///   included; only where it would divide by zero, the sign-safe ratio
+///   1 + (f_i - f(Xfood)) / |f(Xfood)| (which equals f_i / f(Xfood) for a positive denominator).
+///   `sign_change`: the sign-safe ratio also where f_i and f(Xfood) have opposite signs (issue
+///   13's wording). `sign_safe`: the sign-safe ratio whenever f(Xfood) <= 0 (the port's rule
+///   before issue 13). All three equal f_i / f(Xfood) for f(Xfood) > 0, so they differ only for
+///   a negative food value, e.g. Schwefel 2.26 in its usual negative form. With f_i <= 0,
+///   `reference` and `sign_change` give the quotient (below 1 for a crayfish worse than the
+///   food), `sign_safe` a ratio above 1. With f_i > 0 (a sign change), `sign_change` and
+///   `sign_safe` give 2 + f_i / |f(Xfood)| > 2, so Q > 2 with probability above 2/3 and Xfood
+///   shrinks toward the origin each time, while `reference` gives a negative Q (the other branch,
+///   Xfood unchanged). Measured on Schwefel 2.26 against the reference in Octave: only
+///   `reference` is statistically equal to it (benchmark/RESULTS.md).
 ///   A NaN ratio (inf / inf) falls into the Q <= 2 branch in all three.
 /// - With every value +inf at initialisation, XG is the first individual (the reference
 ///   would use the zero vector, which may lie outside the bounds).
@@ -52,9 +52,9 @@ namespace ompl_mcoa::optim
     /// How the foraging rule's ratio f_i / f(Xfood) is computed (see the departures above).
     enum class FoodRatio
     {
-        Reference,  ///< f_i / f(Xfood) where defined; sign-safe at f(Xfood) = 0 or a sign change
-        SignSafe,   ///< sign-safe whenever f(Xfood) <= 0
-        Quotient    ///< f_i / f(Xfood) whenever f(Xfood) != 0, sign changes included (the reference code)
+        Reference,   ///< the reference code: f_i / f(Xfood) whenever f(Xfood) != 0, sign changes included
+        SignChange,  ///< f_i / f(Xfood), but sign-safe at f(Xfood) = 0 or a sign change (issue 13's wording)
+        SignSafe     ///< sign-safe whenever f(Xfood) <= 0 (the port's rule before issue 13)
     };
 
     /// The foraging ratio for a crayfish of fitness fi and food of fitness ffood.
