@@ -8,7 +8,10 @@
 # and libompl.so.2.0.2; if either is missing or different, the prefix is rebuilt from scratch.
 # Only the library is built: no demos, tests, Python bindings or VAMP, and the optional packages
 # OMPL would auto-detect (FLANN, Triangle, Spot, Python, Doxygen, yaml-cpp) are switched off so the
-# result does not depend on what else happens to be installed.
+# result does not depend on what else happens to be installed. The sources of ompl::multilevel
+# (48 of OMPL's 251 files; this project uses none of it, and nothing else in OMPL needs it) are
+# left out of the library to save build time; its headers are installed as usual. An interrupted
+# build resumes in its build folder when the tarball and options are the same.
 #
 # Environment:
 #   OMPL_MCOA_CACHE  cache root (default ${XDG_CACHE_HOME:-$HOME/.cache}/ompl-mcoa);
@@ -57,8 +60,9 @@ CONFIGURE_ARGS=(
   -DCMAKE_DISABLE_FIND_PACKAGE_spot=ON -DCMAKE_DISABLE_FIND_PACKAGE_Python=ON
   -DCMAKE_DISABLE_FIND_PACKAGE_Doxygen=ON -DCMAKE_DISABLE_FIND_PACKAGE_yaml-cpp=ON
 )
+TRIM="without multilevel/*.cpp"
 STAMP="$PREFIX/.ompl-mcoa-stamp"
-want_stamp="$(sha256sum "$TARBALL" | cut -d' ' -f1) ${CONFIGURE_ARGS[*]}"
+want_stamp="$(sha256sum "$TARBALL" | cut -d' ' -f1) ${CONFIGURE_ARGS[*]} $TRIM"
 
 cached() {
   [ -f "$STAMP" ] && [ "$(cat "$STAMP")" = "$want_stamp" ] &&
@@ -79,10 +83,23 @@ fi
 SRC="$CACHE/ompl-$OMPL2_VERSION-src"
 BUILD="$CACHE/ompl-$OMPL2_VERSION-build"
 LOG="$CACHE/ompl-$OMPL2_VERSION-build.log"
-log "building from $TARBALL into $PREFIX ($JOBS jobs, log: $LOG)"
-rm -rf "$SRC" "$BUILD" "$PREFIX"
-mkdir -p "$SRC"
-tar -xzf "$TARBALL" -C "$SRC" --strip-components=1
+BUILD_STAMP="$BUILD/.ompl-mcoa-options"
+if [ -f "$BUILD_STAMP" ] && [ "$(cat "$BUILD_STAMP")" = "$want_stamp" ] && [ -f "$SRC/CMakeLists.txt" ]; then
+  log "resuming the build in $BUILD ($JOBS jobs, log: $LOG)"
+else
+  log "building from $TARBALL into $PREFIX ($JOBS jobs, log: $LOG)"
+  rm -rf "$SRC" "$BUILD" "$PREFIX"
+  mkdir -p "$SRC" "$BUILD"
+  tar -xzf "$TARBALL" -C "$SRC" --strip-components=1
+  # Leave ompl::multilevel's sources out of the library (see the top); if OMPL's source list
+  # reads differently, build everything rather than guess.
+  if grep -q ' multilevel/\*\.cpp' "$SRC/src/ompl/CMakeLists.txt"; then
+    sed -i 's| multilevel/\*\.cpp||' "$SRC/src/ompl/CMakeLists.txt"
+  else
+    log "warning: multilevel/*.cpp not found in OMPL's source list; building all of OMPL"
+  fi
+  echo "$want_stamp" >"$BUILD_STAMP"
+fi
 
 launcher=()
 if [ -n "${CMAKE_CXX_COMPILER_LAUNCHER:-}" ]; then

@@ -10,6 +10,7 @@
 #include "TestWorlds.h"
 #include "ompl_mcoa/optim/Registry.h"
 #include "ompl_mcoa/planners/MCOA.h"  // the alias MCOA = MCOAPlanner, kept for source compatibility
+#include "ompl_mcoa/planners/OmplCompat.h"
 #include "ompl_mcoa/planners/PlannerFactory.h"
 
 namespace ob = ompl::base;
@@ -83,9 +84,10 @@ TEST(PlannerFactory, BITstarVariantsDropTheTwoUnsafeProgressProperties)
         EXPECT_EQ(props.count("current graph vertices INTEGER"), 0u) << name;
         EXPECT_EQ(props.count("best cost DOUBLE"), 1u) << name;
     }
-    // the original registers both (this is what the subclass exists for)
+    // the original registers both before OMPL 1.6 (this is what the subclass exists for)
     ompl::geometric::BITstar original(ss->getSpaceInformation());
-    EXPECT_EQ(original.getPlannerProgressProperties().count("current free states INTEGER"), 1u);
+    EXPECT_EQ(original.getPlannerProgressProperties().count("current free states INTEGER"),
+              ompl_mcoa::compat::kBitstarHasUnsafeProgressProperties ? 1u : 0u);
 }
 
 TEST(PlannerFactory, BenchmarkRunsBITstarAndMCOAFromTheFactory)

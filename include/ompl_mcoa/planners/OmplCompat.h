@@ -13,6 +13,10 @@
 /// - PathSimplifier::shortcutPath (random partial shortcuts, Geraerts & Overmars 2004) was
 ///   renamed partialShortcutPath in OMPL 1.7.0, same parameters and behaviour; the
 ///   ropeShortcutPath added then (RRT-Rope, deterministic) is another algorithm, no stand-in.
+/// - BIT* and ABIT* register the progress properties "current free states" and "current graph
+///   vertices" (which read the graph while solve() changes it) before OMPL 1.6.0 only (removed
+///   upstream by "Clean up BIT* planner progress properties", ompl#784): see
+///   kBitstarHasUnsafeProgressProperties.
 
 #include <string>
 
@@ -41,6 +45,10 @@ namespace ompl_mcoa::compat
         return std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
                std::to_string(OMPL_PATCH_VERSION);
     }
+
+    /// Whether OMPL's BIT* and ABIT* still register the two progress properties that read their
+    /// graph unsynchronised (OMPL < 1.6.0); the factory's variants drop them either way.
+    constexpr bool kBitstarHasUnsafeProgressProperties = !OMPL_MCOA_OMPL_AT_LEAST(1, 6, 0);
 
     /// Random partial shortcutting with OMPL's defaults (as many attempts as the path has
     /// states): `shortcutPath` before OMPL 1.7, `partialShortcutPath` from 1.7 on. Returns true
