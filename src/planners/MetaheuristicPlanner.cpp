@@ -27,6 +27,18 @@ namespace ompl_mcoa
         constexpr unsigned kGoalSampleAttempts = 100;
         /// Seconds the final polish may take once the termination condition is already true.
         constexpr double kPolishGrace = 0.005;
+        /// Rounds of fallback planners at most (each planner's time doubles every round).
+        constexpr unsigned kRescueRounds = 10;
+        /// Rounds of fallback planners right after a warm start that found no path (0.25, 1
+        /// and 4 s with the default warm_start_time), before the optimizer's first schedule.
+        constexpr unsigned kFirstRescueRounds = 3;
+        /// The fallback planners of `persist`, tried before the warm-start planner: PRM solves
+        /// OMPL's HypercubeBenchmark corridor fastest with KPIECE1; KPIECE1 is not used because in
+        /// Debian's OMPL 1.5.2 its default projection of a 1-D or 2-D RealVector space (the
+        /// identity projection) aborts on an Eigen assertion.
+        const char *const kFallbackPlanners[] = {"PRM"};
+        /// Sweeps of slideVertices per refinement.
+        constexpr unsigned kSlideSweeps = 30;
 
         std::string canonicalOrThrow(const std::string &name)
         {
@@ -81,6 +93,10 @@ namespace ompl_mcoa
         params().add(makeValidatedParam("warm_start_runs", this, &P::setWarmStartRuns, &P::getWarmStartRuns, 1, 1000));
         params().add(makeValidatedParam("polish", this, &P::setPolish, &P::getPolish));
         params().add(makeValidatedParam("max_waypoints", this, &P::setMaxWaypoints, &P::getMaxWaypoints, 0, 1000));
+        params().add(makeValidatedParam("local_refinement", this, &P::setLocalRefinement, &P::getLocalRefinement));
+        params().add(makeValidatedParam("restart_stagnation", this, &P::setRestartStagnation, &P::getRestartStagnation,
+                                        0, 1000000));
+        params().add(makeValidatedParam("persist", this, &P::setPersist, &P::getPersist));
         declareOptimizerParams();
 
         addPlannerProgressProperty("best cost REAL", [this] { return realString(bestCostValue_.load()); });
@@ -229,6 +245,11 @@ namespace ompl_mcoa
         iterationCount_.store(0);
         satisfied_.store(false);
         usedSeed_ = 0;
+        restarts_ = 0;
+        rescueRounds_ = 0;
+        restartRequested_.store(false);
+        runIteration_.store(0);
+        lastImprovementIteration_ = 0;
     }
 
     ob::PlannerStatus MetaheuristicPlanner::solve(const ob::PlannerTerminationCondition &ptc)
@@ -267,28 +288,61 @@ namespace ompl_mcoa
                 return status;
         }
 
-        WaypointProblem *problem = problem_.get();
-        optim::Budget budget;
-        budget.iterations = iterations_;
-        if (maxEvaluations_ > 0)
-            budget.evaluations = maxEvaluations_ > problem->fitnessCalls() ? maxEvaluations_ - problem->fitnessCalls() : 0;
-        budget.stop = [this, &ptc, problem] {
+        // One schedule of `iterations`, cut into runs by stagnation restarts; then, while no
+        // exact solution exists and time remains, the fallback planners (persist).
+        std::size_t iterationsLeft = iterations_;
+        for (;;)
+        {
+            WaypointProblem *problem = problem_.get();
+            optim::Budget budget;
+            budget.iterations = std::max<std::size_t>(1, iterationsLeft);
+            if (maxEvaluations_ > 0)
+                budget.evaluations =
+                    maxEvaluations_ > problem->fitnessCalls() ? maxEvaluations_ - problem->fitnessCalls() : 0;
+            budget.stop = [this, &ptc, problem] {
+                evaluations_.store(problem->fitnessCalls());
+                return satisfied_.load() || restartRequested_.load() || ptc();
+            };
+            restartRequested_.store(false);
+            OMPL_INFORM("%s: %s search (%u individuals, %u waypoints, %u iterations per schedule)", getName().c_str(),
+                        algorithm_->result().evaluations == 0 ? "starting" : "resuming", populationSize_,
+                        static_cast<unsigned>(problem->waypoints()), static_cast<unsigned>(budget.iterations));
+            const std::size_t before = algorithm_->result().iterations;
+            try
+            {
+                algorithm_->resume(budget);
+            }
+            catch (const std::exception &e)
+            {
+                OMPL_ERROR("%s: the optimizer failed: %s", getName().c_str(), e.what());
+                return ob::PlannerStatus::CRASH;
+            }
             evaluations_.store(problem->fitnessCalls());
-            return satisfied_.load() || ptc();
-        };
-        OMPL_INFORM("%s: %s search (%u individuals, %u waypoints, %u iterations per schedule)", getName().c_str(),
-                    algorithm_->result().evaluations == 0 ? "starting" : "resuming", populationSize_,
-                    static_cast<unsigned>(problem->waypoints()), iterations_);
-        try
-        {
-            algorithm_->resume(budget);
+            const std::size_t done = algorithm_->result().iterations - before;
+            iterationsLeft = done >= iterationsLeft ? 0 : iterationsLeft - done;
+            if (satisfied_.load() || ptc())
+                break;
+            if (maxEvaluations_ > 0 && problem->fitnessCalls() >= maxEvaluations_)
+                break;
+            bool haveExact;
+            {
+                std::lock_guard<std::mutex> lk(bestMutex_);
+                haveExact = best_ != nullptr;
+            }
+            if (restartRequested_.load() && iterationsLeft > 0)
+            {
+                if (!restartFromPopulation(ptc))
+                    break;
+                continue;
+            }
+            if (haveExact || !persist_ || warmStart_ == WarmStartMode::Off || rescueRounds_ >= kRescueRounds)
+                break;
+            // No exact solution and time left: never give up before the deadline.
+            const auto paths = fallbackPaths(ptc, rescueRounds_++);
+            if (!paths.empty() && !restartFromPaths(paths))
+                break;
+            iterationsLeft = iterations_;
         }
-        catch (const std::exception &e)
-        {
-            OMPL_ERROR("%s: the optimizer failed: %s", getName().c_str(), e.what());
-            return ob::PlannerStatus::CRASH;
-        }
-        evaluations_.store(problem->fitnessCalls());
         // The polish runs after the search: under the caller's ptc while it is still false, else
         // within a short grace period, so that solve() keeps its deadline.
         if (ptc())
@@ -433,7 +487,7 @@ namespace ompl_mcoa
         algorithm_->setInitialPoints(encodeSeeds(paths));
         algorithm_->setImprovementCallback([this](const double *x, double v) { onImprovement(x, v); });
         algorithm_->setIterationCallback(
-            [this](const optim::HistoryEntry &h) { iterationCount_.store(h.iteration); });
+            [this](const optim::HistoryEntry &h) { onIteration(h); });
         try
         {
             algorithm_->start(*problem_);
@@ -462,11 +516,18 @@ namespace ompl_mcoa
                      getName() + ": " + name);
         ws.setRuns(warmStartRuns_);
         ws.setRunTime(warmStartTime_);
-        return ws.paths(problem_->start(), problem_->goal(), problem_->waypoints() + 2, ptc,
-                        [this](og::PathGeometric &p) {
-                            ob::Cost c = opt_->infiniteCost();
-                            improvePath(p, c);
-                        });
+        if (persist_)
+            ws.setGiveUpAfter(1);  // the fallback planners take over at once
+        auto paths = ws.paths(problem_->start(), problem_->goal(), problem_->waypoints() + 2, ptc,
+                              [this, &ptc](og::PathGeometric &p) {
+                                  ob::Cost c = opt_->infiniteCost();
+                                  improvePath(p, c, ptc);
+                              });
+        // A narrow passage the warm-start planner missed: the fallback planners now, rather than
+        // after a schedule of the optimizer over infeasible paths.
+        for (unsigned round = 0; paths.empty() && persist_ && round < kFirstRescueRounds && !ptc(); ++round)
+            paths = fallbackPaths(ptc, rescueRounds_++);
+        return paths;
     }
 
     std::vector<std::vector<double>> MetaheuristicPlanner::encodeSeeds(const std::vector<og::PathGeometric> &paths) const
@@ -482,7 +543,8 @@ namespace ompl_mcoa
         return seeds;
     }
 
-    bool MetaheuristicPlanner::improvePath(og::PathGeometric &path, ob::Cost &cost) const
+    bool MetaheuristicPlanner::improvePath(og::PathGeometric &path, ob::Cost &cost,
+                                           const ob::PlannerTerminationCondition &ptc) const
     {
         auto better = [&](const og::PathGeometric &p, ob::Cost &c) {
             if (!p.check())
@@ -504,7 +566,9 @@ namespace ompl_mcoa
                 changed = true;
             }
         }
-        if (refiner_)
+        if (localRefinement_ && refinePath(path, cost, ptc))
+            changed = true;
+        if (refiner_ && !ptc())
         {
             og::PathGeometric refined(path);
             if (refiner_(refined) && better(refined, c))
@@ -531,7 +595,7 @@ namespace ompl_mcoa
         if (!best)
             return;
         og::PathGeometric candidate(*best);
-        if (improvePath(candidate, cost))
+        if (improvePath(candidate, cost, ptc))
             acceptBest(std::make_shared<og::PathGeometric>(candidate), cost);
     }
 
@@ -558,10 +622,156 @@ namespace ompl_mcoa
             satisfied_.store(true);
     }
 
+    void MetaheuristicPlanner::onIteration(const optim::HistoryEntry &h)
+    {
+        iterationCount_.fetch_add(h.iteration == 0 ? 0 : 1);
+        runIteration_.store(h.iteration);
+        if (restartStagnation_ > 0 && h.iteration >= lastImprovementIteration_ + restartStagnation_)
+        {
+            std::lock_guard<std::mutex> lk(bestMutex_);
+            if (best_)
+                restartRequested_.store(true);
+        }
+    }
+
+    std::uint64_t MetaheuristicPlanner::restartSeed(unsigned int n) const
+    {
+        // splitmix64 of (seed, n): a fresh, reproducible stream per restart.
+        std::uint64_t z = usedSeed_ + 0x9E3779B97F4A7C15ULL * (static_cast<std::uint64_t>(n) + 1);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+        return z ^ (z >> 31);
+    }
+
+    bool MetaheuristicPlanner::refinePath(og::PathGeometric &path, ob::Cost &cost,
+                                          const ob::PlannerTerminationCondition &ptc) const
+    {
+        bool changed = false;
+        for (int round = 0; round < 2 && !ptc(); ++round)
+        {
+            og::PathGeometric candidate(path);
+            subdivide(candidate);
+            slideVertices(candidate, kSlideSweeps, ptc);
+            candidate = greedyShortcut(candidate);
+            if (!candidate.check())
+                break;
+            const ob::Cost c = problem_->pathCost(candidate);
+            if (!opt_->isCostBetterThan(c, cost))
+                break;
+            path = candidate;
+            cost = c;
+            changed = true;
+        }
+        return changed;
+    }
+
+    std::vector<og::PathGeometric> MetaheuristicPlanner::fallbackPaths(const ob::PlannerTerminationCondition &ptc,
+                                                                       unsigned int round)
+    {
+        std::vector<std::string> names(std::begin(kFallbackPlanners), std::end(kFallbackPlanners));
+        if (std::find(names.begin(), names.end(), warmStartPlanner_) == names.end())
+            names.push_back(warmStartPlanner_);
+        const double runTime = std::max(warmStartTime_, 0.05) * std::ldexp(1.0, 2 * static_cast<int>(round));
+        for (const auto &name : names)
+        {
+            if (ptc())
+                break;
+            OMPL_INFORM("%s: no exact solution yet; fallback planner %s for up to %g s", getName().c_str(),
+                        name.c_str(), runTime);
+            WarmStart ws(si_, opt_, [name](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(name, si); },
+                         getName() + ": " + name);
+            ws.setRuns(1);
+            ws.setRunTime(runTime);
+            auto paths = ws.paths(problem_->start(), problem_->goal(), problem_->waypoints() + 2, ptc,
+                                  [this, &ptc](og::PathGeometric &p) {
+                                      ob::Cost c = opt_->infiniteCost();
+                                      improvePath(p, c, ptc);
+                                  });
+            if (!paths.empty())
+            {
+                // Reported at once: an exact solution exists from here on.
+                const ob::Cost c = problem_->pathCost(paths.front());
+                acceptBest(std::make_shared<og::PathGeometric>(paths.front()), c);
+                return paths;
+            }
+        }
+        return {};
+    }
+
+    bool MetaheuristicPlanner::restartFromPaths(const std::vector<og::PathGeometric> &paths)
+    {
+        std::vector<const og::PathGeometric *> seedPaths;
+        for (const auto &p : paths)
+            seedPaths.push_back(&p);
+        std::size_t k = adaptiveWaypointCount(problem_->waypoints(), maxWaypoints_, seedPaths);
+        while (k > problem_->waypoints() && !fitsMemoryLimit(k))
+            --k;
+        if (k > problem_->waypoints())
+            problem_ = std::make_unique<WaypointProblem>(si_, opt_, encoder_, problem_->start(), problem_->goal(), k,
+                                                         frame_);
+        algorithm_->setInitialPoints(encodeSeeds(paths));
+        algorithm_->setSeed(restartSeed(++restarts_));
+        lastImprovementIteration_ = 0;
+        try
+        {
+            algorithm_->start(*problem_);
+        }
+        catch (const std::exception &e)
+        {
+            OMPL_ERROR("%s: %s", getName().c_str(), e.what());
+            return false;
+        }
+        return true;
+    }
+
+    bool MetaheuristicPlanner::restartFromPopulation(const ob::PlannerTerminationCondition &ptc)
+    {
+        const optim::Population &pop = algorithm_->population();
+        std::vector<std::size_t> order(pop.size());
+        for (std::size_t i = 0; i < order.size(); ++i)
+            order[i] = i;
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return pop.f[a] < pop.f[b]; });
+        std::vector<std::vector<double>> points;
+        // The best valid path, refined and encoded on the problem's waypoints (Lamarckian).
+        std::shared_ptr<og::PathGeometric> best;
+        ob::Cost cost;
+        {
+            std::lock_guard<std::mutex> lk(bestMutex_);
+            best = best_;
+            cost = bestCost_;
+        }
+        if (best)
+        {
+            og::PathGeometric refined(*best);
+            if (localRefinement_ && refinePath(refined, cost, ptc))
+                acceptBest(std::make_shared<og::PathGeometric>(refined), cost);
+            points.push_back(problem_->encode(refined));
+        }
+        const std::size_t keep = std::max<std::size_t>(1, pop.size() / 5);
+        for (std::size_t r = 0; r < keep && r < order.size(); ++r)
+            points.emplace_back(pop.row(order[r]), pop.row(order[r]) + pop.dim);
+        OMPL_INFORM("%s: no improvement in %u iterations; restart %u from the refined best and %zu individuals",
+                    getName().c_str(), restartStagnation_, restarts_ + 1, keep);
+        algorithm_->setInitialPoints(std::move(points));
+        algorithm_->setSeed(restartSeed(++restarts_));
+        lastImprovementIteration_ = 0;
+        try
+        {
+            algorithm_->start(*problem_);
+        }
+        catch (const std::exception &e)
+        {
+            OMPL_ERROR("%s: %s", getName().c_str(), e.what());
+            return false;
+        }
+        return true;
+    }
+
     void MetaheuristicPlanner::onImprovement(const double *x, double value)
     {
         if (!WaypointProblem::isFeasibleFitness(value))
             return;
+        lastImprovementIteration_ = runIteration_.load();
         auto path = std::make_shared<og::PathGeometric>(problem_->decode(x));
         const ob::Cost cost = problem_->pathCost(*path);
         acceptBest(std::move(path), cost);
@@ -587,13 +797,17 @@ namespace ompl_mcoa
                         cost.value(), r.evaluations, r.iterations, optim::toString(r.reason));
             return ob::PlannerStatus(true, false);
         }
-        if (r.bestPoint.empty())
+        // When the fallback planners took the whole time (persist), the straight line stands in
+        // for the candidate the optimizer did not get to evaluate.
+        const std::vector<double> candidate =
+            !r.bestPoint.empty() ? r.bestPoint : rescueRounds_ > 0 ? problem_->straightLine() : std::vector<double>();
+        if (candidate.empty())
         {
             OMPL_INFORM("%s: stopped before the first evaluation", getName().c_str());
             return ob::PlannerStatus::TIMEOUT;
         }
         double distance = 0.0;
-        auto path = std::make_shared<og::PathGeometric>(approximatePath(r.bestPoint.data(), goal, distance));
+        auto path = std::make_shared<og::PathGeometric>(approximatePath(candidate.data(), goal, distance));
         lastApproximate_ = path;
         pdef_->addSolutionPath(std::make_shared<og::PathGeometric>(*path), true, distance, getName());
         OMPL_INFORM("%s: no valid path in %zu evaluations; approximate solution %.6g from the goal",

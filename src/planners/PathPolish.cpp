@@ -149,3 +149,59 @@ namespace ompl_mcoa
         return improved;
     }
 }  // namespace ompl_mcoa
+
+namespace ompl_mcoa
+{
+    bool slideVertices(og::PathGeometric &path, unsigned int sweeps, const ob::PlannerTerminationCondition &ptc)
+    {
+        const auto &si = path.getSpaceInformation();
+        const auto &space = si->getStateSpace();
+        auto &s = path.getStates();
+        if (s.size() < 3)
+            return false;
+        ob::State *mid = si->allocState();
+        ob::State *cand = si->allocState();
+        bool movedAny = false;
+        for (unsigned sweep = 0; sweep < sweeps && !ptc(); ++sweep)
+        {
+            bool moved = false;
+            for (std::size_t i = 1; i + 1 < s.size() && !ptc(); ++i)
+            {
+                space->interpolate(s[i - 1], s[i + 1], 0.5, mid);
+                if (si->distance(s[i], mid) <= 1e-12)
+                    continue;
+                double lo = 0.0, hi = 1.0, t = 1.0;
+                for (int it = 0; it < 7; ++it)
+                {
+                    space->interpolate(s[i], mid, t, cand);
+                    if (si->isValid(cand) && si->checkMotion(s[i - 1], cand) && si->checkMotion(cand, s[i + 1]))
+                        lo = t;
+                    else
+                        hi = t;
+                    if (lo == 1.0)
+                        break;
+                    t = 0.5 * (lo + hi);
+                }
+                if (lo > 0.0)
+                {
+                    space->interpolate(s[i], mid, lo, cand);
+                    si->copyState(s[i], cand);
+                    moved = true;
+                }
+            }
+            movedAny = movedAny || moved;
+            if (!moved)
+                break;
+        }
+        si->freeState(mid);
+        si->freeState(cand);
+        return movedAny;
+    }
+
+    void subdivide(og::PathGeometric &path)
+    {
+        if (path.getStateCount() < 2)
+            return;
+        path.interpolate(static_cast<unsigned int>(2 * path.getStateCount() - 1));
+    }
+}  // namespace ompl_mcoa

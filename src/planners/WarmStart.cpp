@@ -76,6 +76,8 @@ namespace ompl_mcoa
             if (status != ob::PlannerStatus::EXACT_SOLUTION || !pd->getSolutionPath())
             {
                 OMPL_INFORM("warm start: %s found no path within %g s", plannerName_.c_str(), runTime_);
+                if (giveUpAfter_ > 0 && out.empty() && run + 1 >= giveUpAfter_)
+                    break;
                 continue;
             }
             og::PathGeometric path(*std::static_pointer_cast<og::PathGeometric>(pd->getSolutionPath()));

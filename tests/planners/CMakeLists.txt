@@ -6,6 +6,7 @@ ompl_mcoa_test(test_planners_validated_param test_validated_param.cpp LIBS ompl_
 ompl_mcoa_test(test_planners_polish test_polish.cpp LIBS ompl_mcoa_planners)
 ompl_mcoa_test(test_planners_docs test_docs.cpp LIBS ompl_mcoa_planners)
 ompl_mcoa_test(test_planners_inputs test_planner_inputs.cpp LIBS ompl_mcoa_planners)
+ompl_mcoa_test(test_planners_search test_search_mechanisms.cpp LIBS ompl_mcoa_planners)
 target_compile_definitions(test_planners_docs PRIVATE OMPL_MCOA_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 ompl_mcoa_test(test_planners_ompl_compat test_ompl_compat.cpp LIBS ompl_mcoa_planners)
 target_compile_definitions(test_planners_ompl_compat PRIVATE

@@ -40,6 +40,9 @@ namespace
         p->setWaypoints(wps);
         p->setSeed(7);
         p->setWarmStart("off");  // tests measure the optimizer, not RRTConnect
+        p->setLocalRefinement(false);  // nor the planner's refinement and restarts (own tests)
+        p->setRestartStagnation(0);
+        p->setPersist(false);
         ss->setPlanner(p);
         return p;
     }

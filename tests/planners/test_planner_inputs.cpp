@@ -40,7 +40,10 @@ namespace
             if (level >= ompl::msg::LOG_WARN)
                 text_ += text + "\n";
         }
-        const std::string &text() const { return text_; }
+        const std::string &text() const
+        {
+            return text_;
+        }
 
     private:
         ompl::msg::OutputHandler *previous_;
@@ -111,7 +114,10 @@ namespace
             x[0] = 5.0;
             x[1] = 5.2;
         }
-        unsigned int maxSampleCount() const override { return 1000; }
+        unsigned int maxSampleCount() const override
+        {
+            return 1000;
+        }
     };
 }  // namespace
 

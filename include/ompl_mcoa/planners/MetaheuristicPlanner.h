@@ -139,6 +139,22 @@ namespace ompl_mcoa
         void setWarmStartRuns(unsigned int n) { warmStartRuns_ = n == 0 ? 1 : n; }
         bool getPolish() const { return polish_; }
         void setPolish(bool on) { polish_ = on; }
+        /// Local refinement (PathPolish.h: slideVertices, greedyShortcut), default on: applied to
+        /// every warm-start seed, to the best candidate at each restart (written back into the
+        /// population, Lamarckian) and to the best path before it is reported.
+        bool getLocalRefinement() const { return localRefinement_; }
+        void setLocalRefinement(bool on) { localRefinement_ = on; }
+        /// Iterations without an improvement of the best valid path after which the optimizer is
+        /// restarted from the refined best and the best fifth of its population, the rest drawn
+        /// anew (default 40; 0: never).
+        unsigned int getRestartStagnation() const { return restartStagnation_; }
+        void setRestartStagnation(unsigned int n) { restartStagnation_ = n; }
+        /// Default on (with a warm start other than off): while no exact solution exists and
+        /// the termination condition allows, solve() does not return; it runs the fallback
+        /// planners (PRM, then the warm-start planner, each round four times as long
+        /// as the last) and restarts the search from the first path found.
+        bool getPersist() const { return persist_; }
+        void setPersist(bool on) { persist_ = on; }
         unsigned int getMaxWaypoints() const { return maxWaypoints_; }
         /// Upper bound of the adaptive waypoint count (see class comment); 0 keeps `waypoints`.
         void setMaxWaypoints(unsigned int k) { maxWaypoints_ = k; }
@@ -182,7 +198,23 @@ namespace ompl_mcoa
         /// The decision vectors of the user path, the line and the warm-start paths, as the mode says.
         std::vector<std::vector<double>> encodeSeeds(const std::vector<ompl::geometric::PathGeometric> &paths) const;
         void onImprovement(const double *x, double value);
+        /// Progress and the stagnation test (restart_stagnation).
+        void onIteration(const optim::HistoryEntry &h);
         ompl::base::PlannerStatus report(const ompl::base::GoalSampleableRegion &goal);
+        /// The fallback planners' first path (see setPersist), refined; empty when none was found.
+        std::vector<ompl::geometric::PathGeometric> fallbackPaths(const ompl::base::PlannerTerminationCondition &ptc,
+                                                                  unsigned int round);
+        /// A fresh search from seed paths (waypoint count adapted, a new optimizer seed).
+        bool restartFromPaths(const std::vector<ompl::geometric::PathGeometric> &paths);
+        /// The stagnation restart: the refined best and the best fifth of the population seed a
+        /// new run of the optimizer on the same problem.
+        bool restartFromPopulation(const ompl::base::PlannerTerminationCondition &ptc);
+        /// Local refinement of a path (slideVertices with its states, then greedyShortcut); keeps
+        /// the result only when valid and better under the objective.
+        bool refinePath(ompl::geometric::PathGeometric &path, ompl::base::Cost &cost,
+                        const ompl::base::PlannerTerminationCondition &ptc) const;
+        /// The optimizer's seed for the n-th restart.
+        std::uint64_t restartSeed(unsigned int n) const;
         /// Whether a search of `waypoints` waypoints fits kMaxSearchMemoryBytes (OMPL_ERROR when not).
         bool fitsMemoryLimit(std::size_t waypoints) const;
         /// The longest valid prefix of the candidate x, cut nearest the goal; its distance.
@@ -191,7 +223,8 @@ namespace ompl_mcoa
         void declareOptimizerParams();
         /// Generic polish and the user's refiner on a path of cost `cost`: keeps what is valid
         /// and better under the objective (updating path and cost); returns whether it changed.
-        bool improvePath(ompl::geometric::PathGeometric &path, ompl::base::Cost &cost) const;
+        bool improvePath(ompl::geometric::PathGeometric &path, ompl::base::Cost &cost,
+                         const ompl::base::PlannerTerminationCondition &ptc) const;
         /// improvePath() on the best path; reports an improvement like any other. Runs only while
         /// `ptc` is false.
         void polishBest(const ompl::base::PlannerTerminationCondition &ptc);
@@ -220,6 +253,14 @@ namespace ompl_mcoa
         unsigned int warmStartRuns_{8};
         bool polish_{false};
         unsigned int maxWaypoints_{32};
+        bool localRefinement_{true};
+        unsigned int restartStagnation_{40};
+        bool persist_{true};
+        unsigned int restarts_{0};
+        unsigned int rescueRounds_{0};  ///< rounds of fallback planners so far (persist)
+        std::atomic<bool> restartRequested_{false};
+        std::atomic<std::size_t> runIteration_{0};  ///< iteration of the current optimizer run
+        std::size_t lastImprovementIteration_{0};  ///< run iteration of the last improvement
         PathRefiner refiner_;
 
         mutable std::mutex bestMutex_;  ///< guards best_ and bestCost_

@@ -7,6 +7,7 @@
 /// Deterministic on purpose: OMPL's PathSimplifier draws from a fresh ompl::RNG, which makes
 /// its result depend on what ran before in the process.
 
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
@@ -24,4 +25,20 @@ namespace ompl_mcoa
     /// `si->distance`) and is valid.
     bool tautenPath(const ompl::base::SpaceInformationPtr &si, ompl::geometric::PathGeometric &path,
                     unsigned int rounds = 20, double tolerance = 1e-9);
+}  // namespace ompl_mcoa
+
+namespace ompl_mcoa
+{
+    /// Local refinement that keeps the number of states: every interior state slides toward the
+    /// midpoint of its neighbours, as far as the MotionValidator accepts both of its segments
+    /// (tried whole, then by bisection). A sweep never lengthens the path (the sum of the two
+    /// distances is convex along the slide and smallest at the midpoint); the sweeps stop when
+    /// one moves nothing, after `sweeps`, or when `ptc` is true. Returns whether a state moved.
+    /// A valid path stays valid.
+    bool slideVertices(ompl::geometric::PathGeometric &path, unsigned int sweeps,
+                       const ompl::base::PlannerTerminationCondition &ptc);
+
+    /// Each segment split at its middle (the geometry is unchanged), so that slideVertices() has
+    /// states to bend the path around obstacles with.
+    void subdivide(ompl::geometric::PathGeometric &path);
 }  // namespace ompl_mcoa

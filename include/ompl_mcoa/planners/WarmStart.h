@@ -56,6 +56,12 @@ namespace ompl_mcoa
         {
             runTime_ = seconds;
         }
+        /// Stop when the first `failures` runs all found nothing (0: never stop early), so that
+        /// a caller can switch to another planner instead of repeating one that fails.
+        void setGiveUpAfter(unsigned int failures)
+        {
+            giveUpAfter_ = failures;
+        }
 
         /// Runs the planner up to `runs` times (each within the run time and `ptc`; stops early when
         /// ptc is true). Every exact solution is kept: when it has more than `reduceAbove` states it
@@ -73,6 +79,7 @@ namespace ompl_mcoa
         std::string plannerName_;
         unsigned int runs_{8};
         double runTime_{0.25};
+        unsigned int giveUpAfter_{0};
     };
 
     /// The adaptive waypoint count: `waypoints`, or more when a seed has more interior states (at

@@ -1,0 +1,113 @@
+// The planner's own search mechanisms around the optimizer (docs/planner.md, "Search
+// mechanisms"): local refinement, stagnation restarts and persistence. Each is switchable.
+#include <chrono>
+
+#include <gtest/gtest.h>
+#include <ompl/util/Console.h>
+
+#include "TestWorlds.h"
+#include "ompl_mcoa/planners/MCOAPlanner.h"
+#include "ompl_mcoa/planners/PathPolish.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    struct Quiet
+    {
+        Quiet()
+        {
+            ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        }
+    } quiet;
+
+    std::shared_ptr<ompl_mcoa::MetaheuristicPlanner> planner(const og::SimpleSetupPtr &ss, unsigned iterations)
+    {
+        auto p = std::make_shared<ompl_mcoa::MCOAPlanner>(ss->getSpaceInformation());
+        p->setPopulationSize(20);
+        p->setIterations(iterations);
+        p->setWaypoints(6);
+        p->setSeed(11);
+        ss->setPlanner(p);
+        return p;
+    }
+}  // namespace
+
+TEST(SearchMechanisms, SlideVerticesNeverLengthensAndKeepsTheStateCount)
+{
+    auto ss = testworlds::discWorld();
+    const auto si = ss->getSpaceInformation();
+    og::PathGeometric path(si);
+    ob::ScopedState<> s(si->getStateSpace());
+    for (const auto &q : std::vector<std::pair<double, double>>{{1, 5}, {1, 9}, {5, 9.5}, {9, 9}, {9, 5}})
+    {
+        s[0] = q.first;
+        s[1] = q.second;
+        path.append(s.get());
+    }
+    const double before = path.length();
+    EXPECT_TRUE(ompl_mcoa::slideVertices(path, 50, ob::PlannerTerminationCondition([] { return false; })));
+    EXPECT_EQ(path.getStateCount(), 5u);
+    EXPECT_TRUE(path.check());
+    EXPECT_LT(path.length(), before);
+    EXPECT_GE(path.length(), testworlds::tangentArcTangent(4.0, 2.0) - 1e-9);
+}
+
+TEST(SearchMechanisms, LocalRefinementReachesTheDiscOptimumInFewIterations)
+{
+    const double opt = testworlds::tangentArcTangent(4.0, 2.0);
+    auto ss = testworlds::discWorld();
+    auto p = planner(ss, 30);
+    p->setWarmStart("off");
+    ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto &path = ss->getSolutionPath();
+    EXPECT_TRUE(testworlds::pathValidFine(path, testworlds::oneDisc()));
+    EXPECT_LT(path.length(), opt * 1.01);
+}
+
+TEST(SearchMechanisms, RestartsAreDeterministicPerSeed)
+{
+    std::vector<double> costs;
+    for (int run = 0; run < 2; ++run)
+    {
+        auto ss = testworlds::discWorld();
+        auto p = planner(ss, 200);
+        p->setWarmStart("off");
+        p->setRestartStagnation(5);  // many restarts
+        ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
+        costs.push_back(ss->getSolutionPath().length());
+    }
+    EXPECT_EQ(costs[0], costs[1]);
+}
+
+TEST(SearchMechanisms, PersistNeverReturnsWithoutAnExactSolutionWhileTimeRemains)
+{
+    // A wall with no gap: no planner can solve it. With persist (default) solve() keeps trying
+    // the fallback planners until the termination condition is true; behavioural, so only the
+    // lower bound on the time is asserted.
+    auto ss = testworlds::wallWorld();
+    auto p = planner(ss, 5);
+    p->setWarmStartTime(0.05);
+    p->setWarmStartRuns(1);
+    const double limit = 0.6;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto status = ss->solve(limit);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_GE(s, limit);
+}
+
+TEST(SearchMechanisms, PersistFindsANarrowPassageTheWarmStartMissed)
+{
+    // A wall with a gap of 0.1 at (5, 5): one RRTConnect run of 1 ms usually misses it; the
+    // fallback planner (PRM) finds it well within the limit.
+    auto ss = testworlds::plane(
+        testworlds::Obstacles{{}, {testworlds::Box{4.5, -1.0, 5.5, 4.95}, testworlds::Box{4.5, 5.05, 5.5, 11.0}}},
+        {1.0, 5.0}, {9.0, 2.0});
+    auto p = planner(ss, 5);
+    p->setWarmStartTime(0.001);
+    p->setWarmStartRuns(1);
+    EXPECT_EQ(ss->solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(ss->getSolutionPath().check());
+}
