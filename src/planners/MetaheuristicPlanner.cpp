@@ -653,6 +653,12 @@ namespace ompl_mcoa
             subdivide(candidate);
             slideVertices(candidate, kSlideSweeps, ptc);
             candidate = greedyShortcut(candidate);
+            // Represented on the search's waypoints (longest segments split: same geometry), so
+            // that a refined path can be written back exactly and a reported path keeps the
+            // waypoint count a user asked for.
+            if (candidate.getStateCount() > problem_->waypoints() + 2)
+                break;
+            candidate = problem_->decode(problem_->encode(candidate).data());
             if (!candidate.check())
                 break;
             const ob::Cost c = problem_->pathCost(candidate);
