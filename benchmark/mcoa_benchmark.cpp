@@ -48,6 +48,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "ompl_mcoa/planners/MetaheuristicPlanner.h"
+#include "ompl_mcoa/planners/OmplCompat.h"
 #include "ompl_mcoa/planners/PlannerFactory.h"
 #include "ompl_mcoa/programs/Cli.h"
 #include "ompl_mcoa/programs/Interrupt.h"
@@ -106,8 +107,7 @@ namespace
         all << in.rdbuf();
         in.close();
         std::string text = all.str();
-        const std::string version = std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) +
-                                    "." + std::to_string(OMPL_PATCH_VERSION);
+        const std::string version = ompl_mcoa::compat::omplVersion();
         const auto eol = text.find('\n');
         const std::string first = text.substr(0, eol);
         if (first.rfind("OMPL version", 0) == 0)
