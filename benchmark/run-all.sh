@@ -18,7 +18,7 @@
 #   --grid-runs N, --uav-runs N   runs of the planner experiments (default 30)
 #   --sections   which sections to run (default 1,2,3,4,route; 1,2,3,4 with --quick); the report
 #                covers every section whose data is in OUT, so sections can be run one at a time
-#                into the same OUT. "route" is issue 13's route study, benchmark/route-study.sh
+#                into the same OUT. "route" is issue 13's route study, benchmark/experiments/route-study.sh
 #                (into OUT/route-study, its own block of the results file; its --quick is a ctest
 #                of its own)
 #   --grid-time S  time limit of the OMPL planners on the grids (default 1)
@@ -260,16 +260,16 @@ for e in "${experiments[@]}"; do
   IFS='|' read -r _ name _ <<< "$e"
   plot=()
   [[ $quick == 0 ]] && plot=(--plot)
-  "$PYTHON" "$here/merge_logs.py" -o "$out/$name/$name.log" "$out/$name/$name".runs*-*.log --db "${plot[@]}" > "$out/$name/merge.txt"
+  "$PYTHON" "$here/analysis/merge_logs.py" -o "$out/$name/$name.log" "$out/$name/$name".runs*-*.log --db "${plot[@]}" > "$out/$name/merge.txt"
 done
 
 # ------------------------------------------------------------------ tables and RESULTS.md
 machine="$(nproc)-core $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//') ($(uname -m)), $(grep -m1 PRETTY_NAME /etc/os-release | cut -d'"' -f2), OMPL 1.5.2, Release build"
-"$PYTHON" "$here/study_report.py" --out "$out" --results "$results" --sections "$sections" \
+"$PYTHON" "$here/analysis/study_report.py" --out "$out" --results "$results" --sections "$sections" \
   --machine "$machine" --timing "$timing" --jobs "$jobs" --evals "$EVALS" $([[ $quick == 1 ]] && echo --quick) \
   --commands "$cmdlog" --grids "$GRIDS" --uav-times "$UAV_TIMES"
 if has route; then
-  "$here/route-study.sh" --build "$build" --out "$out/route-study" --jobs "$jobs" --results "$results" \
+  "$here/experiments/route-study.sh" --build "$build" --out "$out/route-study" --jobs "$jobs" --results "$results" \
     $([[ $quick == 1 ]] && echo --quick)
 fi
 echo "run-all.sh: done in $(( $(date +%s) - start )) s; tables in $results"

@@ -15,7 +15,7 @@ Per budget found in runs.csv:
   median and quartiles over the runs, and the same for each UAV's cost in the best solution so
   far (the uav1.. columns of the history) in one panel per UAV (quartiles there only for up
   to 4 optimizers). A UAV's curve can rise: the best solution is the best sum. Needs --history.
-STEM defaults to the name of runs.csv without its extension. benchmark/paper_uav_table.py
+STEM defaults to the name of runs.csv without its extension. benchmark/analysis/paper_uav_table.py
 --plots calls convergence() for its plots; the paths figure is this script's."""
 import argparse
 import csv

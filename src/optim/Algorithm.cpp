@@ -82,9 +82,10 @@ namespace ompl_mcoa::optim
         if (!problem_)
             throw std::logic_error(name_ + ": resume() before start()");
         eval_->beginCall(budget);
-        Context ctx{*eval_, rng_, problem_->lowerBounds(), problem_->upperBounds(), problem_->dimension(), 0,
+        Context ctx{*eval_,           rng_, problem_->lowerBounds(), problem_->upperBounds(), problem_->dimension(), 0,
                     budget.iterations};
-        auto push = [&] {
+        auto push = [&]
+        {
             HistoryEntry h{result_.iterations, eval_->evaluations(), eval_->bestValue()};
             result_.history.push_back(h);
             if (iterationCb_)

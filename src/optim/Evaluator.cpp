@@ -176,5 +176,8 @@ namespace ompl_mcoa::optim
         }
     }
 
-    void Evaluator::evaluate(Population &pop) { evaluate(pop.x.data(), pop.size(), pop.f.data()); }
+    void Evaluator::evaluate(Population &pop)
+    {
+        evaluate(pop.x.data(), pop.size(), pop.f.data());
+    }
 }  // namespace ompl_mcoa::optim

@@ -15,7 +15,10 @@ namespace ompl_mcoa::optim
         return b;
     }
 
-    void Population::copyRow(std::size_t i, double *out) const { std::copy_n(row(i), dim, out); }
+    void Population::copyRow(std::size_t i, double *out) const
+    {
+        std::copy_n(row(i), dim, out);
+    }
 
     void Population::setRow(std::size_t i, const double *src, double fitness)
     {

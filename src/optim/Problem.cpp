@@ -18,9 +18,8 @@ namespace ompl_mcoa::optim
         const std::size_t d = dimension();
         const auto &lo = lowerBounds();
         const auto &hi = upperBounds();
-        auto fail = [&](const std::string &what) {
-            throw std::invalid_argument("invalid problem '" + name() + "': " + what);
-        };
+        auto fail = [&](const std::string &what)
+        { throw std::invalid_argument("invalid problem '" + name() + "': " + what); };
         if (d == 0)
             fail("dimension is 0");
         if (lo.size() != d || hi.size() != d)
@@ -45,8 +44,7 @@ namespace ompl_mcoa::optim
         }
     }
 
-    FunctionProblem::FunctionProblem(std::vector<double> lower, std::vector<double> upper, Function f,
-                                     std::string name)
+    FunctionProblem::FunctionProblem(std::vector<double> lower, std::vector<double> upper, Function f, std::string name)
       : lower_(std::move(lower)), upper_(std::move(upper)), f_(std::move(f)), name_(std::move(name))
     {
         if (!f_)

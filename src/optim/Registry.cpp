@@ -44,21 +44,9 @@ namespace ompl_mcoa::optim
         const std::vector<Entry> &table()
         {
             static const std::vector<Entry> t = {
-                entry<MCOA>(),
-                entry<COA>(),
-                entry<DBO>(),
-                entry<WOA>(),
-                entry<NRBO>(),
-                entry<LEA>(),
-                entry<HLOA>(),
-                entry<HEOA>(),
-                entry<GOOSE>(),
-                entry<CPO>(),
-                entry<GWO>(),
-                entry<BKA>(),
-                entry<PSO>(),
-                entry<DE>(),
-                entry<RandomSearch>(),
+                entry<MCOA>(), entry<COA>(),  entry<DBO>(),  entry<WOA>(),   entry<NRBO>(),
+                entry<LEA>(),  entry<HLOA>(), entry<HEOA>(), entry<GOOSE>(), entry<CPO>(),
+                entry<GWO>(),  entry<BKA>(),  entry<PSO>(),  entry<DE>(),    entry<RandomSearch>(),
             };
             return t;
         }

@@ -36,7 +36,8 @@ namespace ompl_mcoa::optim
             return lo + static_cast<std::size_t>(engine_());
         const std::uint64_t n = span + 1;
         // Rejection sampling on the largest multiple of n: unbiased and deterministic.
-        const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % n;
+        const std::uint64_t limit =
+            std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % n;
         std::uint64_t r;
         do
             r = engine_();

@@ -89,7 +89,8 @@ namespace ompl_mcoa::optim
         std::string name = std::string(shift.empty() ? "" : "shifted ") + label(fn) + " D=" + std::to_string(dim);
         return std::make_unique<FunctionProblem>(
             dim, lo, hi,
-            [fn, shift](const double *x, std::size_t d) {
+            [fn, shift](const double *x, std::size_t d)
+            {
                 if (shift.empty())
                     return evaluateTestFunction(fn, x, d);
                 double z[512];

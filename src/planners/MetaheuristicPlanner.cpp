@@ -78,18 +78,19 @@ namespace ompl_mcoa
         params().add(makeValidatedParam("max_evaluations", this, &P::setMaxEvaluations, &P::getMaxEvaluations, 0,
                                         1000000000000ULL));
         params().add(makeValidatedParam("waypoints", this, &P::setWaypoints, &P::getWaypoints, 1, 1000));
-        params().add(makeValidatedParam("seed", this, &P::setSeed, &P::getSeed, 0,
-                                        std::numeric_limits<unsigned long>::max()));
+        params().add(
+            makeValidatedParam("seed", this, &P::setSeed, &P::getSeed, 0, std::numeric_limits<unsigned long>::max()));
         params().add(makeValidatedParam("threads", this, &P::setThreads, &P::getThreads, 1, 256));
         params().add(makeValidatedParam("frame", this, &P::setFrame, &P::getFrame, {"line", "absolute"}));
-        params().add(
-            makeValidatedParam("warm_start", this, &P::setWarmStart, &P::getWarmStart, {"off", "line", "auto", "planner"}));
+        params().add(makeValidatedParam("warm_start", this, &P::setWarmStart, &P::getWarmStart,
+                                        {"off", "line", "auto", "planner"}));
         std::vector<std::string> omplPlanners;
         for (const auto &p : listOmplPlanners())
             omplPlanners.push_back(p.name);
         params().add(makeValidatedParam("warm_start_planner", this, &P::setWarmStartPlanner, &P::getWarmStartPlanner,
                                         omplPlanners));
-        params().add(makeValidatedParam("warm_start_time", this, &P::setWarmStartTime, &P::getWarmStartTime, 0.0, 3600.0));
+        params().add(
+            makeValidatedParam("warm_start_time", this, &P::setWarmStartTime, &P::getWarmStartTime, 0.0, 3600.0));
         params().add(makeValidatedParam("warm_start_runs", this, &P::setWarmStartRuns, &P::getWarmStartRuns, 1, 1000));
         params().add(makeValidatedParam("polish", this, &P::setPolish, &P::getPolish));
         params().add(makeValidatedParam("max_waypoints", this, &P::setMaxWaypoints, &P::getMaxWaypoints, 0, 1000));
@@ -146,7 +147,10 @@ namespace ompl_mcoa
         waypoints_ = k;
     }
 
-    void MetaheuristicPlanner::setThreads(unsigned int n) { threads_ = std::max(1u, n); }
+    void MetaheuristicPlanner::setThreads(unsigned int n)
+    {
+        threads_ = std::max(1u, n);
+    }
 
     void MetaheuristicPlanner::setWarmStart(const std::string &mode)
     {
@@ -169,7 +173,8 @@ namespace ompl_mcoa
         else if (f == "absolute")
             frame_ = WaypointProblem::Frame::Absolute;
         else
-            throw std::invalid_argument(getName() + ": parameter 'frame': '" + frame + "' is not one of line, absolute");
+            throw std::invalid_argument(getName() + ": parameter 'frame': '" + frame +
+                                        "' is not one of line, absolute");
     }
 
     void MetaheuristicPlanner::setWarmStartPlanner(const std::string &name)
@@ -299,7 +304,8 @@ namespace ompl_mcoa
             if (maxEvaluations_ > 0)
                 budget.evaluations =
                     maxEvaluations_ > problem->fitnessCalls() ? maxEvaluations_ - problem->fitnessCalls() : 0;
-            budget.stop = [this, &ptc, problem] {
+            budget.stop = [this, &ptc, problem]
+            {
                 evaluations_.store(problem->fitnessCalls());
                 return satisfied_.load() || restartRequested_.load() || ptc();
             };
@@ -355,15 +361,16 @@ namespace ompl_mcoa
     bool MetaheuristicPlanner::fitsMemoryLimit(std::size_t waypoints) const
     {
         const std::size_t dim = encoder_->dimension();
-        const double reals = static_cast<double>(populationSize_) * static_cast<double>(waypoints) * static_cast<double>(dim);
+        const double reals =
+            static_cast<double>(populationSize_) * static_cast<double>(waypoints) * static_cast<double>(dim);
         const double bytes = 8.0 * reals;
         if (bytes <= static_cast<double>(kMaxSearchMemoryBytes))
             return true;
         OMPL_ERROR("%s: population %u x %zu waypoints x %zu reals per state x 8 bytes = %.0f bytes (%.1f MiB) exceeds "
                    "the limit of %zu bytes (%zu MiB, kMaxSearchMemoryBytes); use a smaller population_size or "
                    "waypoints",
-                   getName().c_str(), populationSize_, waypoints, dim, bytes, bytes / 1048576.0,
-                   kMaxSearchMemoryBytes, kMaxSearchMemoryBytes >> 20);
+                   getName().c_str(), populationSize_, waypoints, dim, bytes, bytes / 1048576.0, kMaxSearchMemoryBytes,
+                   kMaxSearchMemoryBytes >> 20);
         return false;
     }
 
@@ -480,14 +487,13 @@ namespace ompl_mcoa
             --k;  // the seeds are then resampled (corners may be cut) rather than refused
         if (k > problem_->waypoints())
         {
-            problem_ = std::make_unique<WaypointProblem>(si_, opt_, encoder_, problem_->start(), problem_->goal(), k,
-                                                         frame_);
+            problem_ =
+                std::make_unique<WaypointProblem>(si_, opt_, encoder_, problem_->start(), problem_->goal(), k, frame_);
             OMPL_INFORM("%s: %zu waypoints, so that the warm-start path is represented exactly", getName().c_str(), k);
         }
         algorithm_->setInitialPoints(encodeSeeds(paths));
         algorithm_->setImprovementCallback([this](const double *x, double v) { onImprovement(x, v); });
-        algorithm_->setIterationCallback(
-            [this](const optim::HistoryEntry &h) { onIteration(h); });
+        algorithm_->setIterationCallback([this](const optim::HistoryEntry &h) { onIteration(h); });
         try
         {
             algorithm_->start(*problem_);
@@ -498,9 +504,8 @@ namespace ompl_mcoa
             problem_.reset();
             return ob::PlannerStatus::ABORT;
         }
-        OMPL_INFORM("%s: searching %zu reals (%s x %zu waypoints), seed %llu", getName().c_str(),
-                    problem_->dimension(), encoder_->description().c_str(), problem_->waypoints(),
-                    static_cast<unsigned long long>(usedSeed_));
+        OMPL_INFORM("%s: searching %zu reals (%s x %zu waypoints), seed %llu", getName().c_str(), problem_->dimension(),
+                    encoder_->description().c_str(), problem_->waypoints(), static_cast<unsigned long long>(usedSeed_));
         return ob::PlannerStatus::UNKNOWN;
     }
 
@@ -512,14 +517,16 @@ namespace ompl_mcoa
         // Several runs give routes on different sides of the obstacles; the optimizer then
         // chooses among them (one run often commits to a poor route).
         const std::string name = warmStartPlanner_;
-        WarmStart ws(si_, opt_, [name](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(name, si); },
-                     getName() + ": " + name);
+        WarmStart ws(
+            si_, opt_, [name](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(name, si); },
+            getName() + ": " + name);
         ws.setRuns(warmStartRuns_);
         ws.setRunTime(warmStartTime_);
         if (persist_)
             ws.setGiveUpAfter(1);  // the fallback planners take over at once
         auto paths = ws.paths(problem_->start(), problem_->goal(), problem_->waypoints() + 2, ptc,
-                              [this, &ptc](og::PathGeometric &p) {
+                              [this, &ptc](og::PathGeometric &p)
+                              {
                                   ob::Cost c = opt_->infiniteCost();
                                   improvePath(p, c, ptc);
                               });
@@ -530,7 +537,8 @@ namespace ompl_mcoa
         return paths;
     }
 
-    std::vector<std::vector<double>> MetaheuristicPlanner::encodeSeeds(const std::vector<og::PathGeometric> &paths) const
+    std::vector<std::vector<double>>
+    MetaheuristicPlanner::encodeSeeds(const std::vector<og::PathGeometric> &paths) const
     {
         std::vector<std::vector<double>> seeds;
         if (userPath_)
@@ -546,7 +554,8 @@ namespace ompl_mcoa
     bool MetaheuristicPlanner::improvePath(og::PathGeometric &path, ob::Cost &cost,
                                            const ob::PlannerTerminationCondition &ptc) const
     {
-        auto better = [&](const og::PathGeometric &p, ob::Cost &c) {
+        auto better = [&](const og::PathGeometric &p, ob::Cost &c)
+        {
             if (!p.check())
                 return false;
             c = problem_->pathCost(p);
@@ -684,12 +693,14 @@ namespace ompl_mcoa
                 break;
             OMPL_INFORM("%s: no exact solution yet; fallback planner %s for up to %g s", getName().c_str(),
                         name.c_str(), runTime);
-            WarmStart ws(si_, opt_, [name](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(name, si); },
-                         getName() + ": " + name);
+            WarmStart ws(
+                si_, opt_, [name](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(name, si); },
+                getName() + ": " + name);
             ws.setRuns(1);
             ws.setRunTime(runTime);
             auto paths = ws.paths(problem_->start(), problem_->goal(), problem_->waypoints() + 2, ptc,
-                                  [this, &ptc](og::PathGeometric &p) {
+                                  [this, &ptc](og::PathGeometric &p)
+                                  {
                                       ob::Cost c = opt_->infiniteCost();
                                       improvePath(p, c, ptc);
                                   });
@@ -713,8 +724,8 @@ namespace ompl_mcoa
         while (k > problem_->waypoints() && !fitsMemoryLimit(k))
             --k;
         if (k > problem_->waypoints())
-            problem_ = std::make_unique<WaypointProblem>(si_, opt_, encoder_, problem_->start(), problem_->goal(), k,
-                                                         frame_);
+            problem_ =
+                std::make_unique<WaypointProblem>(si_, opt_, encoder_, problem_->start(), problem_->goal(), k, frame_);
         algorithm_->setInitialPoints(encodeSeeds(paths));
         algorithm_->setSeed(restartSeed(++restarts_));
         lastImprovementIteration_ = 0;
@@ -805,8 +816,9 @@ namespace ompl_mcoa
         }
         // When the fallback planners took the whole time (persist), the straight line stands in
         // for the candidate the optimizer did not get to evaluate.
-        const std::vector<double> candidate =
-            !r.bestPoint.empty() ? r.bestPoint : rescueRounds_ > 0 ? problem_->straightLine() : std::vector<double>();
+        const std::vector<double> candidate = !r.bestPoint.empty() ? r.bestPoint :
+                                              rescueRounds_ > 0    ? problem_->straightLine() :
+                                                                     std::vector<double>();
         if (candidate.empty())
         {
             OMPL_INFORM("%s: stopped before the first evaluation", getName().c_str());
@@ -816,8 +828,8 @@ namespace ompl_mcoa
         auto path = std::make_shared<og::PathGeometric>(approximatePath(candidate.data(), goal, distance));
         lastApproximate_ = path;
         pdef_->addSolutionPath(std::make_shared<og::PathGeometric>(*path), true, distance, getName());
-        OMPL_INFORM("%s: no valid path in %zu evaluations; approximate solution %.6g from the goal",
-                    getName().c_str(), r.evaluations, distance);
+        OMPL_INFORM("%s: no valid path in %zu evaluations; approximate solution %.6g from the goal", getName().c_str(),
+                    r.evaluations, distance);
         return ob::PlannerStatus(true, true);
     }
 

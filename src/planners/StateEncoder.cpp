@@ -26,9 +26,9 @@ namespace ompl_mcoa
         add(space_.get(), reals, desc);
         const std::size_t expected = space_->getValueLocations().size();
         if (reals != expected)
-            throw std::invalid_argument("state space '" + space_->getName() + "' exposes " +
-                                        std::to_string(expected) + " real values but its components account for " +
-                                        std::to_string(reals) + " (is the space set up?)");
+            throw std::invalid_argument("state space '" + space_->getName() + "' exposes " + std::to_string(expected) +
+                                        " real values but its components account for " + std::to_string(reals) +
+                                        " (is the space set up?)");
         if (lower_.empty())
             throw std::invalid_argument("state space '" + space_->getName() + "' has no real coordinates");
         realCount_ = reals;

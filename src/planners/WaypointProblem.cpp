@@ -43,8 +43,7 @@ namespace ompl_mcoa
     }  // namespace
 
     WaypointProblem::WaypointProblem(ob::SpaceInformationPtr si, ob::OptimizationObjectivePtr objective,
-                                     const ob::State *start, const ob::State *goal, std::size_t waypoints,
-                                     Frame frame)
+                                     const ob::State *start, const ob::State *goal, std::size_t waypoints, Frame frame)
       : WaypointProblem(si, std::move(objective),
                         std::make_shared<const StateEncoder>(si ? si->getStateSpace() : ob::StateSpacePtr()), start,
                         goal, waypoints, frame)

@@ -89,8 +89,9 @@ namespace ompl_mcoa::programs
             }
             const auto f = split(line);
             if (f.size() != 9)
-                throw std::runtime_error(at + "expected 9 fields (bucket map width height start-x start-y goal-x "
-                                              "goal-y optimal-length), got " +
+                throw std::runtime_error(at +
+                                         "expected 9 fields (bucket map width height start-x start-y goal-x "
+                                         "goal-y optimal-length), got " +
                                          std::to_string(f.size()));
             ScenQuery q;
             q.line = lineNo;
@@ -99,7 +100,8 @@ namespace ompl_mcoa::programs
                 throw std::runtime_error(at + "map: empty file name");
             // optim's strict parsers: no sign, no trailing text, no NaN or infinity; every
             // message names the field and the accepted range.
-            auto field = [&](const char *name, const std::string &text, std::uint64_t lo, std::uint64_t hi) {
+            auto field = [&](const char *name, const std::string &text, std::uint64_t lo, std::uint64_t hi)
+            {
                 try
                 {
                     return static_cast<int>(optim::parseUnsigned(name, text, lo, hi));

@@ -23,7 +23,10 @@ namespace
 
     using PlanRun = ompl_mcoa::testing::CommandRun;
 
-    PlanRun run(const std::string &args) { return ompl_mcoa::testing::runCommand(std::string(MCOA_PLAN_EXE) + " " + args); }
+    PlanRun run(const std::string &args)
+    {
+        return ompl_mcoa::testing::runCommand(std::string(MCOA_PLAN_EXE) + " " + args);
+    }
 }  // namespace
 
 TEST(GridMcoaPlan, JsonHasOptimumRatioAndTheWholeValidPath)

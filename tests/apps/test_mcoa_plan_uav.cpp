@@ -24,7 +24,10 @@ namespace
 {
     using PlanRun = ompl_mcoa::testing::CommandRun;
 
-    PlanRun run(const std::string &args) { return ompl_mcoa::testing::runCommand(std::string(MCOA_PLAN_EXE) + " " + args); }
+    PlanRun run(const std::string &args)
+    {
+        return ompl_mcoa::testing::runCommand(std::string(MCOA_PLAN_EXE) + " " + args);
+    }
 }  // namespace
 
 TEST(McoaPlan, JsonParsesAndMatchesTheWorld)
@@ -89,7 +92,7 @@ TEST(McoaPlan, JsonParsesAndMatchesTheWorld)
 TEST(McoaPlan, OmplPlannerAndWorldFile)
 {
     const PlanRun r = run(std::string("--json --planner RRTConnect --time 1 --scenario ") + OMPL_MCOA_DATA_DIR +
-                      "/worlds/paper-uav.yaml");
+                          "/worlds/paper-uav.yaml");
     ASSERT_EQ(r.rc, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["planner"], "RRTConnect");

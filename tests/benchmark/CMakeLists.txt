@@ -15,12 +15,12 @@ if(OMPL_MCOA_BUILD_BENCHMARKS)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_hypercube.py
                    $<TARGET_FILE:mcoa_hypercube> ${CMAKE_CURRENT_BINARY_DIR}/hypercube)
   set_tests_properties(benchmark.hypercube_smoke PROPERTIES TIMEOUT 120)
-  # The route study of issue 13, small (benchmark/route-study.sh --quick, about 20 s).
+  # The route study of issue 13, small (benchmark/experiments/route-study.sh --quick, about 20 s).
   add_test(NAME benchmark.route_study_quick
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_route_quick.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/route-quick)
   set_tests_properties(benchmark.route_study_quick PROPERTIES TIMEOUT 300)
-  # benchmark/slurm/ on a private one-node Slurm cluster the test starts and stops itself
+  # benchmark/cluster/ on a private one-node Slurm cluster the test starts and stops itself
   # (about 40 s; skipped when not root). Select it with `ctest -L slurm`.
   add_test(NAME benchmark.slurm_array_equals_single
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm.py

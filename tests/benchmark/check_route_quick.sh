@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# benchmark/route-study.sh --quick into a scratch directory, then checks that the report has the
+# benchmark/experiments/route-study.sh --quick into a scratch directory, then checks that the report has the
 # grid table with success and p-values, the ablation table and the anytime plot, and that the
 # generated block replaces (not appends to) an earlier one.
 # Usage: check_route_quick.sh SOURCE_DIR BUILD_DIR WORK_DIR
@@ -7,8 +7,8 @@ set -euo pipefail
 src=$1 build=$2 work=$3
 rm -rf "$work"; mkdir -p "$work"
 results="$work/RESULTS.md"
-printf '# kept above\n\n<!-- BEGIN benchmark/route-study.sh (old) -->\nstale\n<!-- END benchmark/route-study.sh -->\n\n# kept below\n' > "$results"
-"$src/benchmark/route-study.sh" --quick --build "$build" --out "$work/out" --jobs 2 --results "$results" > "$work/log.txt" 2>&1 \
+printf '# kept above\n\n<!-- BEGIN benchmark/experiments/route-study.sh (old) -->\nstale\n<!-- END benchmark/experiments/route-study.sh -->\n\n# kept below\n' > "$results"
+"$src/benchmark/experiments/route-study.sh" --quick --build "$build" --out "$work/out" --jobs 2 --results "$results" > "$work/log.txt" 2>&1 \
   || { cat "$work/log.txt"; exit 1; }
 report="$work/out/route-study.md"
 fail=0
@@ -25,6 +25,6 @@ grep -qF "stale" "$results" && { echo "FAIL: the old block was not replaced"; fa
 for s in "# kept above" "# kept below" "## Route study"; do
   grep -qF -- "$s" "$results" || { echo "FAIL: '$s' missing from $results"; fail=1; }
 done
-[[ $(grep -c "BEGIN benchmark/route-study.sh" "$results") == 1 ]] || { echo "FAIL: not exactly one block"; fail=1; }
+[[ $(grep -c "BEGIN benchmark/experiments/route-study.sh" "$results") == 1 ]] || { echo "FAIL: not exactly one block"; fail=1; }
 [[ $fail == 0 ]] && echo "route-study.sh --quick: report complete ($report)"
 exit $fail

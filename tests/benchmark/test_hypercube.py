@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""Smoke test of mcoa_hypercube (benchmark/hypercube.cpp): one short run of MCOA and PRM on the
-4-D narrow-passage hypercube, then the log (read with benchmark/ompl_log.py), the table and the
+"""Smoke test of mcoa_hypercube (benchmark/experiments/hypercube.cpp): one short run of MCOA and PRM on the
+4-D narrow-passage hypercube, then the log (read with benchmark/analysis/ompl_log.py), the table and the
 database are checked for structure, and bad input for exit code 2 with a message naming the
 option. Solving is stochastic under a time limit, so success is not asserted; what must hold
 whatever the planners do is: one run per planner, its seed, a solved run re-checked correct by
@@ -14,7 +14,7 @@ import shutil
 import subprocess
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "benchmark"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "benchmark", "analysis"))
 import ompl_log  # noqa: E402
 
 exe, work = sys.argv[1], sys.argv[2]

@@ -4,7 +4,7 @@
     test_shards.py MCOA_BENCHMARK PAPER_UAV WORKDIR
 
 1. mcoa_benchmark: metaheuristic planners under an iteration budget, once in one process and
-   once as two --run-range shards merged by benchmark/merge_logs.py; the two databases built by
+   once as two --run-range shards merged by benchmark/analysis/merge_logs.py; the two databases built by
    ompl_benchmark_statistics hold the same runs (tests/benchmark/compare_db.py, clock and
    machine fields ignored). A different base seed gives different runs (so the comparison can
    fail). The log's first line names the OMPL version; ompl_log reads and writes it back byte
@@ -20,7 +20,7 @@ import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(os.path.dirname(here))
-sys.path.insert(0, os.path.join(root, "benchmark"))
+sys.path.insert(0, os.path.join(root, "benchmark", "analysis"))
 import ompl_log  # noqa: E402
 
 PY = "/usr/bin/python3"
@@ -69,7 +69,7 @@ def main():
     r = run([bench] + common + ["--seed", "2", "--out", other, "--no-db"])
     check(r.returncode == 0, "run with base seed 2")
     merged = os.path.join(shards, "t.log")
-    r = run([PY, os.path.join(root, "benchmark", "merge_logs.py"), "-o", merged,
+    r = run([PY, os.path.join(root, "benchmark", "analysis", "merge_logs.py"), "-o", merged,
              os.path.join(shards, "t.runs0-2.log"), os.path.join(shards, "t.runs2-3.log")] +
             (["--db"] if have_stats else []))
     check(r.returncode == 0, "merge_logs.py")
@@ -109,7 +109,7 @@ def main():
         con = sqlite3.connect(os.path.join(single, "t.db"))
         tables = {t[0] for t in con.execute("SELECT name FROM sqlite_master WHERE type='table'")}
         check({"experiments", "plannerConfigs", "runs", "progress"} <= tables, "Planner Arena tables present")
-        run([PY, os.path.join(root, "benchmark", "merge_logs.py"), "-o", os.path.join(other, "m.log"),
+        run([PY, os.path.join(root, "benchmark", "analysis", "merge_logs.py"), "-o", os.path.join(other, "m.log"),
              os.path.join(other, "t.log"), "--db"])
         r = run([PY, os.path.join(here, "compare_db.py"), os.path.join(single, "t.db"), os.path.join(other, "m.db")],
                 quiet=True)

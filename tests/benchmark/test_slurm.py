@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""benchmark/slurm/ on a real Slurm (run by ctest, label `slurm`):
+"""benchmark/cluster/ on a real Slurm (run by ctest, label `slurm`):
 
     test_slurm.py MCOA_BENCHMARK WORKDIR
 
@@ -10,7 +10,7 @@ key and socket, free TCP ports, state and spool folders, the node's CPUs and Rea
 touched: every path and port is the test's own, and the clients reach the test's controller
 through SLURM_CONF.
 
-1. benchmark/slurm/submit.sh submits a small mcoa_benchmark experiment (2 planners, 5 runs in
+1. benchmark/cluster/submit.sh submits a small mcoa_benchmark experiment (2 planners, 5 runs in
    chunks of 2: a 3-task array) and the merge job; the merged log and database equal a
    single-process run of the same seeds (compare_db.py, clock and machine fields ignored),
    and the merge job wrote the tables.
@@ -36,7 +36,7 @@ import time
 
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(os.path.dirname(here))
-sys.path.insert(0, os.path.join(root, "benchmark"))
+sys.path.insert(0, os.path.join(root, "benchmark", "analysis"))
 import ompl_log  # noqa: E402
 
 PY = "/usr/bin/python3"
@@ -236,7 +236,7 @@ def start_cluster(tmp, env):
 
 def submit(work, env, name, runs, chunk, args):
     os.makedirs(work, exist_ok=True)
-    cmd = [os.path.join(root, "benchmark", "slurm", "submit.sh"), "--bench", BENCH, "--out", work, "--name", name,
+    cmd = [os.path.join(root, "benchmark", "cluster", "submit.sh"), "--bench", BENCH, "--out", work, "--name", name,
            "--runs", str(runs), "--chunk", str(chunk), "--sbatch", f"--partition={PARTITION}", "--"] + args
     r = run(cmd, env, timeout=30, cwd=work)
     m = re.search(r"array job (\d+) \((\d+) tasks\), merge job (\d+)", r.stdout)
@@ -290,7 +290,7 @@ def experiments(tmp, env):
         check(s.get(bad_merge) == "CANCELLED", f"merge job after a failed array is cancelled: {s}")
         check(not os.path.exists(os.path.join(bad, "f.log")), "no merged log after a failed array")
     if array:
-        r = run([os.path.join(root, "benchmark", "slurm", "submit.sh"), "--bench", BENCH, "--out", good, "--name", "t",
+        r = run([os.path.join(root, "benchmark", "cluster", "submit.sh"), "--bench", BENCH, "--out", good, "--name", "t",
                  "--runs", "5", "--", "--scenario", "grid20"], env)
         check(r.returncode == 2 and "already holds shard logs" in r.stderr, "submit.sh refuses stale shard logs")
 

@@ -8,3 +8,10 @@ add_test(NAME layout.checker_finds_violations
 set_tests_properties(layout.checker_finds_violations PROPERTIES
   PASS_REGULAR_EXPRESSION "layering: 3 violation\\(s\\)")
 set_tests_properties(layout.layers_point_down layout.checker_finds_violations PROPERTIES LABELS layout)
+# The code style (.clang-format, OMPL's) holds for every tracked C++ file.
+find_program(OMPL_MCOA_CLANG_FORMAT NAMES clang-format clang-format-14)
+if(OMPL_MCOA_CLANG_FORMAT)
+  add_test(NAME layout.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
+  set_tests_properties(layout.clang_format PROPERTIES LABELS layout
+                       ENVIRONMENT CLANG_FORMAT=${OMPL_MCOA_CLANG_FORMAT})
+endif()

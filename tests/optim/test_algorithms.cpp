@@ -25,10 +25,21 @@ namespace
     class Counting : public Problem
     {
     public:
-        explicit Counting(const Problem &inner) : inner_(inner) {}
-        std::size_t dimension() const override { return inner_.dimension(); }
-        const std::vector<double> &lowerBounds() const override { return inner_.lowerBounds(); }
-        const std::vector<double> &upperBounds() const override { return inner_.upperBounds(); }
+        explicit Counting(const Problem &inner) : inner_(inner)
+        {
+        }
+        std::size_t dimension() const override
+        {
+            return inner_.dimension();
+        }
+        const std::vector<double> &lowerBounds() const override
+        {
+            return inner_.lowerBounds();
+        }
+        const std::vector<double> &upperBounds() const override
+        {
+            return inner_.upperBounds();
+        }
         double fitness(const double *x) const override
         {
             const bool inside = inBounds(x, lowerBounds(), upperBounds());
@@ -53,7 +64,8 @@ namespace
         const std::vector<double> target{4.0, 0.0, -2.0, 2.2, 0.0, 1.0};
         return std::make_unique<FunctionProblem>(
             lo, hi,
-            [target](const double *x, std::size_t d) {
+            [target](const double *x, std::size_t d)
+            {
                 double s = 0.0;
                 for (std::size_t j = 0; j < d; ++j)
                     s += (x[j] - target[j]) * (x[j] - target[j]);
@@ -62,7 +74,10 @@ namespace
             "bounds-stress");
     }
 
-    std::unique_ptr<FunctionProblem> rastrigin() { return makeTestProblem(TestFunction::Rastrigin, 6, -5.12, 5.12, testShift(6, 2)); }
+    std::unique_ptr<FunctionProblem> rastrigin()
+    {
+        return makeTestProblem(TestFunction::Rastrigin, 6, -5.12, 5.12, testShift(6, 2));
+    }
 
     AlgorithmPtr make(const std::string &name, std::size_t n, std::uint64_t seed, unsigned threads = 1)
     {
@@ -97,7 +112,10 @@ namespace
 
     /// Evaluations of the initial population, when they are not populationSize() (none so far:
     /// every algorithm of the registry evaluates exactly N points at initialisation).
-    std::size_t initialEvaluations(const std::string & /*name*/, std::size_t n) { return n; }
+    std::size_t initialEvaluations(const std::string & /*name*/, std::size_t n)
+    {
+        return n;
+    }
 
     /// Improvement on the shifted sphere D = 10 (bounds [-100, 100], shift testShift(10, 40)),
     /// N = 30, T = 200: the median over seeds 1, 2, 3 of log10(initial best / final best) must
@@ -111,16 +129,16 @@ namespace
     };
     const std::vector<Improvement> kImprovement = {
         // worst, second-worst of seeds 1..30 (log10 improvement):
-        {"MCOA", 1.9, ""},   // 2.95, 3.23
-        {"COA", 1.9, ""},    // 2.50, 3.17
-        {"DBO", 5.8, ""},    // 8.85, 9.76 (ordered_regions=true: 0.59, seed 7 stalls; 7.82)
-        {"WOA", 1.0, ""},    // 1.82, 1.82
-        {"NRBO", 0.9, ""},   // 1.50, 1.62
+        {"MCOA", 1.9, ""},  // 2.95, 3.23
+        {"COA", 1.9, ""},   // 2.50, 3.17
+        {"DBO", 5.8, ""},   // 8.85, 9.76 (ordered_regions=true: 0.59, seed 7 stalls; 7.82)
+        {"WOA", 1.0, ""},   // 1.82, 1.82
+        {"NRBO", 0.9, ""},  // 1.50, 1.62
         // LEA by default treats T as its evaluation budget (200 evaluations here: 0.03, 0.13);
         // the improvement is measured with T as passes.
         {"LEA", 8.7, "budget_mode=iterations"},  // 12.60, 14.54
-        {"HLOA", 2.5, ""},   // 3.76, 4.18
-        {"HEOA", 1.3, ""},   // 2.19, 2.30 (N^2 = 900 evaluations per iteration)
+        {"HLOA", 2.5, ""},                       // 3.76, 4.18
+        {"HEOA", 1.3, ""},                       // 2.19, 2.30 (N^2 = 900 evaluations per iteration)
         // Rows below measured by helper bla on the other helper's ports (same procedure) and
         // re-measured by their owner (blb) with the same worst / second-worst values.
         {"GOOSE", 4.4, ""},  // 7.29, 7.41
@@ -311,8 +329,8 @@ TEST_P(EveryAlgorithm, ImprovesTheShiftedSphereByItsMeasuredFactor)
         applyParams(*a, row->params);
         const Result r = a->run(*p, budget(200));
         ASSERT_FALSE(r.history.empty());
-        const double gain = r.bestValue > 0.0 ? std::log10(r.history.front().best / r.bestValue)
-                                              : std::numeric_limits<double>::infinity();
+        const double gain = r.bestValue > 0.0 ? std::log10(r.history.front().best / r.bestValue) :
+                                                std::numeric_limits<double>::infinity();
         gains.push_back(gain);
     }
     std::sort(gains.begin(), gains.end());
@@ -329,7 +347,8 @@ TEST(ImprovementTable, EveryRowNamesOneRegisteredAlgorithmOnce)
     {
         EXPECT_NE(canonicalAlgorithmName(kImprovement[i].name), "") << kImprovement[i].name << " is not registered";
         for (std::size_t k = 0; k < i; ++k)
-            EXPECT_NE(std::string(kImprovement[i].name), kImprovement[k].name) << "two rows for " << kImprovement[i].name;
+            EXPECT_NE(std::string(kImprovement[i].name), kImprovement[k].name)
+                << "two rows for " << kImprovement[i].name;
     }
 }
 
@@ -433,9 +452,10 @@ TEST(CPO, PopulationReductionSetsTheEvaluationsPerIteration)
 // counts, determinism) like the defaults the suite covers.
 TEST(Baselines, ReferenceOptionsKeepTheContract)
 {
-    const std::vector<std::pair<const char *, const char *>> options = {
-        {"GOOSE", "reference_branches"}, {"CPO", "reference_delta"}, {"CPO", "reference_shrink"},
-        {"BKA", "r_once_per_run"}};
+    const std::vector<std::pair<const char *, const char *>> options = {{"GOOSE", "reference_branches"},
+                                                                        {"CPO", "reference_delta"},
+                                                                        {"CPO", "reference_shrink"},
+                                                                        {"BKA", "r_once_per_run"}};
     auto p = boundsProblem();
     for (const auto &[name, option] : options)
     {
@@ -489,18 +509,34 @@ TEST(Baselines, PublishedDefaultsAreDeclaredAndSettableByName)
         double value;
     };
     const Default defaults[] = {
-        {"DBO", "producer_fraction", 0.2}, {"DBO", "k", 0.1}, {"DBO", "b", 0.3}, {"DBO", "s", 0.5},
+        {"DBO", "producer_fraction", 0.2},
+        {"DBO", "k", 0.1},
+        {"DBO", "b", 0.3},
+        {"DBO", "s", 0.5},
         {"WOA", "b", 1.0},
         {"NRBO", "deciding_factor", 0.6},
-        {"LEA", "h_max", 0.7}, {"LEA", "h_min", 0.0}, {"LEA", "lambda_c", 0.5}, {"LEA", "lambda_p", 0.5},
-        {"HLOA", "delta", 2.0}, {"HLOA", "gravity", 0.009807}, {"HLOA", "melanophore_threshold", 0.3},
-        {"HEOA", "warning", 0.6}, {"HEOA", "leader_fraction", 0.4}, {"HEOA", "explorer_fraction", 0.4},
+        {"LEA", "h_max", 0.7},
+        {"LEA", "h_min", 0.0},
+        {"LEA", "lambda_c", 0.5},
+        {"LEA", "lambda_p", 0.5},
+        {"HLOA", "delta", 2.0},
+        {"HLOA", "gravity", 0.009807},
+        {"HLOA", "melanophore_threshold", 0.3},
+        {"HEOA", "warning", 0.6},
+        {"HEOA", "leader_fraction", 0.4},
+        {"HEOA", "explorer_fraction", 0.4},
         {"HEOA", "follower_fraction", 0.1},
-        {"CPO", "min_population_ratio", 0.8}, {"CPO", "alpha", 0.2}, {"CPO", "tf", 0.8},
+        {"CPO", "min_population_ratio", 0.8},
+        {"CPO", "alpha", 0.2},
+        {"CPO", "tf", 0.8},
         {"BKA", "p", 0.9},
-        {"PSO", "w_max", 0.9}, {"PSO", "w_min", 0.4}, {"PSO", "c1", 2.0}, {"PSO", "c2", 2.0},
+        {"PSO", "w_max", 0.9},
+        {"PSO", "w_min", 0.4},
+        {"PSO", "c1", 2.0},
+        {"PSO", "c2", 2.0},
         {"PSO", "vmax_fraction", 0.2},
-        {"DE", "F", 0.5}, {"DE", "CR", 0.9},
+        {"DE", "F", 0.5},
+        {"DE", "CR", 0.9},
     };
     for (const auto &d : defaults)
     {
@@ -519,9 +555,10 @@ TEST(Baselines, PublishedDefaultsAreDeclaredAndSettableByName)
     EXPECT_THROW(lea->params().set("budget_mode", "evaluations"), std::invalid_argument);
     EXPECT_THROW(heoa->params().set("mode", "n2"), std::invalid_argument);
     // GOOSE, CPO, BKA: the paper's rules by default, the reference code's behind a switch.
-    const std::pair<const char *, const char *> switches[] = {
-        {"GOOSE", "reference_branches"}, {"CPO", "reference_delta"}, {"CPO", "reference_shrink"},
-        {"BKA", "r_once_per_run"}};
+    const std::pair<const char *, const char *> switches[] = {{"GOOSE", "reference_branches"},
+                                                              {"CPO", "reference_delta"},
+                                                              {"CPO", "reference_shrink"},
+                                                              {"BKA", "r_once_per_run"}};
     for (const auto &[algorithm, param] : switches)
         EXPECT_EQ(createAlgorithm(algorithm)->params().get(param), "0") << algorithm << " " << param;
     auto cpo = createAlgorithm("CPO");

@@ -20,10 +20,21 @@ namespace
     class Recording : public Problem
     {
     public:
-        explicit Recording(const Problem &inner) : inner_(inner) {}
-        std::size_t dimension() const override { return inner_.dimension(); }
-        const std::vector<double> &lowerBounds() const override { return inner_.lowerBounds(); }
-        const std::vector<double> &upperBounds() const override { return inner_.upperBounds(); }
+        explicit Recording(const Problem &inner) : inner_(inner)
+        {
+        }
+        std::size_t dimension() const override
+        {
+            return inner_.dimension();
+        }
+        const std::vector<double> &lowerBounds() const override
+        {
+            return inner_.lowerBounds();
+        }
+        const std::vector<double> &upperBounds() const override
+        {
+            return inner_.upperBounds();
+        }
         double fitness(const double *x) const override
         {
             const double v = inner_.fitness(x);
@@ -79,11 +90,25 @@ TEST(Problem, ValidationNamesTheDefect)
 {
     auto f = [](const double *, std::size_t) { return 0.0; };
     EXPECT_NE(thrownMessage([&] { FunctionProblem({}, {}, f).validate(); }).find("dimension is 0"), std::string::npos);
-    EXPECT_NE(thrownMessage([&] { FunctionProblem({0, 2}, {1, 1}, f).validate(); }).find("lower bound 2 > upper bound 1 in dimension 1"),
+    EXPECT_NE(thrownMessage(
+                  [&] {
+                      FunctionProblem({0, 2}, {1, 1}, f).validate();
+                  })
+                  .find("lower bound 2 > upper bound 1 in dimension 1"),
               std::string::npos);
     const double inf = std::numeric_limits<double>::infinity();
-    EXPECT_NE(thrownMessage([&] { FunctionProblem({0, -inf}, {1, 1}, f).validate(); }).find("not finite"), std::string::npos);
-    EXPECT_NE(thrownMessage([&] { FunctionProblem({0, 0}, {1}, f).validate(); }).find("bounds have"), std::string::npos);
+    EXPECT_NE(thrownMessage(
+                  [&] {
+                      FunctionProblem({0, -inf}, {1, 1}, f).validate();
+                  })
+                  .find("not finite"),
+              std::string::npos);
+    EXPECT_NE(thrownMessage(
+                  [&] {
+                      FunctionProblem({0, 0}, {1}, f).validate();
+                  })
+                  .find("bounds have"),
+              std::string::npos);
     EXPECT_NO_THROW(FunctionProblem({0, 3}, {1, 3}, f).validate());  // a zero-width dimension is allowed
 }
 
@@ -219,16 +244,18 @@ TEST(Algorithm, ReturnsTheBestPointEverEvaluated)
 TEST(Algorithm, NonFiniteFitnessRanksWorstAndDoesNotBreakTheRun)
 {
     // NaN on half of the box, +inf on a quarter, a shifted sphere elsewhere.
-    FunctionProblem p(3, -1, 1, [](const double *x, std::size_t d) {
-        if (x[0] > 0.5)
-            return std::numeric_limits<double>::quiet_NaN();
-        if (x[1] > 0.5)
-            return std::numeric_limits<double>::infinity();
-        double s = 0;
-        for (std::size_t j = 0; j < d; ++j)
-            s += (x[j] + 0.3) * (x[j] + 0.3);
-        return s;
-    });
+    FunctionProblem p(3, -1, 1,
+                      [](const double *x, std::size_t d)
+                      {
+                          if (x[0] > 0.5)
+                              return std::numeric_limits<double>::quiet_NaN();
+                          if (x[1] > 0.5)
+                              return std::numeric_limits<double>::infinity();
+                          double s = 0;
+                          for (std::size_t j = 0; j < d; ++j)
+                              s += (x[j] + 0.3) * (x[j] + 0.3);
+                          return s;
+                      });
     for (const char *name : {"MCOA", "COA"})
     {
         auto a = createAlgorithm(name);
@@ -282,7 +309,10 @@ TEST(Algorithm, BatchFitnessIsUsedAndGivesTheSameResult)
     {
     public:
         using FunctionProblem::FunctionProblem;
-        bool hasBatchFitness() const override { return true; }
+        bool hasBatchFitness() const override
+        {
+            return true;
+        }
         void batchFitness(const double *X, std::size_t n, double *out) const override
         {
             ++batches;

@@ -113,7 +113,8 @@ TEST(MCOA, EachAblationSwitchChangesTheTrajectory)
     auto p = makeTestProblem(TestFunction::Sphere, 6, -50, 50, testShift(6, 20));
     MCOA full;
     const Result base = run(full, *p, 20, 60, 5);
-    auto differs = [&](MCOA &variant) {
+    auto differs = [&](MCOA &variant)
+    {
         const Result r = run(variant, *p, 20, 60, 5);
         return r.bestPoint != base.bestPoint || r.evaluations != base.evaluations;
     };
@@ -134,12 +135,14 @@ TEST(MCOA, EvaluationsPerIterationFollowTheReference)
 {
     // About N/2 (opposition) + N (candidates) + N on the 2/3 of iterations that forage
     // (Xfood): 108.3 for N = 50. COA: N + (2/3) N = 83.3.
-    FunctionProblem p(10, -1, 1, [](const double *x, std::size_t d) {
-        double s = 0;
-        for (std::size_t j = 0; j < d; ++j)
-            s += (x[j] - 0.2) * (x[j] - 0.2);
-        return s;
-    });
+    FunctionProblem p(10, -1, 1,
+                      [](const double *x, std::size_t d)
+                      {
+                          double s = 0;
+                          for (std::size_t j = 0; j < d; ++j)
+                              s += (x[j] - 0.2) * (x[j] - 0.2);
+                          return s;
+                      });
     MCOA m;
     COA c;
     const Result rm = run(m, p, 50, 2000, 3), rc = run(c, p, 50, 2000, 3);
@@ -164,16 +167,18 @@ TEST(MCOA, BoundsAreRespectedWithOptimumOutsideTheBox)
     // The unconstrained optimum lies outside the box: every evaluated point must stay inside and
     // the best must sit on the boundary.
     std::size_t outside = 0;
-    FunctionProblem p(5, 1, 2, [&](const double *x, std::size_t d) {
-        double s = 0;
-        for (std::size_t j = 0; j < d; ++j)
-        {
-            if (x[j] < 1 || x[j] > 2)
-                ++outside;
-            s += (x[j] + 3) * (x[j] + 3);
-        }
-        return s;
-    });
+    FunctionProblem p(5, 1, 2,
+                      [&](const double *x, std::size_t d)
+                      {
+                          double s = 0;
+                          for (std::size_t j = 0; j < d; ++j)
+                          {
+                              if (x[j] < 1 || x[j] > 2)
+                                  ++outside;
+                              s += (x[j] + 3) * (x[j] + 3);
+                          }
+                          return s;
+                      });
     for (const char *name : {"MCOA", "COA"})
     {
         auto a = createAlgorithm(name);
@@ -190,9 +195,8 @@ TEST(MCOA, FitnessOfAnySignKeepsTheForagingRuleDefined)
     // ratio f_i / f(Xfood) would divide by zero or flip sign.
     auto sphere = makeTestProblem(TestFunction::Sphere, 5, -10, 10, testShift(5, 4));
     FunctionProblem negative(5, -10, 10, [&](const double *x, std::size_t) { return sphere->fitness(x) - 1000.0; });
-    FunctionProblem plateau(5, -10, 10, [&](const double *x, std::size_t) {
-        return std::max(0.0, sphere->fitness(x) - 1.0);
-    });
+    FunctionProblem plateau(5, -10, 10,
+                            [&](const double *x, std::size_t) { return std::max(0.0, sphere->fitness(x) - 1.0); });
     for (const char *name : {"MCOA", "COA"})
     {
         auto a = createAlgorithm(name);

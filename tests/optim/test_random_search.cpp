@@ -18,10 +18,21 @@ namespace
     class Recording : public Problem
     {
     public:
-        Recording(std::vector<double> lo, std::vector<double> hi) : lo_(std::move(lo)), hi_(std::move(hi)) {}
-        std::size_t dimension() const override { return lo_.size(); }
-        const std::vector<double> &lowerBounds() const override { return lo_; }
-        const std::vector<double> &upperBounds() const override { return hi_; }
+        Recording(std::vector<double> lo, std::vector<double> hi) : lo_(std::move(lo)), hi_(std::move(hi))
+        {
+        }
+        std::size_t dimension() const override
+        {
+            return lo_.size();
+        }
+        const std::vector<double> &lowerBounds() const override
+        {
+            return lo_;
+        }
+        const std::vector<double> &upperBounds() const override
+        {
+            return hi_;
+        }
         double fitness(const double *x) const override
         {
             points.emplace_back(x, x + lo_.size());

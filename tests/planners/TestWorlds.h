@@ -51,8 +51,8 @@ namespace testworlds
             for (const auto &b : boxes)
             {
                 const double dx = std::max({b.x0 - x, 0.0, x - b.x1}), dy = std::max({b.y0 - y, 0.0, y - b.y1});
-                c = std::min(c, (dx == 0 && dy == 0) ? -std::min({x - b.x0, b.x1 - x, y - b.y0, b.y1 - y})
-                                                     : std::hypot(dx, dy));
+                c = std::min(c, (dx == 0 && dy == 0) ? -std::min({x - b.x0, b.x1 - x, y - b.y0, b.y1 - y}) :
+                                                       std::hypot(dx, dy));
             }
             return c;
         }
@@ -107,7 +107,9 @@ namespace testworlds
     class Checker : public ob::StateValidityChecker
     {
     public:
-        Checker(const ob::SpaceInformationPtr &si, Obstacles o) : ob::StateValidityChecker(si), o_(std::move(o)) {}
+        Checker(const ob::SpaceInformationPtr &si, Obstacles o) : ob::StateValidityChecker(si), o_(std::move(o))
+        {
+        }
         bool isValid(const ob::State *s) const override
         {
             const double *p = xy(*si_->getStateSpace(), s);
@@ -126,7 +128,9 @@ namespace testworlds
     class ExactMotion : public ob::MotionValidator
     {
     public:
-        ExactMotion(const ob::SpaceInformationPtr &si, Obstacles o) : ob::MotionValidator(si), o_(std::move(o)) {}
+        ExactMotion(const ob::SpaceInformationPtr &si, Obstacles o) : ob::MotionValidator(si), o_(std::move(o))
+        {
+        }
         bool checkMotion(const ob::State *a, const ob::State *b) const override
         {
             if (!si_->isValid(b))
@@ -188,8 +192,14 @@ namespace testworlds
     }
 
     /// One disc of radius 2 at (5, 5); start (1, 5), goal (9, 5).
-    inline Obstacles oneDisc() { return Obstacles{{Disc{5.0, 5.0, 2.0}}, {}}; }
-    inline og::SimpleSetupPtr discWorld() { return plane(oneDisc(), {1.0, 5.0}, {9.0, 5.0}); }
+    inline Obstacles oneDisc()
+    {
+        return Obstacles{{Disc{5.0, 5.0, 2.0}}, {}};
+    }
+    inline og::SimpleSetupPtr discWorld()
+    {
+        return plane(oneDisc(), {1.0, 5.0}, {9.0, 5.0});
+    }
 
     /// Tangent-arc-tangent length around a disc of radius r whose centre is at distance d from
     /// both start and goal, start-centre-goal collinear.

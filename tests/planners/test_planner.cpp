@@ -28,7 +28,10 @@ namespace
 {
     struct Quiet
     {
-        Quiet() { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
+        Quiet()
+        {
+            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        }
     } quiet;
 
     std::shared_ptr<MetaheuristicPlanner> planner(const og::SimpleSetupPtr &ss, const std::string &name = "MCOA",
@@ -39,7 +42,7 @@ namespace
         p->setIterations(iters);
         p->setWaypoints(wps);
         p->setSeed(7);
-        p->setWarmStart("off");  // tests measure the optimizer, not RRTConnect
+        p->setWarmStart("off");        // tests measure the optimizer, not RRTConnect
         p->setLocalRefinement(false);  // nor the planner's refinement and restarts (own tests)
         p->setRestartStagnation(0);
         p->setPersist(false);
@@ -192,7 +195,10 @@ namespace
     {
     public:
         using ob::Goal::Goal;
-        bool isSatisfied(const ob::State *) const override { return false; }
+        bool isSatisfied(const ob::State *) const override
+        {
+            return false;
+        }
     };
 }  // namespace
 
@@ -223,11 +229,12 @@ TEST(Planner, UnsupportedSpaceIsRefusedWithAFailureStatus)
 
 TEST(Planner, SameOmplSeedSameBitsIncludingTheRRTConnectWarmStart)
 {
-    auto run = [](std::uint_fast32_t seed) {
+    auto run = [](std::uint_fast32_t seed)
+    {
         ompl::RNG::setSeed(seed);
         auto ss = testworlds::discWorld();
         auto p = planner(ss, "MCOA", 20, 40, 6);
-        p->setSeed(0);             // from ompl::RNG
+        p->setSeed(0);            // from ompl::RNG
         p->setWarmStart("auto");  // line invalid -> RRTConnect seeds the population
         EXPECT_EQ(solveAll(ss), ob::PlannerStatus::EXACT_SOLUTION);
         std::vector<double> out;
@@ -303,7 +310,8 @@ TEST(Planner, IntermediateSolutionsOnEveryImprovement)
     planner(ss, "MCOA", 20, 50, 6);
     std::vector<double> costs;
     ss->getProblemDefinition()->setIntermediateSolutionCallback(
-        [&](const ob::Planner *, const std::vector<const ob::State *> &states, const ob::Cost c) {
+        [&](const ob::Planner *, const std::vector<const ob::State *> &states, const ob::Cost c)
+        {
             EXPECT_EQ(states.size(), 8u);
             costs.push_back(c.value());
         });
@@ -441,7 +449,8 @@ TEST(Planner, ParametersThroughDeclareParam)
 
 TEST(Planner, ThreadsGiveTheSameResult)
 {
-    auto run = [](unsigned threads) {
+    auto run = [](unsigned threads)
+    {
         auto ss = testworlds::discWorld();
         auto p = planner(ss, "MCOA", 20, 30, 6);
         p->setThreads(threads);

@@ -6,7 +6,7 @@
 1. paper_uav --history/--paths/--world on a small run: the per-UAV costs of the history sum to
    its best total, each run's paths go from the start to the goal (5 UAVs, n + 2 points), the
    world description has the terrain grid and the 10 threats.
-2. scripts/plot/plot_paper_uav.py and benchmark/paper_uav_table.py --plots draw the paths and
+2. scripts/plot/plot_paper_uav.py and benchmark/analysis/paper_uav_table.py --plots draw the paths and
    convergence figures: PNGs of the expected size; bad arguments exit non-zero with a message.
 3. mcoa_plan --plot on the paper's world and on a world file with a finite threat: the
    four-panel picture (3-D view, top view, profile, convergence); plot_uav.py also draws a
@@ -107,7 +107,7 @@ def main():
                        capture_output=True, text=True, timeout=60)
     check(r.returncode != 0 and "NoSuch" in r.stderr, "an optimizer without runs is refused by name")
     table = f("table")
-    r = run([PY, os.path.join(root, "benchmark", "paper_uav_table.py"), f("runs.csv"), "--history", f("history.csv"),
+    r = run([PY, os.path.join(root, "benchmark", "analysis", "paper_uav_table.py"), f("runs.csv"), "--history", f("history.csv"),
              "--paths", f("paths.csv"), "--world", f("world.json"), "--plots", table])
     if check(r.returncode == 0 and "| MCOA |" in r.stdout, "paper_uav_table.py --plots"):
         for name, size in (("runs-paper-convergence.png", (1600, 990)), ("runs-paper-MCOA-paths.png", (1600, 720))):

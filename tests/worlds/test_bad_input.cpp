@@ -207,7 +207,8 @@ TEST(BadScen, NegativeOutsideNonNumericNanAndHugeFields)
     EXPECT_HAS(scenError("0\tm.map\t4\t3\t0\t2\t3\t0"), "q.scen:2: expected 9 fields");
     EXPECT_HAS(scenError("0\t\t4\t3\t0\t2\t3\t0\t4.2"), "q.scen:2: map: empty file name");
     std::istringstream v2("version 2\n" + ok + "\n");
-    EXPECT_HAS(errorOf([&] { ompl_mcoa::programs::parseScen(v2, "q.scen"); }), "q.scen:1: version: unsupported scenario version");
+    EXPECT_HAS(errorOf([&] { ompl_mcoa::programs::parseScen(v2, "q.scen"); }),
+               "q.scen:1: version: unsupported scenario version");
     std::istringstream empty("version 1\n\n");
     EXPECT_HAS(errorOf([&] { ompl_mcoa::programs::parseScen(empty, "q.scen"); }), "q.scen: no queries");
 }

@@ -46,30 +46,72 @@ namespace ompl_mcoa::optim
         Algorithm(const Algorithm &) = delete;
         Algorithm &operator=(const Algorithm &) = delete;
 
-        const std::string &name() const { return name_; }
-        const std::string &description() const { return description_; }
+        const std::string &name() const
+        {
+            return name_;
+        }
+        const std::string &description() const
+        {
+            return description_;
+        }
 
         /// Every parameter by name: population_size, seed, threads, then the algorithm's own.
-        ParamSet &params() { return params_; }
-        const ParamSet &params() const { return params_; }
+        ParamSet &params()
+        {
+            return params_;
+        }
+        const ParamSet &params() const
+        {
+            return params_;
+        }
 
-        std::size_t populationSize() const { return populationSize_; }
-        void setPopulationSize(std::size_t n) { populationSize_ = n; }
-        std::uint64_t seed() const { return seed_; }
-        void setSeed(std::uint64_t s) { seed_ = s; }
+        std::size_t populationSize() const
+        {
+            return populationSize_;
+        }
+        void setPopulationSize(std::size_t n)
+        {
+            populationSize_ = n;
+        }
+        std::uint64_t seed() const
+        {
+            return seed_;
+        }
+        void setSeed(std::uint64_t s)
+        {
+            seed_ = s;
+        }
         /// Evaluation threads (1 = evaluate on the calling thread). The result does not depend on it.
-        unsigned threads() const { return threads_; }
-        void setThreads(unsigned n) { threads_ = n == 0 ? 1 : n; }
+        unsigned threads() const
+        {
+            return threads_;
+        }
+        void setThreads(unsigned n)
+        {
+            threads_ = n == 0 ? 1 : n;
+        }
 
         /// Smallest population the algorithm accepts; start() throws below it.
-        virtual std::size_t minPopulationSize() const { return 1; }
+        virtual std::size_t minPopulationSize() const
+        {
+            return 1;
+        }
 
         /// Points to place in the initial population before random ones (warm start); each is
         /// clamped to the bounds. Extra points beyond the population size are ignored.
-        void setInitialPoints(std::vector<std::vector<double>> points) { initialPoints_ = std::move(points); }
+        void setInitialPoints(std::vector<std::vector<double>> points)
+        {
+            initialPoints_ = std::move(points);
+        }
 
-        void setImprovementCallback(Evaluator::ImprovementCallback cb) { improved_ = std::move(cb); }
-        void setIterationCallback(IterationCallback cb) { iterationCb_ = std::move(cb); }
+        void setImprovementCallback(Evaluator::ImprovementCallback cb)
+        {
+            improved_ = std::move(cb);
+        }
+        void setIterationCallback(IterationCallback cb)
+        {
+            iterationCb_ = std::move(cb);
+        }
 
         /// start(problem) then resume(budget).
         Result run(const Problem &problem, const Budget &budget);
@@ -85,14 +127,25 @@ namespace ompl_mcoa::optim
         /// Returns the cumulative result. Throws std::logic_error before start().
         Result resume(const Budget &budget);
 
-        bool started() const { return problem_ != nullptr; }
-        const Result &result() const { return result_; }
+        bool started() const
+        {
+            return problem_ != nullptr;
+        }
+        const Result &result() const
+        {
+            return result_;
+        }
         /// The current population (for inspection and tests).
-        const Population &population() const { return pop_; }
+        const Population &population() const
+        {
+            return pop_;
+        }
 
     protected:
         /// Resets algorithm-specific state; called by start() after the engine was seeded.
-        virtual void reset() {}
+        virtual void reset()
+        {
+        }
 
         /// Builds and evaluates the initial population. The default fills pop_ with the initial
         /// points, then uniform points, and evaluates it.
@@ -102,7 +155,10 @@ namespace ompl_mcoa::optim
         virtual void iterate(Context &ctx) = 0;
 
         /// Declares an algorithm-specific parameter (call in the constructor).
-        ParamSet &declare() { return params_; }
+        ParamSet &declare()
+        {
+            return params_;
+        }
 
         /// Fills pop_ (size populationSize()) with the initial points then uniform points,
         /// without evaluating. Used by initialise() overrides that evaluate differently.
@@ -110,7 +166,10 @@ namespace ompl_mcoa::optim
 
         /// How many rows fillInitial() takes from the warm-start points (the rest are random):
         /// lets an override redistribute only the random rows (HEOA's logistic map).
-        std::size_t initialPointCount() const { return std::min(initialPoints_.size(), populationSize_); }
+        std::size_t initialPointCount() const
+        {
+            return std::min(initialPoints_.size(), populationSize_);
+        }
 
         Population pop_;
         Rng rng_;

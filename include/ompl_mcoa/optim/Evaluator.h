@@ -51,14 +51,35 @@ namespace ompl_mcoa::optim
         /// Evaluates every row of pop into pop.f.
         void evaluate(Population &pop);
 
-        std::size_t evaluations() const { return total_; }      ///< since construction
-        std::size_t callEvaluations() const { return inCall_; }  ///< since beginCall()
-        double bestValue() const { return bestValue_; }
-        const std::vector<double> &bestPoint() const { return bestPoint_; }
-        const Problem &problem() const { return problem_; }
-        unsigned threads() const { return threads_; }
+        std::size_t evaluations() const
+        {
+            return total_;
+        }  ///< since construction
+        std::size_t callEvaluations() const
+        {
+            return inCall_;
+        }  ///< since beginCall()
+        double bestValue() const
+        {
+            return bestValue_;
+        }
+        const std::vector<double> &bestPoint() const
+        {
+            return bestPoint_;
+        }
+        const Problem &problem() const
+        {
+            return problem_;
+        }
+        unsigned threads() const
+        {
+            return threads_;
+        }
 
-        void setImprovementCallback(ImprovementCallback cb) { improved_ = std::move(cb); }
+        void setImprovementCallback(ImprovementCallback cb)
+        {
+            improved_ = std::move(cb);
+        }
 
     private:
         std::size_t allowance();  // how many more evaluations this call may make (0 if stopped)

@@ -20,19 +20,27 @@ namespace ompl_mcoa::optim
         std::vector<double> f;  ///< fitness of each row (+inf when not evaluated)
 
         Population() = default;
-        Population(std::size_t n, std::size_t d)
-          : dim(d), x(n * d, 0.0), f(n, std::numeric_limits<double>::infinity())
+        Population(std::size_t n, std::size_t d) : dim(d), x(n * d, 0.0), f(n, std::numeric_limits<double>::infinity())
         {
         }
 
-        std::size_t size() const { return f.size(); }
+        std::size_t size() const
+        {
+            return f.size();
+        }
         void resize(std::size_t n)
         {
             x.resize(n * dim, 0.0);
             f.resize(n, std::numeric_limits<double>::infinity());
         }
-        double *row(std::size_t i) { return x.data() + i * dim; }
-        const double *row(std::size_t i) const { return x.data() + i * dim; }
+        double *row(std::size_t i)
+        {
+            return x.data() + i * dim;
+        }
+        const double *row(std::size_t i) const
+        {
+            return x.data() + i * dim;
+        }
 
         /// Index of the smallest fitness (first one on ties; 0 when every value is +inf).
         std::size_t bestIndex() const;
@@ -73,7 +81,10 @@ namespace ompl_mcoa::optim
     void levyFlight(Rng &rng, double beta, double *out, std::size_t d);
 
     /// a + s * (b - a), coordinate-wise.
-    inline double lerp(double a, double b, double s) { return a + s * (b - a); }
+    inline double lerp(double a, double b, double s)
+    {
+        return a + s * (b - a);
+    }
 
     /// Replaces every coordinate of x[0..d) outside [lo, hi] (or NaN) by a uniform draw in
     /// [lo_j, hi_j] (CPO's bound handling); coordinates inside are left alone. One draw per

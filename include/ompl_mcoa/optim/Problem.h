@@ -30,14 +30,20 @@ namespace ompl_mcoa::optim
 
         /// True when batchFitness() is worth calling instead of fitness() point by point
         /// (for example a problem that vectorises or parallelises internally).
-        virtual bool hasBatchFitness() const { return false; }
+        virtual bool hasBatchFitness() const
+        {
+            return false;
+        }
 
         /// Fitness of n points stored row by row in X (n * dimension() doubles) into out[0..n).
         /// The default calls fitness() on each row.
         virtual void batchFitness(const double *X, std::size_t n, double *out) const;
 
         /// A short name for messages.
-        virtual std::string name() const { return "problem"; }
+        virtual std::string name() const
+        {
+            return "problem";
+        }
 
         /// Throws std::invalid_argument naming the defect: dimension 0, bounds of the wrong
         /// size, a non-finite bound, or lower > upper in some dimension.
@@ -56,11 +62,26 @@ namespace ompl_mcoa::optim
         /// Same bounds [lo, hi] in each of dim dimensions.
         FunctionProblem(std::size_t dim, double lo, double hi, Function f, std::string name = "function");
 
-        std::size_t dimension() const override { return lower_.size(); }
-        const std::vector<double> &lowerBounds() const override { return lower_; }
-        const std::vector<double> &upperBounds() const override { return upper_; }
-        double fitness(const double *x) const override { return f_(x, lower_.size()); }
-        std::string name() const override { return name_; }
+        std::size_t dimension() const override
+        {
+            return lower_.size();
+        }
+        const std::vector<double> &lowerBounds() const override
+        {
+            return lower_;
+        }
+        const std::vector<double> &upperBounds() const override
+        {
+            return upper_;
+        }
+        double fitness(const double *x) const override
+        {
+            return f_(x, lower_.size());
+        }
+        std::string name() const override
+        {
+            return name_;
+        }
 
     private:
         std::vector<double> lower_, upper_;

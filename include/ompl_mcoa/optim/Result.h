@@ -31,8 +31,8 @@ namespace ompl_mcoa::optim
     {
         std::vector<double> bestPoint;  ///< best point ever evaluated (empty when none was)
         double bestValue{std::numeric_limits<double>::infinity()};
-        std::size_t evaluations{0};     ///< cumulative since start()
-        std::size_t iterations{0};      ///< cumulative since start()
+        std::size_t evaluations{0};  ///< cumulative since start()
+        std::size_t iterations{0};   ///< cumulative since start()
         StopReason reason{StopReason::Iterations};
         std::vector<HistoryEntry> history;  ///< one entry after the initial population, then per iteration
     };

@@ -12,7 +12,8 @@ namespace ompl_mcoa::optim
     /// ASCII lower case (names and keywords only; no locale).
     inline std::string toLower(std::string s)
     {
-        std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        std::transform(s.begin(), s.end(), s.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
         return s;
     }
 }  // namespace ompl_mcoa::optim

@@ -92,39 +92,84 @@ namespace ompl_mcoa
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
         void getPlannerData(ompl::base::PlannerData &data) const override;
 
-        unsigned int getPopulationSize() const { return populationSize_; }
+        unsigned int getPopulationSize() const
+        {
+            return populationSize_;
+        }
         void setPopulationSize(unsigned int n);
-        unsigned int getIterations() const { return iterations_; }
+        unsigned int getIterations() const
+        {
+            return iterations_;
+        }
         void setIterations(unsigned int t);
         /// Evaluations the whole search may use, across resumed solve() calls (0 = no limit):
         /// the equal-evaluation budget of a fair comparison. Never exceeded.
-        unsigned long getMaxEvaluations() const { return maxEvaluations_; }
-        void setMaxEvaluations(unsigned long n) { maxEvaluations_ = n; }
-        unsigned int getWaypoints() const { return waypoints_; }
+        unsigned long getMaxEvaluations() const
+        {
+            return maxEvaluations_;
+        }
+        void setMaxEvaluations(unsigned long n)
+        {
+            maxEvaluations_ = n;
+        }
+        unsigned int getWaypoints() const
+        {
+            return waypoints_;
+        }
         void setWaypoints(unsigned int k);
         /// 0: draw the optimizer's seed from ompl::RNG (reproducible under ompl::RNG::setSeed).
-        unsigned long getSeed() const { return seed_; }
-        void setSeed(unsigned long s) { seed_ = s; }
-        unsigned int getThreads() const { return threads_; }
+        unsigned long getSeed() const
+        {
+            return seed_;
+        }
+        void setSeed(unsigned long s)
+        {
+            seed_ = s;
+        }
+        unsigned int getThreads() const
+        {
+            return threads_;
+        }
         void setThreads(unsigned int n);
-        std::string getWarmStart() const { return toString(warmStart_); }
+        std::string getWarmStart() const
+        {
+            return toString(warmStart_);
+        }
         /// off | line | auto | planner (case-insensitive)
         void setWarmStart(const std::string &mode);
-        WarmStartMode getWarmStartMode() const { return warmStart_; }
-        void setWarmStartMode(WarmStartMode mode) { warmStart_ = mode; }
-        std::string getWarmStartPlanner() const { return warmStartPlanner_; }
+        WarmStartMode getWarmStartMode() const
+        {
+            return warmStart_;
+        }
+        void setWarmStartMode(WarmStartMode mode)
+        {
+            warmStart_ = mode;
+        }
+        std::string getWarmStartPlanner() const
+        {
+            return warmStartPlanner_;
+        }
         /// An OMPL planner name of OmplPlanners.h (RRTConnect, RRTstar, ...).
         void setWarmStartPlanner(const std::string &name);
-        std::string getFrame() const { return frame_ == WaypointProblem::Frame::Line ? "line" : "absolute"; }
+        std::string getFrame() const
+        {
+            return frame_ == WaypointProblem::Frame::Line ? "line" : "absolute";
+        }
         /// line (default: decision vector = offsets from the straight line) | absolute
         void setFrame(const std::string &frame);
-        double getWarmStartTime() const { return warmStartTime_; }
+        double getWarmStartTime() const
+        {
+            return warmStartTime_;
+        }
         void setWarmStartTime(double seconds);
 
         /// A path from the start to the goal to seed the initial population with (resampled to
         /// the waypoint count); used by the next fresh search.
         void setWarmStartPath(const ompl::geometric::PathGeometric &path);
-        void clearWarmStartPath() { userPath_.reset(); }
+        void clearWarmStartPath()
+        {
+            userPath_.reset();
+        }
 
         /// A refinement applied to the best valid path before it is reported (after the generic
         /// polish, see parameter `polish`): it may change the path in place and returns whether it
@@ -132,50 +177,113 @@ namespace ompl_mcoa
         /// refiner can never make a reported solution worse or invalid. A world that knows its
         /// geometry can offer one (the grid worlds: refinement through wall corners).
         using PathRefiner = std::function<bool(ompl::geometric::PathGeometric &)>;
-        void setPathRefiner(PathRefiner refiner) { refiner_ = std::move(refiner); }
+        void setPathRefiner(PathRefiner refiner)
+        {
+            refiner_ = std::move(refiner);
+        }
 
-        unsigned int getWarmStartRuns() const { return warmStartRuns_; }
+        unsigned int getWarmStartRuns() const
+        {
+            return warmStartRuns_;
+        }
         /// Runs of the warm-start planner (each up to warm_start_time), each seeding one path.
-        void setWarmStartRuns(unsigned int n) { warmStartRuns_ = n == 0 ? 1 : n; }
-        bool getPolish() const { return polish_; }
-        void setPolish(bool on) { polish_ = on; }
+        void setWarmStartRuns(unsigned int n)
+        {
+            warmStartRuns_ = n == 0 ? 1 : n;
+        }
+        bool getPolish() const
+        {
+            return polish_;
+        }
+        void setPolish(bool on)
+        {
+            polish_ = on;
+        }
         /// Local refinement (PathPolish.h: slideVertices, greedyShortcut), default on: applied to
         /// every warm-start seed, to the best candidate at each restart (written back into the
         /// population, Lamarckian) and to the best path before it is reported.
-        bool getLocalRefinement() const { return localRefinement_; }
-        void setLocalRefinement(bool on) { localRefinement_ = on; }
+        bool getLocalRefinement() const
+        {
+            return localRefinement_;
+        }
+        void setLocalRefinement(bool on)
+        {
+            localRefinement_ = on;
+        }
         /// Iterations without an improvement of the best valid path after which the optimizer is
         /// restarted from the refined best and the best fifth of its population, the rest drawn
         /// anew (default 40; 0: never).
-        unsigned int getRestartStagnation() const { return restartStagnation_; }
-        void setRestartStagnation(unsigned int n) { restartStagnation_ = n; }
+        unsigned int getRestartStagnation() const
+        {
+            return restartStagnation_;
+        }
+        void setRestartStagnation(unsigned int n)
+        {
+            restartStagnation_ = n;
+        }
         /// Default on (with a warm start other than off): while no exact solution exists and
         /// the termination condition allows, solve() does not return; it runs the fallback
         /// planners (PRM, then the warm-start planner, each round four times as long
         /// as the last) and restarts the search from the first path found.
-        bool getPersist() const { return persist_; }
-        void setPersist(bool on) { persist_ = on; }
-        unsigned int getMaxWaypoints() const { return maxWaypoints_; }
+        bool getPersist() const
+        {
+            return persist_;
+        }
+        void setPersist(bool on)
+        {
+            persist_ = on;
+        }
+        unsigned int getMaxWaypoints() const
+        {
+            return maxWaypoints_;
+        }
         /// Upper bound of the adaptive waypoint count (see class comment); 0 keeps `waypoints`.
-        void setMaxWaypoints(unsigned int k) { maxWaypoints_ = k; }
+        void setMaxWaypoints(unsigned int k)
+        {
+            maxWaypoints_ = k;
+        }
 
         /// The optimizer (its parameters, result and population).
-        optim::Algorithm &optimizer() { return *algorithm_; }
-        const optim::Algorithm &optimizer() const { return *algorithm_; }
+        optim::Algorithm &optimizer()
+        {
+            return *algorithm_;
+        }
+        const optim::Algorithm &optimizer() const
+        {
+            return *algorithm_;
+        }
         /// The problem of the current search (null before the first solve() and after clear()).
-        const WaypointProblem *waypointProblem() const { return problem_.get(); }
+        const WaypointProblem *waypointProblem() const
+        {
+            return problem_.get();
+        }
         /// The optimizer seed the current search uses (after the first solve()).
-        std::uint64_t usedSeed() const { return usedSeed_; }
+        std::uint64_t usedSeed() const
+        {
+            return usedSeed_;
+        }
 
         /// Progress, safe to read from any thread while solve() runs. evaluationCount() is
         /// refreshed just before every check of the termination condition, so a condition on it
         /// is exact (with threads > 1: to within one chunk of `threads` evaluations).
-        double bestCostValue() const { return bestCostValue_.load(); }
-        std::size_t evaluationCount() const { return evaluations_.load(); }
-        std::size_t iterationCount() const { return iterationCount_.load(); }
+        double bestCostValue() const
+        {
+            return bestCostValue_.load();
+        }
+        std::size_t evaluationCount() const
+        {
+            return evaluations_.load();
+        }
+        std::size_t iterationCount() const
+        {
+            return iterationCount_.load();
+        }
 
         /// Why setup() refused the state space ("" when it is supported).
-        const std::string &unsupportedReason() const { return unsupported_; }
+        const std::string &unsupportedReason() const
+        {
+            return unsupported_;
+        }
 
     private:
         ompl::base::PlannerStatus startSearch(const ompl::base::PlannerTerminationCondition &ptc,
@@ -260,7 +368,7 @@ namespace ompl_mcoa
         unsigned int rescueRounds_{0};  ///< rounds of fallback planners so far (persist)
         std::atomic<bool> restartRequested_{false};
         std::atomic<std::size_t> runIteration_{0};  ///< iteration of the current optimizer run
-        std::size_t lastImprovementIteration_{0};  ///< run iteration of the last improvement
+        std::size_t lastImprovementIteration_{0};   ///< run iteration of the last improvement
         PathRefiner refiner_;
 
         mutable std::mutex bestMutex_;  ///< guards best_ and bestCost_

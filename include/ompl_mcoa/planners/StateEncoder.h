@@ -37,9 +37,18 @@ namespace ompl_mcoa
         explicit StateEncoder(ompl::base::StateSpacePtr space);
 
         /// Reals per state in the encoding (6 for SE3, 3 for SE2, n for R^n).
-        std::size_t dimension() const { return lower_.size(); }
-        const std::vector<double> &lowerBounds() const { return lower_; }
-        const std::vector<double> &upperBounds() const { return upper_; }
+        std::size_t dimension() const
+        {
+            return lower_.size();
+        }
+        const std::vector<double> &lowerBounds() const
+        {
+            return lower_;
+        }
+        const std::vector<double> &upperBounds() const
+        {
+            return upper_;
+        }
 
         /// Writes the state encoded by x[0..dimension()) into `state` (always a valid state of the
         /// space, inside its bounds). Thread-safe.
@@ -50,9 +59,15 @@ namespace ompl_mcoa
         void encode(const ompl::base::State *state, double *x) const;
 
         /// A one-line description, e.g. "SE3StateSpace0: R^3 [3] + SO3 rotation vector [3]".
-        const std::string &description() const { return description_; }
+        const std::string &description() const
+        {
+            return description_;
+        }
 
-        const ompl::base::StateSpacePtr &space() const { return space_; }
+        const ompl::base::StateSpacePtr &space() const
+        {
+            return space_;
+        }
 
     private:
         enum class Kind

@@ -14,9 +14,9 @@
 /// 0) are pulled toward the origin. In absolute coordinates that origin is an arbitrary map
 /// corner and such optimizers collapse every waypoint onto it (measured: COA and MCOA stall
 /// at 14.28 on a free 10 x 10 problem whose straight line is 10, PSO reaches 10.006); in the
-/// line frame the origin is the straight line, the shortest path when nothing is in the way. fitness() is pure and thread-safe (OMPL states are
-/// allocated per call; the objective, the validity checker and the motion validator must be
-/// const-safe, which OMPL's own are, except for DiscreteMotionValidator's check counters).
+/// line frame the origin is the straight line, the shortest path when nothing is in the way. fitness() is pure and
+/// thread-safe (OMPL states are allocated per call; the objective, the validity checker and the motion validator must
+/// be const-safe, which OMPL's own are, except for DiscreteMotionValidator's check counters).
 ///
 /// Fitness (a single double, smaller is better, compared with `<` by the core):
 /// - feasible path (MotionValidator accepts every segment): the objective's cost c, mapped by a
@@ -52,10 +52,10 @@ namespace ompl_mcoa
         /// Everything known about one candidate.
         struct Evaluation
         {
-            bool valid{false};              ///< every segment passes the MotionValidator
-            ompl::base::Cost cost;          ///< objective cost (computed for valid paths only)
-            double invalidFraction{1.0};    ///< m in [0, 1]; 0 for a valid path
-            double fitness{0.0};            ///< what fitness() returns
+            bool valid{false};            ///< every segment passes the MotionValidator
+            ompl::base::Cost cost;        ///< objective cost (computed for valid paths only)
+            double invalidFraction{1.0};  ///< m in [0, 1]; 0 for a valid path
+            double fitness{0.0};          ///< what fitness() returns
         };
 
         /// The coordinates of the decision vector.
@@ -78,11 +78,23 @@ namespace ompl_mcoa
         WaypointProblem(const WaypointProblem &) = delete;
         WaypointProblem &operator=(const WaypointProblem &) = delete;
 
-        std::size_t dimension() const override { return lower_.size(); }
-        const std::vector<double> &lowerBounds() const override { return lower_; }
-        const std::vector<double> &upperBounds() const override { return upper_; }
+        std::size_t dimension() const override
+        {
+            return lower_.size();
+        }
+        const std::vector<double> &lowerBounds() const override
+        {
+            return lower_;
+        }
+        const std::vector<double> &upperBounds() const override
+        {
+            return upper_;
+        }
         double fitness(const double *x) const override;
-        std::string name() const override { return "waypoints(" + std::to_string(waypoints_) + ")"; }
+        std::string name() const override
+        {
+            return "waypoints(" + std::to_string(waypoints_) + ")";
+        }
 
         /// Full evaluation of a candidate (does not count as an evaluation).
         Evaluation evaluate(const double *x) const;
@@ -105,7 +117,10 @@ namespace ompl_mcoa
         ompl::base::Cost pathCost(const ompl::geometric::PathGeometric &path) const;
 
         /// The scalarisation s(c) (before clamping): monotone in the objective's order.
-        double scalarise(ompl::base::Cost c) const { return ascending_ ? c.value() : -c.value(); }
+        double scalarise(ompl::base::Cost c) const
+        {
+            return ascending_ ? c.value() : -c.value();
+        }
 
         /// Invalid-length fraction of a path: segments the MotionValidator rejects are sampled
         /// at the space's longest-valid-segment length; each sample stands for 1/n of its
@@ -114,23 +129,56 @@ namespace ompl_mcoa
         double invalidFraction(const std::vector<const ompl::base::State *> &states,
                                std::vector<bool> *segmentValid = nullptr) const;
 
-        static constexpr double feasibleLimit() { return 1e12; }
+        static constexpr double feasibleLimit()
+        {
+            return 1e12;
+        }
         /// True when a fitness value belongs to a feasible candidate.
-        static bool isFeasibleFitness(double f) { return f <= feasibleLimit(); }
+        static bool isFeasibleFitness(double f)
+        {
+            return f <= feasibleLimit();
+        }
 
-        std::size_t waypoints() const { return waypoints_; }
-        Frame frame() const { return frame_; }
+        std::size_t waypoints() const
+        {
+            return waypoints_;
+        }
+        Frame frame() const
+        {
+            return frame_;
+        }
         /// The absolute encoder coordinates of a decision vector (x + origin).
         std::vector<double> toAbsolute(const double *x) const;
-        const StateEncoder &encoder() const { return *encoder_; }
-        const ompl::base::State *start() const { return start_; }
-        const ompl::base::State *goal() const { return goal_; }
-        const ompl::base::OptimizationObjectivePtr &objective() const { return opt_; }
-        const ompl::base::SpaceInformationPtr &spaceInformation() const { return si_; }
+        const StateEncoder &encoder() const
+        {
+            return *encoder_;
+        }
+        const ompl::base::State *start() const
+        {
+            return start_;
+        }
+        const ompl::base::State *goal() const
+        {
+            return goal_;
+        }
+        const ompl::base::OptimizationObjectivePtr &objective() const
+        {
+            return opt_;
+        }
+        const ompl::base::SpaceInformationPtr &spaceInformation() const
+        {
+            return si_;
+        }
         /// Whether the objective prefers smaller values (path length) or larger (clearance).
-        bool ascending() const { return ascending_; }
+        bool ascending() const
+        {
+            return ascending_;
+        }
         /// Calls of fitness() so far (atomic; readable from any thread).
-        std::size_t fitnessCalls() const { return calls_.load(std::memory_order_relaxed); }
+        std::size_t fitnessCalls() const
+        {
+            return calls_.load(std::memory_order_relaxed);
+        }
 
     private:
         Evaluation evaluateStates(const std::vector<const ompl::base::State *> &states) const;

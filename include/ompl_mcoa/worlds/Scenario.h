@@ -43,15 +43,24 @@ namespace ompl_mcoa::worlds
         virtual std::vector<double> toWorld(const ompl::base::State *state) const = 0;
 
         /// Length of a path in world units.
-        virtual double pathLength(const ompl::geometric::PathGeometric &path) const { return path.length(); }
+        virtual double pathLength(const ompl::geometric::PathGeometric &path) const
+        {
+            return path.length();
+        }
 
         /// The true optimal path length when the world knows it (grids), NaN otherwise.
-        virtual double optimum() const { return std::numeric_limits<double>::quiet_NaN(); }
+        virtual double optimum() const
+        {
+            return std::numeric_limits<double>::quiet_NaN();
+        }
 
         /// A world-specific refinement of a found path (grids: through the walls' convex corners),
         /// for planners that accept one (MetaheuristicPlanner::setPathRefiner); empty when the
         /// world has none. It changes the path in place and returns whether it did.
-        virtual std::function<bool(ompl::geometric::PathGeometric &)> pathRefiner() const { return {}; }
+        virtual std::function<bool(ompl::geometric::PathGeometric &)> pathRefiner() const
+        {
+            return {};
+        }
 
         /// The script under scripts/plot/ that draws this world and a result on it
         /// ("plot_grid.py"); programs run it through programs::plotResult().

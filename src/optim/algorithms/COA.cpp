@@ -10,7 +10,10 @@ namespace ompl_mcoa::optim
     {
         constexpr double kPi = 3.14159265358979323846;
 
-        double signSafeRatio(double fi, double ffood) { return 1.0 + (fi - ffood) / std::max(std::fabs(ffood), DBL_MIN); }
+        double signSafeRatio(double fi, double ffood)
+        {
+            return 1.0 + (fi - ffood) / std::max(std::fabs(ffood), DBL_MIN);
+        }
     }  // namespace
 
     double crayfishFoodRatio(double fi, double ffood, FoodRatio mode)
@@ -26,10 +29,13 @@ namespace ompl_mcoa::optim
     double crayfishIntake(double temp)
     {
         const double mu = 25.0, sigma = 3.0, c1 = 0.2;
-        return c1 * (1.0 / (std::sqrt(2.0 * kPi) * sigma)) * std::exp(-(temp - mu) * (temp - mu) / (2.0 * sigma * sigma));
+        return c1 * (1.0 / (std::sqrt(2.0 * kPi) * sigma)) *
+               std::exp(-(temp - mu) * (temp - mu) / (2.0 * sigma * sigma));
     }
 
-    COA::COA() : COA("COA", "Crayfish Optimization Algorithm (Jia et al. 2023)") {}
+    COA::COA() : COA("COA", "Crayfish Optimization Algorithm (Jia et al. 2023)")
+    {
+    }
 
     COA::COA(std::string name, std::string description) : Algorithm(std::move(name), std::move(description))
     {
@@ -37,7 +43,8 @@ namespace ompl_mcoa::optim
             "food_ratio",
             "foraging ratio f_i / f(Xfood): reference (the reference code: sign-safe only at f(Xfood) = 0), "
             "sign_change (sign-safe also at a sign change) or sign_safe (sign-safe whenever f(Xfood) <= 0)",
-            {"reference", "sign_change", "sign_safe"}, [this](std::size_t i) { foodRatio_ = static_cast<FoodRatio>(i); },
+            {"reference", "sign_change", "sign_safe"},
+            [this](std::size_t i) { foodRatio_ = static_cast<FoodRatio>(i); },
             [this] { return static_cast<std::size_t>(foodRatio_); });
     }
 

@@ -9,8 +9,8 @@ namespace ompl_mcoa::optim
 {
     CPO::CPO() : Algorithm("CPO", "Crested Porcupine Optimizer (Abdel-Basset et al. 2024)")
     {
-        declare().add("min_population_ratio", "N_min / N, the smallest population of a reduction cycle", minRatio_,
-                      0.0, 1.0);
+        declare().add("min_population_ratio", "N_min / N, the smallest population of a reduction cycle", minRatio_, 0.0,
+                      1.0);
         declare().add("cycles", "number of population-reduction cycles over the schedule", cycles_, 1, 1000000);
         declare().add("alpha", "convergence rate of the fourth defence", alpha_, 0.0, 1.0);
         declare().add("tf", "trade-off between the third and fourth defences (probability of the third)", tf_, 0.0,
@@ -32,7 +32,8 @@ namespace ompl_mcoa::optim
         {
             if (t == 0)
                 return n;
-            ratio = std::fmod(static_cast<double>(t - 1), cycle) / static_cast<double>(T) / static_cast<double>(cycles_);
+            ratio =
+                std::fmod(static_cast<double>(t - 1), cycle) / static_cast<double>(T) / static_cast<double>(cycles_);
         }
         else
             ratio = std::fmod(static_cast<double>(t), cycle) / cycle;

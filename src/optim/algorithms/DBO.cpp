@@ -14,14 +14,13 @@ namespace ompl_mcoa::optim
         declare().add("k", "deflection coefficient k of the rolling rule", k_, 0.0, 1.0);
         declare().add("b", "light-intensity coefficient b of the rolling rule", b_, 0.0, 1.0);
         declare().add("s", "thief step constant S", s_, 0.0, 10.0);
-        declare().add("deviation_probability", "probability of alpha = -1 (natural deviation) when rolling",
-                      deviation_, 0.0, 1.0);
+        declare().add("deviation_probability", "probability of alpha = -1 (natural deviation) when rolling", deviation_,
+                      0.0, 1.0);
         declare().add("ordered_regions",
                       "order the ends of the regions X*(1-R), X*(1+R) (the paper's and reference's literal "
                       "formulas invert them for a negative coordinate)",
                       ordered_);
-        declare().add("dance_probability", "probability per iteration that rollers dance (obstacle)", dance_, 0.0,
-                      1.0);
+        declare().add("dance_probability", "probability per iteration that rollers dance (obstacle)", dance_, 0.0, 1.0);
     }
 
     void DBO::reset()
@@ -125,8 +124,7 @@ namespace ompl_mcoa::optim
             else  // thieves
             {
                 for (std::size_t j = 0; j < d; ++j)
-                    x[j] = best_[j] +
-                           s_ * ctx.rng.normal() * (std::fabs(p[j] - star_[j]) + std::fabs(p[j] - best_[j]));
+                    x[j] = best_[j] + s_ * ctx.rng.normal() * (std::fabs(p[j] - star_[j]) + std::fabs(p[j] - best_[j]));
                 clamp(x, ctx.lower, ctx.upper);
             }
         }

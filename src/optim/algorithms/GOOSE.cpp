@@ -68,8 +68,8 @@ namespace ompl_mcoa::optim
                     for (std::size_t j = 0; j < d; ++j)
                     {
                         const double dg = 0.5 * kSoundSpeed * toas_[j];
-                        out[j] = heavy ? toao_[j] * std::sqrt(static_cast<double>(sw)) / kGravity + dg * ta2
-                                       : toao_[j] * (sw / kGravity) * dg * ta2 * coe;
+                        out[j] = heavy ? toao_[j] * std::sqrt(static_cast<double>(sw)) / kGravity + dg * ta2 :
+                                         toao_[j] * (sw / kGravity) * dg * ta2 * coe;
                     }
             }
             else

@@ -6,7 +6,9 @@
 
 namespace ompl_mcoa::optim
 {
-    GWO::GWO() : Algorithm("GWO", "Grey Wolf Optimizer, standard (Mirjalili et al. 2014)") {}
+    GWO::GWO() : Algorithm("GWO", "Grey Wolf Optimizer, standard (Mirjalili et al. 2014)")
+    {
+    }
 
     void GWO::reset()
     {

@@ -5,7 +5,10 @@
 
 namespace ompl_mcoa::optim
 {
-    HEOA::HEOA() : Algorithm("HEOA", "Human Evolutionary Optimization Algorithm (Lian & Hui 2024); N^2 evaluations per iteration by default")
+    HEOA::HEOA()
+      : Algorithm(
+            "HEOA",
+            "Human Evolutionary Optimization Algorithm (Lian & Hui 2024); N^2 evaluations per iteration by default")
     {
         declare().add("warning", "warning value A of the leaders' rule", warning_, 0.0, 1.0);
         declare().add("leader_fraction", "share of leaders", leaders_, 0.0, 1.0);
@@ -18,7 +21,10 @@ namespace ompl_mcoa::optim
             [this] { return static_cast<std::size_t>(mode_); });
     }
 
-    void HEOA::reset() { g_.clear(); }
+    void HEOA::reset()
+    {
+        g_.clear();
+    }
 
     void HEOA::initialise(Context &ctx)
     {
@@ -65,7 +71,8 @@ namespace ompl_mcoa::optim
         const std::size_t n = pop_.size(), d = ctx.dim;
         const double t = static_cast<double>(ctx.t), T = static_cast<double>(ctx.T);
         const double w = 0.2 * std::cos(kPi / 2.0 * (1.0 - t / T));
-        auto count = [&](double fraction) { return static_cast<std::size_t>(std::round(fraction * static_cast<double>(n))); };
+        auto count = [&](double fraction)
+        { return static_cast<std::size_t>(std::round(fraction * static_cast<double>(n))); };
         const std::size_t b1 = std::min(n, count(leaders_));
         const std::size_t b2 = std::min(n, b1 + count(explorers_));
         const std::size_t b3 = std::min(n, b2 + count(followers_));

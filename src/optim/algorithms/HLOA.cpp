@@ -9,14 +9,17 @@ namespace ompl_mcoa::optim
         constexpr double kPi = 3.14159265358979323846;
 
         /// The paper's colour palette for crypsis (30 distinct values).
-        constexpr double kPalette[30] = {
-            0.0,         0.00015992,  0.001571596, 0.001945436, 0.002349794, 0.00353364,  0.0038906191, 0.003906191,
-            0.199218762, 0.19999693,  0.247058824, 0.39999392,  0.401556397, 0.401559436, 0.498039216,  0.498046845,
-            0.499992341, 0.49999997,  0.601556397, 0.8,         0.900000447, 0.996093809, 0.996109009,  0.996872008,
-            0.998039245, 0.998046875, 0.998431444, 0.999984801, 0.999992371, 1.0};
+        constexpr double kPalette[30] = {0.0,          0.00015992,  0.001571596, 0.001945436, 0.002349794, 0.00353364,
+                                         0.0038906191, 0.003906191, 0.199218762, 0.19999693,  0.247058824, 0.39999392,
+                                         0.401556397,  0.401559436, 0.498039216, 0.498046845, 0.499992341, 0.49999997,
+                                         0.601556397,  0.8,         0.900000447, 0.996093809, 0.996109009, 0.996872008,
+                                         0.998039245,  0.998046875, 0.998431444, 0.999984801, 0.999992371, 1.0};
 
         /// (-1)^getBinary of the reference: +1 or -1 with probability 1/2.
-        double randomSign(Rng &rng) { return rng.uniform() < 0.5 ? 1.0 : -1.0; }
+        double randomSign(Rng &rng)
+        {
+            return rng.uniform() < 0.5 ? 1.0 : -1.0;
+        }
     }  // namespace
 
     HLOA::HLOA() : Algorithm("HLOA", "Horned Lizard Optimization Algorithm (Peraza-Vazquez et al. 2024)")
@@ -62,8 +65,8 @@ namespace ompl_mcoa::optim
         const double step = delta_ - delta_ * static_cast<double>(ctx.t) / static_cast<double>(ctx.T);
         const double *x1 = pop_.row(r[0]), *x2 = pop_.row(r[1]), *x3 = pop_.row(r[2]), *x4 = pop_.row(r[3]);
         for (std::size_t j = 0; j < ctx.dim; ++j)
-            out[j] = best_[j] + step * (c1 * (std::sin(x1[j]) - std::cos(x2[j])) - sign * c2 * std::cos(x3[j]) -
-                                        std::sin(x4[j]));
+            out[j] = best_[j] +
+                     step * (c1 * (std::sin(x1[j]) - std::cos(x2[j])) - sign * c2 * std::cos(x3[j]) - std::sin(x4[j]));
     }
 
     void HLOA::darkenWorst(Context &ctx)

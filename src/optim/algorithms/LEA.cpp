@@ -12,7 +12,10 @@ namespace ompl_mcoa::optim
         constexpr double kEps = DBL_EPSILON;  // MATLAB's eps
 
         /// MATLAB's mod(a, m) = a - floor(a / m) m (mod(a, 0) = a).
-        double matlabMod(double a, double m) { return m == 0.0 ? a : a - std::floor(a / m) * m; }
+        double matlabMod(double a, double m)
+        {
+            return m == 0.0 ? a : a - std::floor(a / m) * m;
+        }
 
         /// The reference's Update_*_mod: a coordinate above ub (below lb) is mapped to
         /// lb + (ub - lb) mod(x, ub + eps) / (ub + eps) (likewise with lb + eps), then clamped.
@@ -84,7 +87,8 @@ namespace ompl_mcoa::optim
     void LEA::reflect(Context &ctx, double *a, double *b, double mu) const
     {
         const std::size_t d = ctx.dim;
-        auto scaled = [&](const double *x, std::size_t j) {
+        auto scaled = [&](const double *x, std::size_t j)
+        {
             const double range = ctx.upper[j] - ctx.lower[j];
             return range > 0.0 ? x[j] / range : 0.0;
         };
@@ -112,9 +116,9 @@ namespace ompl_mcoa::optim
         if (!mayEvaluate(ctx))
             return;
         const double T = static_cast<double>(ctx.T);
-        const double progress = mode_ == BudgetMode::Reference
-                                    ? static_cast<double>(ctx.eval.evaluations() - scheduleStart_) / T
-                                    : static_cast<double>(ctx.t - 1) / T;
+        const double progress = mode_ == BudgetMode::Reference ?
+                                    static_cast<double>(ctx.eval.evaluations() - scheduleStart_) / T :
+                                    static_cast<double>(ctx.t - 1) / T;
         const double h = (1.0 - progress) * (hMax_ - hMin_) + hMin_;
 
         const auto perm = ctx.rng.subset(n, n);

@@ -13,8 +13,8 @@ namespace ompl_mcoa::optim
             [this] { return static_cast<std::size_t>(opposition_); });
         declare().add("centroid", "stochastic centroid-guided exploration (off: COA's move toward Xshade)", centroid_);
         declare().add("competition", "adaptive competition (off: COA's competition rule)", competition_);
-        declare().add("opposition_updates_best",
-                      "let opposition improvements update XG (the reference code does not)", oppositionUpdatesBest_);
+        declare().add("opposition_updates_best", "let opposition improvements update XG (the reference code does not)",
+                      oppositionUpdatesBest_);
     }
 
     void MCOA::initialise(Context &ctx)

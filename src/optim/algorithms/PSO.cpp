@@ -10,8 +10,8 @@ namespace ompl_mcoa::optim
         declare().add("w_min", "inertia weight at the last iteration", wMin_, 0.0, 2.0);
         declare().add("c1", "cognitive coefficient (pull toward the particle's best)", c1_, 0.0, 4.0);
         declare().add("c2", "social coefficient (pull toward the swarm's best)", c2_, 0.0, 4.0);
-        declare().add("vmax_fraction", "velocity limit as a fraction of each coordinate's range", vmaxFraction_,
-                      1e-6, 1.0);
+        declare().add("vmax_fraction", "velocity limit as a fraction of each coordinate's range", vmaxFraction_, 1e-6,
+                      1.0);
     }
 
     void PSO::initialise(Context &ctx)

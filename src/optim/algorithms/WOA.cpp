@@ -8,11 +8,13 @@ namespace ompl_mcoa::optim
     WOA::WOA() : Algorithm("WOA", "Whale Optimization Algorithm (Mirjalili & Lewis 2016)")
     {
         declare().add("b", "shape constant b of the logarithmic spiral", b_, 0.0, 10.0);
-        declare().add("spiral_probability", "probability of the bubble-net spiral move (p >= 0.5)", spiral_, 0.0,
-                      1.0);
+        declare().add("spiral_probability", "probability of the bubble-net spiral move (p >= 0.5)", spiral_, 0.0, 1.0);
     }
 
-    void WOA::reset() { leader_.clear(); }
+    void WOA::reset()
+    {
+        leader_.clear();
+    }
 
     void WOA::initialise(Context &ctx)
     {

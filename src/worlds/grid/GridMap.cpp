@@ -13,17 +13,18 @@
 #include "ompl_mcoa/optim/Params.h"
 #include "ompl_mcoa/worlds/Image.h"
 
-
 namespace ompl_mcoa::worlds::grid
 {
-    GridMap::GridMap(int width, int height, std::vector<std::uint8_t> blocked, std::string source,
-                     int firstRowLine)
-      : width_(width), height_(height), blocked_(std::move(blocked)), source_(std::move(source)),
-        firstRowLine_(firstRowLine)
+    GridMap::GridMap(int width, int height, std::vector<std::uint8_t> blocked, std::string source, int firstRowLine)
+      : width_(width)
+      , height_(height)
+      , blocked_(std::move(blocked))
+      , source_(std::move(source))
+      , firstRowLine_(firstRowLine)
     {
         if (width_ <= 0 || height_ <= 0)
-            throw std::invalid_argument(source_ + ": map dimensions must be positive (got " +
-                                        std::to_string(width_) + "x" + std::to_string(height_) + ")");
+            throw std::invalid_argument(source_ + ": map dimensions must be positive (got " + std::to_string(width_) +
+                                        "x" + std::to_string(height_) + ")");
         if (blocked_.size() != static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_))
             throw std::invalid_argument(source_ + ": " + std::to_string(blocked_.size()) + " cells for a " +
                                         std::to_string(width_) + "x" + std::to_string(height_) + " map");
@@ -40,8 +41,7 @@ namespace ompl_mcoa::worlds::grid
         {
             if (rows[r].size() != w)
                 throw std::invalid_argument(source + ": row " + std::to_string(r) + " has " +
-                                            std::to_string(rows[r].size()) + " cells, expected " +
-                                            std::to_string(w));
+                                            std::to_string(rows[r].size()) + " cells, expected " + std::to_string(w));
             for (char ch : rows[r])
             {
                 if (ch != '.' && ch != '@')
@@ -55,7 +55,8 @@ namespace ompl_mcoa::worlds::grid
 
     std::vector<std::string> GridMap::rows() const
     {
-        std::vector<std::string> out(static_cast<std::size_t>(height_), std::string(static_cast<std::size_t>(width_), '.'));
+        std::vector<std::string> out(static_cast<std::size_t>(height_),
+                                     std::string(static_cast<std::size_t>(width_), '.'));
         for (int r = 0; r < height_; ++r)
             for (int c = 0; c < width_; ++c)
                 if (blocked(c, r))
@@ -126,7 +127,8 @@ namespace ompl_mcoa::worlds::grid
                                             "' is not a MovingAI map character (.G@OTSW)");
         std::string line;
         int lineNo = 0;
-        auto next = [&](const char *what) {
+        auto next = [&](const char *what)
+        {
             if (!std::getline(in, line))
                 fail(name, lineNo + 1, std::string("unexpected end of file: expected ") + what);
             ++lineNo;
@@ -158,20 +160,23 @@ namespace ompl_mcoa::worlds::grid
         for (int r = 0; r < height; ++r)
         {
             if (!std::getline(in, line))
-                fail(name, lineNo + 1, "wrong row count: the header says height " + std::to_string(height) +
-                                           " but the file ends after " + std::to_string(r) + " rows");
+                fail(name, lineNo + 1,
+                     "wrong row count: the header says height " + std::to_string(height) + " but the file ends after " +
+                         std::to_string(r) + " rows");
             ++lineNo;
             line = trimRight(line);
             if (static_cast<int>(line.size()) != width)
-                fail(name, lineNo, "wrong width: row " + std::to_string(r) + " has " + std::to_string(line.size()) +
-                                       " cells, the header says width " + std::to_string(width));
+                fail(name, lineNo,
+                     "wrong width: row " + std::to_string(r) + " has " + std::to_string(line.size()) +
+                         " cells, the header says width " + std::to_string(width));
             for (int c = 0; c < width; ++c)
             {
                 const char ch = line[static_cast<std::size_t>(c)];
                 if (known.find(ch) == std::string::npos)
-                    fail(name, lineNo, "unknown character '" + std::string(1, ch) + "' (code " +
-                                           std::to_string(static_cast<unsigned char>(ch)) + ") in column " +
-                                           std::to_string(c + 1) + "; a MovingAI map uses . G @ O T S W");
+                    fail(name, lineNo,
+                         "unknown character '" + std::string(1, ch) + "' (code " +
+                             std::to_string(static_cast<unsigned char>(ch)) + ") in column " + std::to_string(c + 1) +
+                             "; a MovingAI map uses . G @ O T S W");
                 cells.push_back(options.passable.find(ch) == std::string::npos ? 1 : 0);
             }
         }
@@ -216,9 +221,7 @@ namespace ompl_mcoa::worlds::grid
                                         " cells exceeds the limit of " + std::to_string(kMaxMapCells) + " cells");
         std::mt19937_64 rng(seed);
         std::vector<std::uint8_t> cells(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
-        auto keepFree = [&](int c, int r) {
-            return (c <= 1 && r >= height - 2) || (c >= width - 2 && r <= 1);
-        };
+        auto keepFree = [&](int c, int r) { return (c <= 1 && r >= height - 2) || (c >= width - 2 && r <= 1); };
         const std::size_t target = static_cast<std::size_t>(density * static_cast<double>(cells.size()));
         std::size_t blocked = 0;
         for (int attempt = 0; blocked < target && attempt < 100000; ++attempt)
@@ -229,7 +232,8 @@ namespace ompl_mcoa::worlds::grid
             for (int r = r0; r < r0 + h; ++r)
                 for (int c = c0; c < c0 + w; ++c)
                 {
-                    auto &cell = cells[static_cast<std::size_t>(r) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c)];
+                    auto &cell = cells[static_cast<std::size_t>(r) * static_cast<std::size_t>(width) +
+                                       static_cast<std::size_t>(c)];
                     if (!cell && !keepFree(c, r))
                     {
                         cell = 1;
@@ -238,7 +242,8 @@ namespace ompl_mcoa::worlds::grid
                 }
         }
         return GridMap(width, height, std::move(cells),
-                       "random-" + std::to_string(width) + "x" + std::to_string(height) + "-seed" + std::to_string(seed));
+                       "random-" + std::to_string(width) + "x" + std::to_string(height) + "-seed" +
+                           std::to_string(seed));
     }
 
     GridMap readMap(const std::string &path, const MapReadOptions &options)

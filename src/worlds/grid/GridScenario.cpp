@@ -48,11 +48,10 @@ namespace ompl_mcoa::worlds::grid
             throw std::runtime_error(map.source() + ": " + what + " cell (" + fmt(c) + "," + fmt(r) +
                                      ") must have integer column and row");
         if (!(c >= 0 && r >= 0 && c < map.width() && r < map.height()))
-            throw std::runtime_error(where(map, -1) + ": " + what + " cell (" + fmt(c) + "," + fmt(r) +
-                                     ") is outside the " + std::to_string(map.width()) + "x" +
-                                     std::to_string(map.height()) + " map (columns 0.." +
-                                     std::to_string(map.width() - 1) + ", rows 0.." +
-                                     std::to_string(map.height() - 1) + " from the top)");
+            throw std::runtime_error(
+                where(map, -1) + ": " + what + " cell (" + fmt(c) + "," + fmt(r) + ") is outside the " +
+                std::to_string(map.width()) + "x" + std::to_string(map.height()) + " map (columns 0.." +
+                std::to_string(map.width() - 1) + ", rows 0.." + std::to_string(map.height() - 1) + " from the top)");
         const long ci = static_cast<long>(c), ri = static_cast<long>(r);
         if (map.blocked(ci, ri))
             throw std::runtime_error(where(map, ri) + ": " + what + " cell (" + fmt(c) + "," + fmt(r) +
@@ -143,7 +142,10 @@ namespace ompl_mcoa::worlds::grid
         return OMPL_MCOA_GRID_DATA_DIR;
     }
 
-    std::vector<std::string> builtinGridScenarios() { return {"grid20", "grid40", "grid60"}; }
+    std::vector<std::string> builtinGridScenarios()
+    {
+        return {"grid20", "grid40", "grid60"};
+    }
 
     bool isGridSpec(const std::string &spec)
     {
@@ -165,10 +167,10 @@ namespace ompl_mcoa::worlds::grid
             throw std::invalid_argument("not a grid scenario: \"" + spec +
                                         "\" (expected grid20, grid40, grid60 or a .map/.ppm/.pgm file)");
         auto map = std::make_shared<GridMap>(readMap(file));
-        const Point start = options.start ? cellCentre(*map, *options.start, "start")
-                                          : cellCentre(*map, {0.0, map->height() - 1.0}, "start");
-        const Point goal = options.goal ? cellCentre(*map, *options.goal, "goal")
-                                        : cellCentre(*map, {map->width() - 1.0, 0.0}, "goal");
+        const Point start = options.start ? cellCentre(*map, *options.start, "start") :
+                                            cellCentre(*map, {0.0, map->height() - 1.0}, "start");
+        const Point goal = options.goal ? cellCentre(*map, *options.goal, "goal") :
+                                          cellCentre(*map, {map->width() - 1.0, 0.0}, "goal");
         return std::make_shared<GridScenario>(map, spec, start, goal);
     }
     std::function<bool(ompl::geometric::PathGeometric &)> GridScenario::pathRefiner() const

@@ -88,7 +88,10 @@ namespace ompl_mcoa::worlds::grid
             return top > 0.0 ? 1 : (top < 0.0 ? -1 : 0);
         }
 
-        inline bool isInteger(double v) { return v == std::floor(v); }
+        inline bool isInteger(double v)
+        {
+            return v == std::floor(v);
+        }
 
         // Index of the unit interval entered when moving from v in direction s (+1/-1).
         inline long entryIndex(double v, int s)
@@ -159,9 +162,8 @@ namespace ompl_mcoa::worlds::grid
         const bool onLine = isInteger(fixed);
         const long k = static_cast<long>(std::floor(fixed));
         // cell(j, i) in (col, row) order whichever axis moves
-        auto blockedAt = [&](long across, long along) {
-            return vertical ? g.blocked(across, along) : g.blocked(along, across);
-        };
+        auto blockedAt = [&](long across, long along)
+        { return vertical ? g.blocked(across, along) : g.blocked(along, across); };
         std::size_t n = 0;
         for (;;)
         {
@@ -300,8 +302,7 @@ namespace ompl_mcoa::worlds::grid
         return best;
     }
 
-    GridStateValidityChecker::GridStateValidityChecker(const ompl::base::SpaceInformationPtr &si,
-                                                       GridValidity validity)
+    GridStateValidityChecker::GridStateValidityChecker(const ompl::base::SpaceInformationPtr &si, GridValidity validity)
       : ompl::base::StateValidityChecker(si), validity_(std::move(validity))
     {
     }

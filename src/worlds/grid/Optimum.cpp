@@ -169,13 +169,15 @@ namespace ompl_mcoa::worlds::grid
             return result;
         const int W = map.width(), H = map.height();
         const std::size_t n = static_cast<std::size_t>(W) * static_cast<std::size_t>(H);
-        auto id = [W](int c, int r) { return static_cast<std::size_t>(r) * static_cast<std::size_t>(W) + static_cast<std::size_t>(c); };
+        auto id = [W](int c, int r)
+        { return static_cast<std::size_t>(r) * static_cast<std::size_t>(W) + static_cast<std::size_t>(c); };
         const double inf = std::numeric_limits<double>::infinity();
         const double sqrt2 = std::sqrt(2.0);
         std::vector<double> g(n, inf);
         std::vector<long> parent(n, -1);
         std::vector<char> closed(n, 0);
-        auto h = [&](int c, int r) {
+        auto h = [&](int c, int r)
+        {
             const double dx = std::abs(c - goalCol), dy = std::abs(r - goalRow);
             return std::max(dx, dy) + (sqrt2 - 1.0) * std::min(dx, dy);
         };
@@ -193,7 +195,8 @@ namespace ompl_mcoa::worlds::grid
             closed[u] = 1;
             if (u == t)
                 break;
-            const int uc = static_cast<int>(u % static_cast<std::size_t>(W)), ur = static_cast<int>(u / static_cast<std::size_t>(W));
+            const int uc = static_cast<int>(u % static_cast<std::size_t>(W)),
+                      ur = static_cast<int>(u / static_cast<std::size_t>(W));
             for (int dr = -1; dr <= 1; ++dr)
                 for (int dc = -1; dc <= 1; ++dc)
                 {

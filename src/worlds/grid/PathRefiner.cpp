@@ -41,14 +41,17 @@ namespace ompl_mcoa::worlds::grid
                 nodes.push_back({path[i]});
             // Convex corners near the path: scan the cells of each segment's bounding box grown by
             // the corridor.
-            std::vector<char> seen(static_cast<std::size_t>(g.width() + 1) * static_cast<std::size_t>(g.height() + 1), 0);
+            std::vector<char> seen(static_cast<std::size_t>(g.width() + 1) * static_cast<std::size_t>(g.height() + 1),
+                                   0);
             for (std::size_t i = 1; i < path.size(); ++i)
             {
                 const Point &a = path[i - 1], &b = path[i];
                 const long k0 = std::max(0L, static_cast<long>(std::floor(std::min(a[0], b[0]) - corridor)));
-                const long k1 = std::min<long>(g.width(), static_cast<long>(std::ceil(std::max(a[0], b[0]) + corridor)));
+                const long k1 =
+                    std::min<long>(g.width(), static_cast<long>(std::ceil(std::max(a[0], b[0]) + corridor)));
                 const long m0 = std::max(0L, static_cast<long>(std::floor(std::min(a[1], b[1]) - corridor)));
-                const long m1 = std::min<long>(g.height(), static_cast<long>(std::ceil(std::max(a[1], b[1]) + corridor)));
+                const long m1 =
+                    std::min<long>(g.height(), static_cast<long>(std::ceil(std::max(a[1], b[1]) + corridor)));
                 for (long m = m0; m <= m1; ++m)
                     for (long k = k0; k <= k1; ++k)
                     {

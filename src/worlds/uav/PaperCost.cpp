@@ -33,8 +33,8 @@ namespace ompl_mcoa::worlds::uav
         if (uavs_ < 1)
             throw std::invalid_argument("PaperCost: at least one UAV");
         for (const auto &c : world.threats)
-            threats_.push_back({c.x, c.y, c.radius + world.droneRadius,
-                                c.radius + world.droneRadius + world.dangerMargin});
+            threats_.push_back(
+                {c.x, c.y, c.radius + world.droneRadius, c.radius + world.droneRadius + world.dangerMargin});
         if (threats_.size() > bucketThreshold)
             buildBuckets();
         const auto &S = world.start, &G = world.goal;
@@ -147,10 +147,11 @@ namespace ompl_mcoa::worlds::uav
         // J2. One (threat, segment) pair: a cheap exact reject first (a centre outside the
         // segment's box grown by the band lies farther than the band: the term is 0), then the
         // reference's distance and band.
-        auto pair = [&](const Threat &c, std::size_t j) {
+        auto pair = [&](const Threat &c, std::size_t j)
+        {
             const double ax = px[j], ay = py[j], bx = px[j + 1], by = py[j + 1];
-            if (c.x < std::min(ax, bx) - c.band || c.x > std::max(ax, bx) + c.band ||
-                c.y < std::min(ay, by) - c.band || c.y > std::max(ay, by) + c.band)
+            if (c.x < std::min(ax, bx) - c.band || c.x > std::max(ax, bx) + c.band || c.y < std::min(ay, by) - c.band ||
+                c.y > std::max(ay, by) + c.band)
                 return;
             const double dist = geometry::pointSegmentDistance(c.x, c.y, ax, ay, bx, by);
             if (dist > c.band)
@@ -176,7 +177,8 @@ namespace ompl_mcoa::worlds::uav
             // meets (same terms; summed segment by segment, so the last bits may differ).
             for (std::size_t j = 0; j + 1 < N; ++j)
             {
-                const auto range = [&](double lo, double hi, double o, std::size_t n, std::size_t &i0, std::size_t &i1) {
+                const auto range = [&](double lo, double hi, double o, std::size_t n, std::size_t &i0, std::size_t &i1)
+                {
                     const double top = static_cast<double>(n - 1);
                     i0 = static_cast<std::size_t>(std::clamp(std::floor((lo - o) / bucketSize_), 0.0, top));
                     i1 = static_cast<std::size_t>(std::clamp(std::floor((hi - o) / bucketSize_), 0.0, top));

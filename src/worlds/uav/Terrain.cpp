@@ -12,8 +12,8 @@
 
 namespace ompl_mcoa::worlds::uav
 {
-    Terrain::Terrain(std::size_t rows, std::size_t cols, std::vector<double> heights, double x0, double y0,
-                     double dx, double dy)
+    Terrain::Terrain(std::size_t rows, std::size_t cols, std::vector<double> heights, double x0, double y0, double dx,
+                     double dy)
       : rows_(rows), cols_(cols), h_(std::move(heights)), x0_(x0), y0_(y0), dx_(dx), dy_(dy)
     {
         if (rows_ == 0 || cols_ == 0)
@@ -48,7 +48,8 @@ namespace ompl_mcoa::worlds::uav
 
     double Terrain::maxOver(double xlo, double xhi, double ylo, double yhi) const
     {
-        auto cellRange = [](double lo, double hi, double o, double d, std::size_t n, std::size_t &a, std::size_t &b) {
+        auto cellRange = [](double lo, double hi, double o, double d, std::size_t n, std::size_t &a, std::size_t &b)
+        {
             const double top = static_cast<double>(n - 1);
             double u0 = std::clamp((lo - o) / d, 0.0, top), u1 = std::clamp((hi - o) / d, 0.0, top);
             if (std::isnan(u0) || std::isnan(u1))

@@ -48,8 +48,8 @@ namespace ompl_mcoa::worlds::uav
             box->side = fcl::Vector3d(std::fabs(b[0] - a[0]) + 2 * margin, std::fabs(b[1] - a[1]) + 2 * margin,
                                       std::fabs(b[2] - a[2]) + 2 * zmargin);
             box->computeLocalAABB();
-            obj.setTransform(fcl::Transform3d(
-                fcl::Translation3d(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]))));
+            obj.setTransform(
+                fcl::Transform3d(fcl::Translation3d(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]))));
             obj.setUserData(nullptr);
             obj.computeAABB();
             return obj;
@@ -147,7 +147,10 @@ namespace ompl_mcoa::worlds::uav
         return axisSegmentDistance(c.x, c.y, lerp(a, b, t0), lerp(a, b, t1)) < c.radius + inflation_;
     }
 
-    bool ThreatField::pointClear(const Point3 &p) const { return segmentClear(p, p); }
+    bool ThreatField::pointClear(const Point3 &p) const
+    {
+        return segmentClear(p, p);
+    }
 
     bool ThreatField::segmentClear(const Point3 &a, const Point3 &b) const
     {
@@ -159,31 +162,33 @@ namespace ompl_mcoa::worlds::uav
     double ThreatField::firstContact(const Point3 &a, const Point3 &b) const
     {
         double best = 2;
-        forCandidates(a, b, 1e-9, [&](std::size_t i) {
-            const Cylinder &c = cyl_[i];
-            double t0, t1;
-            if (!clipZ(a, b, c.zmin - inflation_, c.zmax + inflation_, t0, t1))
-                return false;
-            const double R = c.radius + inflation_;
-            const double ax = a[0] + t0 * (b[0] - a[0]) - c.x, ay = a[1] + t0 * (b[1] - a[1]) - c.y;
-            if (ax * ax + ay * ay < R * R)
-            {
-                best = std::min(best, t0);
-                return false;
-            }
-            const double dx = b[0] - a[0], dy = b[1] - a[1];
-            const double qa = dx * dx + dy * dy;
-            if (qa == 0)
-                return false;
-            const double qb = 2 * (dx * ax + dy * ay), qc = ax * ax + ay * ay - R * R;
-            const double disc = qb * qb - 4 * qa * qc;
-            if (disc <= 0)
-                return false;
-            const double s = (-qb - std::sqrt(disc)) / (2 * qa);  // relative to t0
-            if (s >= 0 && t0 + s <= t1)
-                best = std::min(best, t0 + s);
-            return false;
-        });
+        forCandidates(a, b, 1e-9,
+                      [&](std::size_t i)
+                      {
+                          const Cylinder &c = cyl_[i];
+                          double t0, t1;
+                          if (!clipZ(a, b, c.zmin - inflation_, c.zmax + inflation_, t0, t1))
+                              return false;
+                          const double R = c.radius + inflation_;
+                          const double ax = a[0] + t0 * (b[0] - a[0]) - c.x, ay = a[1] + t0 * (b[1] - a[1]) - c.y;
+                          if (ax * ax + ay * ay < R * R)
+                          {
+                              best = std::min(best, t0);
+                              return false;
+                          }
+                          const double dx = b[0] - a[0], dy = b[1] - a[1];
+                          const double qa = dx * dx + dy * dy;
+                          if (qa == 0)
+                              return false;
+                          const double qb = 2 * (dx * ax + dy * ay), qc = ax * ax + ay * ay - R * R;
+                          const double disc = qb * qb - 4 * qa * qc;
+                          if (disc <= 0)
+                              return false;
+                          const double s = (-qb - std::sqrt(disc)) / (2 * qa);  // relative to t0
+                          if (s >= 0 && t0 + s <= t1)
+                              best = std::min(best, t0 + s);
+                          return false;
+                      });
         return best;
     }
 
@@ -202,10 +207,12 @@ namespace ompl_mcoa::worlds::uav
     std::vector<std::size_t> ThreatField::candidates(const Point3 &a, const Point3 &b, double margin) const
     {
         std::vector<std::size_t> out;
-        forCandidates(a, b, margin + 1e-9, [&](std::size_t i) {
-            out.push_back(i);
-            return false;
-        });
+        forCandidates(a, b, margin + 1e-9,
+                      [&](std::size_t i)
+                      {
+                          out.push_back(i);
+                          return false;
+                      });
         std::sort(out.begin(), out.end());
         return out;
     }

@@ -54,7 +54,8 @@ namespace ompl_mcoa::worlds::uav
         n = terrainSamples(a, b, terrainResolution);
         const Terrain &T = *world.terrain;
         const double c = world.terrainClearance;
-        auto sampleOk = [&](std::size_t k) {
+        auto sampleOk = [&](std::size_t k)
+        {
             const double t = n == 1 ? 1.0 : static_cast<double>(k) / static_cast<double>(n - 1);
             return aboveTerrain(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]));
         };
@@ -144,7 +145,10 @@ namespace ompl_mcoa::worlds::uav
         specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::APPROXIMATE;
     }
 
-    bool UavValidityChecker::isValid(const ob::State *state) const { return model_->pointValid(toPoint(state)); }
+    bool UavValidityChecker::isValid(const ob::State *state) const
+    {
+        return model_->pointValid(toPoint(state));
+    }
 
     double UavValidityChecker::clearance(const ob::State *state) const
     {
@@ -201,12 +205,14 @@ namespace ompl_mcoa::worlds::uav
         // Cost-to-go for the informed planners (InformedRRT*, BIT*, AIT*): w1 times the
         // distance to the goal region, a lower bound since J2, J3, J4 >= 0.
         const double w1 = w_.length;
-        setCostToGoHeuristic([w1](const ob::State *s, const ob::Goal *g) {
-            const auto *region = dynamic_cast<const ob::GoalRegion *>(g);
-            if (!region)
-                return ob::Cost(0.0);
-            return ob::Cost(w1 * std::max(region->distanceGoal(s) - region->getThreshold(), 0.0));
-        });
+        setCostToGoHeuristic(
+            [w1](const ob::State *s, const ob::Goal *g)
+            {
+                const auto *region = dynamic_cast<const ob::GoalRegion *>(g);
+                if (!region)
+                    return ob::Cost(0.0);
+                return ob::Cost(w1 * std::max(region->distanceGoal(s) - region->getThreshold(), 0.0));
+            });
     }
 
     double UavObjective::length(const Point3 &a, const Point3 &b) const
@@ -220,32 +226,34 @@ namespace ompl_mcoa::worlds::uav
         const ThreatField &f = *model_->threats;
         const double grow = w.droneRadius + w.dangerMargin;
         double J2 = 0;
-        f.forEachCandidate(a, b, w.dangerMargin, [&](std::size_t i) {
-            const Cylinder &c = f.cylinders()[i];
-            // Part of the motion inside the z range grown by drone + margin.
-            double t0 = 0, t1 = 1;
-            const double dz = b[2] - a[2];
-            if (dz == 0)
-            {
-                if (a[2] < c.zmin - grow || a[2] > c.zmax + grow)
-                    return false;
-            }
-            else
-            {
-                double u0 = (c.zmin - grow - a[2]) / dz, u1 = (c.zmax + grow - a[2]) / dz;
-                if (u0 > u1)
-                    std::swap(u0, u1);
-                t0 = std::max(0.0, u0);
-                t1 = std::min(1.0, u1);
-                if (t0 > t1)
-                    return false;
-            }
-            const double ax = a[0] + t0 * (b[0] - a[0]), ay = a[1] + t0 * (b[1] - a[1]);
-            const double bx = a[0] + t1 * (b[0] - a[0]), by = a[1] + t1 * (b[1] - a[1]);
-            const double d = geometry::pointSegmentDistance(c.x, c.y, ax, ay, bx, by);
-            J2 += geometry::threatTerm(d, c.radius + w.droneRadius, c.radius + grow, w.jInf);
-            return false;
-        });
+        f.forEachCandidate(a, b, w.dangerMargin,
+                           [&](std::size_t i)
+                           {
+                               const Cylinder &c = f.cylinders()[i];
+                               // Part of the motion inside the z range grown by drone + margin.
+                               double t0 = 0, t1 = 1;
+                               const double dz = b[2] - a[2];
+                               if (dz == 0)
+                               {
+                                   if (a[2] < c.zmin - grow || a[2] > c.zmax + grow)
+                                       return false;
+                               }
+                               else
+                               {
+                                   double u0 = (c.zmin - grow - a[2]) / dz, u1 = (c.zmax + grow - a[2]) / dz;
+                                   if (u0 > u1)
+                                       std::swap(u0, u1);
+                                   t0 = std::max(0.0, u0);
+                                   t1 = std::min(1.0, u1);
+                                   if (t0 > t1)
+                                       return false;
+                               }
+                               const double ax = a[0] + t0 * (b[0] - a[0]), ay = a[1] + t0 * (b[1] - a[1]);
+                               const double bx = a[0] + t1 * (b[0] - a[0]), by = a[1] + t1 * (b[1] - a[1]);
+                               const double d = geometry::pointSegmentDistance(c.x, c.y, ax, ay, bx, by);
+                               J2 += geometry::threatTerm(d, c.radius + w.droneRadius, c.radius + grow, w.jInf);
+                               return false;
+                           });
         return J2;
     }
 
@@ -255,7 +263,10 @@ namespace ompl_mcoa::worlds::uav
         return std::fabs(p[2] - w.terrain->height(p[0], p[1]) - 0.5 * (w.altitudeMin + w.altitudeMax));
     }
 
-    ob::Cost UavObjective::stateCost(const ob::State *s) const { return ob::Cost(w_.altitude * altitude(toPoint(s))); }
+    ob::Cost UavObjective::stateCost(const ob::State *s) const
+    {
+        return ob::Cost(w_.altitude * altitude(toPoint(s)));
+    }
 
     ob::Cost UavObjective::motionCost(const ob::State *s1, const ob::State *s2) const
     {

@@ -18,11 +18,13 @@ namespace ompl_mcoa::worlds::uav
     {
         World withOptions(World w, const ScenarioOptions &o)
         {
-            auto apply = [](const char *what, const std::optional<std::vector<double>> &v, std::array<double, 3> &p) {
+            auto apply = [](const char *what, const std::optional<std::vector<double>> &v, std::array<double, 3> &p)
+            {
                 if (!v)
                     return;
                 if (v->size() != 2 && v->size() != 3)
-                    throw std::invalid_argument(std::string(what) + ": expected x,y or x,y,z (z above the terrain), got " +
+                    throw std::invalid_argument(std::string(what) +
+                                                ": expected x,y or x,y,z (z above the terrain), got " +
                                                 std::to_string(v->size()) + " values");
                 p[0] = (*v)[0];
                 p[1] = (*v)[1];
@@ -100,9 +102,14 @@ namespace ompl_mcoa::worlds::uav
         for (std::size_t r = 0; r < ny; ++r)
             for (std::size_t c = 0; c < nx; ++c)
                 H[r][c] = T.height(xs[c], ys[r]);
-        j["terrain"] = {{"source", w.terrainSource.kind}, {"file", w.terrainSource.path},
-                        {"scale", w.terrainSource.scale}, {"x", xs}, {"y", ys}, {"height", H},
-                        {"min", T.minHeight()}, {"max", T.maxHeight()}};
+        j["terrain"] = {{"source", w.terrainSource.kind},
+                        {"file", w.terrainSource.path},
+                        {"scale", w.terrainSource.scale},
+                        {"x", xs},
+                        {"y", ys},
+                        {"height", H},
+                        {"min", T.minHeight()},
+                        {"max", T.maxHeight()}};
         nlohmann::json threats = nlohmann::json::array();
         for (const auto &c : w.threats)
         {
@@ -121,8 +128,10 @@ namespace ompl_mcoa::worlds::uav
         j["drone_radius"] = w.droneRadius;
         j["danger_margin"] = w.dangerMargin;
         j["terrain_clearance"] = w.terrainClearance;
-        j["weights"] = {{"length", w.weights.length}, {"threat", w.weights.threat},
-                        {"altitude", w.weights.altitude}, {"smoothness", w.weights.smoothness}};
+        j["weights"] = {{"length", w.weights.length},
+                        {"threat", w.weights.threat},
+                        {"altitude", w.weights.altitude},
+                        {"smoothness", w.weights.smoothness}};
         return j;
     }
 

@@ -55,8 +55,10 @@ namespace ompl_mcoa::worlds::uav
         finite("terrain_clearance", terrainClearance);
         if (terrainClearance < 0)
             bad("terrain_clearance", "must be >= 0");
-        for (auto [f, v] : {std::pair{"weights.length", weights.length}, {"weights.threat", weights.threat},
-                            {"weights.altitude", weights.altitude}, {"weights.smoothness", weights.smoothness}})
+        for (auto [f, v] : {std::pair{"weights.length", weights.length},
+                            {"weights.threat", weights.threat},
+                            {"weights.altitude", weights.altitude},
+                            {"weights.smoothness", weights.smoothness}})
         {
             finite(f, v);
             if (v < 0)
@@ -78,7 +80,8 @@ namespace ompl_mcoa::worlds::uav
             if (std::isnan(c.zmin) || std::isnan(c.zmax) || !(c.zmax >= c.zmin))
                 bad(f + ".z", "needs min <= max");
         }
-        auto checkPoint = [&](const char *f, const std::array<double, 3> &p) {
+        auto checkPoint = [&](const char *f, const std::array<double, 3> &p)
+        {
             for (double v : p)
                 finite(f, v);
             if (p[0] < xmin || p[0] > xmax || p[1] < ymin || p[1] > ymax)
@@ -88,8 +91,8 @@ namespace ompl_mcoa::worlds::uav
             if (p[2] < terrainClearance)
             {
                 std::ostringstream s;
-                s << "lies under the terrain (altitude above ground " << p[2] << " < clearance "
-                  << terrainClearance << ")";
+                s << "lies under the terrain (altitude above ground " << p[2] << " < clearance " << terrainClearance
+                  << ")";
                 bad(f, s.str());
             }
             for (std::size_t i = 0; i < threats.size(); ++i)

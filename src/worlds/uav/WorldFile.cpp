@@ -13,10 +13,11 @@
 namespace ompl_mcoa::worlds::uav
 {
     WorldFileError::WorldFileError(const std::string &file, int line, const std::string &field, const std::string &what)
-      : std::runtime_error(file + ":" + (line > 0 ? std::to_string(line) : std::string("?")) + ": " + field + ": " + what),
-        file_(file),
-        field_(field),
-        line_(line)
+      : std::runtime_error(file + ":" + (line > 0 ? std::to_string(line) : std::string("?")) + ": " + field + ": " +
+                           what)
+      , file_(file)
+      , field_(field)
+      , line_(line)
     {
     }
 
@@ -78,7 +79,10 @@ namespace ompl_mcoa::worlds::uav
             std::string origin, dir;
             std::map<std::string, int> lines;  // field -> 1-based line, for semantic errors
 
-            static int lineOf(const YAML::Node &n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+            static int lineOf(const YAML::Node &n)
+            {
+                return n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
+            }
 
             [[noreturn]] void fail(const YAML::Node &n, const std::string &field, const std::string &what) const
             {
@@ -162,8 +166,8 @@ namespace ompl_mcoa::worlds::uav
                 }
             }
 
-            std::vector<double> list(const YAML::Node &n, const std::string &field, std::size_t size, double lo = -kCoord,
-                                     double hi = kCoord)
+            std::vector<double> list(const YAML::Node &n, const std::string &field, std::size_t size,
+                                     double lo = -kCoord, double hi = kCoord)
             {
                 if (!n.IsSequence() || n.size() != size)
                     fail(n, field, "expected a list of " + std::to_string(size) + " numbers in " + interval(lo, hi));
@@ -256,7 +260,8 @@ namespace ompl_mcoa::worlds::uav
                     fail(threats, "threats", "expected a list of {x, y, radius[, z: [min, max]]}");
                 if (threats.size() > kMaxThreats)
                     fail(threats, "threats",
-                         std::to_string(threats.size()) + " threats exceed the limit of " + std::to_string(kMaxThreats));
+                         std::to_string(threats.size()) + " threats exceed the limit of " +
+                             std::to_string(kMaxThreats));
                 for (std::size_t i = 0; i < threats.size(); ++i)
                 {
                     const YAML::Node t = threats[i];
@@ -296,7 +301,8 @@ namespace ompl_mcoa::worlds::uav
 
                 w.droneRadius = number(need(root, "drone_radius", "drone_radius"), "drone_radius", 0, kCoord);
                 w.dangerMargin = optNumber(root, "danger_margin", "danger_margin", 10 * w.droneRadius, 0, kCoord);
-                w.terrainClearance = optNumber(root, "terrain_clearance", "terrain_clearance", w.droneRadius, 0, kCoord);
+                w.terrainClearance =
+                    optNumber(root, "terrain_clearance", "terrain_clearance", w.droneRadius, 0, kCoord);
                 w.jInf = optNumber(root, "j_inf", "j_inf", 1e7, 1, 1e15);
 
                 if (const YAML::Node wt = root["weights"])

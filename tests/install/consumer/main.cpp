@@ -19,10 +19,12 @@ int main()
     auto space = std::make_shared<ob::RealVectorStateSpace>(2);
     space->setBounds(0.0, 10.0);
     og::SimpleSetup ss(space);
-    ss.setStateValidityChecker([](const ob::State *s) {
-        const auto *v = s->as<ob::RealVectorStateSpace::StateType>();
-        return std::hypot(v->values[0] - 5.0, v->values[1] - 5.0) > 2.0;
-    });
+    ss.setStateValidityChecker(
+        [](const ob::State *s)
+        {
+            const auto *v = s->as<ob::RealVectorStateSpace::StateType>();
+            return std::hypot(v->values[0] - 5.0, v->values[1] - 5.0) > 2.0;
+        });
     ob::ScopedState<> start(space), goal(space);
     start[0] = start[1] = 1.0;
     goal[0] = goal[1] = 9.0;

@@ -62,9 +62,18 @@ namespace
 // 1.172 / 1.222. The route without the refiner depends on the RRTConnect warm starts, whose
 // random streams shift with anything that draws from ompl::RNG first (a 5-seed mean of 1.053
 // and of 1.093 were both seen on grid20), so the raw bounds sit above the worst single run.
-TEST(GridMCOA, Grid20DefaultSettings) { checkPaperMap("grid20", 1.10); }
-TEST(GridMCOA, Grid40DefaultSettings) { checkPaperMap("grid40", 1.20); }
-TEST(GridMCOA, Grid60DefaultSettings) { checkPaperMap("grid60", 1.27); }
+TEST(GridMCOA, Grid20DefaultSettings)
+{
+    checkPaperMap("grid20", 1.10);
+}
+TEST(GridMCOA, Grid40DefaultSettings)
+{
+    checkPaperMap("grid40", 1.20);
+}
+TEST(GridMCOA, Grid60DefaultSettings)
+{
+    checkPaperMap("grid60", 1.27);
+}
 
 // Maps the defaults were never tuned on: random block maps of the paper's sizes (about 20 %
 // blocked), seeds that connect the corners. Target: mean ratio <= 1.05 with the refiner (the

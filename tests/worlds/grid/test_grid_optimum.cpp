@@ -195,7 +195,8 @@ TEST(GridOptimum, MatchesAPlainVisibilityGraphDijkstra)
             done[best] = 1;
             for (std::size_t k = 0; k < n; ++k)
                 if (!done[k] && v.segmentValid(nodes[best][0], nodes[best][1], nodes[k][0], nodes[k][1]))
-                    dist[k] = std::min(dist[k], dist[best] + std::hypot(nodes[k][0] - nodes[best][0], nodes[k][1] - nodes[best][1]));
+                    dist[k] = std::min(
+                        dist[k], dist[best] + std::hypot(nodes[k][0] - nodes[best][0], nodes[k][1] - nodes[best][1]));
         }
         const auto p = anyAngleShortestPath(v, s, g);
         if (!std::isfinite(dist[1]))

@@ -72,7 +72,8 @@ TEST(GridRefiner, CornersMakeTheOctileRouteExactlyOptimal)
         const auto r = refineThroughCorners(sc->validity(), octilePath(*sc));
         ASSERT_TRUE(r.found());
         for (std::size_t i = 1; i < r.points.size(); ++i)
-            EXPECT_TRUE(sc->validity().segmentValid(r.points[i - 1][0], r.points[i - 1][1], r.points[i][0], r.points[i][1]));
+            EXPECT_TRUE(
+                sc->validity().segmentValid(r.points[i - 1][0], r.points[i - 1][1], r.points[i][0], r.points[i][1]));
         EXPECT_NEAR(r.length, sc->optimum(), 1e-9) << name;
     }
 }
@@ -82,11 +83,7 @@ TEST(GridRefiner, CorridorKeepsItLocal)
     // A wall with two gaps; the path through the far gap is refined within its own route when the
     // corridor is narrow, and may switch to the near gap only when the corridor reaches it.
     const std::vector<std::string> rows = {
-        "..........",
-        "..........",
-        "@.@@@@@@.@",
-        "..........",
-        "..........",
+        "..........", "..........", "@.@@@@@@.@", "..........", "..........",
     };
     const GridValidity v(std::make_shared<GridMap>(GridMap::fromRows(rows)));
     const std::vector<Point> far = {{0.5, 4.5}, {8.5, 3.5}, {8.5, 1.5}, {0.5, 0.5}};

@@ -136,5 +136,5 @@ TEST(GridScenario, StartOnTheBorder)
     const auto p = anyAngleShortestPath(v, {0.5, 3.0}, {2.5, 0.0});
     ASSERT_TRUE(p.found());
     EXPECT_NEAR(p.length, std::hypot(0.5, 2.0) + std::hypot(1.5, 1.0), 1e-12);  // round corner (1,1)
-    EXPECT_FALSE(anyAngleShortestPath(v, {0.0, 3.0}, {2.5, 0.0}).found());  // the map corner is not free
+    EXPECT_FALSE(anyAngleShortestPath(v, {0.0, 3.0}, {2.5, 0.0}).found());      // the map corner is not free
 }

@@ -35,17 +35,17 @@ TEST(GridValidity, PointsInCellsEdgesAndVertices)
 {
     const auto v = make(kMap);
     EXPECT_TRUE(v.pointValid(0.5, 0.5));
-    EXPECT_FALSE(v.pointValid(1.5, 2.5));  // interior of a blocked cell
-    EXPECT_TRUE(v.pointValid(1.5, 2.0));   // top edge of the wall, free above
-    EXPECT_FALSE(v.pointValid(2.0, 2.5));  // seam inside the wall
-    EXPECT_TRUE(v.pointValid(1.0, 2.0));   // convex corner of the wall
-    EXPECT_TRUE(v.pointValid(2.0, 2.0));   // vertex on the wall's straight top edge
-    EXPECT_FALSE(v.pointValid(4.0, 5.0));  // pinch vertex between (3,4) and (4,5)
-    EXPECT_TRUE(v.pointValid(0.5, 0.0));   // start on the top border next to a free cell
-    EXPECT_TRUE(v.pointValid(0.0, 3.5));   // left border next to a free cell
-    EXPECT_FALSE(v.pointValid(4.5, 6.0));  // bottom border next to a blocked cell
-    EXPECT_FALSE(v.pointValid(0.0, 0.0));  // map corner: outside cells (-1,0), (0,-1) are diagonal
-    EXPECT_FALSE(v.pointValid(-0.1, 0.5)); // outside
+    EXPECT_FALSE(v.pointValid(1.5, 2.5));   // interior of a blocked cell
+    EXPECT_TRUE(v.pointValid(1.5, 2.0));    // top edge of the wall, free above
+    EXPECT_FALSE(v.pointValid(2.0, 2.5));   // seam inside the wall
+    EXPECT_TRUE(v.pointValid(1.0, 2.0));    // convex corner of the wall
+    EXPECT_TRUE(v.pointValid(2.0, 2.0));    // vertex on the wall's straight top edge
+    EXPECT_FALSE(v.pointValid(4.0, 5.0));   // pinch vertex between (3,4) and (4,5)
+    EXPECT_TRUE(v.pointValid(0.5, 0.0));    // start on the top border next to a free cell
+    EXPECT_TRUE(v.pointValid(0.0, 3.5));    // left border next to a free cell
+    EXPECT_FALSE(v.pointValid(4.5, 6.0));   // bottom border next to a blocked cell
+    EXPECT_FALSE(v.pointValid(0.0, 0.0));   // map corner: outside cells (-1,0), (0,-1) are diagonal
+    EXPECT_FALSE(v.pointValid(-0.1, 0.5));  // outside
     EXPECT_FALSE(v.pointValid(0.5, 6.01));
     EXPECT_FALSE(v.pointValid(std::nan(""), 0.5));
 }
@@ -70,15 +70,15 @@ TEST(GridValidity, AlongASeamOfAOneCellWallIsInvalid)
 TEST(GridValidity, MapBorder)
 {
     const auto v = make(kMap);
-    EXPECT_TRUE(v.segmentValid(0.5, 0.0, 5.5, 0.0));   // top border, free cells below
-    EXPECT_TRUE(v.segmentValid(0.0, 0.5, 0.0, 5.5));   // left border, free cells right
-    EXPECT_TRUE(v.segmentValid(6.0, 0.5, 6.0, 4.5));   // right border next to free cells
-    EXPECT_FALSE(v.segmentValid(6.0, 4.5, 6.0, 5.5));  // right border next to blocked (5,5)
-    EXPECT_FALSE(v.segmentValid(3.5, 6.0, 5.5, 6.0));  // bottom border along (4,5), (5,5)
-    EXPECT_TRUE(v.segmentValid(0.5, 6.0, 3.5, 6.0));   // bottom border next to free cells
-    EXPECT_FALSE(v.segmentValid(0.5, 0.0, 0.0, 0.0));  // ends in the map corner
-    EXPECT_FALSE(v.segmentValid(0.5, 0.5, -0.5, 0.5)); // leaves the map
-    EXPECT_TRUE(v.segmentValid(0.5, 0.0, 2.5, 1.5));   // starts on the border, goes inside
+    EXPECT_TRUE(v.segmentValid(0.5, 0.0, 5.5, 0.0));    // top border, free cells below
+    EXPECT_TRUE(v.segmentValid(0.0, 0.5, 0.0, 5.5));    // left border, free cells right
+    EXPECT_TRUE(v.segmentValid(6.0, 0.5, 6.0, 4.5));    // right border next to free cells
+    EXPECT_FALSE(v.segmentValid(6.0, 4.5, 6.0, 5.5));   // right border next to blocked (5,5)
+    EXPECT_FALSE(v.segmentValid(3.5, 6.0, 5.5, 6.0));   // bottom border along (4,5), (5,5)
+    EXPECT_TRUE(v.segmentValid(0.5, 6.0, 3.5, 6.0));    // bottom border next to free cells
+    EXPECT_FALSE(v.segmentValid(0.5, 0.0, 0.0, 0.0));   // ends in the map corner
+    EXPECT_FALSE(v.segmentValid(0.5, 0.5, -0.5, 0.5));  // leaves the map
+    EXPECT_TRUE(v.segmentValid(0.5, 0.0, 2.5, 1.5));    // starts on the border, goes inside
 }
 
 TEST(GridValidity, PinchCornerIsInvalid)
@@ -119,7 +119,8 @@ TEST(GridValidity, ThroughAnInteriorIsInvalid)
 
 TEST(GridValidity, WalkCostIsTheNumberOfCellsCrossed)
 {
-    const auto v = GridValidity(std::make_shared<GridMap>(GridMap::fromRows(std::vector<std::string>(100, std::string(100, '.')))));
+    const auto v = GridValidity(
+        std::make_shared<GridMap>(GridMap::fromRows(std::vector<std::string>(100, std::string(100, '.')))));
     std::size_t steps = 0;
     ASSERT_TRUE(v.segmentValid(0.5, 0.5, 99.5, 0.5, &steps));
     EXPECT_EQ(steps, 100u);
@@ -168,7 +169,8 @@ namespace
         bool segment(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1) const
         {
             const std::int64_t dx = x1 - x0, dy = y1 - y0;
-            const std::int64_t L = 4 * std::max<std::int64_t>(1, std::abs(dx)) * std::max<std::int64_t>(1, std::abs(dy));
+            const std::int64_t L =
+                4 * std::max<std::int64_t>(1, std::abs(dx)) * std::max<std::int64_t>(1, std::abs(dy));
             std::vector<std::int64_t> ts = {0, L};
             for (std::int64_t k = 0; k <= 8 * g.width(); k += 8)
                 if (dx != 0 && (k - x0) * (k - x1) < 0)
@@ -223,8 +225,8 @@ TEST(GridValidity, AgreesWithAnExactOracleOnLatticeSegments)
             const bool expect = oracle.segment(p[0], p[1], p[2], p[3]);
             const bool got = v.segmentValid(p[0] / 8.0, p[1] / 8.0, p[2] / 8.0, p[3] / 8.0);
             valid += expect;
-            ASSERT_EQ(got, expect) << "map " << mapIndex << " segment (" << p[0] / 8.0 << "," << p[1] / 8.0
-                                   << ")-(" << p[2] / 8.0 << "," << p[3] / 8.0 << ")";
+            ASSERT_EQ(got, expect) << "map " << mapIndex << " segment (" << p[0] / 8.0 << "," << p[1] / 8.0 << ")-("
+                                   << p[2] / 8.0 << "," << p[3] / 8.0 << ")";
         }
         EXPECT_GT(valid, 300);  // the sample exercises valid segments too
     }

@@ -49,6 +49,12 @@ struct CsvTable
             throw std::runtime_error("no column " + name);
         return it->second;
     }
-    double num(std::size_t row, const std::string &name) const { return std::stod(rows[row][col(name)]); }
-    const std::string &str(std::size_t row, const std::string &name) const { return rows[row][col(name)]; }
+    double num(std::size_t row, const std::string &name) const
+    {
+        return std::stod(rows[row][col(name)]);
+    }
+    const std::string &str(std::size_t row, const std::string &name) const
+    {
+        return rows[row][col(name)];
+    }
 };

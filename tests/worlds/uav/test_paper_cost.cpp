@@ -78,7 +78,7 @@ TEST(UavTerrain, NearestLookupRoundsAndClamps)
     // round half away from zero, then clamp to 1..1000, as the reference.
     EXPECT_EQ(T->nearest(49.5, 150.4), T->at(149, 49));
     EXPECT_EQ(T->nearest(49.49, 150.5), T->at(150, 48));
-    EXPECT_EQ(T->nearest(0.2, -3.0), T->at(2, 0));   // |round(-3)| = 3
+    EXPECT_EQ(T->nearest(0.2, -3.0), T->at(2, 0));  // |round(-3)| = 3
     EXPECT_EQ(T->nearest(1e6, 1e6), T->at(999, 999));
     EXPECT_EQ(T->nearest(std::nan(""), 5), T->at(4, 0));  // NaN reads index 1 (documented)
 }
@@ -86,13 +86,13 @@ TEST(UavTerrain, NearestLookupRoundsAndClamps)
 TEST(UavTerrain, BilinearBetweenGridPoints)
 {
     std::vector<double> h{0, 10, 20, 30};  // rows y0, y1; cols x0, x1
-    Terrain t(2, 2, h, 0, 0, 2, 4);         // grid points at x 0,2 and y 0,4
+    Terrain t(2, 2, h, 0, 0, 2, 4);        // grid points at x 0,2 and y 0,4
     EXPECT_DOUBLE_EQ(t.height(0, 0), 0);
     EXPECT_DOUBLE_EQ(t.height(2, 0), 10);
     EXPECT_DOUBLE_EQ(t.height(0, 4), 20);
-    EXPECT_DOUBLE_EQ(t.height(1, 2), 15);       // centre: mean of the four
+    EXPECT_DOUBLE_EQ(t.height(1, 2), 15);  // centre: mean of the four
     EXPECT_DOUBLE_EQ(t.height(1, 0), 5);
-    EXPECT_DOUBLE_EQ(t.height(-5, 100), 20);    // clamped to the grid
+    EXPECT_DOUBLE_EQ(t.height(-5, 100), 20);  // clamped to the grid
     EXPECT_THROW(Terrain(2, 2, {1, 2, 3}, 0, 0, 1, 1), std::invalid_argument);
 }
 
@@ -223,8 +223,8 @@ namespace
             const int u = fiveUav ? static_cast<int>(wp.num(i, "uav")) - 1 : 0;
             const int k = static_cast<int>(wp.num(i, "point"));
             const auto pts = cost.decode(vectors.at(c - 1).data() + u * 24);
-            const std::string where = "case " + std::to_string(c) + " uav " + std::to_string(u + 1) + " point " +
-                                      std::to_string(k);
+            const std::string where =
+                "case " + std::to_string(c) + " uav " + std::to_string(u + 1) + " point " + std::to_string(k);
             EXPECT_TRUE(close(pts[k].x, wp.num(i, "x"), where + " x"));
             EXPECT_TRUE(close(pts[k].y, wp.num(i, "y"), where + " y"));
             EXPECT_TRUE(close(pts[k].zrel, wp.num(i, "z_rel"), where + " z_rel"));

@@ -47,7 +47,10 @@ namespace
         return s;
     }
 
-    std::string paperFile() { return std::string(OMPL_MCOA_DATA_DIR) + "/worlds/paper-uav.yaml"; }
+    std::string paperFile()
+    {
+        return std::string(OMPL_MCOA_DATA_DIR) + "/worlds/paper-uav.yaml";
+    }
 }  // namespace
 
 // Flat ground (H = 0), threat (42, 60, R 2), drone 1, danger margin 10, band [100, 200]:

@@ -65,9 +65,18 @@ namespace ompl_mcoa::optim
     public:
         COA();
 
-        FoodRatio foodRatio() const { return foodRatio_; }
-        void setFoodRatio(FoodRatio m) { foodRatio_ = m; }
-        std::size_t minPopulationSize() const override { return 2; }
+        FoodRatio foodRatio() const
+        {
+            return foodRatio_;
+        }
+        void setFoodRatio(FoodRatio m)
+        {
+            foodRatio_ = m;
+        }
+        std::size_t minPopulationSize() const override
+        {
+            return 2;
+        }
 
     protected:
         COA(std::string name, std::string description);
@@ -79,9 +88,13 @@ namespace ompl_mcoa::optim
         // Strategy hooks; MCOA overrides them. Each must draw random numbers in the order the
         // reference code does, so that MCOA with every strategy off follows COA's stream.
         /// Before the iteration's schedule is drawn (MCOA: opposition step).
-        virtual void beforeIteration(Context & /*ctx*/) {}
+        virtual void beforeIteration(Context & /*ctx*/)
+        {
+        }
         /// After Xshade and Xfood are set (MCOA: the six candidate points).
-        virtual void prepareExploration(Context & /*ctx*/) {}
+        virtual void prepareExploration(Context & /*ctx*/)
+        {
+        }
         /// Summer-resort move of individual i into out.
         virtual void explore(Context &ctx, std::size_t i, double C, double *out);
         /// Competition move of individual i into out.

@@ -69,9 +69,9 @@ namespace ompl_mcoa::optim
         double k_{0.1}, b_{0.3}, s_{0.5}, deviation_{0.1}, dance_{0.1};
         bool ordered_{false};
 
-        Population cand_;                 ///< latest positions X and their fitness
-        std::vector<double> prev_;        ///< personal bests of the previous iteration (Q)
-        std::vector<double> best_;        ///< Xb
+        Population cand_;           ///< latest positions X and their fitness
+        std::vector<double> prev_;  ///< personal bests of the previous iteration (Q)
+        std::vector<double> best_;  ///< Xb
         double bestF_{0.0};
         std::vector<double> star_, lo1_, hi1_, lob_, hib_;
     };

@@ -29,7 +29,10 @@ namespace ompl_mcoa::optim
     {
     public:
         DE();
-        std::size_t minPopulationSize() const override { return 4; }
+        std::size_t minPopulationSize() const override
+        {
+            return 4;
+        }
 
     protected:
         void iterate(Context &ctx) override;

@@ -52,7 +52,7 @@ namespace ompl_mcoa::optim
 
     private:
         bool referenceBranches_{false};
-        double mt_{0.0};              ///< M_T, the smallest T_T seen in exploration
+        double mt_{0.0};                 ///< M_T, the smallest T_T seen in exploration
         std::vector<int> stoneWeights_;  ///< reference mode: the stored S_W column
         std::vector<double> xnew_, fnew_, toao_, toas_;
     };

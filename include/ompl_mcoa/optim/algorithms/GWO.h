@@ -41,7 +41,10 @@ namespace ompl_mcoa::optim
     {
     public:
         GWO();
-        std::size_t minPopulationSize() const override { return 3; }
+        std::size_t minPopulationSize() const override
+        {
+            return 3;
+        }
 
     protected:
         void reset() override;

@@ -61,8 +61,14 @@ namespace ompl_mcoa::optim
 
         HEOA();
 
-        Mode mode() const { return mode_; }
-        void setMode(Mode m) { mode_ = m; }
+        Mode mode() const
+        {
+            return mode_;
+        }
+        void setMode(Mode m)
+        {
+            mode_ = m;
+        }
 
     protected:
         void reset() override;

@@ -46,7 +46,10 @@ namespace ompl_mcoa::optim
     public:
         HLOA();
         /// Four distinct lizards r1..r4 are drawn for crypsis and skin darkening.
-        std::size_t minPopulationSize() const override { return 4; }
+        std::size_t minPopulationSize() const override
+        {
+            return 4;
+        }
 
     protected:
         void reset() override;

@@ -58,10 +58,19 @@ namespace ompl_mcoa::optim
 
         LEA();
         /// At least one couple.
-        std::size_t minPopulationSize() const override { return 2; }
+        std::size_t minPopulationSize() const override
+        {
+            return 2;
+        }
 
-        BudgetMode budgetMode() const { return mode_; }
-        void setBudgetMode(BudgetMode m) { mode_ = m; }
+        BudgetMode budgetMode() const
+        {
+            return mode_;
+        }
+        void setBudgetMode(BudgetMode m)
+        {
+            mode_ = m;
+        }
 
     protected:
         void reset() override;

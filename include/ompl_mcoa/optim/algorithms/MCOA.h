@@ -43,14 +43,38 @@ namespace ompl_mcoa::optim
 
         MCOA();
 
-        Opposition opposition() const { return opposition_; }
-        void setOpposition(Opposition o) { opposition_ = o; }
-        bool centroidExploration() const { return centroid_; }
-        void setCentroidExploration(bool on) { centroid_ = on; }
-        bool adaptiveCompetition() const { return competition_; }
-        void setAdaptiveCompetition(bool on) { competition_ = on; }
-        bool oppositionUpdatesBest() const { return oppositionUpdatesBest_; }
-        void setOppositionUpdatesBest(bool on) { oppositionUpdatesBest_ = on; }
+        Opposition opposition() const
+        {
+            return opposition_;
+        }
+        void setOpposition(Opposition o)
+        {
+            opposition_ = o;
+        }
+        bool centroidExploration() const
+        {
+            return centroid_;
+        }
+        void setCentroidExploration(bool on)
+        {
+            centroid_ = on;
+        }
+        bool adaptiveCompetition() const
+        {
+            return competition_;
+        }
+        void setAdaptiveCompetition(bool on)
+        {
+            competition_ = on;
+        }
+        bool oppositionUpdatesBest() const
+        {
+            return oppositionUpdatesBest_;
+        }
+        void setOppositionUpdatesBest(bool on)
+        {
+            oppositionUpdatesBest_ = on;
+        }
 
     protected:
         void initialise(Context &ctx) override;

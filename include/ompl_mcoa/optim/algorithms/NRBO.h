@@ -45,7 +45,10 @@ namespace ompl_mcoa::optim
     public:
         NRBO();
         /// Two distinct individuals a1 != a2 are drawn for every move.
-        std::size_t minPopulationSize() const override { return 2; }
+        std::size_t minPopulationSize() const override
+        {
+            return 2;
+        }
 
     protected:
         void reset() override;

@@ -42,8 +42,8 @@ namespace ompl_mcoa::optim
     private:
         double wMax_{0.9}, wMin_{0.4}, c1_{2.0}, c2_{2.0}, vmaxFraction_{0.2};
         // pop_ holds the personal bests P_i and their values.
-        std::vector<double> v_;     ///< velocities, row by row
-        std::vector<double> x_, f_; ///< current positions and their values
-        std::size_t g_{0};          ///< index of the swarm's best in best_
+        std::vector<double> v_;      ///< velocities, row by row
+        std::vector<double> x_, f_;  ///< current positions and their values
+        std::size_t g_{0};           ///< index of the swarm's best in best_
     };
 }  // namespace ompl_mcoa::optim

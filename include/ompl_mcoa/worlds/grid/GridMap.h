@@ -46,8 +46,14 @@ namespace ompl_mcoa::worlds::grid
         /// Handy for tests and small examples; throws std::invalid_argument otherwise.
         static GridMap fromRows(const std::vector<std::string> &rows, const std::string &source = "<rows>");
 
-        int width() const { return width_; }
-        int height() const { return height_; }
+        int width() const
+        {
+            return width_;
+        }
+        int height() const
+        {
+            return height_;
+        }
 
         /// True for blocked cells and for every cell outside the map.
         bool blocked(long c, long r) const
@@ -57,14 +63,26 @@ namespace ompl_mcoa::worlds::grid
             return blocked_[static_cast<std::size_t>(r) * static_cast<std::size_t>(width_) +
                             static_cast<std::size_t>(c)] != 0;
         }
-        bool free(long c, long r) const { return !blocked(c, r); }
-        bool inside(long c, long r) const { return c >= 0 && r >= 0 && c < width_ && r < height_; }
+        bool free(long c, long r) const
+        {
+            return !blocked(c, r);
+        }
+        bool inside(long c, long r) const
+        {
+            return c >= 0 && r >= 0 && c < width_ && r < height_;
+        }
 
         /// The file (or description) the map came from, for error messages.
-        const std::string &source() const { return source_; }
+        const std::string &source() const
+        {
+            return source_;
+        }
         /// The 1-based line of the file that holds row 0 (0 when the map does not come from a
         /// text file); row r is on line firstRowLine() + r.
-        int firstRowLine() const { return firstRowLine_; }
+        int firstRowLine() const
+        {
+            return firstRowLine_;
+        }
 
         /// The map as text rows, '.' free and '@' blocked, top row first.
         std::vector<std::string> rows() const;

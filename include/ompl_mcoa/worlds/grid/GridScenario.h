@@ -25,23 +25,50 @@ namespace ompl_mcoa::worlds::grid
         /// goal is outside the map or not a valid point. Computes the optimum once, here.
         GridScenario(GridMapPtr map, std::string name, Point start, Point goal);
 
-        std::string name() const override { return name_; }
-        std::string kind() const override { return "grid"; }
-        std::string plotScript() const override { return "plot_grid.py"; }
+        std::string name() const override
+        {
+            return name_;
+        }
+        std::string kind() const override
+        {
+            return "grid";
+        }
+        std::string plotScript() const override
+        {
+            return "plot_grid.py";
+        }
         ompl::geometric::SimpleSetupPtr makeSetup() const override;
         std::vector<double> toWorld(const ompl::base::State *state) const override;
-        double optimum() const override { return optimal_.length; }
+        double optimum() const override
+        {
+            return optimal_.length;
+        }
         /// {"kind","name","source","width","height","rows":[".@.."...] (top row first),
         ///  "start","goal","optimum","optimal_path":[[x,y]...],"y_axis":"down"}.
         nlohmann::json describe() const override;
         /// refineThroughCorners() within 2 cells of the path (PathRefiner.h).
         std::function<bool(ompl::geometric::PathGeometric &)> pathRefiner() const override;
 
-        const GridMap &map() const { return validity_.map(); }
-        const GridValidity &validity() const { return validity_; }
-        const GridPath &optimalPath() const { return optimal_; }
-        const Point &start() const { return start_; }
-        const Point &goal() const { return goal_; }
+        const GridMap &map() const
+        {
+            return validity_.map();
+        }
+        const GridValidity &validity() const
+        {
+            return validity_;
+        }
+        const GridPath &optimalPath() const
+        {
+            return optimal_;
+        }
+        const Point &start() const
+        {
+            return start_;
+        }
+        const Point &goal() const
+        {
+            return goal_;
+        }
 
     private:
         std::string name_;

@@ -43,8 +43,14 @@ namespace ompl_mcoa::worlds::grid
     public:
         explicit GridValidity(GridMapPtr map);
 
-        const GridMap &map() const { return *map_; }
-        const GridMapPtr &mapPtr() const { return map_; }
+        const GridMap &map() const
+        {
+            return *map_;
+        }
+        const GridMapPtr &mapPtr() const
+        {
+            return map_;
+        }
 
         /// Is the point (x, y) in free space? (NaN, infinities and points outside [0,W]x[0,H]
         /// are invalid.)

@@ -18,7 +18,10 @@ namespace ompl_mcoa::worlds::grid
     {
         double length = std::numeric_limits<double>::infinity();
         std::vector<Point> points;
-        bool found() const { return !points.empty(); }
+        bool found() const
+        {
+            return !points.empty();
+        }
     };
 
     /// Length of a polyline.

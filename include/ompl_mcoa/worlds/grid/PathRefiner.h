@@ -32,6 +32,6 @@ namespace ompl_mcoa::worlds::grid
 
     /// The same on an OMPL path whose states are RealVectorStateSpace(2) (x, y); replaces the
     /// path's states when it got shorter and returns whether it did.
-    bool refineThroughCorners(const GridValidity &validity, ompl::geometric::PathGeometric &path,
-                              double corridor = 2.0, unsigned int maxPasses = 4);
+    bool refineThroughCorners(const GridValidity &validity, ompl::geometric::PathGeometric &path, double corridor = 2.0,
+                              unsigned int maxPasses = 4);
 }  // namespace ompl_mcoa::worlds::grid

@@ -65,9 +65,9 @@ namespace ompl_mcoa::worlds::uav::geometry
             // Segment i (into node i+1) is non-zero in x-y: then s1 is segment i itself, the
             // same inputs that gave the previous node's climb2.
             const bool direct = x[i + 1] != x[i] || y[i + 1] != y[i];
-            const double climb1 = havePrev && direct
-                                      ? prevClimb2
-                                      : degPerRad * std::atan2(z[i + 1] - z[i], std::sqrt(s1x * s1x + s1y * s1y));
+            const double climb1 = havePrev && direct ?
+                                      prevClimb2 :
+                                      degPerRad * std::atan2(z[i + 1] - z[i], std::sqrt(s1x * s1x + s1y * s1y));
             const double climb2 = degPerRad * std::atan2(z[i + 2] - z[i + 1], std::sqrt(s2x * s2x + s2y * s2y));
             prevClimb2 = climb2;
             havePrev = true;

@@ -59,16 +59,37 @@ namespace ompl_mcoa::worlds::uav
         /// uavs = 0 takes world.uavs (5 for the paper: dimension 120); 1 gives dimension 24.
         explicit PaperCost(const World &world, unsigned uavs = 0);
 
-        std::size_t dimension() const override { return lower_.size(); }
-        const std::vector<double> &lowerBounds() const override { return lower_; }
-        const std::vector<double> &upperBounds() const override { return upper_; }
+        std::size_t dimension() const override
+        {
+            return lower_.size();
+        }
+        const std::vector<double> &lowerBounds() const override
+        {
+            return lower_;
+        }
+        const std::vector<double> &upperBounds() const override
+        {
+            return upper_;
+        }
         double fitness(const double *x) const override;
         std::string name() const override;
 
-        unsigned uavs() const { return uavs_; }
-        unsigned waypoints() const { return n_; }
-        std::size_t blockSize() const { return 3 * static_cast<std::size_t>(n_); }
-        const World &world() const { return world_; }
+        unsigned uavs() const
+        {
+            return uavs_;
+        }
+        unsigned waypoints() const
+        {
+            return n_;
+        }
+        std::size_t blockSize() const
+        {
+            return 3 * static_cast<std::size_t>(n_);
+        }
+        const World &world() const
+        {
+            return world_;
+        }
 
         /// Terms of one UAV from its block of 3n variables.
         PaperCostTerms evaluateUav(const double *block) const;

@@ -25,8 +25,8 @@ namespace ompl_mcoa::worlds::uav
     public:
         /// heights row by row (rows * cols values); throws std::invalid_argument on a size
         /// mismatch, an empty grid, a non-positive spacing or a non-finite height.
-        Terrain(std::size_t rows, std::size_t cols, std::vector<double> heights, double x0, double y0,
-                double dx, double dy);
+        Terrain(std::size_t rows, std::size_t cols, std::vector<double> heights, double x0, double y0, double dx,
+                double dy);
 
         /// The paper's surface: 30*|peaks(1000)| with Octave's symmetric linspace(-3, 3, 1000),
         /// H(row = y, col = x) on integer map coordinates 1..1000. Built once (about 3 M exp
@@ -42,21 +42,51 @@ namespace ompl_mcoa::worlds::uav
         /// [0, maxval] becomes the height scale * v / maxval. The image's top row is the map's
         /// largest y (as a picture is seen from above); its pixels are spread evenly over
         /// [xmin, xmax] x [ymin, ymax]. Throws std::runtime_error naming the file and the problem.
-        static std::shared_ptr<const Terrain> fromImage(const std::string &path, double scale, double xmin,
-                                                        double xmax, double ymin, double ymax);
+        static std::shared_ptr<const Terrain> fromImage(const std::string &path, double scale, double xmin, double xmax,
+                                                        double ymin, double ymax);
 
-        std::size_t rows() const { return rows_; }
-        std::size_t cols() const { return cols_; }
-        double x0() const { return x0_; }
-        double y0() const { return y0_; }
-        double dx() const { return dx_; }
-        double dy() const { return dy_; }
-        double minHeight() const { return min_; }
-        double maxHeight() const { return max_; }
+        std::size_t rows() const
+        {
+            return rows_;
+        }
+        std::size_t cols() const
+        {
+            return cols_;
+        }
+        double x0() const
+        {
+            return x0_;
+        }
+        double y0() const
+        {
+            return y0_;
+        }
+        double dx() const
+        {
+            return dx_;
+        }
+        double dy() const
+        {
+            return dy_;
+        }
+        double minHeight() const
+        {
+            return min_;
+        }
+        double maxHeight() const
+        {
+            return max_;
+        }
 
         /// Height of grid point (row, col), 0-based, unchecked.
-        double at(std::size_t row, std::size_t col) const { return h_[row * cols_ + col]; }
-        const std::vector<double> &data() const { return h_; }
+        double at(std::size_t row, std::size_t col) const
+        {
+            return h_[row * cols_ + col];
+        }
+        const std::vector<double> &data() const
+        {
+            return h_;
+        }
 
         /// The paper's nearest-grid-point lookup (see the file comment). NaN reads index 1.
         double nearest(double x, double y) const

@@ -46,9 +46,18 @@ namespace ompl_mcoa::worlds::uav
         ThreatField(const ThreatField &) = delete;
         ThreatField &operator=(const ThreatField &) = delete;
 
-        const std::vector<Cylinder> &cylinders() const { return cyl_; }
-        double inflation() const { return inflation_; }
-        std::size_t size() const { return cyl_.size(); }
+        const std::vector<Cylinder> &cylinders() const
+        {
+            return cyl_;
+        }
+        double inflation() const
+        {
+            return inflation_;
+        }
+        std::size_t size() const
+        {
+            return cyl_.size();
+        }
 
         /// Exact: the point lies in no inflated cylinder.
         bool pointClear(const Point3 &p) const;
@@ -79,8 +88,14 @@ namespace ompl_mcoa::worlds::uav
         /// Up to this many threats the broadphase is a linear scan over the cylinders' boxes
         /// (cheaper than FCL's tree traversal for a handful); above it, FCL's DynamicAABBTree.
         /// Both give the same candidates to the exact test, hence the same answers.
-        std::size_t linearScanLimit() const { return linearLimit_; }
-        void setLinearScanLimit(std::size_t n) { linearLimit_ = n; }
+        std::size_t linearScanLimit() const
+        {
+            return linearLimit_;
+        }
+        void setLinearScanLimit(std::size_t n)
+        {
+            linearLimit_ = n;
+        }
 
     private:
         template <typename F>

@@ -34,8 +34,8 @@ namespace ompl_mcoa::worlds::uav
     {
         explicit UavModel(World w, double terrainResolution = 0);
         World world;
-        double zlo, zhi;                    ///< state-space z bounds
-        double terrainResolution;           ///< x-y spacing of terrain checks along a motion
+        double zlo, zhi;                             ///< state-space z bounds
+        double terrainResolution;                    ///< x-y spacing of terrain checks along a motion
         std::shared_ptr<const ThreatField> threats;  ///< inflated by world.droneRadius
 
         /// Terrain part of validity at one point: z >= H(x, y) + clearance.
@@ -127,7 +127,10 @@ namespace ompl_mcoa::worlds::uav
         double length(const Point3 &a, const Point3 &b) const;
         double threat(const Point3 &a, const Point3 &b) const;
         double altitude(const Point3 &p) const;
-        const Weights &weights() const { return w_; }
+        const Weights &weights() const
+        {
+            return w_;
+        }
 
     private:
         UavModelPtr model_;

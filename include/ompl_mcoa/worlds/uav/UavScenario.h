@@ -18,16 +18,31 @@ namespace ompl_mcoa::worlds::uav
         /// the problem (a start inside a threat, ...).
         UavScenario(World world, std::string name, const ScenarioOptions &options = {});
 
-        std::string name() const override { return name_; }
-        std::string kind() const override { return "uav"; }
-        std::string plotScript() const override { return "plot_uav.py"; }
+        std::string name() const override
+        {
+            return name_;
+        }
+        std::string kind() const override
+        {
+            return "uav";
+        }
+        std::string plotScript() const override
+        {
+            return "plot_uav.py";
+        }
         ompl::geometric::SimpleSetupPtr makeSetup() const override;
         /// (x, y, absolute z): the state itself.
         std::vector<double> toWorld(const ompl::base::State *state) const override;
         nlohmann::json describe() const override;
 
-        const UavModelPtr &model() const { return model_; }
-        const World &world() const { return model_->world; }
+        const UavModelPtr &model() const
+        {
+            return model_;
+        }
+        const World &world() const
+        {
+            return model_->world;
+        }
         /// Absolute start and goal (z = altitude above terrain + bilinear terrain height).
         Point3 startPoint() const;
         Point3 goalPoint() const;

@@ -43,7 +43,7 @@ namespace ompl_mcoa::worlds::uav
         std::string name{"uav"};
         double xmin{1}, xmax{1000}, ymin{1}, ymax{1000};  ///< map bounds (paper: 1..1000)
         TerrainSource terrainSource;
-        TerrainPtr terrain;              ///< never null in a valid world
+        TerrainPtr terrain;  ///< never null in a valid world
         std::vector<Cylinder> threats;
         /// Start and goal; z is the altitude ABOVE THE TERRAIN (as in the paper's model).
         std::array<double, 3> start{{50, 150, 50}}, goal{{900, 720, 150}};
@@ -52,21 +52,27 @@ namespace ompl_mcoa::worlds::uav
         double dangerMargin{10};                    ///< danger band width beyond R + drone (10 x drone)
         double terrainClearance{1};                 ///< OMPL validity: z_abs >= H + clearance
         Weights weights;
-        double jInf{1e7};         ///< the reference's finite "infinite" cost
-        double turnMax{45};       ///< degrees
-        double climbMax{45};      ///< degrees
-        unsigned waypoints{8};    ///< free waypoints per UAV (paper's encoding)
-        unsigned uavs{5};         ///< UAVs optimised jointly by the paper's cost
+        double jInf{1e7};       ///< the reference's finite "infinite" cost
+        double turnMax{45};     ///< degrees
+        double climbMax{45};    ///< degrees
+        unsigned waypoints{8};  ///< free waypoints per UAV (paper's encoding)
+        unsigned uavs{5};       ///< UAVs optimised jointly by the paper's cost
 
         /// The paper's world (Exp1 as coded): the 10 threats with threat 9 at radius 50 and
         /// the start (50, 150, 50) of the code and figures.
         static World paper();
 
         /// Absolute altitude of a point whose z is relative to the terrain (bilinear height).
-        double absoluteZ(double x, double y, double zrel) const { return zrel + terrain->height(x, y); }
+        double absoluteZ(double x, double y, double zrel) const
+        {
+            return zrel + terrain->height(x, y);
+        }
 
         /// Upper bound of the OMPL state space's z: highest terrain + altitudeMax.
-        double zCeiling() const { return terrain->maxHeight() + altitudeMax; }
+        double zCeiling() const
+        {
+            return terrain->maxHeight() + altitudeMax;
+        }
 
         /// Throws std::invalid_argument naming the first inconsistent field (field names as
         /// in the world file: "threats[3].radius", "start", ...).

@@ -15,9 +15,18 @@ namespace ompl_mcoa::worlds::uav
     {
     public:
         WorldFileError(const std::string &file, int line, const std::string &field, const std::string &what);
-        const std::string &file() const { return file_; }
-        int line() const { return line_; }  ///< 1-based; 0 when unknown
-        const std::string &field() const { return field_; }
+        const std::string &file() const
+        {
+            return file_;
+        }
+        int line() const
+        {
+            return line_;
+        }  ///< 1-based; 0 when unknown
+        const std::string &field() const
+        {
+            return field_;
+        }
 
     private:
         std::string file_, field_;

@@ -1,6 +1,6 @@
 // The paper's UAV table (arXiv 2503.02700, Exp1): every optimizer of the registry on the paper's
 // 5-UAV cost (PaperCost, dimension 120), seeded runs, J1..J4, total, evaluations and wall time
-// (wall and CPU) per run, one CSV row per run. benchmark/paper_uav_table.py turns the CSV into the Markdown
+// (wall and CPU) per run, one CSV row per run. benchmark/analysis/paper_uav_table.py turns the CSV into the Markdown
 // table (beside the paper's numbers) and the Wilcoxon rank-sum test of MCOA against the others.
 // --history adds the convergence (total and per UAV), --paths the decoded paths of each run's
 // best point and --world the world's description: scripts/plot/plot_paper_uav.py draws the
@@ -78,8 +78,7 @@ int main(int argc, char **argv)
 {
     std::string algorithms = "all", budgetText = "paper", out, history, range, pathsFile, worldFile, runsText,
                 populationText, iterationsText, uavsText, seedText, historyPointsText;
-    po::options_description desc(
-        "paper_uav: the paper's 5-UAV cost, every optimizer, seeded runs -> CSV\nOptions");
+    po::options_description desc("paper_uav: the paper's 5-UAV cost, every optimizer, seeded runs -> CSV\nOptions");
     desc.add_options()("help,h", "this help")("list", "list the optimizers and their parameters")(
         "algorithms", po::value(&algorithms)->default_value("all"),
         "comma-separated optimizer specs NAME[/param=value...], or 'all'")(
@@ -91,8 +90,8 @@ int main(int argc, char **argv)
         "paper (population x iterations) or evals=N (N evaluations each)")(
         "population", po::value(&populationText)->default_value("50"), "population size")(
         "iterations", po::value(&iterationsText)->default_value("1000"), "iterations of the paper budget, 1..1000000")(
-        "uavs", po::value(&uavsText)->default_value("5"), "UAVs optimised jointly (paper: 5), 1..50")(
-        "out", po::value(&out), "CSV of the runs (default: stdout)")(
+        "uavs", po::value(&uavsText)->default_value("5"),
+        "UAVs optimised jointly (paper: 5), 1..50")("out", po::value(&out), "CSV of the runs (default: stdout)")(
         "history", po::value(&history), "CSV of the convergence (evaluations, best, best's cost per UAV) of each run")(
         "paths", po::value(&pathsFile), "CSV of the decoded paths (start, waypoints, goal) of each run's best point")(
         "world", po::value(&worldFile), "JSON description of the world (terrain grid, threats, start, goal) for plots")(
@@ -192,11 +191,11 @@ int main(int argc, char **argv)
 
         for (const auto &spec : specs)
         {
-            const std::size_t T = evalBudget == optim::Budget::unlimited
-                                      ? iterations
-                                      : pr::scheduleFor(*make(spec, population, seed), problem, iterations, evalBudget);
-            std::cerr << spec.text << " (" << budgetName << ", T = " << T << "): runs " << first << ".."
-                      << last - 1 << std::flush;
+            const std::size_t T = evalBudget == optim::Budget::unlimited ?
+                                      iterations :
+                                      pr::scheduleFor(*make(spec, population, seed), problem, iterations, evalBudget);
+            std::cerr << spec.text << " (" << budgetName << ", T = " << T << "): runs " << first << ".." << last - 1
+                      << std::flush;
             for (std::size_t r = first; r < last; ++r)
             {
                 auto alg = make(spec, population, seed + r);
@@ -208,26 +207,30 @@ int main(int argc, char **argv)
                 std::vector<std::vector<double>> uavCosts;
                 if (hout.is_open())
                 {
-                    alg->setImprovementCallback([&](const double *x, double) {
-                        best.assign(x, x + problem.dimension());
-                        changed = true;
-                    });
-                    alg->setIterationCallback([&](const optim::HistoryEntry &) {
-                        if (changed || uavCosts.empty())
+                    alg->setImprovementCallback(
+                        [&](const double *x, double)
                         {
-                            std::vector<double> c(problem.uavs(), std::numeric_limits<double>::quiet_NaN());
-                            if (!best.empty())
+                            best.assign(x, x + problem.dimension());
+                            changed = true;
+                        });
+                    alg->setIterationCallback(
+                        [&](const optim::HistoryEntry &)
+                        {
+                            if (changed || uavCosts.empty())
                             {
-                                const auto terms = problem.evaluateAll(best.data());
-                                for (std::size_t u = 0; u < c.size(); ++u)
-                                    c[u] = terms[u].cost;
+                                std::vector<double> c(problem.uavs(), std::numeric_limits<double>::quiet_NaN());
+                                if (!best.empty())
+                                {
+                                    const auto terms = problem.evaluateAll(best.data());
+                                    for (std::size_t u = 0; u < c.size(); ++u)
+                                        c[u] = terms[u].cost;
+                                }
+                                uavCosts.push_back(std::move(c));
+                                changed = false;
                             }
-                            uavCosts.push_back(std::move(c));
-                            changed = false;
-                        }
-                        else
-                            uavCosts.push_back(uavCosts.back());
-                    });
+                            else
+                                uavCosts.push_back(uavCosts.back());
+                        });
                 }
                 optim::Budget b;
                 b.iterations = T;
@@ -236,10 +239,9 @@ int main(int argc, char **argv)
                 const double c0 = threadCpuSeconds();
                 const auto res = alg->run(problem, b);
                 const double cpu = threadCpuSeconds() - c0;
-                const double secs =
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                const auto terms = res.bestPoint.empty() ? worlds::uav::PaperCostTerms{}
-                                                         : problem.evaluate(res.bestPoint.data());
+                const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                const auto terms =
+                    res.bestPoint.empty() ? worlds::uav::PaperCostTerms{} : problem.evaluate(res.bestPoint.data());
                 csv << spec.text << ',' << spec.name << ',' << budgetName << ',' << r << ',' << seed + r << ','
                     << population << ',' << T << ',' << res.iterations << ',' << res.evaluations << ','
                     << optim::toString(res.reason) << ',' << terms.J1 << ',' << terms.J2 << ',' << terms.J3 << ','

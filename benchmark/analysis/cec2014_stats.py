@@ -3,7 +3,7 @@
 Wilcoxon rank-sum test (scipy.stats.ranksums, two-sided, alpha 0.05) of the first optimizer
 against each other one, counted as win / tie / loss as the reference repository reports them.
 
-    /usr/bin/python3 benchmark/cec2014_stats.py results/cec2014-d10.csv [--alpha 0.05]
+    /usr/bin/python3 benchmark/analysis/cec2014_stats.py results/cec2014-d10.csv [--alpha 0.05]
 
 A "win" is a significant difference (p < alpha) with the first optimizer's median error lower,
 a "loss" the reverse, a "tie" no significant difference."""

@@ -3,7 +3,7 @@
 one ompl::tools::Benchmark log, as if a single process had made every run, then builds the
 SQLite database with ompl_benchmark_statistics (one log = one experiment in the database).
 
-    /usr/bin/python3 benchmark/merge_logs.py -o results/grid20/grid20-paper.log \\
+    /usr/bin/python3 benchmark/analysis/merge_logs.py -o results/grid20/grid20-paper.log \\
         results/grid20/grid20-paper.runs*-*.log [--db] [--plot]
 
 - Runs are put back in run order by their "run index" property; shards must not overlap.

@@ -65,7 +65,8 @@ namespace
     void BM_SegmentValidOpenMap(benchmark::State &state)
     {
         const int n = static_cast<int>(state.range(0));
-        const GridValidity v(std::make_shared<GridMap>(GridMap::fromRows(std::vector<std::string>(n, std::string(n, '.')))));
+        const GridValidity v(
+            std::make_shared<GridMap>(GridMap::fromRows(std::vector<std::string>(n, std::string(n, '.')))));
         std::size_t cells = 0;
         for (auto _ : state)
         {
@@ -74,8 +75,8 @@ namespace
             cells += c;
         }
         state.counters["cells"] = benchmark::Counter(static_cast<double>(cells), benchmark::Counter::kAvgIterations);
-        state.counters["ns_per_cell"] = benchmark::Counter(
-            static_cast<double>(cells), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+        state.counters["ns_per_cell"] =
+            benchmark::Counter(static_cast<double>(cells), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
     }
     BENCHMARK(BM_SegmentValidOpenMap)->Arg(20)->Arg(60)->Arg(200)->Arg(1000);
 
@@ -114,8 +115,9 @@ namespace
         {
             ++runs;
             // Random maps: a different unseen map in every run (and the planner's seed = run).
-            const auto sc = random ? randomScenario(std::stoi(name.substr(6)), 5000 + 100 * static_cast<std::uint64_t>(runs))
-                                   : scenario(name);
+            const auto sc =
+                random ? randomScenario(std::stoi(name.substr(6)), 5000 + 100 * static_cast<std::uint64_t>(runs)) :
+                         scenario(name);
             auto ss = sc->makeSetup();
             ss->setPlanner(make(ss->getSpaceInformation(), runs));
             ss->solve(seconds);
@@ -145,11 +147,13 @@ namespace
 
     void BM_MCOA_Default(benchmark::State &state)
     {
-        ratioRun(state, 60.0, [](const ompl::base::SpaceInformationPtr &si, int seed) {
-            auto p = std::make_shared<ompl_mcoa::MCOA>(si);
-            p->setSeed(static_cast<unsigned long>(seed));
-            return p;
-        });
+        ratioRun(state, 60.0,
+                 [](const ompl::base::SpaceInformationPtr &si, int seed)
+                 {
+                     auto p = std::make_shared<ompl_mcoa::MCOA>(si);
+                     p->setSeed(static_cast<unsigned long>(seed));
+                     return p;
+                 });
     }
     BENCHMARK(BM_MCOA_Default)->DenseRange(0, 5)->Iterations(10)->Unit(benchmark::kMillisecond);
 
@@ -205,12 +209,14 @@ namespace
     void BM_MCOA_Waypoints(benchmark::State &state)
     {
         const auto k = static_cast<unsigned>(state.range(1));
-        ratioRun(state, 60.0, [k](const ompl::base::SpaceInformationPtr &si, int seed) {
-            auto p = std::make_shared<ompl_mcoa::MCOA>(si);
-            p->setSeed(static_cast<unsigned long>(seed));
-            p->setWaypoints(k);
-            return p;
-        });
+        ratioRun(state, 60.0,
+                 [k](const ompl::base::SpaceInformationPtr &si, int seed)
+                 {
+                     auto p = std::make_shared<ompl_mcoa::MCOA>(si);
+                     p->setSeed(static_cast<unsigned long>(seed));
+                     p->setWaypoints(k);
+                     return p;
+                 });
     }
     BENCHMARK(BM_MCOA_Waypoints)->ArgsProduct({{2}, {4, 12, 16}})->Iterations(10)->Unit(benchmark::kMillisecond);
 
@@ -260,9 +266,9 @@ namespace
     void BM_InformedRRTstar(benchmark::State &state)
     {
         const double seconds = state.range(1) / 1000.0;
-        ratioRun(state, seconds, [](const ompl::base::SpaceInformationPtr &si, int) {
-            return std::make_shared<ompl::geometric::InformedRRTstar>(si);
-        });
+        ratioRun(state, seconds,
+                 [](const ompl::base::SpaceInformationPtr &si, int)
+                 { return std::make_shared<ompl::geometric::InformedRRTstar>(si); });
     }
     BENCHMARK(BM_InformedRRTstar)
         ->ArgsProduct({{0, 1, 2, 3, 4, 5}, {100, 1000}})

@@ -23,7 +23,10 @@ namespace
     constexpr std::size_t kPop = 50;
     constexpr std::size_t kIters = 200;
 
-    double trivial(const double *x, std::size_t) { return x[0]; }
+    double trivial(const double *x, std::size_t)
+    {
+        return x[0];
+    }
 
     void coreOverhead(benchmark::State &state, const std::string &name)
     {
@@ -47,8 +50,14 @@ namespace
     }
 }  // namespace
 
-static void BM_Core_MCOA(benchmark::State &s) { coreOverhead(s, "MCOA"); }
-static void BM_Core_COA(benchmark::State &s) { coreOverhead(s, "COA"); }
+static void BM_Core_MCOA(benchmark::State &s)
+{
+    coreOverhead(s, "MCOA");
+}
+static void BM_Core_COA(benchmark::State &s)
+{
+    coreOverhead(s, "COA");
+}
 BENCHMARK(BM_Core_MCOA)->Arg(24)->Arg(120)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Core_COA)->Arg(24)->Arg(120)->Unit(benchmark::kMillisecond);
 
@@ -73,7 +82,10 @@ namespace
     struct TrivialUDP
     {
         unsigned dim{24};
-        pagmo::vector_double fitness(const pagmo::vector_double &x) const { return {x[0]}; }
+        pagmo::vector_double fitness(const pagmo::vector_double &x) const
+        {
+            return {x[0]};
+        }
         std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const
         {
             return {pagmo::vector_double(dim, -100.0), pagmo::vector_double(dim, 100.0)};

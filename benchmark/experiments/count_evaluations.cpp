@@ -51,7 +51,8 @@ namespace
             lo = std::min(lo, r.evaluations);
             hi = std::max(hi, r.evaluations);
         }
-        auto str = [](std::size_t v) {
+        auto str = [](std::size_t v)
+        {
             std::string s = std::to_string(v);
             for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3)
                 s.insert(static_cast<std::size_t>(i), ",");
@@ -72,7 +73,8 @@ int main()
         std::fflush(stdout);
         for (const auto &v : kVariants)
             if (info.name == v.name)
-                std::printf("| %s | %s=%s | %s |\n", v.name, v.param, v.value, count(v.name, v.param, v.value, *p).c_str());
+                std::printf("| %s | %s=%s | %s |\n", v.name, v.param, v.value,
+                            count(v.name, v.param, v.value, *p).c_str());
     }
     return 0;
 }

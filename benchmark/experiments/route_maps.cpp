@@ -1,4 +1,4 @@
-// The random block maps of the route study (benchmark/route-study.sh): COUNT maps of the grid
+// The random block maps of the route study (benchmark/experiments/route-study.sh): COUNT maps of the grid
 // layer's randomBlockMap (the paper's kind of map: 1..4 x 1..4 blocks dropped at random), with
 // width, height and density drawn from one seeded engine, written as MovingAI .map files, with
 // an index CSV (file, width, height, density, map seed, blocked fraction, exact optimum).
@@ -70,7 +70,8 @@ int main(int argc, char **argv)
             for (std::uint64_t ms = first;; ++ms)
             {
                 if (ms == first + 999)
-                    throw std::runtime_error("map " + std::to_string(k + 1) + ": no connected, non-trivial map in 999 seeds");
+                    throw std::runtime_error("map " + std::to_string(k + 1) +
+                                             ": no connected, non-trivial map in 999 seeds");
                 auto map = std::make_shared<GridMap>(randomBlockMap(w, h, density, ms));
                 const Point start{0.5, h - 0.5}, goal{w - 0.5, 0.5};
                 const GridScenario scenario(map, map->source(), start, goal);

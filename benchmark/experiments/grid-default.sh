@@ -5,9 +5,9 @@
 # with the grid's path refiner (the default), without it (--no-world-refiner), and with one
 # iteration instead of 1000 (what the warm start and the refiner give without MCOA's search).
 #
-#   benchmark/grid-default.sh [BUILD_DIR]        (default build/)
+#   benchmark/experiments/grid-default.sh [BUILD_DIR]        (default build/)
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 plan="${1:-$root/build}/apps/mcoa_plan"
 maps="$(mktemp -d)"
 trap 'rm -rf "$maps"' EXIT

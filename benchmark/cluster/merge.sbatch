@@ -4,7 +4,7 @@
 # ompl_benchmark_statistics, and the Markdown tables OUT/NAME.md. Queued by submit.sh with
 # --dependency=afterok:<array job>, so it only runs when every shard succeeded.
 #
-#   SRC   the source tree (for benchmark/merge_logs.py and bench_tables.py)
+#   SRC   the source tree (for benchmark/analysis/merge_logs.py and bench_tables.py)
 #   OUT, NAME as for mcoa_benchmark.sbatch; PLOT=1 for the PDF; PYTHON (default /usr/bin/python3)
 #
 #SBATCH --job-name=mcoa-merge
@@ -17,6 +17,6 @@ set -euo pipefail
 PYTHON="${PYTHON:-/usr/bin/python3}"
 plot=()
 [[ "${PLOT:-0}" == 1 ]] && plot=(--plot)
-"$PYTHON" "$SRC/benchmark/merge_logs.py" -o "$OUT/$NAME.log" "$OUT/$NAME".runs*-*.log --db "${plot[@]}"
-"$PYTHON" "$SRC/benchmark/bench_tables.py" "$OUT/$NAME.log" --plots "$OUT/plots" > "$OUT/$NAME.md"
+"$PYTHON" "$SRC/benchmark/analysis/merge_logs.py" -o "$OUT/$NAME.log" "$OUT/$NAME".runs*-*.log --db "${plot[@]}"
+"$PYTHON" "$SRC/benchmark/analysis/bench_tables.py" "$OUT/$NAME.log" --plots "$OUT/plots" > "$OUT/$NAME.md"
 echo "merged: $OUT/$NAME.log, tables: $OUT/$NAME.md"

@@ -2,7 +2,7 @@
 # Submits one mcoa_benchmark experiment to Slurm as a job array (one shard of CHUNK runs per
 # task) plus a merge job that runs after all tasks succeeded. See docs/benchmark.md.
 #
-#   benchmark/slurm/submit.sh --bench BUILD/benchmark/mcoa_benchmark --out /shared/results/grid60 \
+#   benchmark/cluster/submit.sh --bench BUILD/benchmark/mcoa_benchmark --out /shared/results/grid60 \
 #       --name grid60-meta --runs 30 --chunk 3 [--plot] [--sbatch "extra sbatch options"] -- \
 #       --scenario grid60 --planners MCOA,COA,GWO --time 10 --budget paper --seed 1
 #

@@ -4,7 +4,7 @@ deviation of the total cost over the runs, the mean J1..J4 (summed over the 5 UA
 evaluations and wall time per run beside the paper's MATLAB time, and the two-sided Wilcoxon
 rank-sum p-value (scipy.stats.ranksums) of the reference optimizer (MCOA) against each other.
 
-    /usr/bin/python3 benchmark/paper_uav_table.py results/paper-uav/paper.csv \\
+    /usr/bin/python3 benchmark/analysis/paper_uav_table.py results/paper-uav/paper.csv \\
         [--history results/paper-uav/paper.history.csv] [--paths ....paths.csv --world world.json]
         [--plots DIR] [--ref MCOA] [--no-paper]
 
@@ -22,7 +22,7 @@ from collections import OrderedDict
 import numpy as np
 from scipy.stats import ranksums
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scripts", "plot"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "scripts", "plot"))
 import plot_paper_uav as pictures  # noqa: E402  (the convergence and paths figures)
 
 # ../shared/docs/mcoa-reference.md section 2 (seconds per run, MATLAB).

@@ -1,7 +1,7 @@
 // Optimizers of the core on the classical test functions (TestFunctions.h), with the
 // population and iteration count fixed as the reference's own benchmark runs them (not an
 // evaluation budget). Writes the CSV of mcoa_cec2014 (algorithm, function, run, seed, error,
-// evaluations; error = best - f*, function = the index below), so benchmark/cec2014_stats.py
+// evaluations; error = best - f*, function = the index below), so benchmark/analysis/cec2014_stats.py
 // gives the per-function table and the rank-sum verdicts; the raw best is f* + error.
 //
 //   ./build/benchmark/mcoa_classic --functions schwefel --dim 30 --population 30 --iterations 500 \
@@ -27,7 +27,7 @@ namespace
     {
         const char *name;
         TestFunction fn;
-        double bound;    ///< the box is [-bound, bound]^D
+        double bound;        ///< the box is [-bound, bound]^D
         double fstarPerDim;  ///< f* / D (0 except Schwefel 2.26)
     };
     // Index = position + 1 (the CSV's function column). Unshifted, as the reference runs them.
@@ -76,12 +76,13 @@ int main(int argc, char **argv)
     desc.add_options()("help,h", "this help")(
         "functions", po::value(&functions)->default_value("all"),
         "comma-separated: sphere, rosenbrock, rastrigin, ackley, griewank, schwefel (2.26, negative form), or all")(
-        "dim", po::value(&dim)->default_value(30), "dimension D (1..1000)")(
-        "population", po::value(&pop)->default_value(30), "population size N")(
+        "dim", po::value(&dim)->default_value(30),
+        "dimension D (1..1000)")("population", po::value(&pop)->default_value(30), "population size N")(
         "iterations", po::value(&iterations)->default_value(500), "iterations T (1..100000)")(
         "runs", po::value(&runs)->default_value(25), "runs per function and optimizer; run r has seed r + 1")(
         "algorithms", po::value(&algorithms)->default_value("MCOA,COA"),
-        "comma-separated optimizers, NAME or NAME/param=value/...")("out", po::value(&out), "CSV file (default: stdout)");
+        "comma-separated optimizers, NAME or NAME/param=value/...")("out", po::value(&out),
+                                                                    "CSV file (default: stdout)");
     try
     {
         po::variables_map vm;

@@ -2,7 +2,7 @@
 """Markdown tables and PNG plots from mcoa_benchmark results (the merged .log files, or the
 SQLite .db that ompl_benchmark_statistics built from them).
 
-    /usr/bin/python3 benchmark/bench_tables.py results/grid20/grid20-paper.log [more.log ...] \\
+    /usr/bin/python3 benchmark/analysis/bench_tables.py results/grid20/grid20-paper.log [more.log ...] \\
         [--ref MCOA] [--cost raw|simplified] [--plots DIR] [--title TEXT] > table.md
 
 Per planner: success (exact solution whose path passes the independent fine-resolution

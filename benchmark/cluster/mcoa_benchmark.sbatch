@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One mcoa_benchmark shard per Slurm array task: task i runs runs [i*CHUNK, (i+1)*CHUNK) of the
 # experiment, with the same seeds a single process would use (seed + run index), so the merged
-# result equals a single-process run. Submit with benchmark/slurm/submit.sh, which also queues
+# result equals a single-process run. Submit with benchmark/cluster/submit.sh, which also queues
 # the merge step (merge.sbatch) to run after every task succeeded.
 #
 # Variables (exported by submit.sh, or set with sbatch --export=...):

@@ -1,6 +1,6 @@
 // MCOA against COA (or any optimizers of the core) on the CEC2014 suite shipped by pagmo2
 // (Debian libpagmo-dev 2.18). Writes one CSV row per run: algorithm, function, run, seed,
-// error (f - f*), evaluations. benchmark/cec2014_stats.py turns the CSV into the per-function
+// error (f - f*), evaluations. benchmark/analysis/cec2014_stats.py turns the CSV into the per-function
 // mean-error table and the Wilcoxon rank-sum win/tie/loss count.
 //
 //   ./build/benchmark/mcoa_cec2014 --dim 10 --runs 51 --out results/cec2014-d10.csv
@@ -30,19 +30,30 @@ namespace
     class Cec2014Problem : public Problem
     {
     public:
-        Cec2014Problem(unsigned id, unsigned dim)
-          : udp_(id, dim), lo_(dim, -100.0), hi_(dim, 100.0), id_(id), x_(dim)
+        Cec2014Problem(unsigned id, unsigned dim) : udp_(id, dim), lo_(dim, -100.0), hi_(dim, 100.0), id_(id), x_(dim)
         {
         }
-        std::size_t dimension() const override { return lo_.size(); }
-        const std::vector<double> &lowerBounds() const override { return lo_; }
-        const std::vector<double> &upperBounds() const override { return hi_; }
+        std::size_t dimension() const override
+        {
+            return lo_.size();
+        }
+        const std::vector<double> &lowerBounds() const override
+        {
+            return lo_;
+        }
+        const std::vector<double> &upperBounds() const override
+        {
+            return hi_;
+        }
         double fitness(const double *x) const override
         {
             std::copy(x, x + lo_.size(), x_.begin());
             return udp_.fitness(x_)[0] - 100.0 * id_;
         }
-        std::string name() const override { return "CEC2014 F" + std::to_string(id_); }
+        std::string name() const override
+        {
+            return "CEC2014 F" + std::to_string(id_);
+        }
 
     private:
         pagmo::cec2014 udp_;
@@ -58,10 +69,10 @@ int main(int argc, char **argv)
     po::options_description desc("mcoa_cec2014 options");
     desc.add_options()("help,h", "this help")("dim", po::value(&dimText)->default_value("10"),
                                               "dimension (2, 10, 20, 30, 50, 100)")(
-        "runs", po::value(&runsText)->default_value("51"), "runs per function, 1..1000")(
-        "first", po::value(&firstText)->default_value("1"), "first function, 1..30")(
-        "last", po::value(&lastText)->default_value("30"), "last function, first..30")(
-        "population", po::value(&popText)->default_value("50"), "population size")(
+        "runs", po::value(&runsText)->default_value("51"),
+        "runs per function, 1..1000")("first", po::value(&firstText)->default_value("1"), "first function, 1..30")(
+        "last", po::value(&lastText)->default_value("30"),
+        "last function, first..30")("population", po::value(&popText)->default_value("50"), "population size")(
         "algorithms", po::value(&algorithms)->default_value("MCOA,COA"),
         "comma-separated optimizer specs NAME[/param=value...]")("out", po::value(&out), "CSV file (default: stdout)");
     try
@@ -76,8 +87,9 @@ int main(int argc, char **argv)
         po::notify(vm);
         const auto dim = static_cast<unsigned>(pr::parseInteger("--dim", dimText, 2, 100));
         if (dim != 2 && dim != 10 && dim != 20 && dim != 30 && dim != 50 && dim != 100)
-            throw pr::BadInput("--dim: " + dimText + " is not one of 2, 10, 20, 30, 50, 100 (the dimensions of "
-                                                     "CEC2014's data)");
+            throw pr::BadInput("--dim: " + dimText +
+                               " is not one of 2, 10, 20, 30, 50, 100 (the dimensions of "
+                               "CEC2014's data)");
         const auto runs = static_cast<unsigned>(pr::parseInteger("--runs", runsText, 1, 1000));
         const auto first = static_cast<unsigned>(pr::parseInteger("--first", firstText, 1, 30));
         const auto last = static_cast<unsigned>(pr::parseInteger("--last", lastText, first, 30));
@@ -109,10 +121,11 @@ int main(int argc, char **argv)
             for (const auto &spec : specs)
             {
                 // The row's label: the canonical name, with the parameters as written.
-                const std::string label = spec.params.empty() ? spec.name : spec.name + spec.text.substr(spec.text.find('/'));
-                const double perIter = spec.name == "MCOA"  ? 108.3 / 50.0 * double(pop)
-                                       : spec.name == "COA" ? 83.3 / 50.0 * double(pop)
-                                                            : double(pop);
+                const std::string label =
+                    spec.params.empty() ? spec.name : spec.name + spec.text.substr(spec.text.find('/'));
+                const double perIter = spec.name == "MCOA" ? 108.3 / 50.0 * double(pop) :
+                                       spec.name == "COA"  ? 83.3 / 50.0 * double(pop) :
+                                                             double(pop);
                 for (unsigned r = 0; r < runs; ++r)
                 {
                     auto a = createAlgorithm(spec.name);

@@ -6,7 +6,7 @@
 # Every run goes through mcoa_benchmark (ompl::tools::Benchmark logs); route_study.py reads the
 # logs (bench_tables.py / ompl_log.py) and writes the tables, the anytime plot and the ablation.
 #
-#   benchmark/route-study.sh [--quick] [--build DIR] [--out DIR] [--jobs N] [--seeds N]
+#   benchmark/experiments/route-study.sh [--quick] [--build DIR] [--out DIR] [--jobs N] [--seeds N]
 #                            [--long-seeds N] [--maps N] [--limits "0.1 0.3 1 3"]
 #                            [--parts main,ablation] [--results FILE] [--estimate]
 #
@@ -26,9 +26,9 @@
 # planner lists, comma-separated mcoa_benchmark planner specs).
 set -euo pipefail
 
-invocation="benchmark/route-study.sh $*"
+invocation="benchmark/experiments/route-study.sh $*"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-root="$(cd "$here/.." && pwd)"
+root="$(cd "$here/../.." && pwd)"
 PYTHON="${PYTHON:-/usr/bin/python3}"
 quick=0; build="$root/build"; out=""; jobs="$(nproc 2>/dev/null || echo 2)"
 seeds=10; long_seeds=3; nmaps=20; long_maps=6; abl_maps=8; limits="0.1 0.3 1 3"; parts="main,ablation"; results=""; estimate=0
@@ -130,6 +130,6 @@ elapsed=$(( $(date +%s) - start ))
 machine="$(nproc)-core $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $jobs parallel jobs"
 revision="$(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown)"
 echo "\`$invocation\`: $njobs experiments, $elapsed s of wall time (estimate $est s), binaries of revision $revision, $machine, finished $(date -u '+%F %H:%M') UTC" > "$out/timing.txt"
-"$PYTHON" "$here/route_study.py" --out "$out" --timing "$out/timing.txt" ${results:+--results "$results"} \
+"$PYTHON" "$here/../analysis/route_study.py" --out "$out" --timing "$out/timing.txt" ${results:+--results "$results"} \
   $([[ $quick == 1 ]] && echo --quick)
 echo "route-study.sh: done in $(( $(date +%s) - start )) s; report in $out/route-study.md"

@@ -142,8 +142,8 @@ namespace
 
 int main(int argc, char **argv)
 {
-    std::string scenarioSpec = "uav", plannersText = "MCOA,COA,RRTstar,PRMstar", budgetText = "paper", out = ".",
-                name, range, warmStart, runsText, timeText, populationText, iterationsText, waypointsText, seedText,
+    std::string scenarioSpec = "uav", plannersText = "MCOA,COA,RRTstar,PRMstar", budgetText = "paper", out = ".", name,
+                range, warmStart, runsText, timeText, populationText, iterationsText, waypointsText, seedText,
                 memoryText, updatesText;
     bool quiet = false, noDb = false, plot = true, worldRefiner = false;
 
@@ -154,16 +154,15 @@ int main(int argc, char **argv)
         "planners", po::value(&plannersText)->default_value("MCOA,COA,RRTstar,PRMstar"),
         "comma-separated planner specs NAME[/param=value...] (docs/planner.md)")(
         "runs", po::value(&runsText)->default_value("30"), "runs per planner, 1..100000")(
-        "run-range", po::value(&range), "a:b: only runs a..b-1 (a shard; merge with benchmark/merge_logs.py)")(
+        "run-range", po::value(&range), "a:b: only runs a..b-1 (a shard; merge with benchmark/analysis/merge_logs.py)")(
         "time", po::value(&timeText)->default_value("5"), "time limit per run, seconds, (0, 86400] (every planner)")(
         "budget", po::value(&budgetText)->default_value("paper"),
         "metaheuristics: paper (population x iterations), evals=N (N evaluations each), or time "
         "(the time limit alone)")("population", po::value(&populationText)->default_value("50"),
                                   "metaheuristics: population size")(
         "iterations", po::value(&iterationsText)->default_value("1000"),
-        "metaheuristics: iterations of the paper budget")(
-        "waypoints", po::value(&waypointsText)->default_value("0"),
-        "metaheuristics: waypoints (0: the planner's default)")(
+        "metaheuristics: iterations of the paper budget")("waypoints", po::value(&waypointsText)->default_value("0"),
+                                                          "metaheuristics: waypoints (0: the planner's default)")(
         "warm-start", po::value(&warmStart), "metaheuristics: off | line | auto | planner (default: the planner's)")(
         "world-refiner", po::bool_switch(&worldRefiner),
         "metaheuristics: install the world's path refiner, as mcoa_plan does (default: the planner alone)")(
@@ -171,12 +170,12 @@ int main(int argc, char **argv)
         "base seed: run r uses seed + r; seed + runs - 1 must not exceed 4294967295")(
         "memory", po::value(&memoryText)->default_value("4096"), "memory limit per run, MB, (0, 1048576]")(
         "progress-interval", po::value(&updatesText)->default_value("0.05"),
-        "seconds between progress samples, [0.001, 3600]")(
-        "name", po::value(&name), "experiment name (default: SCENARIO-BUDGET)")(
-        "out", po::value(&out)->default_value("."), "output directory")(
-        "no-db", po::bool_switch(&noDb), "do not call ompl_benchmark_statistics")(
-        "no-plot", "do not ask ompl_benchmark_statistics for its PDF plots")(
-        "quiet,q", po::bool_switch(&quiet), "no progress display");
+        "seconds between progress samples, [0.001, 3600]")("name", po::value(&name),
+                                                           "experiment name (default: SCENARIO-BUDGET)")(
+        "out", po::value(&out)->default_value("."), "output directory")("no-db", po::bool_switch(&noDb),
+                                                                        "do not call ompl_benchmark_statistics")(
+        "no-plot", "do not ask ompl_benchmark_statistics for its PDF plots")("quiet,q", po::bool_switch(&quiet),
+                                                                             "no progress display");
 
     // --- parse -------------------------------------------------------------------------------
     unsigned runs = 0, first = 0, last = 0;
@@ -212,7 +211,8 @@ int main(int argc, char **argv)
             static_cast<unsigned>(pr::parsePlannerCount("--population", populationText, "population_size"));
         const auto paperIterations = pr::parsePlannerCount("--iterations", iterationsText, "iterations");
         if (waypointsText != "0")
-            settings.waypoints = static_cast<unsigned>(pr::parsePlannerCount("--waypoints", waypointsText, "waypoints"));
+            settings.waypoints =
+                static_cast<unsigned>(pr::parsePlannerCount("--waypoints", waypointsText, "waypoints"));
         settings.warmStart = warmStart;
         settings.worldRefiner = worldRefiner;
         settings.paperIterations = paperIterations;
@@ -308,80 +308,85 @@ int main(int argc, char **argv)
         std::vector<nlohmann::json> paths;
 
         ss->getProblemDefinition()->setIntermediateSolutionCallback(
-            [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost) {
+            [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost)
+            {
                 const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                 if (!reported.exchange(true))  // only the first report of a run counts
                     firstSolution.store(now);
             });
 
         b.setPlannerSwitchEvent([&](const ob::PlannerPtr &) { runIndex = first; });
-        b.setPreRunEvent([&](const ob::PlannerPtr &p) {
-            if (pr::interrupted())
-                throw Interrupted{};
-            const auto s = seed + runIndex;
-            const auto level = ompl::msg::getLogLevel();
-            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // "Random number generation already started..."
-            ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(s));
-            ompl::msg::setLogLevel(level);
-            if (auto *mp = dynamic_cast<ompl_mcoa::MetaheuristicPlanner *>(p.get()))
-                mp->setSeed(s);
-            firstSolution.store(kNaN);
-            reported.store(false);
-            t0 = std::chrono::steady_clock::now();
-        });
-        b.setPostRunEvent([&](const ob::PlannerPtr &p, ompl::tools::Benchmark::RunProperties &run) {
-            run["run index INTEGER"] = std::to_string(runIndex);
-            run["seed INTEGER"] = std::to_string(seed + runIndex);
-            const auto &progress = p->getPlannerProgressProperties();
-            if (auto *mp = dynamic_cast<ompl_mcoa::MetaheuristicPlanner *>(p.get()))
+        b.setPreRunEvent(
+            [&](const ob::PlannerPtr &p)
             {
-                run["evaluations INTEGER"] = std::to_string(mp->evaluationCount());
-                run["iterations INTEGER"] = std::to_string(mp->optimizer().result().iterations);
-                run["optimizer seed INTEGER"] = std::to_string(mp->usedSeed());
-            }
-            else if (run.find("iterations INTEGER") == run.end())
+                if (pr::interrupted())
+                    throw Interrupted{};
+                const auto s = seed + runIndex;
+                const auto level = ompl::msg::getLogLevel();
+                ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // "Random number generation already started..."
+                ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(s));
+                ompl::msg::setLogLevel(level);
+                if (auto *mp = dynamic_cast<ompl_mcoa::MetaheuristicPlanner *>(p.get()))
+                    mp->setSeed(s);
+                firstSolution.store(kNaN);
+                reported.store(false);
+                t0 = std::chrono::steady_clock::now();
+            });
+        b.setPostRunEvent(
+            [&](const ob::PlannerPtr &p, ompl::tools::Benchmark::RunProperties &run)
             {
-                const auto it = progress.find("iterations INTEGER");
-                if (it != progress.end())
-                    run["iterations INTEGER"] = it->second();
-            }
-            const auto pdef = ss->getProblemDefinition();
-            const bool exact = pdef->hasExactSolution();
-            nlohmann::json rec{{"planner", p->getName()}, {"run", runIndex}, {"exact", exact}};
-            if (pdef->hasSolution())
-            {
-                const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
-                if (path)
+                run["run index INTEGER"] = std::to_string(runIndex);
+                run["seed INTEGER"] = std::to_string(seed + runIndex);
+                const auto &progress = p->getPlannerProgressProperties();
+                if (auto *mp = dynamic_cast<ompl_mcoa::MetaheuristicPlanner *>(p.get()))
                 {
-                    const auto raw = meter.measure(*path);
-                    addQuality(run, "raw", raw, knowsOptimum);
-                    og::PathGeometric copy(*path);
-                    og::PathSimplifier simplifier(si, pdef->getGoal(), pdef->getOptimizationObjective());
-                    const auto s0 = std::chrono::steady_clock::now();
-                    if (exact)
-                        simplifier.simplifyMax(copy);
-                    run["simplify time REAL"] =
-                        num(std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count());
-                    const auto simp = meter.measure(copy);
-                    addQuality(run, "simplified", simp, knowsOptimum);
-                    rec["raw_cost"] = raw.cost;
-                    rec["raw_length"] = raw.length;
-                    rec["simplified_cost"] = simp.cost;
-                    rec["raw"] = raw.world;
-                    rec["simplified"] = simp.world;
+                    run["evaluations INTEGER"] = std::to_string(mp->evaluationCount());
+                    run["iterations INTEGER"] = std::to_string(mp->optimizer().result().iterations);
+                    run["optimizer seed INTEGER"] = std::to_string(mp->usedSeed());
                 }
-            }
-            const double tf = firstSolution.load();
-            double timeToFirst = tf;
-            if (std::isnan(tf) && exact)
-                // Planners that report no intermediate solutions (PRM*, RRTConnect, ...): the
-                // run's time is an upper bound (RRTConnect stops at its first solution).
-                timeToFirst = std::stod(run["time REAL"]);
-            run["first solution time REAL"] = exact ? num(timeToFirst) : "nan";
-            run["first solution reported BOOLEAN"] = std::isnan(tf) ? "0" : "1";
-            paths.push_back(std::move(rec));
-            ++runIndex;
-        });
+                else if (run.find("iterations INTEGER") == run.end())
+                {
+                    const auto it = progress.find("iterations INTEGER");
+                    if (it != progress.end())
+                        run["iterations INTEGER"] = it->second();
+                }
+                const auto pdef = ss->getProblemDefinition();
+                const bool exact = pdef->hasExactSolution();
+                nlohmann::json rec{{"planner", p->getName()}, {"run", runIndex}, {"exact", exact}};
+                if (pdef->hasSolution())
+                {
+                    const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
+                    if (path)
+                    {
+                        const auto raw = meter.measure(*path);
+                        addQuality(run, "raw", raw, knowsOptimum);
+                        og::PathGeometric copy(*path);
+                        og::PathSimplifier simplifier(si, pdef->getGoal(), pdef->getOptimizationObjective());
+                        const auto s0 = std::chrono::steady_clock::now();
+                        if (exact)
+                            simplifier.simplifyMax(copy);
+                        run["simplify time REAL"] =
+                            num(std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count());
+                        const auto simp = meter.measure(copy);
+                        addQuality(run, "simplified", simp, knowsOptimum);
+                        rec["raw_cost"] = raw.cost;
+                        rec["raw_length"] = raw.length;
+                        rec["simplified_cost"] = simp.cost;
+                        rec["raw"] = raw.world;
+                        rec["simplified"] = simp.world;
+                    }
+                }
+                const double tf = firstSolution.load();
+                double timeToFirst = tf;
+                if (std::isnan(tf) && exact)
+                    // Planners that report no intermediate solutions (PRM*, RRTConnect, ...): the
+                    // run's time is an upper bound (RRTConnect stops at its first solution).
+                    timeToFirst = std::stod(run["time REAL"]);
+                run["first solution time REAL"] = exact ? num(timeToFirst) : "nan";
+                run["first solution reported BOOLEAN"] = std::isnan(tf) ? "0" : "1";
+                paths.push_back(std::move(rec));
+                ++runIndex;
+            });
 
         pr::installInterruptHandler();
         ompl::tools::Benchmark::Request req(maxTime, memory, last - first, updates, !quiet, false, false);
@@ -421,7 +426,7 @@ int main(int argc, char **argv)
         {
             if (shard)
                 std::cout << "shard " << first << ":" << last
-                          << " written; merge the shards with benchmark/merge_logs.py to build the database\n";
+                          << " written; merge the shards with benchmark/analysis/merge_logs.py to build the database\n";
             return pr::kExitOk;
         }
         if (!onPath("ompl_benchmark_statistics"))

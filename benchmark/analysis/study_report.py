@@ -2,7 +2,7 @@
 """Writes sections 1-5 of benchmark/RESULTS.md (issue 7) from the data run-all.sh generated,
 replacing only the block between the markers below, so other sections of the file are kept.
 
-    /usr/bin/python3 benchmark/study_report.py --out results/study --results benchmark/RESULTS.md \\
+    /usr/bin/python3 benchmark/analysis/study_report.py --out results/study --results benchmark/RESULTS.md \\
         --machine "..." [--quick] ...
 
 Called by benchmark/run-all.sh; every table is printed with the command that produced it."""
@@ -111,7 +111,7 @@ def run_capture(module, argv):
             module.main()
     finally:
         sys.argv = old
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__))) + os.sep
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))) + os.sep
     return buf.getvalue().rstrip().replace(root, "")
 
 
@@ -330,7 +330,7 @@ def main():
     ap.add_argument("--grids", default="grid20 grid40 grid60")
     ap.add_argument("--uav-times", default="0.1 1 5")
     a = ap.parse_args()
-    a.root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    a.root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     with open(a.commands) as f:
         a.commands = [l.rstrip("\n") for l in f if l.strip()]
     lines = [BEGIN, ""]

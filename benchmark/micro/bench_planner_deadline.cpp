@@ -55,13 +55,15 @@ namespace
         auto space = std::make_shared<ob::RealVectorStateSpace>(2);
         space->setBounds(0.0, 100.0);
         auto ss = std::make_shared<og::SimpleSetup>(space);
-        ss->setStateValidityChecker([](const ob::State *s) {
-            const double *p = s->as<ob::RealVectorStateSpace::StateType>()->values;
-            for (const auto &d : discs)
-                if (std::hypot(p[0] - d.x, p[1] - d.y) < d.r)
-                    return false;
-            return true;
-        });
+        ss->setStateValidityChecker(
+            [](const ob::State *s)
+            {
+                const double *p = s->as<ob::RealVectorStateSpace::StateType>()->values;
+                for (const auto &d : discs)
+                    if (std::hypot(p[0] - d.x, p[1] - d.y) < d.r)
+                        return false;
+                return true;
+            });
         ob::ScopedState<> a(space), b(space);
         a[0] = 2;
         a[1] = 2;

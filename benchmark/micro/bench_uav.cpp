@@ -63,10 +63,16 @@ namespace
     }
 }  // namespace
 
-static void BM_PaperCost_1UAV(benchmark::State &state) { paperCost(state, 1); }
+static void BM_PaperCost_1UAV(benchmark::State &state)
+{
+    paperCost(state, 1);
+}
 BENCHMARK(BM_PaperCost_1UAV);
 
-static void BM_PaperCost_5UAV(benchmark::State &state) { paperCost(state, 5); }
+static void BM_PaperCost_5UAV(benchmark::State &state)
+{
+    paperCost(state, 5);
+}
 BENCHMARK(BM_PaperCost_5UAV);
 
 // The paper's setting: MCOA, population 50, 1000 iterations, 5 UAVs (dimension 120).
@@ -133,10 +139,14 @@ static void BM_SegmentThreatCheck(benchmark::State &state)
 }
 BENCHMARK(BM_SegmentThreatCheck)
     ->ArgNames({"threats", "fcl"})
-    ->Args({10, 0})->Args({10, 1})
-    ->Args({100, 0})->Args({100, 1})
-    ->Args({1000, 0})->Args({1000, 1})
-    ->Args({10000, 0})->Args({10000, 1});
+    ->Args({10, 0})
+    ->Args({10, 1})
+    ->Args({100, 0})
+    ->Args({100, 1})
+    ->Args({1000, 0})
+    ->Args({1000, 1})
+    ->Args({10000, 0})
+    ->Args({10000, 1});
 
 // The whole OMPL motion check in the paper's world (terrain at 0.5-unit resolution with the
 // block-maximum skip, then the threats).

@@ -5,7 +5,7 @@
 // Octave, this about 10 us. The two costs agree on 61 reference vectors to 1e-9
 // (tests/worlds/uav, golden values), so a difference between the reference optimizer and the
 // port's on this cost lies in the optimizers. With a second output, [cost, J] = ..., J is the
-// 1x4 vector J1..J4 summed over the UAVs. Build: benchmark/reference/build-octave-cost.sh.
+// 1x4 vector J1..J4 summed over the UAVs. Build: benchmark/experiments/reference/build-octave-cost.sh.
 #include <octave/oct.h>
 
 #include "ompl_mcoa/worlds/uav/PaperCost.h"

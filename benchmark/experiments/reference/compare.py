@@ -3,8 +3,8 @@
 mean, best, worst of the best values, and the exact two-sided Wilcoxon rank-sum (Mann-Whitney U)
 p-value (scipy.stats.mannwhitneyu, method="exact"; the normal approximation when there are ties).
 
-    /usr/bin/python3 benchmark/reference/compare.py --ref ref.csv --port paper_uav.csv [--algorithm MCOA]
-    /usr/bin/python3 benchmark/reference/compare.py --ref ref-schwefel.csv --port classic.csv \\
+    /usr/bin/python3 benchmark/experiments/reference/compare.py --ref ref.csv --port paper_uav.csv [--algorithm MCOA]
+    /usr/bin/python3 benchmark/experiments/reference/compare.py --ref ref-schwefel.csv --port classic.csv \\
         --port-fstar -12569.486618173014
 
 A port CSV is paper_uav's (column total, rows of --algorithm) or mcoa_classic's (column error;
