@@ -4,8 +4,8 @@
 // evaluations; error = best - f*, function = the index below), so benchmark/analysis/cec2014_stats.py
 // gives the per-function table and the rank-sum verdicts; the raw best is f* + error.
 //
-//   ./build/benchmark/mcoa_classic --functions schwefel --dim 30 --population 30 --iterations 500 \
-//       --runs 25 --algorithms MCOA,MCOA/food_ratio=sign_safe
+//   ./build/benchmark/mcoa_classic --functions schwefel --dim 30 --population 30
+//       --iterations 500 --runs 25 --algorithms MCOA,MCOA/food_ratio=sign_safe
 //
 // An optimizer is NAME or NAME/param=value/... (parameters of Algorithm::params()).
 #include <boost/program_options.hpp>
