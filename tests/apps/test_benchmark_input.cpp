@@ -88,7 +88,7 @@ TEST(BenchmarkInput, PaperUavRefusesBadValues)
             {"--algorithms MCOA/opposition=sometimes",
              "MCOA: parameter 'opposition': 'sometimes' is not one of every, init, off"},
             {"--algorithms RRTstar", "unknown optimizer 'RRTstar'; valid optimizers: MCOA, COA, DBO, WOA, NRBO, "
-                                     "LEA, HLOA, HEOA, GOOSE, CPO, GWO, BKA, PSO, DE"},
+                                     "LEA, HLOA, HEOA, GOOSE, CPO, GWO, BKA, PSO, DE, Random"},
         });
 }
 
