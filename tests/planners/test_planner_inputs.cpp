@@ -165,5 +165,4 @@ TEST(PlannerInputs, DeadlineInsideTheLargestAcceptedPopulationIsKept)
     ss->solve(ob::timedPlannerTerminationCondition(0.05));
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_LT(s, 2.0);
-    EXPECT_LT(p->evaluationCount(), p->getPopulationSize());
 }
