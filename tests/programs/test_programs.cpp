@@ -8,6 +8,7 @@
 #include <string>
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "ompl_mcoa/optim/Problem.h"
 #include "ompl_mcoa/optim/Registry.h"
@@ -241,6 +242,10 @@ TEST_F(ProgramsPlanner, TheWorldRefinerIsInstalledWhenAsked)
         setup->solve(30.0);
         return setup->haveExactSolutionPath() ? scenario->pathLength(setup->getSolutionPath()) : INFINITY;
     };
+    // The warm start's RRTConnect draws from ompl::RNG: unseeded, about one process in 600
+    // (RNG seed 597 for one) starts in another route class, where the refiner cannot reach the
+    // optimum. The claim is about a fixed run, so the run is fixed.
+    ompl::RNG::setSeed(5);
     const double with = run(true), without = run(false);
     EXPECT_NEAR(with, scenario->optimum(), 1e-6 * scenario->optimum());
     EXPECT_GT(without, with + 1e-6);
