@@ -15,6 +15,9 @@ if(OMPL_MCOA_BUILD_BENCHMARKS)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_hypercube.py
                    $<TARGET_FILE:mcoa_hypercube> ${CMAKE_CURRENT_BINARY_DIR}/hypercube)
   set_tests_properties(benchmark.hypercube_smoke PROPERTIES TIMEOUT 120)
+  # The logs' "OMPL version" line must name the OMPL this build linked (1.5.2 or 2.0.2).
+  set_tests_properties(benchmark.shards_equal_single benchmark.hypercube_smoke
+                       PROPERTIES ENVIRONMENT "OMPL_MCOA_OMPL_VERSION=${OMPL_MCOA_OMPL_VERSION}")
   # The route study of issue 13, small (benchmark/experiments/route-study.sh --quick, about 20 s).
   add_test(NAME benchmark.route_study_quick
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_route_quick.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}

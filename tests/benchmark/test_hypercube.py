@@ -39,7 +39,8 @@ check(res.returncode == 0, "exit code %d, expected 0" % res.returncode)
 check(os.path.isfile(log_path), "no log at " + log_path)
 if os.path.isfile(log_path):
     log = ompl_log.read(log_path)
-    check(log.version_line.startswith("OMPL version 1."), "version line '%s'" % log.version_line)
+    expected = "OMPL version " + os.environ.get("OMPL_MCOA_OMPL_VERSION", "(OMPL_MCOA_OMPL_VERSION not set)")
+    check(log.version_line == expected, "version line '%s', expected '%s'" % (log.version_line, expected))
     check(log.experiment == "Hypercube", "experiment '%s'" % log.experiment)
     check(log.param("num_dims") == "4" and log.param("corridor_width") == "0.1" and log.param("range") == "0.05",
           "experiment parameters %s" % log.params)

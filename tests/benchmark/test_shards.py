@@ -75,7 +75,8 @@ def main():
     check(r.returncode == 0, "merge_logs.py")
 
     log = ompl_log.read(os.path.join(single, "t.log"))
-    check(log.version_line == "OMPL version 1.5.2", f"version line written: '{log.version_line}'")
+    expected = "OMPL version " + os.environ.get("OMPL_MCOA_OMPL_VERSION", "(OMPL_MCOA_OMPL_VERSION not set)")
+    check(log.version_line == expected, f"version line written: '{log.version_line}', expected '{expected}'")
     ompl_log.write(log, os.path.join(work, "roundtrip.log"))
     check(open(os.path.join(work, "roundtrip.log")).read() == open(os.path.join(single, "t.log")).read(),
           "ompl_log round trip is byte for byte")
