@@ -42,7 +42,6 @@
 #include <iostream>
 #include <limits>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -50,7 +49,6 @@
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/config.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
@@ -65,6 +63,7 @@
 #include "ompl_mcoa/optim/Strings.h"
 #include "ompl_mcoa/planners/MetaheuristicPlanner.h"
 #include "ompl_mcoa/planners/PlannerFactory.h"
+#include "ompl_mcoa/programs/BenchmarkLog.h"
 #include "ompl_mcoa/programs/Cli.h"
 #include "ompl_mcoa/programs/PlannerSpec.h"
 
@@ -89,6 +88,9 @@ namespace
 
     /// Bad input: the message names the option and its accepted range; exit code 2.
     using pr::BadInput;
+    using pr::buildDatabase;
+    using pr::DatabaseResult;
+    using pr::saveBenchmarkLog;
 
     /// The corridor of the demo. With p the number of leading coordinates >= 1 - w and q the
     /// number of trailing coordinates <= w, an axis k with [0, k) near 1 and (k, n) near 0 exists
@@ -213,43 +215,6 @@ namespace
             if (e.name == spec.name)
                 return e.make(si);
         throw std::logic_error("planner '" + spec.name + "' is in no table");
-    }
-
-    /// OMPL_VERSION is empty in Debian's build, so the log's first line reads "OMPL version ":
-    /// write the version the headers declare (ompl_benchmark_statistics reads it).
-    void fixVersionLine(const std::string &file)
-    {
-        std::ifstream in(file);
-        std::stringstream all;
-        all << in.rdbuf();
-        in.close();
-        std::string text = all.str();
-        const auto eol = text.find('\n');
-        if (text.rfind("OMPL version", 0) != 0 || eol == std::string::npos)
-            return;
-        std::ofstream out(file);
-        out << "OMPL version " << OMPL_MAJOR_VERSION << "." << OMPL_MINOR_VERSION << "." << OMPL_PATCH_VERSION
-            << text.substr(eol);
-    }
-
-    bool onPath(const std::string &program)
-    {
-        const char *path = std::getenv("PATH");
-        for (const auto &dir : splitList(path ? path : "", ':'))
-        {
-            std::error_code ec;
-            if (fs::is_regular_file(fs::path(dir) / program, ec))
-                return true;
-        }
-        return false;
-    }
-
-    std::string shellQuote(const std::string &s)
-    {
-        std::string out = "'";
-        for (char c : s)
-            out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-        return out + "'";
     }
 
     /// What the table needs of one run.
@@ -477,9 +442,7 @@ int main(int argc, char **argv)
 
         if (fs::path(out).has_parent_path())
             fs::create_directories(fs::path(out).parent_path());
-        if (!b.saveResultsToFile(out.c_str()))
-            throw std::runtime_error("cannot write the log '" + out + "'");
-        fixVersionLine(out);
+        saveBenchmarkLog(b, out);
 
         std::cout << "\n";
         printTable(std::cout, labels, records);
@@ -489,19 +452,16 @@ int main(int argc, char **argv)
 
         if (noDb)
             return kExitOk;
-        if (!onPath("ompl_benchmark_statistics"))
+        const fs::path stem = fs::path(out).replace_extension();
+        const std::string db = stem.string() + ".db";
+        const DatabaseResult built = buildDatabase(out, db, stem.string() + ".statistics.txt");
+        if (built == DatabaseResult::kNoTool)
         {
             std::cout << "ompl_benchmark_statistics is not on PATH (Debian package ompl-demos): no database; the "
                          "log is kept\n";
             return kExitOk;
         }
-        const fs::path stem = fs::path(out).replace_extension();
-        const std::string db = stem.string() + ".db";
-        std::error_code ec;
-        fs::remove(db, ec);  // a fresh database, not this experiment appended to an old one
-        const std::string cmd = "ompl_benchmark_statistics " + shellQuote(out) + " -d " + shellQuote(db) + " > " +
-                                shellQuote(stem.string() + ".statistics.txt") + " 2>&1";
-        if (std::system(cmd.c_str()) != 0)
+        if (built == DatabaseResult::kToolFailed)
         {
             std::cerr << "mcoa_hypercube: ompl_benchmark_statistics failed (see " << stem.string()
                       << ".statistics.txt); the log is kept\n";

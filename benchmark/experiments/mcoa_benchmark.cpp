@@ -34,7 +34,6 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
-#include <sstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -50,6 +49,7 @@
 #include "ompl_mcoa/planners/MetaheuristicPlanner.h"
 #include "ompl_mcoa/planners/OmplCompat.h"
 #include "ompl_mcoa/planners/PlannerFactory.h"
+#include "ompl_mcoa/programs/BenchmarkLog.h"
 #include "ompl_mcoa/programs/Cli.h"
 #include "ompl_mcoa/programs/Interrupt.h"
 #include "ompl_mcoa/programs/PathMetrics.h"
@@ -98,46 +98,6 @@ namespace
             run[prefix + " optimum ratio REAL"] = num(q.ratio);
     }
 
-    /// OMPL_VERSION is empty in Debian's build, so the log's first line reads "OMPL version ":
-    /// write the version the headers declare.
-    void fixVersionLine(const std::string &file)
-    {
-        std::ifstream in(file);
-        std::stringstream all;
-        all << in.rdbuf();
-        in.close();
-        std::string text = all.str();
-        const std::string version = ompl_mcoa::compat::omplVersion();
-        const auto eol = text.find('\n');
-        const std::string first = text.substr(0, eol);
-        if (first.rfind("OMPL version", 0) == 0)
-            text = "OMPL version " + version + text.substr(eol);
-        std::ofstream out(file);
-        out << text;
-    }
-
-    bool onPath(const std::string &program)
-    {
-        const char *path = std::getenv("PATH");
-        if (!path)
-            return false;
-        for (const auto &dir : pr::splitList(path, ':'))
-        {
-            std::error_code ec;
-            const fs::path p = fs::path(dir) / program;
-            if (fs::exists(p, ec) && !fs::is_directory(p, ec))
-                return true;
-        }
-        return false;
-    }
-
-    std::string shellQuote(const std::string &s)
-    {
-        std::string out = "'";
-        for (char c : s)
-            out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-        return out + "'";
-    }
 }  // namespace
 
 int main(int argc, char **argv)
@@ -404,9 +364,7 @@ int main(int argc, char **argv)
 
         // --- report ------------------------------------------------------------------------
         const std::string logFile = stem + ".log";
-        if (!b.saveResultsToFile(logFile.c_str()))
-            throw std::runtime_error("cannot write '" + logFile + "'");
-        fixVersionLine(logFile);
+        pr::saveBenchmarkLog(b, logFile);
         {
             std::ofstream pj(stem + ".paths.jsonl");
             for (const auto &rec : paths)
@@ -429,22 +387,22 @@ int main(int argc, char **argv)
                           << " written; merge the shards with benchmark/analysis/merge_logs.py to build the database\n";
             return pr::kExitOk;
         }
-        if (!onPath("ompl_benchmark_statistics"))
-        {
-            std::cout << "ompl_benchmark_statistics is not on PATH (Debian package ompl-demos): the database was "
-                         "not built; the log is kept: "
-                      << logFile << "\n";
-            return pr::kExitOk;
-        }
         const std::string db = stem + ".db";
-        const std::string cmd = "ompl_benchmark_statistics " + shellQuote(logFile) + " -d " + shellQuote(db) +
-                                (plot ? " -p" : "") + " > " + shellQuote(stem + ".statistics.txt") + " 2>&1";
-        const int rc = std::system(cmd.c_str());
-        if (rc != 0)
-            std::cerr << "mcoa_benchmark: ompl_benchmark_statistics failed (see " << stem
-                      << ".statistics.txt); the log is kept\n";
-        else
-            std::cout << "database: " << db << (plot ? " (plots: " + stem + ".pdf)" : "") << "\n";
+        switch (pr::buildDatabase(logFile, db, stem + ".statistics.txt", plot))
+        {
+            case pr::DatabaseResult::kNoTool:
+                std::cout << "ompl_benchmark_statistics is not on PATH (Debian package ompl-demos): the database was "
+                             "not built; the log is kept: "
+                          << logFile << "\n";
+                break;
+            case pr::DatabaseResult::kToolFailed:
+                std::cerr << "mcoa_benchmark: ompl_benchmark_statistics failed (see " << stem
+                          << ".statistics.txt); the log is kept\n";
+                break;
+            case pr::DatabaseResult::kBuilt:
+                std::cout << "database: " << db << (plot ? " (plots: " + stem + ".pdf)" : "") << "\n";
+                break;
+        }
         return pr::kExitOk;
     }
     catch (const std::exception &e)

@@ -1,6 +1,7 @@
 # Layer 4 support: what the command-line programs (apps/, benchmark/) share. Not part of the
 # installed library (ompl_mcoa::ompl_mcoa): a user's program builds its planners itself.
 add_library(ompl_mcoa_programs STATIC
+  BenchmarkLog.cpp
   Cli.cpp
   Interrupt.cpp
   PathMetrics.cpp
