@@ -127,7 +127,8 @@ TEST(RandomSearch, CostsNEvaluationsPerIterationAndReturnsTheBestEvaluatedPoint)
     for (std::size_t t = 0; t < r.history.size(); ++t)
         EXPECT_EQ(r.history[t].evaluations, 12u * (t + 1));
     double best = INFINITY;
-    for (const auto &x : p.points)
+    const auto evaluated = p.points;  // fitness() records into p.points, so iterate a copy
+    for (const auto &x : evaluated)
         best = std::min(best, p.fitness(x.data()));
     EXPECT_EQ(r.bestValue, best);
 }
