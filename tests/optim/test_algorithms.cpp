@@ -16,45 +16,13 @@
 #include "ompl_mcoa/optim/Registry.h"
 #include "ompl_mcoa/optim/TestFunctions.h"
 #include "ompl_mcoa/optim/algorithms/CPO.h"
+#include "support/CountingProblem.h"
 
 using namespace ompl_mcoa::optim;
+using ompl_mcoa::test::CountingProblem;
 
 namespace
 {
-    /// Counts every fitness call and every point outside the bounds (thread-safe).
-    class Counting : public Problem
-    {
-    public:
-        explicit Counting(const Problem &inner) : inner_(inner)
-        {
-        }
-        std::size_t dimension() const override
-        {
-            return inner_.dimension();
-        }
-        const std::vector<double> &lowerBounds() const override
-        {
-            return inner_.lowerBounds();
-        }
-        const std::vector<double> &upperBounds() const override
-        {
-            return inner_.upperBounds();
-        }
-        double fitness(const double *x) const override
-        {
-            const bool inside = inBounds(x, lowerBounds(), upperBounds());
-            std::lock_guard<std::mutex> lk(m_);
-            ++calls;
-            outside += inside ? 0 : 1;
-            return inner_.fitness(x);
-        }
-        mutable std::size_t calls{0}, outside{0};
-
-    private:
-        const Problem &inner_;
-        mutable std::mutex m_;
-    };
-
     /// A box with a different range in every dimension (one of them degenerate-narrow) and a
     /// sphere whose minimum lies outside it in half the dimensions: update rules push against
     /// the bounds, and rules that scale by the bounds see unequal ranges.
@@ -199,11 +167,11 @@ TEST_P(EveryAlgorithm, SameSeedSameRunDifferentSeedsDiffer)
 TEST_P(EveryAlgorithm, EvaluatesOnlyInsideTheBoundsAndKeepsThePopulationThere)
 {
     auto p = boundsProblem();
-    Counting rec(*p);
+    CountingProblem rec(*p);
     auto a = make(GetParam(), 20, 3);
     const Result r = a->run(rec, budget(60));
     EXPECT_GT(rec.calls, 0u);
-    EXPECT_EQ(rec.outside, 0u) << rec.outside << " of " << rec.calls << " points were outside the bounds";
+    EXPECT_EQ(rec.outOfBounds, 0u) << rec.outOfBounds << " of " << rec.calls << " points were outside the bounds";
     EXPECT_EQ(r.evaluations, rec.calls);
     for (std::size_t i = 0; i < a->population().size(); ++i)
         EXPECT_TRUE(inBounds(a->population().row(i), p->lowerBounds(), p->upperBounds())) << "row " << i;
@@ -215,7 +183,7 @@ TEST_P(EveryAlgorithm, EvaluationBudgetIsNeverExceededAndExactlyReported)
     auto p = rastrigin();
     for (std::size_t cap : {1u, 7u, 29u, 137u, 1000u})
     {
-        Counting rec(*p);
+        CountingProblem rec(*p);
         // 100000 iterations need far more than 1000 evaluations with every algorithm (LEA's
         // default reads T as its own evaluation budget, also above 1000).
         const Result r = make(GetParam(), 20, 11)->run(rec, budget(100000, cap));
@@ -226,7 +194,7 @@ TEST_P(EveryAlgorithm, EvaluationBudgetIsNeverExceededAndExactlyReported)
             EXPECT_LE(h.evaluations, cap);
     }
     // A budget larger than the run needs: the run ends on iterations and reports what it used.
-    Counting rec(*p);
+    CountingProblem rec(*p);
     const Result r = make(GetParam(), 20, 11)->run(rec, budget(5, 10000000));
     EXPECT_EQ(r.reason, StopReason::Iterations);
     EXPECT_EQ(r.evaluations, rec.calls);
@@ -240,7 +208,7 @@ TEST_P(EveryAlgorithm, StopPredicateEndsTheRunAfterExactlyKEvaluations)
     auto p = rastrigin();
     for (std::size_t k : {0u, 3u, 20u, 57u})
     {
-        Counting rec(*p);
+        CountingProblem rec(*p);
         std::size_t checks = 0;
         Budget b = budget(100000);
         b.stop = [&] { return ++checks > k; };
@@ -255,7 +223,7 @@ TEST_P(EveryAlgorithm, StopPredicateEndsTheRunAfterExactlyKEvaluations)
 TEST_P(EveryAlgorithm, ZeroIterationsEvaluateOnlyTheInitialPopulation)
 {
     auto p = rastrigin();
-    Counting rec(*p);
+    CountingProblem rec(*p);
     const Result r = make(GetParam(), 20, 4)->run(rec, budget(0));
     EXPECT_EQ(r.evaluations, initialEvaluations(GetParam(), 20));
     EXPECT_EQ(rec.calls, r.evaluations);
@@ -269,7 +237,7 @@ TEST_P(EveryAlgorithm, ZeroIterationsEvaluateOnlyTheInitialPopulation)
 TEST_P(EveryAlgorithm, ZeroEvaluationBudgetChangesNothing)
 {
     auto p = rastrigin();
-    Counting rec(*p);
+    CountingProblem rec(*p);
     const Result r = make(GetParam(), 20, 4)->run(rec, budget(100, 0));
     EXPECT_EQ(r.evaluations, 0u);
     EXPECT_EQ(rec.calls, 0u);
@@ -285,20 +253,20 @@ TEST_P(EveryAlgorithm, PopulationBelowTheMinimumThrowsAndTheMinimumWorks)
     const std::size_t m = createAlgorithm(GetParam())->minPopulationSize();
     ASSERT_GE(m, 1u);
     {
-        Counting rec(*p);
+        CountingProblem rec(*p);
         auto a = make(GetParam(), m - 1, 1);
         EXPECT_THROW(a->run(rec, budget(10)), std::invalid_argument) << "population " << m - 1;
         EXPECT_EQ(rec.calls, 0u);
     }
     for (std::size_t n : {m, m + 1})  // m + 1: an odd size for algorithms that pair individuals
     {
-        Counting rec(*p);
+        CountingProblem rec(*p);
         auto a = make(GetParam(), n, 1);
         Result r;
         EXPECT_NO_THROW(r = a->run(rec, budget(40))) << "population " << n;
         EXPECT_GT(r.evaluations, 0u);
         EXPECT_EQ(r.evaluations, rec.calls);
-        EXPECT_EQ(rec.outside, 0u);
+        EXPECT_EQ(rec.outOfBounds, 0u);
         EXPECT_EQ(r.iterations, 40u) << "population " << n;
         EXPECT_TRUE(std::isfinite(r.bestValue));
         EXPECT_EQ(a->population().size(), n);
@@ -359,7 +327,7 @@ TEST(LEA, ReferenceBudgetModeSpendsExactlyTEvaluations)
     auto p = rastrigin();
     for (std::size_t T : {15u, 100u, 333u})  // 15 < N: only the initial population
     {
-        Counting rec(*p);
+        CountingProblem rec(*p);
         const Result r = make("LEA", 20, 1)->run(rec, budget(T));
         EXPECT_EQ(r.evaluations, std::max<std::size_t>(T, 20)) << T;
         EXPECT_EQ(rec.calls, r.evaluations);
@@ -459,11 +427,11 @@ TEST(Baselines, ReferenceOptionsKeepTheContract)
     auto p = boundsProblem();
     for (const auto &[name, option] : options)
     {
-        Counting rec(*p);
+        CountingProblem rec(*p);
         auto a = make(name, 20, 3);
         a->params().set(option, "true");
         const Result r = a->run(rec, budget(60));
-        EXPECT_EQ(rec.outside, 0u) << name << " " << option;
+        EXPECT_EQ(rec.outOfBounds, 0u) << name << " " << option;
         EXPECT_EQ(r.evaluations, rec.calls) << name << " " << option;
         auto b = make(name, 20, 3);
         b->params().set(option, "true");

@@ -11,49 +11,13 @@
 #include "ompl_mcoa/optim/Registry.h"
 #include "ompl_mcoa/optim/TestFunctions.h"
 #include "ompl_mcoa/optim/algorithms/MCOA.h"
+#include "support/CountingProblem.h"
 
 using namespace ompl_mcoa::optim;
+using ompl_mcoa::test::CountingProblem;
 
 namespace
 {
-    /// Wraps a problem and records what the core asked of it (thread-safe).
-    class Recording : public Problem
-    {
-    public:
-        explicit Recording(const Problem &inner) : inner_(inner)
-        {
-        }
-        std::size_t dimension() const override
-        {
-            return inner_.dimension();
-        }
-        const std::vector<double> &lowerBounds() const override
-        {
-            return inner_.lowerBounds();
-        }
-        const std::vector<double> &upperBounds() const override
-        {
-            return inner_.upperBounds();
-        }
-        double fitness(const double *x) const override
-        {
-            const double v = inner_.fitness(x);
-            std::lock_guard<std::mutex> lk(m_);
-            ++calls;
-            if (!inBounds(x, lowerBounds(), upperBounds()))
-                ++outOfBounds;
-            if (v < minSeen)
-                minSeen = v;
-            return v;
-        }
-        mutable std::size_t calls{0}, outOfBounds{0};
-        mutable double minSeen{std::numeric_limits<double>::infinity()};
-
-    private:
-        const Problem &inner_;
-        mutable std::mutex m_;
-    };
-
     std::unique_ptr<FunctionProblem> sphere(std::size_t d = 5)
     {
         return makeTestProblem(TestFunction::Sphere, d, -10, 10, testShift(d, 4));
@@ -137,7 +101,7 @@ TEST(Algorithm, PopulationTooSmallThrows)
 TEST(Algorithm, ZeroIterationsEvaluatesOnlyTheInitialPopulation)
 {
     auto p = sphere();
-    Recording rec(*p);
+    CountingProblem rec(*p);
     const Result r = runMCOA(rec, 17, 0, 3);
     EXPECT_EQ(r.evaluations, 17u);
     EXPECT_EQ(rec.calls, 17u);
@@ -150,7 +114,7 @@ TEST(Algorithm, ZeroIterationsEvaluatesOnlyTheInitialPopulation)
 TEST(Algorithm, ZeroEvaluationBudgetChangesNothing)
 {
     auto p = sphere();
-    Recording rec(*p);
+    CountingProblem rec(*p);
     MCOA a;
     a.setPopulationSize(10);
     Budget b;
@@ -170,7 +134,7 @@ TEST(Algorithm, EvaluationBudgetIsNeverExceededAndExactlyReported)
     for (std::size_t budget : {1u, 7u, 20u, 21u, 123u, 1000u, 5000u})
         for (unsigned threads : {1u, 2u})
         {
-            Recording rec(*p);
+            CountingProblem rec(*p);
             const Result r = runMCOA(rec, 20, 1000, 5, threads, budget);
             EXPECT_EQ(r.evaluations, budget) << budget;  // 1000 iterations need far more than 5000
             EXPECT_EQ(rec.calls, budget) << budget;
@@ -183,7 +147,7 @@ TEST(Algorithm, StopPredicateIsCheckedBeforeEveryEvaluation)
     auto p = sphere();
     for (std::size_t k : {1u, 2u, 10u, 33u, 777u})
     {
-        Recording rec(*p);
+        CountingProblem rec(*p);
         MCOA a;
         a.setPopulationSize(20);
         std::size_t checks = 0;
@@ -230,7 +194,7 @@ TEST(Algorithm, ReturnsTheBestPointEverEvaluated)
     auto p = makeTestProblem(TestFunction::Ackley, 4, -3, 3, testShift(4, 1));
     for (std::uint64_t seed : {1u, 2u, 3u})
     {
-        Recording rec(*p);
+        CountingProblem rec(*p);
         const Result r = runMCOA(rec, 12, 40, seed);
         EXPECT_EQ(r.bestValue, rec.minSeen);
         EXPECT_EQ(p->fitness(r.bestPoint.data()), r.bestValue);

@@ -10,26 +10,16 @@
 
 #include "ompl_mcoa/programs/Scen.h"
 #include "ompl_mcoa/worlds/grid/Optimum.h"
+#include "support/Errors.h"
 
 using namespace ompl_mcoa::programs;
 using namespace ompl_mcoa::worlds::grid;
 
+using ompl_mcoa::test::errorOf;
+
 namespace
 {
     const std::string kData = OMPL_MCOA_GRID_TEST_DATA_DIR;
-
-    std::string errorOf(const std::function<void()> &f)
-    {
-        try
-        {
-            f();
-        }
-        catch (const std::runtime_error &e)
-        {
-            return e.what();
-        }
-        return "";
-    }
 }  // namespace
 
 TEST(GridScen, ReadsQueriesAndResolvesMaps)

@@ -15,25 +15,14 @@
 #include "ompl_mcoa/programs/Scen.h"  // the .scen harness lives with the programs
 #include "ompl_mcoa/worlds/uav/Terrain.h"
 #include "ompl_mcoa/worlds/uav/WorldFile.h"
+#include "support/Errors.h"
 
 using namespace ompl_mcoa::worlds;
 
+using ompl_mcoa::test::errorOf;
+
 namespace
 {
-    /// The message of the exception `f` throws ("" when it throws none).
-    std::string errorOf(const std::function<void()> &f)
-    {
-        try
-        {
-            f();
-        }
-        catch (const std::exception &e)
-        {
-            return e.what();
-        }
-        return "";
-    }
-
 #define EXPECT_HAS(msg, part) EXPECT_NE((msg).find(part), std::string::npos) << "message: " << (msg)
 
     std::string mapError(const std::string &text)

@@ -22,9 +22,9 @@ namespace ompl_mcoa::programs
     /// What buildDatabase() did.
     enum class DatabaseResult
     {
-        kBuilt,     ///< the database exists
-        kNoTool,    ///< ompl_benchmark_statistics is not on PATH (package ompl-demos): nothing done
-        kToolFailed ///< the tool ran and failed; its output is in the statistics file
+        kBuilt,      ///< the database exists
+        kNoTool,     ///< ompl_benchmark_statistics is not on PATH (package ompl-demos): nothing done
+        kToolFailed  ///< the tool ran and failed; its output is in the statistics file
     };
 
     /// Builds a fresh Planner Arena database `db` from `log` with ompl_benchmark_statistics

@@ -7,26 +7,16 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 #include "ompl_mcoa/worlds/grid/GridScenario.h"
+#include "support/Errors.h"
 
 using namespace ompl_mcoa::worlds;
 using namespace ompl_mcoa::worlds::grid;
 
+using ompl_mcoa::test::errorOf;
+
 namespace
 {
     const std::string kData = OMPL_MCOA_TEST_DATA_DIR;
-
-    std::string errorOf(const std::function<void()> &f)
-    {
-        try
-        {
-            f();
-        }
-        catch (const std::runtime_error &e)
-        {
-            return e.what();
-        }
-        return "";
-    }
 }  // namespace
 
 TEST(GridScenario, BuiltinsHaveThePaperStartGoalAndOptimum)
