@@ -23,7 +23,8 @@
 #   --results F   also replace the route-study block of F (e.g. benchmark/RESULTS.md)
 #   --estimate    print the job list's cost (sum of time limits + overhead, / jobs) and stop
 # Environment: PYTHON (default /usr/bin/python3), ROUTE_PLANNERS, ROUTE_ABLATION (override the
-# planner lists, comma-separated mcoa_benchmark planner specs).
+# planner lists, comma-separated mcoa_benchmark planner specs), ROUTE_MAP_SEED (seed of the
+# random maps, default 1: other values give fresh maps never measured before).
 set -euo pipefail
 
 invocation="benchmark/experiments/route-study.sh $*"
@@ -47,7 +48,7 @@ while [[ $# -gt 0 ]]; do
     --parts) parts="$2"; shift ;;
     --results) results="$2"; shift ;;
     --estimate) estimate=1 ;;
-    -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,27p' "$0"; exit 0 ;;
     *) echo "route-study.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -83,7 +84,7 @@ else
 fi
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
-"$mapgen" --count "$nmaps" --seed 1 "${map_args[@]}" --out "$out/maps" > /dev/null
+"$mapgen" --count "$nmaps" --seed "${ROUTE_MAP_SEED:-1}" "${map_args[@]}" --out "$out/maps" > /dev/null
 random_maps="$(ls "$out"/maps/random-*.map)"
 
 jobsfile="$out/jobs.txt"; : > "$jobsfile"

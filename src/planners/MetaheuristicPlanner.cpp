@@ -1,6 +1,7 @@
 #include "ompl_mcoa/planners/MetaheuristicPlanner.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -39,6 +40,10 @@ namespace ompl_mcoa
         const char *const kFallbackPlanners[] = {"PRM"};
         /// Sweeps of slideVertices per refinement.
         constexpr unsigned kSlideSweeps = 30;
+        /// The co-planner's smallest share of a round (its iterations per optimizer evaluation).
+        constexpr double kCoMinWeight = 1.0 / 16.0;
+        /// Its largest share (after rounds whose paths became the best).
+        constexpr double kCoMaxWeight = 4.0;
 
         std::string canonicalOrThrow(const std::string &name)
         {
@@ -98,6 +103,12 @@ namespace ompl_mcoa
         params().add(makeValidatedParam("restart_stagnation", this, &P::setRestartStagnation, &P::getRestartStagnation,
                                         0, 1000000));
         params().add(makeValidatedParam("persist", this, &P::setPersist, &P::getPersist));
+        params().add(makeValidatedParam("restart_planner", this, &P::setRestartPlanner, &P::getRestartPlanner));
+        std::vector<std::string> coPlanners{"off"};
+        coPlanners.insert(coPlanners.end(), omplPlanners.begin(), omplPlanners.end());
+        params().add(makeValidatedParam("co_planner", this, &P::setCoPlanner, &P::getCoPlanner, coPlanners));
+        params().add(
+            makeValidatedParam("co_planner_slice", this, &P::setCoPlannerSlice, &P::getCoPlannerSlice, 1, 100000000));
         declareOptimizerParams();
 
         addPlannerProgressProperty("best cost REAL", [this] { return realString(bestCostValue_.load()); });
@@ -186,6 +197,30 @@ namespace ompl_mcoa
         warmStartPlanner_ = c;
     }
 
+    void MetaheuristicPlanner::setCoPlanner(const std::string &name)
+    {
+        std::string lower = name;
+        std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+        if (lower == "off")
+        {
+            coPlanner_ = "off";
+            return;
+        }
+        const std::string c = canonicalOmplPlannerName(name);
+        if (c.empty())
+            throw std::invalid_argument(getName() + ": parameter 'co_planner': '" + name +
+                                        "' is neither off nor an OMPL planner of the factory (" + omplPlannerNames() +
+                                        ")");
+        coPlanner_ = c;
+    }
+
+    void MetaheuristicPlanner::setCoPlannerSlice(unsigned int n)
+    {
+        if (n == 0)
+            throw std::invalid_argument(getName() + ": parameter 'co_planner_slice' must be at least 1");
+        coPlannerSlice_ = n;
+    }
+
     void MetaheuristicPlanner::setWarmStartTime(double seconds)
     {
         if (!(seconds >= 0.0) || !std::isfinite(seconds))
@@ -255,6 +290,12 @@ namespace ompl_mcoa
         restartRequested_.store(false);
         runIteration_.store(0);
         lastImprovementIteration_ = 0;
+        co_.reset();
+        coPdef_.reset();
+        coPending_.reset();
+        coWeight_ = 1.0;
+        coRounds_ = 0;
+        coSeconds_ = 0.0;
     }
 
     ob::PlannerStatus MetaheuristicPlanner::solve(const ob::PlannerTerminationCondition &ptc)
@@ -304,10 +345,17 @@ namespace ompl_mcoa
             if (maxEvaluations_ > 0)
                 budget.evaluations =
                     maxEvaluations_ > problem->fitnessCalls() ? maxEvaluations_ - problem->fitnessCalls() : 0;
-            budget.stop = [this, &ptc, problem]
+            // With a co-planner, the optimizer's share of a round: n evaluations, n growing by
+            // half each round (the co-planner then gets coWeight_ x n of its iterations).
+            const bool co = coPlannerActive();
+            const std::size_t slice = static_cast<std::size_t>(static_cast<double>(coPlannerSlice_) *
+                                                               std::pow(1.5, std::min(coRounds_, 60u)));
+            const std::size_t sliceEnd = co ? problem->fitnessCalls() + slice : std::numeric_limits<std::size_t>::max();
+            budget.stop = [this, &ptc, problem, sliceEnd]
             {
-                evaluations_.store(problem->fitnessCalls());
-                return satisfied_.load() || restartRequested_.load() || ptc();
+                const std::size_t calls = problem->fitnessCalls();
+                evaluations_.store(calls);
+                return satisfied_.load() || restartRequested_.load() || calls >= sliceEnd || ptc();
             };
             restartRequested_.store(false);
             OMPL_INFORM("%s: %s search (%u individuals, %u waypoints, %u iterations per schedule)", getName().c_str(),
@@ -330,6 +378,15 @@ namespace ompl_mcoa
                 break;
             if (maxEvaluations_ > 0 && problem->fitnessCalls() >= maxEvaluations_)
                 break;
+            if (co && problem->fitnessCalls() >= sliceEnd && iterationsLeft > 0)
+            {
+                bool injected = false;
+                const auto coIterations = std::max<std::size_t>(1, static_cast<std::size_t>(coWeight_ * slice));
+                if (!coPlannerRound(ptc, coIterations, injected))
+                    break;
+                if (injected || !restartRequested_.load())
+                    continue;
+            }
             bool haveExact;
             {
                 std::lock_guard<std::mutex> lk(bestMutex_);
@@ -355,6 +412,9 @@ namespace ompl_mcoa
             polishBest(ob::timedPlannerTerminationCondition(kPolishGrace));
         else
             polishBest(ptc);
+        if (coRounds_ > 0)
+            OMPL_INFORM("%s: co-planner %s: %u rounds, %.3f s", getName().c_str(), coPlanner_.c_str(), coRounds_,
+                        coSeconds_);
         return report(*goal);
     }
 
@@ -479,7 +539,13 @@ namespace ompl_mcoa
         const auto paths = warmStartPaths(ptc);
         std::vector<const og::PathGeometric *> seedPaths;
         for (const auto &p : paths)
+        {
             seedPaths.push_back(&p);
+            // A valid seed is an exact solution already, even if the deadline comes before the
+            // optimizer evaluates it.
+            if (p.check())
+                acceptBest(std::make_shared<og::PathGeometric>(p), problem_->pathCost(p));
+        }
         if (userPath_)
             seedPaths.push_back(userPath_.get());
         std::size_t k = adaptiveWaypointCount(problem_->waypoints(), maxWaypoints_, seedPaths);
@@ -512,6 +578,7 @@ namespace ompl_mcoa
     std::vector<og::PathGeometric> MetaheuristicPlanner::warmStartPaths(const ob::PlannerTerminationCondition &ptc)
     {
         const bool lineValid = problem_->evaluate(problem_->straightLine().data()).valid;
+        lineValid_ = lineValid;
         if (!runsPlanner(warmStart_, lineValid))
             return {};
         // Several runs give routes on different sides of the obstacles; the optimizer then
@@ -715,7 +782,7 @@ namespace ompl_mcoa
         return {};
     }
 
-    bool MetaheuristicPlanner::restartFromPaths(const std::vector<og::PathGeometric> &paths)
+    void MetaheuristicPlanner::fitWaypoints(const std::vector<og::PathGeometric> &paths)
     {
         std::vector<const og::PathGeometric *> seedPaths;
         for (const auto &p : paths)
@@ -726,7 +793,11 @@ namespace ompl_mcoa
         if (k > problem_->waypoints())
             problem_ =
                 std::make_unique<WaypointProblem>(si_, opt_, encoder_, problem_->start(), problem_->goal(), k, frame_);
-        algorithm_->setInitialPoints(encodeSeeds(paths));
+    }
+
+    bool MetaheuristicPlanner::startRun(std::vector<std::vector<double>> points)
+    {
+        algorithm_->setInitialPoints(std::move(points));
         algorithm_->setSeed(restartSeed(++restarts_));
         lastImprovementIteration_ = 0;
         try
@@ -741,14 +812,15 @@ namespace ompl_mcoa
         return true;
     }
 
+    bool MetaheuristicPlanner::restartFromPaths(const std::vector<og::PathGeometric> &paths)
+    {
+        fitWaypoints(paths);
+        return startRun(encodeSeeds(paths));
+    }
+
     bool MetaheuristicPlanner::restartFromPopulation(const ob::PlannerTerminationCondition &ptc)
     {
-        const optim::Population &pop = algorithm_->population();
-        std::vector<std::size_t> order(pop.size());
-        for (std::size_t i = 0; i < order.size(); ++i)
-            order[i] = i;
-        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return pop.f[a] < pop.f[b]; });
-        std::vector<std::vector<double>> points;
+        std::vector<og::PathGeometric> paths;
         // The best valid path, refined and encoded on the problem's waypoints (Lamarckian).
         std::shared_ptr<og::PathGeometric> best;
         ob::Cost cost;
@@ -762,26 +834,139 @@ namespace ompl_mcoa
             og::PathGeometric refined(*best);
             if (localRefinement_ && refinePath(refined, cost, ptc))
                 acceptBest(std::make_shared<og::PathGeometric>(refined), cost);
-            points.push_back(problem_->encode(refined));
+            paths.push_back(std::move(refined));
         }
-        const std::size_t keep = std::max<std::size_t>(1, pop.size() / 5);
-        for (std::size_t r = 0; r < keep && r < order.size(); ++r)
-            points.emplace_back(pop.row(order[r]), pop.row(order[r]) + pop.dim);
-        OMPL_INFORM("%s: no improvement in %u iterations; restart %u from the refined best and %zu individuals",
-                    getName().c_str(), restartStagnation_, restarts_ + 1, keep);
-        algorithm_->setInitialPoints(std::move(points));
-        algorithm_->setSeed(restartSeed(++restarts_));
-        lastImprovementIteration_ = 0;
-        try
+        // A new route from the warm-start planner (when the mode uses one), so that a restart
+        // can also change the route class, not only tighten the current one.
+        if (restartPlanner_ && runsPlanner(warmStart_, lineValid_) && !ptc())
         {
-            algorithm_->start(*problem_);
+            const std::string name = warmStartPlanner_;
+            WarmStart ws(
+                si_, opt_, [name](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(name, si); },
+                getName() + ": " + name);
+            ws.setRuns(1);
+            ws.setRunTime(warmStartTime_);
+            for (auto &p : ws.paths(problem_->start(), problem_->goal(), problem_->waypoints() + 2, ptc,
+                                    [this, &ptc](og::PathGeometric &q)
+                                    {
+                                        ob::Cost c = opt_->infiniteCost();
+                                        improvePath(q, c, ptc);
+                                    }))
+                if (p.getStateCount() <= problem_->waypoints() + 2)
+                {
+                    if (p.check())
+                        acceptBest(std::make_shared<og::PathGeometric>(p), problem_->pathCost(p));
+                    paths.push_back(std::move(p));
+                }
         }
-        catch (const std::exception &e)
+        if (coPending_)
         {
-            OMPL_ERROR("%s: %s", getName().c_str(), e.what());
-            return false;
+            paths.push_back(*coPending_);
+            coPending_.reset();
         }
-        return true;
+        OMPL_INFORM("%s: no improvement in %u iterations; restart %u from the refined best and the best fifth",
+                    getName().c_str(), restartStagnation_, restarts_ + 1);
+        return restartWith(paths);
+    }
+
+    bool MetaheuristicPlanner::restartWith(const std::vector<og::PathGeometric> &paths)
+    {
+        fitWaypoints(paths);
+        std::vector<std::vector<double>> points;
+        for (const auto &p : paths)
+            points.push_back(problem_->encode(p));
+        const optim::Population &pop = algorithm_->population();
+        if (pop.dim == problem_->dimension())
+        {
+            // The same waypoint count: the best fifth of the population carries on.
+            std::vector<std::size_t> order(pop.size());
+            for (std::size_t i = 0; i < order.size(); ++i)
+                order[i] = i;
+            std::stable_sort(order.begin(), order.end(),
+                             [&](std::size_t a, std::size_t b) { return pop.f[a] < pop.f[b]; });
+            const std::size_t keep = std::max<std::size_t>(1, pop.size() / 5);
+            for (std::size_t r = 0; r < keep && r < order.size(); ++r)
+                points.emplace_back(pop.row(order[r]), pop.row(order[r]) + pop.dim);
+        }
+        return startRun(std::move(points));
+    }
+
+    bool MetaheuristicPlanner::coPlannerActive() const
+    {
+        return coPlanner_ != "off" && runsPlanner(warmStart_, lineValid_);
+    }
+
+    bool MetaheuristicPlanner::coPlannerRound(const ob::PlannerTerminationCondition &ptc, std::size_t n, bool &injected)
+    {
+        injected = false;
+        ++coRounds_;
+        if (!co_)
+        {
+            co_ = makeOmplPlanner(coPlanner_, si_);
+            if (!co_)
+                return true;
+            coPdef_ = std::make_shared<ob::ProblemDefinition>(si_);
+            coPdef_->addStartState(problem_->start());
+            coPdef_->setGoalState(problem_->goal());
+            coPdef_->setOptimizationObjective(opt_);
+            co_->setProblemDefinition(coPdef_);
+            co_->setup();
+            coCost_ = opt_->infiniteCost();
+        }
+        // n iterations of the co-planner's own loop: its termination condition is called once per
+        // iteration (RRT*, BIT*, PRM's growth loop), so a count, not a clock, bounds the round.
+        std::size_t calls = 0;
+        const ob::PlannerTerminationCondition count([&calls, n] { return ++calls > n; });
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto status = co_->solve(ob::plannerOrTerminationCondition(ptc, count));
+        coSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        // Credit: the co-planner's share of the next round doubles (up to kCoMaxWeight) after a round
+        // whose path became the best, and halves (down to kCoMinWeight) after any other round
+        // that had a path.
+        bool credited = false;
+        auto settle = [&]
+        {
+            coWeight_ = credited ? std::min(kCoMaxWeight, 2.0 * coWeight_) : std::max(kCoMinWeight, 0.5 * coWeight_);
+            return true;
+        };
+        if (status != ob::PlannerStatus::EXACT_SOLUTION || !coPdef_->getSolutionPath())
+            return true;  // no path yet: the share stays
+        og::PathGeometric path(*std::static_pointer_cast<og::PathGeometric>(coPdef_->getSolutionPath()));
+        const ob::Cost raw = problem_->pathCost(path);
+        if (!opt_->isCostBetterThan(raw, coCost_))
+            return settle();
+        coCost_ = raw;
+        if (ptc())
+        {
+            // The deadline cut the round: the path as it is (the final polish refines the best
+            // within its grace period).
+            acceptBest(std::make_shared<og::PathGeometric>(path), raw);
+            return true;
+        }
+        reduceSeedPath(path, coPdef_->getGoal(), opt_, problem_->waypoints() + 2);
+        ob::Cost cost = opt_->infiniteCost();
+        improvePath(path, cost, ptc);
+        if (!path.check())
+            return settle();
+        cost = problem_->pathCost(path);
+        bool better;
+        {
+            std::lock_guard<std::mutex> lk(bestMutex_);
+            better = !best_ || opt_->isCostBetterThan(cost, bestCost_);
+        }
+        if (!better)
+        {
+            // Not better than the optimizer's best: kept for the next stagnation restart rather
+            // than interrupting a search that leads.
+            coPending_ = std::make_shared<og::PathGeometric>(path);
+            return settle();
+        }
+        credited = true;
+        settle();
+        acceptBest(std::make_shared<og::PathGeometric>(path), cost);
+        coPending_.reset();
+        injected = true;
+        return restartWith({path});
     }
 
     void MetaheuristicPlanner::onImprovement(const double *x, double value)

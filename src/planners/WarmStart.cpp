@@ -81,13 +81,7 @@ namespace ompl_mcoa
                 continue;
             }
             og::PathGeometric path(*std::static_pointer_cast<og::PathGeometric>(pd->getSolutionPath()));
-            if (path.getStateCount() > reduceAbove)
-            {
-                // Fewer corners first, so that the seed needs as few waypoints as possible.
-                og::PathSimplifier simplifier(si_, pd->getGoal(), opt_);
-                simplifier.reduceVertices(path);
-                compat::partialShortcutPath(simplifier, path);
-            }
+            reduceSeedPath(path, pd->getGoal(), opt_, reduceAbove);
             // Each seed is polished (and refined) like a final solution, so that the optimizer
             // compares the routes at their best rather than at the planner's first try.
             if (improve)
@@ -96,6 +90,17 @@ namespace ompl_mcoa
             out.push_back(std::move(path));
         }
         return out;
+    }
+
+    void reduceSeedPath(og::PathGeometric &path, const ob::GoalPtr &goal, const ob::OptimizationObjectivePtr &opt,
+                        std::size_t reduceAbove)
+    {
+        if (path.getStateCount() <= reduceAbove)
+            return;
+        // Fewer corners first, so that the seed needs as few waypoints as possible.
+        og::PathSimplifier simplifier(path.getSpaceInformation(), goal, opt);
+        simplifier.reduceVertices(path);
+        compat::partialShortcutPath(simplifier, path);
     }
 
     std::size_t adaptiveWaypointCount(std::size_t waypoints, std::size_t maxWaypoints,

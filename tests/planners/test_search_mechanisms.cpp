@@ -111,3 +111,71 @@ TEST(SearchMechanisms, PersistFindsANarrowPassageTheWarmStartMissed)
     EXPECT_EQ(ss->solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(ss->getSolutionPath().check());
 }
+
+TEST(SearchMechanisms, CoPlannerRunsWhenTheLineIsBlockedAndIsDeterministicPerSeed)
+{
+    // The disc blocks the straight line, so the warm start runs its planner and the co-planner
+    // (InformedRRTstar by default) alternates with the optimizer; its rounds are bounded by
+    // counts, not by a clock, so two runs of one seed are equal bit for bit.
+    std::vector<double> costs;
+    for (int run = 0; run < 2; ++run)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // "Random number generation already started"
+        ompl::RNG::setSeed(5);
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        auto ss = testworlds::discWorld();
+        auto p = planner(ss, 300);
+        p->setCoPlannerSlice(50);
+        ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_GT(p->coPlannerRounds(), 2u);
+        EXPECT_TRUE(testworlds::pathValidFine(ss->getSolutionPath(), testworlds::oneDisc()));
+        costs.push_back(ss->getSolutionPath().length());
+    }
+    EXPECT_EQ(costs[0], costs[1]);
+    EXPECT_LT(costs[0], testworlds::tangentArcTangent(4.0, 2.0) * 1.02);
+}
+
+TEST(SearchMechanisms, CoPlannerStaysOffWhenSwitchedOffOrWithoutWarmStart)
+{
+    for (const std::string &setting : {std::string("co_planner=off"), std::string("warm_start=off")})
+    {
+        auto ss = testworlds::discWorld();
+        auto p = planner(ss, 60);
+        const auto eq = setting.find('=');
+        ASSERT_TRUE(p->params().setParam(setting.substr(0, eq), setting.substr(eq + 1)));
+        ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(p->coPlannerRounds(), 0u) << setting;
+    }
+}
+
+TEST(SearchMechanisms, CoPlannerParametersRefuseBadValues)
+{
+    auto ss = testworlds::discWorld();
+    auto p = planner(ss, 10);
+    EXPECT_FALSE(p->params().setParam("co_planner", "NoSuchPlanner"));
+    EXPECT_FALSE(p->params().setParam("co_planner_slice", "0"));
+    EXPECT_EQ(p->getCoPlanner(), "InformedRRTstar");
+    EXPECT_TRUE(p->params().setParam("co_planner", "bitstar"));
+    EXPECT_EQ(p->getCoPlanner(), "BITstar");
+    EXPECT_THROW(p->setCoPlanner("nope"), std::invalid_argument);
+}
+
+TEST(SearchMechanisms, RestartsWithTheWarmStartPlannerAreDeterministicPerSeed)
+{
+    // restart_planner: each stagnation restart runs the warm-start planner once more.
+    std::vector<double> costs;
+    for (int run = 0; run < 2; ++run)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // "Random number generation already started"
+        ompl::RNG::setSeed(9);
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        auto ss = testworlds::discWorld();
+        auto p = planner(ss, 200);
+        p->setCoPlanner("off");
+        p->setRestartStagnation(5);
+        ASSERT_TRUE(p->getRestartPlanner());
+        ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
+        costs.push_back(ss->getSolutionPath().length());
+    }
+    EXPECT_EQ(costs[0], costs[1]);
+}

@@ -221,6 +221,39 @@ namespace ompl_mcoa
         {
             restartStagnation_ = n;
         }
+        /// Default on: each stagnation restart also seeds one new path of the warm-start planner
+        /// (when the warm-start mode runs it), so that a restart can change the route class.
+        bool getRestartPlanner() const
+        {
+            return restartPlanner_;
+        }
+        void setRestartPlanner(bool on)
+        {
+            restartPlanner_ = on;
+        }
+        /// The co-planner (default InformedRRTstar; "off" disables it): an OMPL planner that runs
+        /// beside the optimizer whenever the warm-start mode runs its planner (the straight
+        /// line is invalid, or the mode is `planner`). The search alternates rounds: the optimizer
+        /// n evaluations, then the co-planner n iterations of its own loop (counted calls of its
+        /// termination condition, so a run is reproducible per seed), n starting at
+        /// co_planner_slice and growing by half each round. The co-planner keeps its tree across
+        /// rounds; each better path it finds is reduced, refined and written into the population
+        /// (the optimizer restarts from it, the best path and the best fifth).
+        std::string getCoPlanner() const
+        {
+            return coPlanner_;
+        }
+        void setCoPlanner(const std::string &name);
+        unsigned int getCoPlannerSlice() const
+        {
+            return coPlannerSlice_;
+        }
+        void setCoPlannerSlice(unsigned int n);
+        /// Rounds the co-planner has run in the current search (0 when it did not run).
+        unsigned int coPlannerRounds() const
+        {
+            return coRounds_;
+        }
         /// Default on (with a warm start other than off): while no exact solution exists and
         /// the termination condition allows, solve() does not return; it runs the fallback
         /// planners (PRM, then the warm-start planner, each round four times as long
@@ -312,6 +345,21 @@ namespace ompl_mcoa
         /// The fallback planners' first path (see setPersist), refined; empty when none was found.
         std::vector<ompl::geometric::PathGeometric> fallbackPaths(const ompl::base::PlannerTerminationCondition &ptc,
                                                                   unsigned int round);
+        /// Whether the co-planner runs in the current search (see setCoPlanner).
+        bool coPlannerActive() const;
+        /// One round of the co-planner (n of its iterations, under ptc); when it found a better
+        /// path, the path (reduced, refined) enters the population through restartWith(). False
+        /// when the optimizer could not be restarted.
+        bool coPlannerRound(const ompl::base::PlannerTerminationCondition &ptc, std::size_t n, bool &injected);
+        /// A new run of the optimizer seeded with `paths` (the waypoint count grows when one needs
+        /// more, up to max_waypoints) and, when the count stays, the best fifth of the population.
+        bool restartWith(const std::vector<ompl::geometric::PathGeometric> &paths);
+        /// Grows the problem's waypoint count when one of `paths` needs more (adaptive count, at
+        /// most max_waypoints and within kMaxSearchMemoryBytes); a new problem then.
+        void fitWaypoints(const std::vector<ompl::geometric::PathGeometric> &paths);
+        /// A new run of the optimizer from `points` with the next restart seed; false when the
+        /// optimizer refuses to start.
+        bool startRun(std::vector<std::vector<double>> points);
         /// A fresh search from seed paths (waypoint count adapted, a new optimizer seed).
         bool restartFromPaths(const std::vector<ompl::geometric::PathGeometric> &paths);
         /// The stagnation restart: the refined best and the best fifth of the population seed a
@@ -364,6 +412,17 @@ namespace ompl_mcoa
         bool localRefinement_{true};
         unsigned int restartStagnation_{40};
         bool persist_{true};
+        bool restartPlanner_{true};
+        bool lineValid_{false};  ///< whether the straight line of the current search is valid
+        std::string coPlanner_{"InformedRRTstar"};
+        unsigned int coPlannerSlice_{500};
+        ompl::base::PlannerPtr co_;                                  ///< the co-planner of the current search
+        ompl::base::ProblemDefinitionPtr coPdef_;                    ///< its problem (the search's start and goal)
+        ompl::base::Cost coCost_;                                    ///< cost of the last co-planner path taken
+        std::shared_ptr<ompl::geometric::PathGeometric> coPending_;  ///< its last path, not better than the best
+        double coWeight_{1.0};  ///< the co-planner's iterations per optimizer evaluation in a round
+        unsigned int coRounds_{0};
+        double coSeconds_{0.0};  ///< time in the co-planner (for the log only)
         unsigned int restarts_{0};
         unsigned int rescueRounds_{0};  ///< rounds of fallback planners so far (persist)
         std::atomic<bool> restartRequested_{false};

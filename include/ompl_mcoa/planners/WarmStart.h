@@ -82,6 +82,12 @@ namespace ompl_mcoa
         unsigned int giveUpAfter_{0};
     };
 
+    /// A planner's path made fit to seed a search: when it has more than `reduceAbove` states,
+    /// OMPL's PathSimplifier reduces it (reduceVertices, then a partial shortcut), so that it needs
+    /// as few waypoints as possible. The warm start and the co-planner use it.
+    void reduceSeedPath(ompl::geometric::PathGeometric &path, const ompl::base::GoalPtr &goal,
+                        const ompl::base::OptimizationObjectivePtr &opt, std::size_t reduceAbove);
+
     /// The adaptive waypoint count: `waypoints`, or more when a seed has more interior states (at
     /// most `maxWaypoints`), so that every seed is represented exactly instead of having its
     /// corners cut by resampling. Paths with fewer than 2 states are ignored.
