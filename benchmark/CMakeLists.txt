@@ -40,7 +40,7 @@ target_link_libraries(bench_uav PRIVATE ompl_mcoa_uav ompl_mcoa_optim benchmark:
 
 # --- planner: real overshoot past a 0.2 s deadline with population 1000 ---
 add_executable(bench_planner_deadline micro/bench_planner_deadline.cpp)
-target_link_libraries(bench_planner_deadline PRIVATE ompl_mcoa_planners benchmark::benchmark ompl_mcoa_warnings)
+target_link_libraries(bench_planner_deadline PRIVATE ompl_mcoa_grid ompl_mcoa_planners benchmark::benchmark ompl_mcoa_warnings)
 
 # --- narrow passages: OMPL's HypercubeBenchmark problem with the project's planners (issue 13) ---
 add_executable(mcoa_hypercube experiments/hypercube.cpp)

@@ -10,12 +10,23 @@
 // Cases: warm start off (the optimizer alone) and the default warm start (auto: the line is
 // blocked, so RRTConnect runs first within its share, then the optimizer).
 // Counters: overshoot_ms = wall time of SimpleSetup::solve(0.2) minus 200 ms (mean over the
-// iterations), overshoot_max_ms, evaluations per run.
+// iterations), overshoot_max_ms, evaluations per run; cpu_after_deadline_ms (mean, max): the
+// process CPU time spent after the deadline (what the planner itself adds; on a loaded machine
+// the wall-clock overshoot adds the scheduler's delays).
+//
+// The largest accepted sizes (issue 12: solve() returns within 20 ms of its deadline in every
+// case): population x waypoints at the search memory limit (kMaxSearchMemoryBytes), both ways
+// round - the most waypoints (1000, so 65 individuals) and the most individuals at 8 waypoints
+// (8192) - at a 50 ms limit, warm start off and auto, polish on (the default); and the most
+// waypoints on the paper's grid20 map with the grid's corner refiner (as mcoa_plan runs it).
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <memory>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -24,6 +35,7 @@
 #include <ompl/util/Console.h>
 
 #include "ompl_mcoa/planners/MCOA.h"
+#include "ompl_mcoa/worlds/grid/GridScenario.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -73,39 +85,97 @@ namespace
         return ss;
     }
 
-    void deadline(benchmark::State &state, const char *warmStart)
+    /// CPU time of this process (all its threads), seconds.
+    double processCpu()
+    {
+        timespec t{};
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+        return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+    }
+
+    void deadline(benchmark::State &state, const char *warmStart, unsigned population = 1000, unsigned waypoints = 8,
+                  double budget = 0.2, const char *grid = nullptr)
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-        const double budget = 0.2;
-        double worst = 0.0, sum = 0.0, evals = 0.0;
+        double worst = 0.0, sum = 0.0, evals = 0.0, cpuWorst = 0.0, cpuSum = 0.0;
         std::size_t runs = 0;
         for (auto _ : state)
         {
-            auto ss = world();
+            const auto scenario = grid ? ompl_mcoa::worlds::grid::makeGridScenario(grid) : nullptr;
+            auto ss = scenario ? scenario->makeSetup() : world();
             auto p = std::make_shared<ompl_mcoa::MCOA>(ss->getSpaceInformation());
-            p->setPopulationSize(1000);
+            if (scenario)
+                p->setPathRefiner(scenario->pathRefiner());  // as mcoa_plan installs it
+            p->setPopulationSize(population);
+            p->setWaypoints(waypoints);
             p->setIterations(1000);
             p->setWarmStart(warmStart);
             p->setSeed(1 + runs);
             ss->setPlanner(p);
             ss->setup();
             const auto t0 = std::chrono::steady_clock::now();
-            ss->solve(budget);
+            const auto end = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                      std::chrono::duration<double>(budget));
+            // A watcher notes the process CPU clock at the deadline: the CPU spent after it is
+            // the planner's own overshoot (the watcher costs nothing while it sleeps); the rest
+            // of the wall-clock overshoot is the machine's scheduling.
+            std::atomic<double> cpuAtDeadline{-1.0};
+            std::thread watcher(
+                [&]
+                {
+                    std::this_thread::sleep_until(end);
+                    cpuAtDeadline.store(processCpu());
+                });
+            ss->solve(ompl::base::timedPlannerTerminationCondition(budget));
             const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            const double cpuNow = processCpu();
+            watcher.join();  // a solve() that returns early waits here for the watcher
+            const double cpuAfter = std::max(0.0, (cpuNow - cpuAtDeadline.load()) * 1e3);
             state.SetIterationTime(elapsed);
             const double over = (elapsed - budget) * 1e3;
             worst = std::max(worst, over);
             sum += over;
+            cpuWorst = std::max(cpuWorst, cpuAfter);
+            cpuSum += cpuAfter;
             evals += static_cast<double>(p->evaluationCount());
             ++runs;
         }
         state.counters["overshoot_ms"] = sum / static_cast<double>(runs);
         state.counters["overshoot_max_ms"] = worst;
+        state.counters["cpu_after_deadline_ms"] = cpuSum / static_cast<double>(runs);
+        state.counters["cpu_after_deadline_max_ms"] = cpuWorst;
         state.counters["evaluations"] = evals / static_cast<double>(runs);
     }
 }  // namespace
 
 BENCHMARK_CAPTURE(deadline, warm_start_off, "off")->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(deadline, warm_start_auto, "auto")->UseManualTime()->Iterations(10)->Unit(benchmark::kMillisecond);
+
+// The largest accepted searches: population x waypoints x 2 reals x 8 bytes at the limit.
+constexpr unsigned kMostWaypoints = 1000;
+constexpr auto kFewestIndividuals = static_cast<unsigned>(ompl_mcoa::kMaxSearchMemoryBytes / (8 * 2 * kMostWaypoints));
+constexpr auto kMostIndividuals = static_cast<unsigned>(ompl_mcoa::kMaxSearchMemoryBytes / (8 * 2 * 8));
+BENCHMARK_CAPTURE(deadline, largest_waypoints_off, "off", kFewestIndividuals, kMostWaypoints, 0.05)
+    ->UseManualTime()
+    ->Iterations(10)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(deadline, largest_waypoints_auto, "auto", kFewestIndividuals, kMostWaypoints, 0.05)
+    ->UseManualTime()
+    ->Iterations(10)
+    ->Unit(benchmark::kMillisecond);
+// The grid world with its corner refiner, as mcoa_plan runs it (the refiner once ran 27 ms past
+// the deadline on a 1000-waypoint warm-start path).
+BENCHMARK_CAPTURE(deadline, largest_waypoints_grid20_auto, "auto", kFewestIndividuals, kMostWaypoints, 0.05, "grid20")
+    ->UseManualTime()
+    ->Iterations(10)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(deadline, largest_population_off, "off", kMostIndividuals, 8, 0.05)
+    ->UseManualTime()
+    ->Iterations(10)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(deadline, largest_population_auto, "auto", kMostIndividuals, 8, 0.05)
+    ->UseManualTime()
+    ->Iterations(10)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

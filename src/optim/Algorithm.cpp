@@ -96,6 +96,10 @@ namespace ompl_mcoa::optim
         {
             if (!initialised_)
             {
+                // Nothing to evaluate (the stop predicate already true, no evaluation left):
+                // the population is not even drawn, which at the largest sizes costs
+                // milliseconds; the engine is untouched, so a later call starts as this one would.
+                eval_->checkAllowance();
                 initialise(ctx);
                 initialised_ = true;
                 push();

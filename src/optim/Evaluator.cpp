@@ -32,8 +32,9 @@ namespace ompl_mcoa::optim
                 t.join();
         }
 
-        /// Evaluates rows [0, n) of X with `parts` = workers + 1 contiguous slices.
-        void run(const Problem &p, const double *X, std::size_t n, double *out)
+        /// Evaluates rows [0, n) of X with `parts` = workers + 1 contiguous slices; false when a
+        /// slice's fitness was interrupted (EvaluationInterrupted).
+        bool run(const Problem &p, const double *X, std::size_t n, double *out)
         {
             {
                 std::lock_guard<std::mutex> lk(m);
@@ -42,20 +43,31 @@ namespace ompl_mcoa::optim
                 count = n;
                 result = out;
                 pending = threads.size();
+                interrupted = false;
                 ++generation;
             }
             cv.notify_all();
             slice(0);
             std::unique_lock<std::mutex> lk(m);
             done.wait(lk, [this] { return pending == 0; });
+            return !interrupted;
         }
 
         void slice(std::size_t part)
         {
             const std::size_t parts = threads.size() + 1;
             const std::size_t b = count * part / parts, e = count * (part + 1) / parts;
-            if (e > b)
+            if (e <= b)
+                return;
+            try
+            {
                 problem->batchFitness(batch + b * problem->dimension(), e - b, result + b);
+            }
+            catch (const EvaluationInterrupted &)
+            {
+                std::lock_guard<std::mutex> lk(m);
+                interrupted = true;
+            }
         }
 
         void loop(std::size_t part)
@@ -84,6 +96,7 @@ namespace ompl_mcoa::optim
         std::condition_variable cv, done;
         std::size_t generation{0}, pending{0};
         bool quit{false};
+        bool interrupted{false};
         const Problem *problem{nullptr};
         const double *batch{nullptr};
         std::size_t count{0};
@@ -102,6 +115,7 @@ namespace ompl_mcoa::optim
     void Evaluator::beginCall(const Budget &budget)
     {
         inCall_ = 0;
+        stopChecked_ = false;
         limit_ = budget.evaluations;
         stop_ = budget.stop;
     }
@@ -113,7 +127,9 @@ namespace ompl_mcoa::optim
             pending_ = StopReason::Evaluations;
             return 0;
         }
-        if (stop_ && stop_())
+        const bool checked = stopChecked_;
+        stopChecked_ = false;
+        if (!checked && stop_ && stop_())
         {
             pending_ = StopReason::Predicate;
             return 0;
@@ -141,7 +157,16 @@ namespace ompl_mcoa::optim
     {
         if (allowance() == 0)
             throw BudgetExhausted{pending_};
-        double v = problem_.fitness(x);
+        double v;
+        try
+        {
+            v = problem_.fitness(x);
+        }
+        catch (const EvaluationInterrupted &)
+        {
+            pending_ = StopReason::Predicate;
+            throw BudgetExhausted{pending_};
+        }
         record(x, v);
         return v;
     }
@@ -166,10 +191,23 @@ namespace ompl_mcoa::optim
             if (allowed == 0)
                 throw BudgetExhausted{pending_};
             const std::size_t k = std::min({chunk, n - i, allowed});
+            bool complete = true;
             if (pool_)
-                pool_->run(problem_, X + i * d, k, out + i);
+                complete = pool_->run(problem_, X + i * d, k, out + i);
             else
-                problem_.batchFitness(X + i * d, k, out + i);
+                try
+                {
+                    problem_.batchFitness(X + i * d, k, out + i);
+                }
+                catch (const EvaluationInterrupted &)
+                {
+                    complete = false;
+                }
+            if (!complete)
+            {
+                pending_ = StopReason::Predicate;
+                throw BudgetExhausted{pending_};
+            }
             for (std::size_t r = 0; r < k; ++r)
                 record(X + (i + r) * d, out[i + r]);
             i += k;

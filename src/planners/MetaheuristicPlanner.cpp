@@ -1,6 +1,7 @@
 #include "ompl_mcoa/planners/MetaheuristicPlanner.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -38,6 +39,8 @@ namespace ompl_mcoa
         /// Debian's OMPL 1.5.2 its default projection of a 1-D or 2-D RealVector space (the
         /// identity projection) aborts on an Eigen assertion.
         const char *const kFallbackPlanners[] = {"PRM"};
+        /// How often an evaluation in progress asks the termination condition at most (see solve()).
+        constexpr std::chrono::microseconds kInterruptInterval{1000};
         /// Sweeps of slideVertices per refinement.
         constexpr unsigned kSlideSweeps = 30;
         /// The co-planner's smallest share of a round (its iterations per optimizer evaluation).
@@ -337,9 +340,42 @@ namespace ompl_mcoa
         // One schedule of `iterations`, cut into runs by stagnation restarts; then, while no
         // exact solution exists and time remains, the fallback planners (persist).
         std::size_t iterationsLeft = iterations_;
+        // The optimizer asks ptc before every evaluation (Budget::stop); inside an evaluation
+        // the problem polls between path segments (WaypointProblem::setInterrupt), from every
+        // evaluation thread, and passes the question on to ptc once kInterruptInterval has
+        // passed since ptc was last asked: a long evaluation is cut within about that, and a
+        // condition that is costly or counts its calls is not asked once per segment. ptc is
+        // asked under a mutex, since OMPL's condition caches its answer in a plain bool. The
+        // guard clears the problem's reference to ptc when solve() returns.
+        std::mutex ptcMutex;
+        using Clock = std::chrono::steady_clock;
+        std::atomic<Clock::rep> lastAsked{Clock::now().time_since_epoch().count()};
+        const auto ask = [&ptc, &ptcMutex, &lastAsked]
+        {
+            std::lock_guard<std::mutex> lk(ptcMutex);
+            lastAsked.store(Clock::now().time_since_epoch().count(), std::memory_order_relaxed);
+            return ptc();
+        };
+        const auto interrupt = [&ask, &lastAsked]
+        {
+            const auto now = Clock::now().time_since_epoch();
+            if (now - Clock::duration(lastAsked.load(std::memory_order_relaxed)) < kInterruptInterval)
+                return false;
+            return ask();
+        };
+        struct InterruptGuard
+        {
+            std::unique_ptr<WaypointProblem> &problem;
+            ~InterruptGuard()
+            {
+                if (problem)
+                    problem->setInterrupt({});
+            }
+        } interruptGuard{problem_};
         for (;;)
         {
             WaypointProblem *problem = problem_.get();
+            problem->setInterrupt(interrupt);
             optim::Budget budget;
             budget.iterations = std::max<std::size_t>(1, iterationsLeft);
             if (maxEvaluations_ > 0)
@@ -351,11 +387,11 @@ namespace ompl_mcoa
             const std::size_t slice = static_cast<std::size_t>(static_cast<double>(coPlannerSlice_) *
                                                                std::pow(1.5, std::min(coRounds_, 60u)));
             const std::size_t sliceEnd = co ? problem->fitnessCalls() + slice : std::numeric_limits<std::size_t>::max();
-            budget.stop = [this, &ptc, problem, sliceEnd]
+            budget.stop = [this, &ask, problem, sliceEnd]
             {
                 const std::size_t calls = problem->fitnessCalls();
                 evaluations_.store(calls);
-                return satisfied_.load() || restartRequested_.load() || calls >= sliceEnd || ptc();
+                return satisfied_.load() || restartRequested_.load() || calls >= sliceEnd || ask();
             };
             restartRequested_.store(false);
             OMPL_INFORM("%s: %s search (%u individuals, %u waypoints, %u iterations per schedule)", getName().c_str(),
@@ -418,7 +454,7 @@ namespace ompl_mcoa
         return report(*goal);
     }
 
-    bool MetaheuristicPlanner::fitsMemoryLimit(std::size_t waypoints) const
+    bool MetaheuristicPlanner::fitsMemoryLimit(std::size_t waypoints, bool report) const
     {
         const std::size_t dim = encoder_->dimension();
         const double reals =
@@ -426,6 +462,8 @@ namespace ompl_mcoa
         const double bytes = 8.0 * reals;
         if (bytes <= static_cast<double>(kMaxSearchMemoryBytes))
             return true;
+        if (!report)
+            return false;
         OMPL_ERROR("%s: population %u x %zu waypoints x %zu reals per state x 8 bytes = %.0f bytes (%.1f MiB) exceeds "
                    "the limit of %zu bytes (%zu MiB, kMaxSearchMemoryBytes); use a smaller population_size or "
                    "waypoints",
@@ -549,7 +587,7 @@ namespace ompl_mcoa
         if (userPath_)
             seedPaths.push_back(userPath_.get());
         std::size_t k = adaptiveWaypointCount(problem_->waypoints(), maxWaypoints_, seedPaths);
-        while (k > problem_->waypoints() && !fitsMemoryLimit(k))
+        while (k > problem_->waypoints() && !fitsMemoryLimit(k, false))
             --k;  // the seeds are then resampled (corners may be cut) rather than refused
         if (k > problem_->waypoints())
         {
@@ -634,7 +672,7 @@ namespace ompl_mcoa
         {
             // Deterministic greedy shortcut (PathPolish.h): OMPL's PathSimplifier draws from a
             // fresh RNG, which would make the result depend on what ran before.
-            og::PathGeometric candidate = greedyShortcut(path);
+            og::PathGeometric candidate = greedyShortcut(path, ptc);
             if (better(candidate, c))
             {
                 path = candidate;
@@ -647,7 +685,7 @@ namespace ompl_mcoa
         if (refiner_ && !ptc())
         {
             og::PathGeometric refined(path);
-            if (refiner_(refined) && better(refined, c))
+            if (refiner_(refined, ptc) && better(refined, c))
             {
                 path = refined;
                 cost = c;
@@ -728,7 +766,9 @@ namespace ompl_mcoa
             og::PathGeometric candidate(path);
             subdivide(candidate);
             slideVertices(candidate, kSlideSweeps, ptc);
-            candidate = greedyShortcut(candidate);
+            candidate = greedyShortcut(candidate, ptc);
+            if (ptc())
+                break;  // interrupted: the rest (encoding, checking) is not worth the overshoot
             // Represented on the search's waypoints (longest segments split: same geometry), so
             // that a refined path can be written back exactly and a reported path keeps the
             // waypoint count a user asked for.
@@ -788,7 +828,7 @@ namespace ompl_mcoa
         for (const auto &p : paths)
             seedPaths.push_back(&p);
         std::size_t k = adaptiveWaypointCount(problem_->waypoints(), maxWaypoints_, seedPaths);
-        while (k > problem_->waypoints() && !fitsMemoryLimit(k))
+        while (k > problem_->waypoints() && !fitsMemoryLimit(k, false))
             --k;
         if (k > problem_->waypoints())
             problem_ =
@@ -1038,17 +1078,30 @@ namespace ompl_mcoa
             const double tEnd = ok ? 1.0 : std::min(1.0, std::max(0.0, lastValid.second));
             const double len = si_->distance(a, b) * tEnd;
             const std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / step)));
+            // The probe nearest the goal whose motion from a is valid (the first on ties): the
+            // probes closer than the best so far are checked nearest first, so usually one
+            // motion check per segment instead of one per probe (n checks of up to n states each
+            // made the report, which runs after the deadline, cost milliseconds).
+            std::vector<std::pair<double, std::size_t>> closer;
             for (std::size_t j = 1; j <= n; ++j)
+            {
+                space->interpolate(a, b, tEnd * static_cast<double>(j) / static_cast<double>(n), probe.get());
+                const double d = goal.distanceGoal(probe.get());
+                if (d < distance)
+                    closer.emplace_back(d, j);
+            }
+            std::sort(closer.begin(), closer.end());
+            for (const auto &[d, j] : closer)
             {
                 const double t = tEnd * static_cast<double>(j) / static_cast<double>(n);
                 space->interpolate(a, b, t, probe.get());
-                const double d = goal.distanceGoal(probe.get());
-                if (d < distance && si_->checkMotion(a, probe.get()))
+                if (si_->checkMotion(a, probe.get()))
                 {
                     distance = d;
                     cutSegment = i;
                     cutT = t;
                     si_->copyState(cut.get(), probe.get());
+                    break;
                 }
             }
             if (!ok)

@@ -11,18 +11,23 @@ namespace ompl_mcoa
     {
         /// The indices greedyShortcut keeps.
         template <class StatePtr>
-        std::vector<std::size_t> shortcutIndices(const ob::SpaceInformation &si, const std::vector<StatePtr> &s)
+        std::vector<std::size_t> shortcutIndices(const ob::SpaceInformation &si, const std::vector<StatePtr> &s,
+                                                 const ob::PlannerTerminationCondition *ptc = nullptr)
         {
             std::vector<std::size_t> keep;
             if (s.empty())
                 return keep;
             keep.push_back(0);
             std::size_t i = 0;
+            bool stopped = false;
             while (i + 1 < s.size())
             {
                 std::size_t j = s.size() - 1;
-                while (j > i + 1 && !si.checkMotion(s[i], s[j]))
+                // Stopped: i -> i + 1 is the path's own segment, kept without a check.
+                while (j > i + 1 && !(stopped = stopped || (ptc && (*ptc)())) && !si.checkMotion(s[i], s[j]))
                     --j;
+                if (stopped)
+                    j = i + 1;
                 keep.push_back(j);
                 i = j;
             }
@@ -54,15 +59,28 @@ namespace ompl_mcoa
         }
     }  // namespace
 
+    namespace
+    {
+        og::PathGeometric shortcutPath(const og::PathGeometric &path, const ob::PlannerTerminationCondition *ptc)
+        {
+            og::PathGeometric out(path.getSpaceInformation());
+            std::vector<const ob::State *> states;
+            for (std::size_t i = 0; i < path.getStateCount(); ++i)
+                states.push_back(path.getState(static_cast<unsigned int>(i)));
+            for (std::size_t k : shortcutIndices(*path.getSpaceInformation(), states, ptc))
+                out.append(states[k]);
+            return out;
+        }
+    }  // namespace
+
     og::PathGeometric greedyShortcut(const og::PathGeometric &path)
     {
-        og::PathGeometric out(path.getSpaceInformation());
-        std::vector<const ob::State *> states;
-        for (std::size_t i = 0; i < path.getStateCount(); ++i)
-            states.push_back(path.getState(static_cast<unsigned int>(i)));
-        for (std::size_t k : shortcutIndices(*path.getSpaceInformation(), states))
-            out.append(states[k]);
-        return out;
+        return shortcutPath(path, nullptr);
+    }
+
+    og::PathGeometric greedyShortcut(const og::PathGeometric &path, const ob::PlannerTerminationCondition &ptc)
+    {
+        return shortcutPath(path, &ptc);
     }
 
     bool tautenPath(const ob::SpaceInformationPtr &si, og::PathGeometric &path, unsigned int rounds, double tolerance)

@@ -130,15 +130,39 @@ namespace ompl_mcoa
     double WaypointProblem::invalidFraction(const std::vector<const ob::State *> &states,
                                             std::vector<bool> *segmentValid) const
     {
+        return invalidFraction(states, segmentValid, {});
+    }
+
+    double WaypointProblem::invalidFraction(const std::vector<const ob::State *> &states,
+                                            std::vector<bool> *segmentValid,
+                                            const std::function<bool()> &interrupt) const
+    {
+        // Polled before each segment and each sample: it throws, so the probe state is owned.
+        struct Probe
+        {
+            const ob::SpaceInformation &si;
+            ob::State *state{nullptr};
+            ~Probe()
+            {
+                if (state)
+                    si.freeState(state);
+            }
+        } owned{*si_};
+        auto poll = [&interrupt]
+        {
+            if (interrupt && interrupt())
+                throw optim::EvaluationInterrupted{};
+        };
         const std::size_t segments = states.size() < 2 ? 0 : states.size() - 1;
         if (segmentValid)
             segmentValid->assign(segments, true);
         const double step = std::max(si_->getStateSpace()->getLongestValidSegmentLength(), 1e-12);
         double total = 0.0, invalid = 0.0;
         std::size_t rejected = 0;
-        ob::State *probe = nullptr;
+        ob::State *&probe = owned.state;
         for (std::size_t i = 0; i < segments; ++i)
         {
+            poll();
             const double len = si_->distance(states[i], states[i + 1]);
             total += len;
             if (si_->checkMotion(states[i], states[i + 1]))
@@ -152,6 +176,7 @@ namespace ompl_mcoa
             std::size_t bad = 0;
             for (std::size_t j = 0; j < n; ++j)
             {
+                poll();
                 si_->getStateSpace()->interpolate(states[i], states[i + 1], (j + 0.5) / static_cast<double>(n), probe);
                 if (!si_->isValid(probe))
                     ++bad;
@@ -160,8 +185,6 @@ namespace ompl_mcoa
             // what the (possibly exact) motion validator found.
             invalid += len * static_cast<double>(std::max<std::size_t>(bad, 1)) / static_cast<double>(n);
         }
-        if (probe)
-            si_->freeState(probe);
         if (rejected == 0)
             return 0.0;
         if (!(total > 0.0))
@@ -169,10 +192,11 @@ namespace ompl_mcoa
         return std::min(1.0, invalid / total);
     }
 
-    WaypointProblem::Evaluation WaypointProblem::evaluateStates(const std::vector<const ob::State *> &states) const
+    WaypointProblem::Evaluation WaypointProblem::evaluateStates(const std::vector<const ob::State *> &states,
+                                                                const std::function<bool()> &interrupt) const
     {
         Evaluation e;
-        e.invalidFraction = invalidFraction(states);
+        e.invalidFraction = invalidFraction(states, nullptr, interrupt);
         e.valid = e.invalidFraction == 0.0;
         const double L = feasibleLimit();
         if (!e.valid)
@@ -189,6 +213,11 @@ namespace ompl_mcoa
 
     WaypointProblem::Evaluation WaypointProblem::evaluate(const double *x) const
     {
+        return evaluate(x, {});
+    }
+
+    WaypointProblem::Evaluation WaypointProblem::evaluate(const double *x, const std::function<bool()> &interrupt) const
+    {
         StateBlock block(*si_, waypoints_);
         fill(x, block.states);
         std::vector<const ob::State *> states;
@@ -196,13 +225,14 @@ namespace ompl_mcoa
         states.push_back(start_);
         states.insert(states.end(), block.states.begin(), block.states.end());
         states.push_back(goal_);
-        return evaluateStates(states);
+        return evaluateStates(states, interrupt);
     }
 
     double WaypointProblem::fitness(const double *x) const
     {
+        const double f = evaluate(x, interrupt_).fitness;
         calls_.fetch_add(1, std::memory_order_relaxed);
-        return evaluate(x).fitness;
+        return f;
     }
 
     og::PathGeometric WaypointProblem::decode(const double *x) const
@@ -250,33 +280,49 @@ namespace ompl_mcoa
         if (path.getStateCount() <= waypoints_ + 2)
         {
             // Split the longest segment until the count is right: same geometry, same validity.
-            std::vector<ob::State *> states;
-            for (auto *s : path.getStates())
-                states.push_back(si_->cloneState(s));
-            // Segment lengths are cached (the first longest is split, as a fresh scan would).
-            std::vector<double> lengths;
-            for (std::size_t i = 0; i + 1 < states.size(); ++i)
-                lengths.push_back(si_->distance(states[i], states[i + 1]));
-            while (states.size() < waypoints_ + 2)
+            // The first longest in path order is split, as a scan would choose it; a heap keeps
+            // this O(k log k) for k waypoints (a scan per split costs O(k^2): milliseconds at
+            // 1000 waypoints, paid for every seed). A piece is ordered by (its original segment,
+            // where it starts in it): dyadic fractions, exact in a double.
+            struct Piece
             {
-                std::size_t best = 0;
-                double longest = -1.0;
-                for (std::size_t i = 0; i < lengths.size(); ++i)
-                    if (lengths[i] > longest)
-                    {
-                        longest = lengths[i];
-                        best = i;
-                    }
+                ob::State *from;  // owned by `owned`
+                ob::State *to;
+                std::size_t segment;
+                double at;  // start of the piece in [0, 1) of its original segment
+                double span;
+                double length;
+            };
+            auto before = [](const Piece &a, const Piece &b)
+            { return a.segment != b.segment ? a.segment < b.segment : a.at < b.at; };
+            auto lower = [&before](const Piece &a, const Piece &b)  // heap order: longest, then first
+            { return a.length != b.length ? a.length < b.length : before(b, a); };
+            std::vector<ob::State *> owned;
+            for (auto *s : path.getStates())
+                owned.push_back(si_->cloneState(s));
+            std::vector<Piece> heap;
+            for (std::size_t i = 0; i + 1 < owned.size(); ++i)
+                heap.push_back({owned[i], owned[i + 1], i, 0.0, 1.0, si_->distance(owned[i], owned[i + 1])});
+            std::make_heap(heap.begin(), heap.end(), lower);
+            const std::size_t pieces = waypoints_ + 1;
+            while (heap.size() < pieces)
+            {
+                std::pop_heap(heap.begin(), heap.end(), lower);
+                const Piece p = heap.back();
+                heap.pop_back();
                 ob::State *mid = si_->allocState();
-                space->interpolate(states[best], states[best + 1], 0.5, mid);
-                states.insert(states.begin() + static_cast<std::ptrdiff_t>(best) + 1, mid);
-                lengths[best] = si_->distance(states[best], mid);
-                lengths.insert(lengths.begin() + static_cast<std::ptrdiff_t>(best) + 1,
-                               si_->distance(mid, states[best + 2]));
+                owned.push_back(mid);
+                space->interpolate(p.from, p.to, 0.5, mid);
+                const double half = 0.5 * p.span;
+                heap.push_back({p.from, mid, p.segment, p.at, half, si_->distance(p.from, mid)});
+                std::push_heap(heap.begin(), heap.end(), lower);
+                heap.push_back({mid, p.to, p.segment, p.at + half, half, si_->distance(mid, p.to)});
+                std::push_heap(heap.begin(), heap.end(), lower);
             }
+            std::sort(heap.begin(), heap.end(), before);
             for (std::size_t i = 0; i < waypoints_; ++i)
-                encoder_->encode(states[i + 1], x.data() + i * d);
-            for (auto *s : states)
+                encoder_->encode(heap[i + 1].from, x.data() + i * d);
+            for (auto *s : owned)
                 si_->freeState(s);
             return x;
         }

@@ -238,6 +238,67 @@ TEST(Algorithm, NonFiniteFitnessRanksWorstAndDoesNotBreakTheRun)
     EXPECT_FALSE(r.bestPoint.empty());
 }
 
+TEST(Algorithm, AnInterruptedEvaluationEndsTheCallUncountedAndUnrecorded)
+{
+    // A fitness that throws EvaluationInterrupted at its (k+1)-th call: the call ends as if the
+    // stop predicate had fired; the interrupted point is neither counted nor the best.
+    class Interrupting : public FunctionProblem
+    {
+    public:
+        Interrupting(const FunctionProblem &inner, std::size_t k)
+          : FunctionProblem(inner.lowerBounds(), inner.upperBounds(),
+                            [&inner](const double *x, std::size_t) { return inner.fitness(x); })
+          , k_(k)
+        {
+        }
+        double fitness(const double *x) const override
+        {
+            if (calls_.fetch_add(1) >= k_)
+                throw EvaluationInterrupted{};
+            return FunctionProblem::fitness(x);
+        }
+
+    private:
+        std::size_t k_;
+        mutable std::atomic<std::size_t> calls_{0};
+    };
+    auto p = sphere();
+    for (unsigned threads : {1u, 2u})
+        for (std::size_t k : {0u, 5u, 33u})
+        {
+            Interrupting q(*p, k);
+            const Result r = runMCOA(q, 20, 1000, 5, threads);
+            EXPECT_EQ(r.reason, StopReason::Predicate) << k;
+            // With two threads the chunk holding the interrupted point is dropped as a whole.
+            EXPECT_LE(r.evaluations, k) << threads;
+            EXPECT_GE(r.evaluations + threads - 1, k) << threads;
+            EXPECT_EQ(r.bestPoint.empty(), r.evaluations == 0);
+            EXPECT_TRUE(std::isfinite(r.bestValue) || r.evaluations == 0);
+        }
+}
+
+TEST(Algorithm, AStopBeforeTheFirstEvaluationLeavesTheEngineUntouched)
+{
+    // Stopped before the initial population is evaluated, the population is not drawn either:
+    // the next call starts exactly as a fresh run.
+    auto p = sphere();
+    MCOA a;
+    a.setPopulationSize(20);
+    a.setSeed(9);
+    a.start(*p);
+    Budget stopped;
+    stopped.stop = [] { return true; };
+    const Result none = a.resume(stopped);
+    EXPECT_EQ(none.evaluations, 0u);
+    EXPECT_EQ(none.reason, StopReason::Predicate);
+    Budget b;
+    b.iterations = 10;
+    const Result r = a.resume(b);
+    const Result fresh = runMCOA(*p, 20, 10, 9);
+    EXPECT_EQ(r.bestPoint, fresh.bestPoint);
+    EXPECT_EQ(r.evaluations, fresh.evaluations);
+}
+
 TEST(Algorithm, ResumeContinuesTheSearch)
 {
     auto p = sphere(6);

@@ -2,6 +2,7 @@
 // goal, start or goal outside the bounds, a goal region with no valid sample, a search too big
 // for the memory limit, and a deadline inside a huge initial population. Each gives its
 // PlannerStatus and, for errors, an OMPL_ERROR that names the problem.
+#include <atomic>
 #include <chrono>
 #include <string>
 #include <vector>
@@ -165,4 +166,68 @@ TEST(PlannerInputs, DeadlineInsideTheLargestAcceptedPopulationIsKept)
     ss->solve(ob::timedPlannerTerminationCondition(0.05));
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_LT(s, 2.0);
+}
+
+TEST(PlannerInputs, ADeadlineInsideOneLongEvaluationCutsIt)
+{
+    // Structural, not a timing test: every motion check costs 20 us (a busy wait), so one
+    // evaluation of a 1000-waypoint candidate costs 1001 checks, about 20 ms. The condition
+    // turns true 50 checks into the search, inside the first evaluation: the evaluation is cut (the
+    // planner asks the condition within 1 ms of an evaluation's progress), so far fewer than
+    // one evaluation's checks are made and no evaluation completes.
+    class Slow : public ob::MotionValidator
+    {
+    public:
+        Slow(const ob::SpaceInformationPtr &si, ob::MotionValidatorPtr inner)
+          : ob::MotionValidator(si), inner_(std::move(inner))
+        {
+        }
+        bool checkMotion(const ob::State *a, const ob::State *b) const override
+        {
+            wait();
+            return inner_->checkMotion(a, b);
+        }
+        bool checkMotion(const ob::State *a, const ob::State *b, std::pair<ob::State *, double> &last) const override
+        {
+            wait();
+            return inner_->checkMotion(a, b, last);
+        }
+        mutable std::atomic<std::size_t> checks{0};
+
+    private:
+        void wait() const
+        {
+            ++checks;
+            const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(20);
+            while (std::chrono::steady_clock::now() < until)
+            {
+            }
+        }
+        ob::MotionValidatorPtr inner_;
+    };
+    auto ss = testworlds::free({1.0, 5.0}, {9.0, 5.0});
+    auto si = ss->getSpaceInformation();
+    auto slow = std::make_shared<Slow>(si, si->getMotionValidator());
+    si->setMotionValidator(slow);
+    auto p = planner(ss);
+    p->setWaypoints(1000);
+    p->setPopulationSize(50);
+    p->setPolish(false);
+    p->setLocalRefinement(false);
+    ss->setup();
+    // The checks before the search (the straight line, evaluated to choose the endpoints) are
+    // not counted: the count starts at the condition's first call.
+    std::size_t base = 0;
+    bool asked = false;
+    const auto status = ss->solve(ob::PlannerTerminationCondition(
+        [&]
+        {
+            if (!asked)
+                base = slow->checks.load();
+            asked = true;
+            return slow->checks.load() >= base + 50;
+        }));
+    EXPECT_EQ(p->evaluationCount(), 0u);
+    EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
+    EXPECT_LT(slow->checks.load() - base, 500u) << "the first evaluation ran on after the deadline";
 }

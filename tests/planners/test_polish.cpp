@@ -41,6 +41,21 @@ TEST(PathPolish, GreedyShortcutKeepsEndpointsAndDropsWhatIsVisible)
     EXPECT_LT(cut.length(), path.length());
 }
 
+TEST(PathPolish, GreedyShortcutStopsWhenTheConditionIsTrue)
+{
+    auto ss = testworlds::discWorld();
+    const auto si = ss->getSpaceInformation();
+    auto path = polyline(si, {{1, 5}, {2, 7.5}, {3, 7.6}, {5, 7.5}, {7, 7.6}, {9, 5}});
+    // Already true: every state is kept, no motion is checked.
+    const auto kept = ompl_mcoa::greedyShortcut(path, ob::plannerAlwaysTerminatingCondition());
+    ASSERT_EQ(kept.getStateCount(), path.getStateCount());
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        EXPECT_EQ(si->distance(kept.getState(i), path.getState(i)), 0.0);
+    // Never true: the same as without a condition.
+    const auto cut = ompl_mcoa::greedyShortcut(path, ob::plannerNonTerminatingCondition());
+    EXPECT_EQ(cut.getStateCount(), ompl_mcoa::greedyShortcut(path).getStateCount());
+}
+
 TEST(PathPolish, TautenReachesTheOptimumAroundABox)
 {
     // A box [4, 6] x [3, 7] between (1, 5) and (9, 5): the shortest path runs through the

@@ -11,6 +11,7 @@
 #include <ompl/base/spaces/TimeStateSpace.h>
 
 #include "TestWorlds.h"
+#include "ompl_mcoa/optim/Problem.h"
 #include "ompl_mcoa/planners/WaypointProblem.h"
 
 namespace ob = ompl::base;
@@ -313,4 +314,54 @@ TEST(WaypointProblem, RejectsZeroWaypoints)
     EXPECT_THROW(WaypointProblem(si, opt, ss->getProblemDefinition()->getStartState(0),
                                  ss->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState(), 0),
                  std::invalid_argument);
+}
+
+TEST(WaypointProblem, TheInterruptStopsAFitnessBetweenSegments)
+{
+    auto ss = testworlds::discWorld();
+    auto si = ss->getSpaceInformation();
+    auto opt = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    const ob::State *start = ss->getProblemDefinition()->getStartState(0);
+    const ob::State *goal = ss->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState();
+    WaypointProblem p(si, opt, start, goal, 1000);
+    std::mt19937 gen(3);
+    std::vector<double> x(p.dimension());
+    for (std::size_t j = 0; j < x.size(); ++j)
+        x[j] = std::uniform_real_distribution<double>(p.lowerBounds()[j], p.upperBounds()[j])(gen);
+    std::size_t polls = 0;
+    p.setInterrupt([&] { return ++polls >= 10; });
+    EXPECT_THROW(p.fitness(x.data()), ompl_mcoa::optim::EvaluationInterrupted);
+    EXPECT_EQ(polls, 10u);                             // stops at the first true answer
+    EXPECT_EQ(p.fitnessCalls(), 0u);                   // an interrupted evaluation is not counted
+    const double full = p.evaluate(x.data()).fitness;  // evaluate() is never interrupted
+    EXPECT_EQ(polls, 10u);
+    // Never true: polled at least once per segment, and the same value.
+    polls = 0;
+    p.setInterrupt([&] { return ++polls == 0; });
+    EXPECT_EQ(p.fitness(x.data()), full);
+    EXPECT_GE(polls, 1001u);
+    EXPECT_EQ(p.fitnessCalls(), 1u);
+}
+
+TEST(WaypointProblem, EncodeSplitsTheFirstLongestSegmentFirst)
+{
+    // Segments of lengths 2, 2, 1 on y = 0: four waypoints split the first 2, then the second
+    // (1, 1, 1, 1, 1); a fifth splits the first of the five equal ones.
+    auto ss = testworlds::free({0.0, 0.0}, {5.0, 0.0});
+    auto si = ss->getSpaceInformation();
+    auto opt = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    const ob::State *start = ss->getProblemDefinition()->getStartState(0);
+    const ob::State *goal = ss->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState();
+    og::PathGeometric path(si);
+    ob::ScopedState<> s(si->getStateSpace());
+    for (double px : {0.0, 2.0, 4.0, 5.0})
+    {
+        s[0] = px;
+        s[1] = 0.0;
+        path.append(s.get());
+    }
+    WaypointProblem four(si, opt, start, goal, 4, WaypointProblem::Frame::Absolute);
+    EXPECT_EQ(four.encode(path), (std::vector<double>{1, 0, 2, 0, 3, 0, 4, 0}));
+    WaypointProblem five(si, opt, start, goal, 5, WaypointProblem::Frame::Absolute);
+    EXPECT_EQ(five.encode(path), (std::vector<double>{0.5, 0, 1, 0, 2, 0, 3, 0, 4, 0}));
 }

@@ -38,14 +38,27 @@ namespace ompl_mcoa::optim
         /// Starts a new call with its own budget (evaluation limit and stop predicate).
         void beginCall(const Budget &budget);
 
+        /// Throws BudgetExhausted when this call may not evaluate any more (the budget is spent
+        /// or stop() fires), so that an algorithm need not prepare points it cannot evaluate.
+        /// This check of stop() stands for the one before the next evaluation (stop() is still
+        /// called once per evaluation).
+        void checkAllowance()
+        {
+            if (allowance() == 0)
+                throw BudgetExhausted{pending_};
+            stopChecked_ = true;
+        }
+
         /// Evaluates one point (inside the bounds). Non-finite values become +inf.
-        /// Throws BudgetExhausted, without evaluating, when the budget is spent or stop() fires.
+        /// Throws BudgetExhausted, without evaluating, when the budget is spent or stop() fires,
+        /// and without recording when the fitness throws EvaluationInterrupted.
         double evaluate(const double *x);
 
         /// Evaluates n points stored row by row; uses the problem's batch fitness and the
         /// evaluation threads. When the budget allows only k < n evaluations, or stop() fires,
         /// the rows evaluated so far are recorded (out[] filled, best updated) and
-        /// BudgetExhausted is thrown.
+        /// BudgetExhausted is thrown. A fitness that throws EvaluationInterrupted ends the call
+        /// the same way; the chunk it was part of (at most threads() rows) is not recorded.
         void evaluate(const double *X, std::size_t n, double *out);
 
         /// Evaluates every row of pop into pop.f.
@@ -90,6 +103,7 @@ namespace ompl_mcoa::optim
         unsigned threads_;
         std::size_t total_{0}, inCall_{0}, limit_{Budget::unlimited};
         std::function<bool()> stop_;
+        bool stopChecked_{false};  // checkAllowance() asked stop() for the next evaluation
         StopReason pending_{StopReason::Evaluations};
         double bestValue_;
         std::vector<double> bestPoint_;

@@ -10,12 +10,21 @@
 
 namespace ompl_mcoa::optim
 {
+    /// Thrown by a fitness() that gives up before it has a value because its caller's time is up
+    /// (the OMPL planner's WaypointProblem polls the planner's termination condition between
+    /// path segments, so that one long evaluation does not overshoot a deadline). The Evaluator
+    /// ends the call as if the stop predicate had fired (StopReason::Predicate); the interrupted
+    /// evaluation, and the rest of its chunk of a batch, is neither counted nor recorded.
+    struct EvaluationInterrupted
+    {
+    };
+
     /// A minimisation problem over the box [lower, upper] in R^D.
     ///
     /// fitness() must be pure and thread-safe: the core may call it from several threads at
     /// once (Algorithm::setThreads) and relies on the same point giving the same value. The
     /// core only ever evaluates points inside the bounds. A NaN or infinite value is allowed
-    /// and ranks worst.
+    /// and ranks worst. fitness() may throw EvaluationInterrupted (see there), nothing else.
     class Problem
     {
     public:

@@ -70,10 +70,10 @@ namespace ompl_mcoa
     /// dimension reals of 8 bytes (the population's decision vectors) must not exceed this
     /// (1 MiB, 131,072 reals; e.g. population 1000 x 65 waypoints in 2-D, 50 x 436 in SE3). A
     /// larger search is refused before anything is allocated (ABORT, OMPL_ERROR with the figure).
-    /// Why this size and not more: the core builds the initial population in one pass that no
-    /// termination condition interrupts, and its set-up grows faster than linearly with the
-    /// size; measured with mcoa_plan on grid20 at a 50 ms limit: 131,072 reals returned after
-    /// 62 ms, 262,144 after 73 ms, 524,288 after 126 ms (docs/planner.md, "Deadlines").
+    /// Why this size and not more: what runs after a deadline without asking the termination
+    /// condition (drawing the initial population, encoding the warm-start seeds) grows with the
+    /// size; at this limit it costs about 1 ms each (bench_planner_deadline, docs/planner.md,
+    /// "Deadlines and sizes").
     constexpr std::size_t kMaxSearchMemoryBytes = std::size_t(1) << 20;
 
     class MetaheuristicPlanner : public ompl::base::Planner
@@ -175,11 +175,24 @@ namespace ompl_mcoa
         /// polish, see parameter `polish`): it may change the path in place and returns whether it
         /// did. The result is used only when it is valid and better under the objective, so a
         /// refiner can never make a reported solution worse or invalid. A world that knows its
-        /// geometry can offer one (the grid worlds: refinement through wall corners).
-        using PathRefiner = std::function<bool(ompl::geometric::PathGeometric &)>;
+        /// geometry can offer one (the grid worlds: refinement through wall corners). It is given
+        /// the planner's termination condition and should stop soon once it is true (leaving the
+        /// path as it was or better), since it may run just before solve() returns.
+        using PathRefiner =
+            std::function<bool(ompl::geometric::PathGeometric &, const ompl::base::PlannerTerminationCondition &)>;
         void setPathRefiner(PathRefiner refiner)
         {
             refiner_ = std::move(refiner);
+        }
+        /// A refiner that cannot be interrupted: it is started only while the termination
+        /// condition is false, and runs to its end (which can overshoot a deadline).
+        void setPathRefiner(std::function<bool(ompl::geometric::PathGeometric &)> refiner)
+        {
+            if (!refiner)
+                refiner_ = nullptr;
+            else
+                refiner_ = [r = std::move(refiner)](ompl::geometric::PathGeometric &p,
+                                                    const ompl::base::PlannerTerminationCondition &) { return r(p); };
         }
 
         unsigned int getWarmStartRuns() const
@@ -371,8 +384,9 @@ namespace ompl_mcoa
                         const ompl::base::PlannerTerminationCondition &ptc) const;
         /// The optimizer's seed for the n-th restart.
         std::uint64_t restartSeed(unsigned int n) const;
-        /// Whether a search of `waypoints` waypoints fits kMaxSearchMemoryBytes (OMPL_ERROR when not).
-        bool fitsMemoryLimit(std::size_t waypoints) const;
+        /// Whether a search of `waypoints` waypoints fits kMaxSearchMemoryBytes (OMPL_ERROR when
+        /// not and `report`; the adaptive waypoint count tries smaller counts quietly).
+        bool fitsMemoryLimit(std::size_t waypoints, bool report = true) const;
         /// The longest valid prefix of the candidate x, cut nearest the goal; its distance.
         ompl::geometric::PathGeometric approximatePath(const double *x, const ompl::base::GoalSampleableRegion &goal,
                                                        double &distance) const;

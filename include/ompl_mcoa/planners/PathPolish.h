@@ -15,8 +15,12 @@ namespace ompl_mcoa
 {
     /// Greedy shortcut: from each kept state, jump to the farthest later state the
     /// MotionValidator connects to it. The endpoints are kept; the result has a subset of the
-    /// path's states, in order.
+    /// path's states, in order. With \p ptc: once it is true (polled before every motion check)
+    /// the states not yet passed are kept as they are, so the cost after a deadline is one
+    /// motion check (the full pass makes up to n^2 / 2 of them on an n-state path).
     ompl::geometric::PathGeometric greedyShortcut(const ompl::geometric::PathGeometric &path);
+    ompl::geometric::PathGeometric greedyShortcut(const ompl::geometric::PathGeometric &path,
+                                                  const ompl::base::PlannerTerminationCondition &ptc);
 
     /// Shortcut (greedyShortcut) then, for `rounds` rounds, cut every interior vertex's corner as
     /// deep as the MotionValidator allows (bisection) and shortcut again; stops early once a

@@ -33,6 +33,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -174,14 +175,30 @@ namespace ompl_mcoa
         {
             return ascending_;
         }
-        /// Calls of fitness() so far (atomic; readable from any thread).
+        /// A predicate fitness() polls before each path segment it checks (and before each
+        /// sample of a rejected segment); when it returns true, fitness() throws
+        /// optim::EvaluationInterrupted, so a deadline falls inside one evaluation rather than
+        /// after it (one evaluation of a 1000-waypoint path through clutter takes 100 ms and
+        /// more). It is called from the evaluation threads: it must be thread-safe. Empty (the
+        /// default): never interrupted. evaluate() is never interrupted.
+        void setInterrupt(std::function<bool()> interrupt)
+        {
+            interrupt_ = std::move(interrupt);
+        }
+
+        /// Completed calls of fitness() so far (atomic; readable from any thread).
         std::size_t fitnessCalls() const
         {
             return calls_.load(std::memory_order_relaxed);
         }
 
     private:
-        Evaluation evaluateStates(const std::vector<const ompl::base::State *> &states) const;
+        /// \p interrupt (may be empty) as in setInterrupt().
+        Evaluation evaluateStates(const std::vector<const ompl::base::State *> &states,
+                                  const std::function<bool()> &interrupt) const;
+        double invalidFraction(const std::vector<const ompl::base::State *> &states, std::vector<bool> *segmentValid,
+                               const std::function<bool()> &interrupt) const;
+        Evaluation evaluate(const double *x, const std::function<bool()> &interrupt) const;
         void fill(const double *x, std::vector<ompl::base::State *> &wps) const;
         std::vector<double> encodeAbsolute(const ompl::geometric::PathGeometric &path) const;
 
@@ -197,5 +214,6 @@ namespace ompl_mcoa
         std::vector<double> lower_, upper_;
         bool ascending_{true};
         mutable std::atomic<std::size_t> calls_{0};
+        std::function<bool()> interrupt_;
     };
 }  // namespace ompl_mcoa

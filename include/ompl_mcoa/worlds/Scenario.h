@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
 
@@ -56,8 +57,11 @@ namespace ompl_mcoa::worlds
 
         /// A world-specific refinement of a found path (grids: through the walls' convex corners),
         /// for planners that accept one (MetaheuristicPlanner::setPathRefiner); empty when the
-        /// world has none. It changes the path in place and returns whether it did.
-        virtual std::function<bool(ompl::geometric::PathGeometric &)> pathRefiner() const
+        /// world has none. It changes the path in place and returns whether it did; it stops soon
+        /// once the termination condition it is given is true.
+        using PathRefiner =
+            std::function<bool(ompl::geometric::PathGeometric &, const ompl::base::PlannerTerminationCondition &)>;
+        virtual PathRefiner pathRefiner() const
         {
             return {};
         }

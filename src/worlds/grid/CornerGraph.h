@@ -4,6 +4,7 @@
 /// visibility, shared by the exact optimum (Optimum.cpp: every corner) and the corner
 /// refinement (PathRefiner.cpp: the corners near a path).
 
+#include <functional>
 #include <vector>
 
 #include "ompl_mcoa/worlds/grid/GridMap.h"
@@ -47,6 +48,9 @@ namespace ompl_mcoa::worlds::grid::detail
     }
 
     /// A* from nodes[0] to nodes[1] over the nodes' exact mutual visibility (tangent edges
-    /// only). An empty path when nodes[1] cannot be reached.
-    GridPath shortestThroughNodes(const GridValidity &validity, const std::vector<CornerNode> &nodes);
+    /// only). An empty path when nodes[1] cannot be reached. \p stop (may be empty) is asked
+    /// before every expansion; when it answers true the search ends with an empty path marked
+    /// `stopped`.
+    GridPath shortestThroughNodes(const GridValidity &validity, const std::vector<CornerNode> &nodes,
+                                  const std::function<bool()> &stop = {});
 }  // namespace ompl_mcoa::worlds::grid::detail

@@ -173,9 +173,10 @@ namespace ompl_mcoa::worlds::grid
                                           cellCentre(*map, {map->width() - 1.0, 0.0}, "goal");
         return std::make_shared<GridScenario>(map, spec, start, goal);
     }
-    std::function<bool(ompl::geometric::PathGeometric &)> GridScenario::pathRefiner() const
+    Scenario::PathRefiner GridScenario::pathRefiner() const
     {
         const GridValidity *v = &validity_;  // the scenario outlives the planners it configures
-        return [v](ompl::geometric::PathGeometric &path) { return refineThroughCorners(*v, path); };
+        return [v](ompl::geometric::PathGeometric &path, const ompl::base::PlannerTerminationCondition &ptc)
+        { return refineThroughCorners(*v, path, 2.0, 4, [&ptc] { return ptc(); }); };
     }
 }  // namespace ompl_mcoa::worlds::grid

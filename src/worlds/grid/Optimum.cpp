@@ -61,19 +61,31 @@ namespace ompl_mcoa::worlds::grid
 
         // A valid path start -> its cell centre -> 8-connected A* -> goal's cell centre -> goal,
         // tightened by the corner refinement: an upper bound on the optimum (infinite when none).
-        double upperBound(const GridValidity &v, const Point &start, const Point &goal)
+        // NaN when stopped.
+        double upperBound(const GridValidity &v, const Point &start, const Point &goal,
+                          const std::function<bool()> &stop)
         {
             int sc, sr, gc, gr;
             if (!cellOf(v, start, sc, sr) || !cellOf(v, goal, gc, gr))
                 return std::numeric_limits<double>::infinity();
-            GridPath oct = octileShortestPath(v.map(), sc, sr, gc, gr);
+            GridPath oct = octileShortestPath(v.map(), sc, sr, gc, gr, stop);
+            if (oct.stopped)
+                return std::numeric_limits<double>::quiet_NaN();
             if (!oct.found())
                 return std::numeric_limits<double>::infinity();
             std::vector<Point> pts{start};
             pts.insert(pts.end(), oct.points.begin(), oct.points.end());
             pts.push_back(goal);
-            const GridPath tight = refineThroughCorners(v, pts, 2.0, 2);
+            const GridPath tight = refineThroughCorners(v, pts, 2.0, 2, stop);
             return tight.found() ? tight.length : polylineLength(pts);
+        }
+
+        GridPath stoppedPath()
+        {
+            GridPath p;
+            p.length = std::numeric_limits<double>::quiet_NaN();
+            p.stopped = true;
+            return p;
         }
     }  // namespace
 
@@ -85,7 +97,8 @@ namespace ompl_mcoa::worlds::grid
         return out;
     }
 
-    GridPath anyAngleShortestPath(const GridValidity &validity, const Point &start, const Point &goal)
+    GridPath anyAngleShortestPath(const GridValidity &validity, const Point &start, const Point &goal,
+                                  const std::function<bool()> &stop)
     {
         GridPath result;
         if (!validity.pointValid(start[0], start[1]) || !validity.pointValid(goal[0], goal[1]))
@@ -102,16 +115,19 @@ namespace ompl_mcoa::worlds::grid
         // Only corners inside the ellipse |s v| + |v g| <= an upper bound can lie on a shortest
         // path; the bound comes from a valid 8-connected path pulled tight (exactly safe: the
         // tolerance only keeps more corners).
-        const double ub = upperBound(validity, start, goal);
+        const double ub = upperBound(validity, start, goal, stop);
+        if (std::isnan(ub))
+            return stoppedPath();
         const double limit = std::isfinite(ub) ? ub * (1.0 + 1e-9) + 1e-9 : ub;
         for (const auto &c : cornerNodes(validity.map()))
             if (!(std::hypot(c.p[0] - start[0], c.p[1] - start[1]) + std::hypot(c.p[0] - goal[0], c.p[1] - goal[1]) >
                   limit))
                 nodes.push_back(c);
-        return detail::shortestThroughNodes(validity, nodes);
+        return detail::shortestThroughNodes(validity, nodes, stop);
     }
 
-    GridPath detail::shortestThroughNodes(const GridValidity &validity, const std::vector<CornerNode> &nodes)
+    GridPath detail::shortestThroughNodes(const GridValidity &validity, const std::vector<CornerNode> &nodes,
+                                          const std::function<bool()> &stop)
     {
         GridPath result;
         const std::size_t n = nodes.size();
@@ -130,6 +146,8 @@ namespace ompl_mcoa::worlds::grid
             open.pop();
             if (closed[u])
                 continue;
+            if (stop && stop())
+                return stoppedPath();
             closed[u] = 1;
             if (u == 1)
                 break;
@@ -161,7 +179,8 @@ namespace ompl_mcoa::worlds::grid
         return result;
     }
 
-    GridPath octileShortestPath(const GridMap &map, int startCol, int startRow, int goalCol, int goalRow)
+    GridPath octileShortestPath(const GridMap &map, int startCol, int startRow, int goalCol, int goalRow,
+                                const std::function<bool()> &stop)
     {
         GridPath result;
         if (!map.inside(startCol, startRow) || !map.inside(goalCol, goalRow) || map.blocked(startCol, startRow) ||
@@ -186,12 +205,15 @@ namespace ompl_mcoa::worlds::grid
         const std::size_t s = id(startCol, startRow), t = id(goalCol, goalRow);
         g[s] = 0.0;
         open.push({h(startCol, startRow), s});
+        std::size_t expanded = 0;
         while (!open.empty())
         {
             const std::size_t u = open.top().second;
             open.pop();
             if (closed[u])
                 continue;
+            if (stop && (expanded++ & 1023) == 0 && stop())
+                return stoppedPath();
             closed[u] = 1;
             if (u == t)
                 break;

@@ -31,7 +31,8 @@ namespace ompl_mcoa::worlds::grid
 
         using detail::CornerNode;
 
-        GridPath corridorPass(const GridValidity &v, const std::vector<Point> &path, double corridor)
+        GridPath corridorPass(const GridValidity &v, const std::vector<Point> &path, double corridor,
+                              const std::function<bool()> &stop)
         {
             const GridMap &g = v.map();
             std::vector<CornerNode> nodes;
@@ -71,12 +72,12 @@ namespace ompl_mcoa::worlds::grid
                         nodes.push_back(cn);
                     }
             }
-            return detail::shortestThroughNodes(v, nodes);
+            return detail::shortestThroughNodes(v, nodes, stop);
         }
     }  // namespace
 
     GridPath refineThroughCorners(const GridValidity &validity, const std::vector<Point> &path, double corridor,
-                                  unsigned int maxPasses)
+                                  unsigned int maxPasses, const std::function<bool()> &stop)
     {
         GridPath best;
         if (path.size() < 2)
@@ -88,7 +89,7 @@ namespace ompl_mcoa::worlds::grid
         best.length = polylineLength(path);
         for (unsigned int pass = 0; pass < maxPasses; ++pass)
         {
-            GridPath next = corridorPass(validity, best.points, corridor);
+            GridPath next = corridorPass(validity, best.points, corridor, stop);
             if (!next.found() || !(next.length < best.length - 1e-12))
                 break;
             best = std::move(next);
@@ -97,7 +98,7 @@ namespace ompl_mcoa::worlds::grid
     }
 
     bool refineThroughCorners(const GridValidity &validity, og::PathGeometric &path, double corridor,
-                              unsigned int maxPasses)
+                              unsigned int maxPasses, const std::function<bool()> &stop)
     {
         std::vector<Point> pts;
         for (std::size_t i = 0; i < path.getStateCount(); ++i)
@@ -105,7 +106,7 @@ namespace ompl_mcoa::worlds::grid
             const double *x = path.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
             pts.push_back({x[0], x[1]});
         }
-        const GridPath r = refineThroughCorners(validity, pts, corridor, maxPasses);
+        const GridPath r = refineThroughCorners(validity, pts, corridor, maxPasses, stop);
         if (!r.found() || !(r.length < polylineLength(pts)))
             return false;
         og::PathGeometric out(path.getSpaceInformation());

@@ -211,3 +211,28 @@ TEST(GridOptimum, MatchesAPlainVisibilityGraphDijkstra)
     }
     EXPECT_GT(compared, 10);
 }
+
+TEST(GridOptimum, AStopPredicateEndsTheSearchesMarkedStopped)
+{
+    const std::string file = std::string(OMPL_MCOA_DATA_DIR) + "/maps/mcoa-60x60.map";
+    const GridValidity v(std::make_shared<GridMap>(readMap(file)));
+    const Point s{0.5, 59.5}, g{59.5, 0.5};
+    // Already true: nothing is searched, and "stopped" is not "no path".
+    const auto none = anyAngleShortestPath(v, s, g, [] { return true; });
+    EXPECT_TRUE(none.stopped);
+    EXPECT_FALSE(none.found());
+    EXPECT_TRUE(std::isnan(none.length));
+    EXPECT_TRUE(octileShortestPath(v.map(), 0, 59, 59, 0, [] { return true; }).stopped);
+    // True after some steps: stopped inside the visibility search, after the bound.
+    std::size_t asked = 0;
+    const auto part = anyAngleShortestPath(v, s, g, [&] { return ++asked > 20; });
+    EXPECT_TRUE(part.stopped);
+    // The 21st answer stops the bound's refinement (its unrefined bound is still valid), the
+    // 22nd the visibility search.
+    EXPECT_LE(asked, 22u);
+    // Never true: the same answer as without a predicate, not stopped.
+    const auto full = anyAngleShortestPath(v, s, g, [] { return false; });
+    EXPECT_FALSE(full.stopped);
+    EXPECT_EQ(full.length, anyAngleShortestPath(v, s, g).length);
+    EXPECT_NEAR(full.length, 84.1675, 5e-5);
+}

@@ -97,3 +97,22 @@ TEST(GridRefiner, CorridorKeepsItLocal)
     // An invalid input is refused.
     EXPECT_FALSE(refineThroughCorners(v, {{0.5, 4.5}, {0.5, 0.5}}).found());
 }
+
+TEST(GridRefiner, AStopPredicateKeepsTheBestFinishedPass)
+{
+    const auto sc = std::dynamic_pointer_cast<GridScenario>(makeGridScenario("grid60"));
+    const auto input = octilePath(*sc);
+    // Stopped before the first pass finished: the input itself, valid and unchanged.
+    const auto stopped = refineThroughCorners(sc->validity(), input, 2.0, 4, [] { return true; });
+    ASSERT_TRUE(stopped.found());
+    EXPECT_EQ(stopped.points, input);
+    // The OMPL overload through the scenario's refiner, with a true termination condition: the
+    // path is left as it was.
+    auto ss = sc->makeSetup();
+    ss->setup();
+    auto path = toPath(ss->getSpaceInformation(), input);
+    EXPECT_FALSE(sc->pathRefiner()(path, ompl::base::plannerAlwaysTerminatingCondition()));
+    EXPECT_EQ(path.getStateCount(), input.size());
+    EXPECT_TRUE(sc->pathRefiner()(path, ompl::base::plannerNonTerminatingCondition()));
+    EXPECT_NEAR(path.length(), sc->optimum(), 1e-9);
+}

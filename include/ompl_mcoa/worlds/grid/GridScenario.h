@@ -47,7 +47,7 @@ namespace ompl_mcoa::worlds::grid
         ///  "start","goal","optimum","optimal_path":[[x,y]...],"y_axis":"down"}.
         nlohmann::json describe() const override;
         /// refineThroughCorners() within 2 cells of the path (PathRefiner.h).
-        std::function<bool(ompl::geometric::PathGeometric &)> pathRefiner() const override;
+        PathRefiner pathRefiner() const override;
 
         const GridMap &map() const
         {

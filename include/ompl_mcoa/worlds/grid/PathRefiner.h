@@ -11,6 +11,8 @@
 /// OMPL space with interpolate()); refineThroughCorners() makes it exactly taut on a grid and
 /// may also switch to a better route close by (within `corridor` cells of the path).
 
+#include <functional>
+
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
@@ -26,12 +28,14 @@ namespace ompl_mcoa::worlds::grid
     /// within `corridor` cells of it (A* with exact visibility), repeated while it improves (at
     /// most `maxPasses`). The input's own edges are in that graph, so the result is never
     /// longer. With a corridor covering the map this is the exact optimum. Points are (x, y)
-    /// map coordinates.
+    /// map coordinates. \p stop (may be empty) is asked at every step of the search; once it
+    /// answers true the best path of the passes finished so far is returned (the input itself
+    /// when none finished).
     GridPath refineThroughCorners(const GridValidity &validity, const std::vector<Point> &path, double corridor = 2.0,
-                                  unsigned int maxPasses = 4);
+                                  unsigned int maxPasses = 4, const std::function<bool()> &stop = {});
 
     /// The same on an OMPL path whose states are RealVectorStateSpace(2) (x, y); replaces the
     /// path's states when it got shorter and returns whether it did.
     bool refineThroughCorners(const GridValidity &validity, ompl::geometric::PathGeometric &path, double corridor = 2.0,
-                              unsigned int maxPasses = 4);
+                              unsigned int maxPasses = 4, const std::function<bool()> &stop = {});
 }  // namespace ompl_mcoa::worlds::grid
