@@ -8,9 +8,9 @@ Maps: the ratio of the returned (raw) path's length to the exact optimum, per ru
 exact solution that passes the independent fine re-check) is reported apart from cost; the
 ratio statistics are over the successful runs. p: two-sided Wilcoxon signed-rank test
 (scipy.stats.wilcoxon) of MCOA against the planner on the ratio, paired by (map, seed), over
-the pairs where both succeeded; "-" when fewer than 6 pairs. UAV world: OMPL's additive cost
-(what Benchmark logs and RRT* minimises) and, when the log has it, the full J1..J4 objective
-(pathCost, what the metaheuristics minimise); rank-sum p (scipy.stats.ranksums) of MCOA against
+the pairs where both succeeded; "-" when fewer than 6 pairs. UAV world: the full J1..J4 objective
+(pathCost, what the metaheuristics minimise) and, when the log has it, OMPL's additive cost
+(J1..J3, what RRT* minimises); rank-sum p (scipy.stats.ranksums) of MCOA against
 each, over the successful runs.
 
 Writes OUT/route-study.md, OUT/anytime.png (ratio against the time limit, median and
@@ -133,14 +133,6 @@ def grid_table(rows, limit, order, title):
     return lines + [""]
 
 
-def full_cost_key(runs):
-    for r in runs:
-        for k in r:
-            if k.startswith("raw_") and "full" in k and k.endswith("cost"):
-                return k
-    return None
-
-
 def uav_table(rows, order):
     by = defaultdict(list)
     for scen, kind, t, label, r in rows:
@@ -148,11 +140,15 @@ def uav_table(rows, order):
             by[(t, label)].append(r)
     if not by:
         return []
+    # raw_cost is programs::pathCost (the whole objective, J1..J4, that the metaheuristics
+    # minimise); raw_additive_cost is OMPL's sum of motion costs (J1..J3, what RRT* minimises
+    # and Benchmark's own "best cost" reports). Logs of older binaries have only raw_cost.
     allruns = [r for runs in by.values() for r in runs]
-    full = full_cost_key(allruns)
-    head = ["limit", "planner", "success", "additive cost mean", "median", f"p ({REF} vs)"]
-    if full:
-        head += ["full objective mean", "median", f"p ({REF} vs)"]
+    additive = all("raw_additive_cost" in r for r in allruns)
+    keys = [("full objective", "raw_cost")] + ([("additive cost", "raw_additive_cost")] if additive else [])
+    head = ["limit", "planner", "success"]
+    for title, _ in keys:
+        head += [f"{title} mean", "median", f"p ({REF} vs)"]
     lines = ["| " + " | ".join(head) + " |", "|---" * len(head) + "|"]
     for t in sorted({t for t, _ in by}):
         ref = by.get((t, REF), [])
@@ -161,18 +157,20 @@ def uav_table(rows, order):
             if not runs:
                 continue
             cells = [f"{t:g} s", label, f"{sum(ok(r) for r in runs)}/{len(runs)}"]
-            for key in ["raw_cost"] + ([full] if full else []):
+            for _, key in keys:
                 v = np.array([r[key] for r in runs if ok(r)])
                 rv = np.array([r[key] for r in ref if ok(r)])
                 p = "" if label == REF else (fmt_p(float(ranksums(rv, v).pvalue)) if len(v) and len(rv) else "-")
                 cells += [fmt(float(v.mean()), 6) if len(v) else "-", fmt(float(np.median(v)), 6) if len(v) else "-", p]
             lines.append("| " + " | ".join(cells) + " |")
-    note = ("" if full else
-            "The log has no full-objective property (J1..J4 through pathCost) for these binaries: only "
-            "OMPL's additive cost (w1 J1 + w2 J2 + w3 J3, without the turning term J4) is shown. "
-            "The metaheuristics minimise the full objective, so this column scores them on a cost they "
-            "were not asked to minimise.")
-    return lines + ([""] + [note] if note else []) + [""]
+    note = ("Every returned path is scored on both: the full objective J1..J4 (programs::pathCost, what the "
+            "metaheuristics minimise) and OMPL's additive cost J1..J3 (the sum of motion costs, what RRT* and "
+            "Informed RRT* minimise). Each planner is asked to minimise one of them, so each column favours "
+            "its own planners. They differ only by w4 J4, which is zero for a path with no turn or climb-angle change "
+            "above the world's limits." if additive else
+            "The log has no additive-cost property (binaries older than this column): only the full objective "
+            "J1..J4 is shown.")
+    return lines + [""] + [note] + [""]
 
 
 def anytime_plot(rows, order, path):

@@ -11,9 +11,10 @@
 // returned; simplified = a copy simplified by a fresh ompl::geometric::PathSimplifier, the path
 // itself is left alone because Request::simplify is off), measured by programs::PathMeter:
 //   run index, seed, raw/simplified cost (programs::pathCost: the whole-path cost the planners
-//   minimise), length, min clearance (the validity checker's clearance()), turning angle (summed,
-//   degrees), waypoints, correct (re-checked by point validity tests every 1e-4 of the space's
-//   extent, independent of the planner's motion validator), optimum ratio (worlds that know
+//   minimise; on the UAV world J1..J4), raw/simplified additive cost (OMPL's sum of motion
+//   costs, PathGeometric::cost: what RRT* minimises; on the UAV world J1..J3), length, min clearance (the validity
+//   checker's clearance()), turning angle (summed, degrees), waypoints, correct (re-checked by point validity tests
+//   every 1e-4 of the space's extent, independent of the planner's motion validator), optimum ratio (worlds that know
 //   their optimum: length / exact optimum), evaluations and iterations (metaheuristics), time to
 //   first solution.
 // Seeding: run r uses seed base + r (ompl::RNG::setSeed and the metaheuristic's own seed), so
@@ -89,6 +90,7 @@ namespace
                     bool knowsOptimum)
     {
         run[prefix + " cost REAL"] = num(q.cost);
+        run[prefix + " additive cost REAL"] = num(q.additiveCost);
         run[prefix + " length REAL"] = num(q.length);
         run[prefix + " min clearance REAL"] = num(q.clearance);
         run[prefix + " turning angle REAL"] = num(q.turning);

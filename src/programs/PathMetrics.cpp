@@ -40,7 +40,9 @@ namespace ompl_mcoa::programs
         q.states = path.getStateCount();
         if (path.getStateCount() == 0)
             return q;
-        q.cost = pathCost(setup_->getProblemDefinition()->getOptimizationObjective(), path);
+        const auto objective = setup_->getProblemDefinition()->getOptimizationObjective();
+        q.cost = pathCost(objective, path);
+        q.additiveCost = objective ? path.cost(objective).value() : path.length();
         q.length = scenario_->pathLength(path);
         const double optimum = scenario_->optimum();
         if (std::isfinite(optimum) && optimum > 0)

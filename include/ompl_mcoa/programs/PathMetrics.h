@@ -26,13 +26,14 @@ namespace ompl_mcoa::programs
     struct PathQuality
     {
         static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-        double cost{nan};       ///< pathCost() under the setup's objective
-        double length{nan};     ///< Scenario::pathLength()
-        double clearance{nan};  ///< least StateValidityChecker::clearance() on the re-check's samples
-        double turning{nan};    ///< sum of the angles between consecutive segments, degrees
-        std::size_t states{0};  ///< states of the path, start and goal included
-        bool correct{false};    ///< the independent re-check found every sample valid and in bounds
-        double ratio{nan};      ///< length / Scenario::optimum() when the world knows its optimum
+        double cost{nan};          ///< pathCost() under the setup's objective (the whole-path cost)
+        double additiveCost{nan};  ///< OMPL's sum of motion costs (PathGeometric::cost): what RRT* minimises
+        double length{nan};        ///< Scenario::pathLength()
+        double clearance{nan};     ///< least StateValidityChecker::clearance() on the re-check's samples
+        double turning{nan};       ///< sum of the angles between consecutive segments, degrees
+        std::size_t states{0};     ///< states of the path, start and goal included
+        bool correct{false};       ///< the independent re-check found every sample valid and in bounds
+        double ratio{nan};         ///< length / Scenario::optimum() when the world knows its optimum
         nlohmann::json world = nlohmann::json::array();  ///< the states in world coordinates
     };
 
