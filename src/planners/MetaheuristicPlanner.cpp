@@ -110,6 +110,8 @@ namespace ompl_mcoa
         std::vector<std::string> coPlanners{"off"};
         coPlanners.insert(coPlanners.end(), omplPlanners.begin(), omplPlanners.end());
         params().add(makeValidatedParam("co_planner", this, &P::setCoPlanner, &P::getCoPlanner, coPlanners));
+        params().add(makeValidatedParam("co_planner_share", this, &P::setCoPlannerShare, &P::getCoPlannerShare,
+                                        kCoMinWeight, kCoMaxWeight));
         params().add(
             makeValidatedParam("co_planner_slice", this, &P::setCoPlannerSlice, &P::getCoPlannerSlice, 1, 100000000));
         declareOptimizerParams();
@@ -215,6 +217,13 @@ namespace ompl_mcoa
                                         "' is neither off nor an OMPL planner of the factory (" + omplPlannerNames() +
                                         ")");
         coPlanner_ = c;
+    }
+
+    void MetaheuristicPlanner::setCoPlannerShare(double w)
+    {
+        if (!(w >= kCoMinWeight && w <= kCoMaxWeight))
+            throw std::invalid_argument(getName() + ": parameter 'co_planner_share' must lie in [0.0625, 4]");
+        coStartWeight_ = w;
     }
 
     void MetaheuristicPlanner::setCoPlannerSlice(unsigned int n)
@@ -952,6 +961,7 @@ namespace ompl_mcoa
             co_->setProblemDefinition(coPdef_);
             co_->setup();
             coCost_ = opt_->infiniteCost();
+            coWeight_ = coStartWeight_;
         }
         // n iterations of the co-planner's own loop: its termination condition is called once per
         // iteration (RRT*, BIT*, PRM's growth loop), so a count, not a clock, bounds the round.

@@ -154,6 +154,10 @@ TEST(SearchMechanisms, CoPlannerParametersRefuseBadValues)
     auto p = planner(ss, 10);
     EXPECT_FALSE(p->params().setParam("co_planner", "NoSuchPlanner"));
     EXPECT_FALSE(p->params().setParam("co_planner_slice", "0"));
+    EXPECT_FALSE(p->params().setParam("co_planner_share", "5"));
+    EXPECT_FALSE(p->params().setParam("co_planner_share", "0"));
+    EXPECT_TRUE(p->params().setParam("co_planner_share", "0.5"));
+    EXPECT_EQ(p->getCoPlannerShare(), 0.5);
     EXPECT_EQ(p->getCoPlanner(), "InformedRRTstar");
     EXPECT_TRUE(p->params().setParam("co_planner", "bitstar"));
     EXPECT_EQ(p->getCoPlanner(), "BITstar");

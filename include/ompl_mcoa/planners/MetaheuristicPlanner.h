@@ -257,6 +257,13 @@ namespace ompl_mcoa
             return coPlanner_;
         }
         void setCoPlanner(const std::string &name);
+        /// The co-planner's share in its first round (its iterations per optimizer evaluation;
+        /// 1/16 to 4, default 1); credit changes it from there.
+        double getCoPlannerShare() const
+        {
+            return coStartWeight_;
+        }
+        void setCoPlannerShare(double w);
         unsigned int getCoPlannerSlice() const
         {
             return coPlannerSlice_;
@@ -434,6 +441,7 @@ namespace ompl_mcoa
         ompl::base::ProblemDefinitionPtr coPdef_;                    ///< its problem (the search's start and goal)
         ompl::base::Cost coCost_;                                    ///< cost of the last co-planner path taken
         std::shared_ptr<ompl::geometric::PathGeometric> coPending_;  ///< its last path, not better than the best
+        double coStartWeight_{1.0};
         double coWeight_{1.0};  ///< the co-planner's iterations per optimizer evaluation in a round
         unsigned int coRounds_{0};
         double coSeconds_{0.0};  ///< time in the co-planner (for the log only)
