@@ -75,6 +75,7 @@ namespace
         ompl_mcoa::worlds::ScenarioOptions options;
         std::uint64_t seed{1};
         double seconds{10};
+        double optimumSeconds{pr::kDefaultOptimumSeconds};
         std::size_t scenCount{0};
         bool json{false};
     };
@@ -106,6 +107,9 @@ namespace
                 return;
             std::cout << rq.scenFile << ":" << r.query.line << " (" << r.query.startCol << "," << r.query.startRow
                       << ")->(" << r.query.goalCol << "," << r.query.goalRow << "): ";
+            if (!r.optimumNote.empty())
+                std::cerr << "mcoa_plan: " << rq.scenFile << ":" << r.query.line << ": " << r.optimumNote
+                          << " (--optimum-time)\n";
             if (!r.exact)
                 std::cout << "no solution\n";
             else
@@ -114,7 +118,8 @@ namespace
                           << " (8-connected, no corner cutting), ratio " << r.length / r.optimum
                           << " to the exact any-angle optimum " << r.optimum << "\n";
         };
-        const auto results = pr::runScen(scen, make, rq.seconds, rq.scenCount, "", print, pr::interrupted);
+        const auto results =
+            pr::runScen(scen, make, rq.seconds, rq.scenCount, "", print, pr::interrupted, rq.optimumSeconds);
         auto report = pr::scenReport(scen, results);
         if (pr::interrupted())
             report["interrupted"] = true;
@@ -133,6 +138,7 @@ namespace
 
 int main(int argc, char **argv)
 {
+    std::string optimumTimeText = "1";
     std::string plannerText, seedText, timeText, iterationsText, populationText, waypointsText, startText, goalText,
         scenCountText;
     std::vector<std::string> removedParam;
@@ -150,6 +156,9 @@ int main(int argc, char **argv)
         "seed", po::value(&seedText)->default_value("1"), "random seed (optimizer and OMPL), 1..4294967295")(
         "time", po::value(&timeText)->default_value("10"),
         "time limit in seconds, (0, 86400] (the budget of OMPL planners; a cap for the optimizers)")(
+        "optimum-time", po::value(&optimumTimeText),
+        "grids: seconds, [0, 86400], the exact optimum may take (computed after planning, reported beside the "
+        "path; not part of --time); 0: do not compute it. Default 1")(
         "iterations", po::value(&iterationsText)->default_value("1000"), "optimizer iterations T")(
         "population", po::value(&populationText)->default_value("50"), "optimizer population N")(
         "waypoints", po::value(&waypointsText)->default_value("8"), "free waypoints of the optimizers' paths")(
@@ -192,6 +201,8 @@ int main(int argc, char **argv)
                                " (docs/planner.md)");
         rq.seed = pr::parseSeed("--seed", seedText);
         rq.seconds = pr::parseReal("--time", timeText, 0.0, pr::kMaxSeconds, true);
+        if (vm.count("optimum-time"))
+            rq.optimumSeconds = pr::parseReal("--optimum-time", optimumTimeText, 0.0, pr::kMaxSeconds, false);
         rq.settings.iterations =
             static_cast<unsigned>(pr::parsePlannerCount("--iterations", iterationsText, "iterations"));
         rq.settings.population =
@@ -302,11 +313,21 @@ int main(int argc, char **argv)
     out["evaluations"] = evaluations;
     out["iterations"] = iterations;
     out["waypoints"] = wps;
+    // The optimum is computed now, after planning, within its own limit (--optimum-time).
+    scenario->setOptimumTimeLimit(rq.optimumSeconds);
     const double opt = scenario->optimum();
+    const std::string optimumNote = scenario->optimumNote();
     if (!std::isnan(opt))
     {
         out["optimum"] = opt;
         out["ratio"] = std::isfinite(length) ? json(length / opt) : json(nullptr);
+    }
+    else if (!optimumNote.empty())
+    {
+        out["optimum"] = nullptr;
+        out["ratio"] = nullptr;
+        out["optimum_note"] = optimumNote;
+        std::cerr << "mcoa_plan: " << optimumNote << " (--optimum-time)\n";
     }
 
     int rc = interrupted ? pr::kExitInterrupted : solved ? pr::kExitOk : pr::kExitNoSolution;

@@ -105,8 +105,8 @@ namespace
 int main(int argc, char **argv)
 {
     std::string scenarioSpec = "uav", plannersText = "MCOA,COA,RRTstar,PRMstar", budgetText = "paper", out = ".", name,
-                range, warmStart, runsText, timeText, populationText, iterationsText, waypointsText, seedText,
-                memoryText, updatesText;
+                range, warmStart, runsText, timeText, optimumTimeText, populationText, iterationsText, waypointsText,
+                seedText, memoryText, updatesText;
     bool quiet = false, noDb = false, plot = true, worldRefiner = false;
 
     po::options_description desc("mcoa_benchmark: metaheuristic planners against OMPL's, through "
@@ -118,6 +118,9 @@ int main(int argc, char **argv)
         "runs", po::value(&runsText)->default_value("30"), "runs per planner, 1..100000")(
         "run-range", po::value(&range), "a:b: only runs a..b-1 (a shard; merge with benchmark/analysis/merge_logs.py)")(
         "time", po::value(&timeText)->default_value("5"), "time limit per run, seconds, (0, 86400] (every planner)")(
+        "optimum-time", po::value(&optimumTimeText),
+        "grids: seconds, [0, 86400], the world's exact optimum may take (computed once, before the runs, for the "
+        "optimum ratio; not part of --time); 0: do not compute it. Default 1")(
         "budget", po::value(&budgetText)->default_value("paper"),
         "metaheuristics: paper (population x iterations), evals=N (N evaluations each), or time "
         "(the time limit alone)")("population", po::value(&populationText)->default_value("50"),
@@ -141,7 +144,7 @@ int main(int argc, char **argv)
 
     // --- parse -------------------------------------------------------------------------------
     unsigned runs = 0, first = 0, last = 0;
-    double maxTime = 0, memory = 0, updates = 0;
+    double maxTime = 0, memory = 0, updates = 0, optimumSeconds = pr::kDefaultOptimumSeconds;
     std::uint64_t seed = 1;
     std::size_t evalBudget = 0;
     std::vector<pr::PlannerSpec> specs;
@@ -166,6 +169,8 @@ int main(int argc, char **argv)
         }
         runs = static_cast<unsigned>(pr::parseInteger("--runs", runsText, 1, 100000));
         maxTime = pr::parseReal("--time", timeText, 0.0, pr::kMaxSeconds, true);
+        if (!optimumTimeText.empty())
+            optimumSeconds = pr::parseReal("--optimum-time", optimumTimeText, 0.0, pr::kMaxSeconds, false);
         memory = pr::parseReal("--memory", memoryText, 0.0, 1048576.0, true);
         updates = pr::parseReal("--progress-interval", updatesText, 0.001, 3600.0, false);
         seed = pr::parseInteger("--seed", seedText, pr::kMinSeed, pr::kMaxSeed - (runs - 1));
@@ -214,6 +219,10 @@ int main(int argc, char **argv)
     try
     {
         scenario = ompl_mcoa::worlds::makeScenario(scenarioSpec);
+        scenario->setOptimumTimeLimit(optimumSeconds);
+        if (!std::isfinite(scenario->optimum()) && !scenario->optimumNote().empty())
+            std::cerr << "mcoa_benchmark: " << scenario->optimumNote()
+                      << " (--optimum-time); the runs have no optimum ratio\n";
         ss = scenario->makeSetup();
         ss->getSpaceInformation()->setup();  // Benchmark runs ss->setup() itself
         if (name.empty())

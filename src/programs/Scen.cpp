@@ -181,7 +181,7 @@ namespace ompl_mcoa::programs
     std::vector<ScenResult> runScen(const ScenFile &scen, const PlannerMaker &make, double seconds,
                                     std::size_t maxQueries, const std::string &mapOverride,
                                     const std::function<void(const ScenResult &)> &onResult,
-                                    const std::function<bool()> &interrupted)
+                                    const std::function<bool()> &interrupted, double optimumSeconds)
     {
         std::map<std::string, GridMapPtr> maps;
         std::vector<ScenResult> out;
@@ -196,7 +196,7 @@ namespace ompl_mcoa::programs
             if (!map)
                 map = std::make_shared<GridMap>(readMap(r.mapFile));
             const auto sc = makeScenQueryScenario(map, scen, q);
-            r.optimum = sc->optimum();
+            sc->setOptimumTimeLimit(optimumSeconds);
             auto ss = sc->makeSetup();
             ss->setPlanner(make(*sc, ss->getSpaceInformation()));
             const auto t0 = std::chrono::steady_clock::now();
@@ -210,6 +210,8 @@ namespace ompl_mcoa::programs
             r.exact = ss->haveExactSolutionPath();
             if (r.exact)
                 r.length = ss->getSolutionPath().length();
+            r.optimum = sc->optimum();  // after planning, within its own limit
+            r.optimumNote = sc->optimumNote();
             out.push_back(r);
             if (onResult)
                 onResult(out.back());
@@ -250,6 +252,8 @@ namespace ompl_mcoa::programs
                           {"optimum", num(r.optimum)},
                           {"ratio", num(ra)},
                           {"time_s", r.seconds}});
+            if (!r.optimumNote.empty())
+                qs.back()["optimum_note"] = r.optimumNote;
         }
         json j;
         j["scen"] = scen.path;

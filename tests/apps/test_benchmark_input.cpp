@@ -49,6 +49,7 @@ TEST(BenchmarkInput, McoaBenchmarkRefusesBadValues)
             {"--runs 1e9", "--runs: '1e9' is not an integer in [1, 100000]"},
             {"--time nan", "--time: 'nan' is not a number in (0, 86400]"},
             {"--time 0", "--time: 0 is outside (0, 86400]"},
+            {"--optimum-time -1", "--optimum-time: -1 is outside [0, 86400]"},
             {"--time inf", "--time: inf is outside (0, 86400]"},
             {"--memory -1", "--memory: -1 is outside (0, 1048576]"},
             {"--progress-interval 0", "--progress-interval: 0 is outside [0.001, 3600]"},

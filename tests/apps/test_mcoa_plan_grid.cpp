@@ -53,6 +53,35 @@ TEST(GridMcoaPlan, JsonHasOptimumRatioAndTheWholeValidPath)
     EXPECT_GE(j["ratio"].get<double>(), 1.0 - 1e-12);
 }
 
+TEST(GridMcoaPlan, TheOptimumHasItsOwnLimitOutsideTime)
+{
+    // --optimum-time 0: planning as usual, the optimum not computed, said so (null, a note on
+    // stderr and in the JSON), exit 0.
+    const PlanRun skip = run("--scenario grid20 --json --planner RRTConnect --time 0.2 --optimum-time 0");
+    ASSERT_EQ(skip.rc, 0) << skip.err;
+    nlohmann::json j;
+    ASSERT_NO_THROW(j = nlohmann::json::parse(skip.out)) << skip.out;
+    EXPECT_TRUE(j["solved"].get<bool>());
+    EXPECT_TRUE(j["optimum"].is_null());
+    EXPECT_TRUE(j["ratio"].is_null());
+    EXPECT_NE(j["optimum_note"].get<std::string>().find("not computed"), std::string::npos);
+    EXPECT_NE(skip.err.find("(--optimum-time)"), std::string::npos) << skip.err;
+    // A limit already past when the search starts (a nanosecond): stopped, not "no path".
+    const PlanRun late = run("--scenario grid60 --json --planner RRTConnect --time 0.2 --optimum-time 1e-9");
+    ASSERT_EQ(late.rc, 0) << late.err;
+    ASSERT_NO_THROW(j = nlohmann::json::parse(late.out)) << late.out;
+    EXPECT_TRUE(j["optimum"].is_null());
+    EXPECT_NE(j["optimum_note"].get<std::string>().find("not computed within its time limit of 1e-09 s (60 x 60 map"),
+              std::string::npos)
+        << j["optimum_note"];
+    // The default limit (1 s) covers the paper's maps: no note.
+    const PlanRun dflt = run("--scenario grid60 --json --planner RRTConnect --time 0.2");
+    ASSERT_EQ(dflt.rc, 0) << dflt.err;
+    ASSERT_NO_THROW(j = nlohmann::json::parse(dflt.out)) << dflt.out;
+    EXPECT_NEAR(j["optimum"].get<double>(), 84.1675, 5e-5);
+    EXPECT_FALSE(j.contains("optimum_note"));
+}
+
 TEST(GridMcoaPlan, StartGoalCellsOnAMapFile)
 {
     const PlanRun r =

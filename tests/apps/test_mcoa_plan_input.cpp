@@ -51,6 +51,8 @@ namespace
         {"--time 1e300", "--time: 1e300 is outside (0, 86400]"},
         {"--time 5s", "--time: '5s' is not a number in (0, 86400]"},
         {"--scen-count -1", "--scen-count: -1 is outside [0, 10000000]"},
+        {"--optimum-time -1", "--optimum-time: -1 is outside [0, 86400]"},
+        {"--optimum-time nan", "--optimum-time: 'nan' is not a number in [0, 86400]"},
         {"--planner MCOA/population_size=-5", "MCOA: parameter 'population_size': -5 is outside {population_size}"},
         {"--planner MCOA/waypoints=100000", "MCOA: parameter 'waypoints': 100000 is outside {waypoints}"},
         {"--planner MCOA/warm_start_time=inf", "MCOA: parameter 'warm_start_time': inf is outside {warm_start_time}"},

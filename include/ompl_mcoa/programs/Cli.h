@@ -43,6 +43,12 @@ namespace ompl_mcoa::programs
     /// termination condition would overflow its clock for absurd values.
     constexpr double kMaxSeconds = 86400.0;
 
+    /// Default of --optimum-time: how long a program may spend on a world's exact optimum (the
+    /// grids'), which it reports beside the path; it is not part of --time. One second covers the
+    /// paper's maps (ms) and random maps up to 512 x 512 (0.7 s); a 1024 x 1024 map takes over a
+    /// minute, so there the optimum is reported as not computed unless the user allows more.
+    constexpr double kDefaultOptimumSeconds = 1.0;
+
     /// Most memory the population of an optimizer run on its own (paper_uav, mcoa_cec2014) may
     /// need before it is allocated: 1 GiB of decision vectors (population x dimension doubles).
     /// A planner's search has the planner's own, smaller limit (kMaxSearchMemoryBytes,

@@ -65,6 +65,7 @@ namespace ompl_mcoa::programs
         bool exact{false};
         double length{std::numeric_limits<double>::quiet_NaN()};   ///< of the exact solution
         double optimum{std::numeric_limits<double>::quiet_NaN()};  ///< exact any-angle optimum
+        std::string optimumNote;  ///< why optimum is NaN (not computed within its limit), or empty
         double seconds{0.0};
     };
 
@@ -75,16 +76,19 @@ namespace ompl_mcoa::programs
     /// Solves the queries of \p scen in file order (at most \p maxQueries, 0 = all), each with a
     /// fresh planner from \p make and \p seconds of time; maps are read once. \p onResult is
     /// called after each query. When \p interrupted becomes true, the running query stops (as at
-    /// its time limit) and no further query starts. Throws std::runtime_error for a
-    /// missing/malformed map or a bad query (naming the .scen file and line).
+    /// its time limit) and no further query starts. Each query's exact optimum is computed after
+    /// its planning, within \p optimumSeconds (0: not at all; GridScenario::setOptimumTimeLimit).
+    /// Throws std::runtime_error for a missing/malformed map or a bad query (naming the .scen
+    /// file and line).
     std::vector<ScenResult> runScen(const ScenFile &scen, const PlannerMaker &make, double seconds,
                                     std::size_t maxQueries = 0, const std::string &mapOverride = "",
                                     const std::function<void(const ScenResult &)> &onResult = {},
-                                    const std::function<bool()> &interrupted = {});
+                                    const std::function<bool()> &interrupted = {},
+                                    double optimumSeconds = std::numeric_limits<double>::infinity());
 
     /// The run as JSON: {"scen", "note", "count", "solved", "mean_ratio_octile", "mean_ratio",
     /// "queries": [{"line","map","start","goal","solved","length","octile_optimum",
-    /// "ratio_octile","optimum","ratio","time_s"}]}. ratio_octile is to the file's stored
+    /// "ratio_octile","optimum","ratio","time_s"[,"optimum_note"]}]}. ratio_octile is to the file's stored
     /// 8-connected (octile, no corner cutting) length; ratio is to the exact any-angle optimum.
     nlohmann::json scenReport(const ScenFile &scen, const std::vector<ScenResult> &results);
 

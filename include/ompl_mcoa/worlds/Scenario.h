@@ -49,10 +49,26 @@ namespace ompl_mcoa::worlds
             return path.length();
         }
 
-        /// The true optimal path length when the world knows it (grids), NaN otherwise.
+        /// The true optimal path length when the world knows it (grids), NaN otherwise (and NaN
+        /// when computing it did not finish within setOptimumTimeLimit(); optimumNote() says so).
+        /// Worlds whose optimum is costly compute it at the first call, not before.
         virtual double optimum() const
         {
             return std::numeric_limits<double>::quiet_NaN();
+        }
+
+        /// How long optimum() may spend computing the optimum, in seconds; 0: do not compute it;
+        /// +infinity (the default): no limit. Takes effect at the first optimum() call.
+        virtual void setOptimumTimeLimit(double seconds)
+        {
+            (void)seconds;
+        }
+
+        /// Why optimum() is NaN in a world that has one (skipped, or not computed in time); empty
+        /// otherwise.
+        virtual std::string optimumNote() const
+        {
+            return {};
         }
 
         /// A world-specific refinement of a found path (grids: through the walls' convex corners),

@@ -4,8 +4,10 @@
 #include "ompl_mcoa/worlds/grid/GridScenario.h"
 #include "ompl_mcoa/worlds/grid/PathRefiner.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 
@@ -74,7 +76,52 @@ namespace ompl_mcoa::worlds::grid
                                          (inside ? "not in free space (blocked cell)" : "outside the map"));
             }
         }
-        optimal_ = anyAngleShortestPath(validity_, start_, goal_);
+    }
+
+    void GridScenario::setOptimumTimeLimit(double seconds)
+    {
+        std::lock_guard<std::mutex> lk(optimumMutex_);
+        optimumLimit_ = seconds;
+    }
+
+    const GridPath &GridScenario::optimalPath() const
+    {
+        std::lock_guard<std::mutex> lk(optimumMutex_);
+        if (optimumDone_)
+            return optimal_;
+        optimumDone_ = true;
+        if (!(optimumLimit_ > 0.0))
+        {
+            optimal_.length = std::numeric_limits<double>::quiet_NaN();
+            optimal_.stopped = true;
+            optimumNote_ = "the exact optimum was not computed (time limit 0)";
+            return optimal_;
+        }
+        std::function<bool()> stop;
+        if (std::isfinite(optimumLimit_))
+        {
+            const auto end =
+                std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                       std::chrono::duration<double>(optimumLimit_));
+            stop = [end] { return std::chrono::steady_clock::now() >= end; };
+        }
+        optimal_ = anyAngleShortestPath(validity_, start_, goal_, stop);
+        if (optimal_.stopped)
+        {
+            std::ostringstream s;
+            s << "the exact optimum was not computed within its time limit of " << optimumLimit_ << " s ("
+              << map().width() << " x " << map().height() << " map; the search grows about with the number of wall "
+              << "corners squared)";
+            optimumNote_ = s.str();
+        }
+        return optimal_;
+    }
+
+    std::string GridScenario::optimumNote() const
+    {
+        optimalPath();
+        std::lock_guard<std::mutex> lk(optimumMutex_);
+        return optimumNote_;
     }
 
     ompl::geometric::SimpleSetupPtr GridScenario::makeSetup() const
@@ -119,11 +166,12 @@ namespace ompl_mcoa::worlds::grid
         j["y_axis"] = "down";
         j["start"] = {start_[0], start_[1]};
         j["goal"] = {goal_[0], goal_[1]};
-        if (optimal_.found())
+        const GridPath &optimal = optimalPath();
+        if (optimal.found())
         {
-            j["optimum"] = optimal_.length;
+            j["optimum"] = optimal.length;
             nlohmann::json pts = nlohmann::json::array();
-            for (const auto &p : optimal_.points)
+            for (const auto &p : optimal.points)
                 pts.push_back({p[0], p[1]});
             j["optimal_path"] = pts;
         }

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
@@ -42,6 +44,34 @@ TEST(GridScenario, BuiltinsHaveThePaperStartGoalAndOptimum)
     }
     EXPECT_FALSE(isGridSpec("uav"));
     EXPECT_THROW(makeGridScenario("grid30"), std::invalid_argument);
+}
+
+TEST(GridScenario, TheOptimumIsComputedOnDemandWithinItsLimit)
+{
+    // Default: no limit, the exact value, no note.
+    EXPECT_NEAR(makeGridScenario("grid60")->optimum(), 84.1675, 5e-5);
+    EXPECT_EQ(makeGridScenario("grid60")->optimumNote(), "");
+    // Limit 0: not computed, NaN (unknown, not "no path"), the reason in the note.
+    auto skip = std::dynamic_pointer_cast<GridScenario>(makeGridScenario("grid60"));
+    skip->setOptimumTimeLimit(0.0);
+    EXPECT_TRUE(std::isnan(skip->optimum()));
+    EXPECT_TRUE(skip->optimalPath().stopped);
+    EXPECT_NE(skip->optimumNote().find("not computed"), std::string::npos);
+    EXPECT_TRUE(skip->describe()["optimum"].is_null());
+    // A limit already past when the search starts: stopped, with the limit in the note; the
+    // answer is kept (a later, larger limit does not recompute it).
+    auto late = makeGridScenario("grid60");
+    late->setOptimumTimeLimit(1e-9);
+    EXPECT_TRUE(std::isnan(late->optimum()));
+    EXPECT_NE(late->optimumNote().find("within its time limit of 1e-09 s (60 x 60 map"), std::string::npos)
+        << late->optimumNote();
+    late->setOptimumTimeLimit(100.0);
+    EXPECT_TRUE(std::isnan(late->optimum()));
+    // A generous limit: the exact value.
+    auto ample = makeGridScenario("grid60");
+    ample->setOptimumTimeLimit(100.0);
+    EXPECT_NEAR(ample->optimum(), 84.1675, 5e-5);
+    EXPECT_EQ(ample->optimumNote(), "");
 }
 
 TEST(GridScenario, StartGoalOptionsAndErrors)

@@ -9,6 +9,8 @@
 /// paper's (1,1) and (n,n). The objective is path length; optimum() is the exact any-angle
 /// shortest path length under the same validity model (Optimum.h).
 
+#include <limits>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -22,7 +24,9 @@ namespace ompl_mcoa::worlds::grid
     {
     public:
         /// Throws std::runtime_error naming the map's file (and line, for a .map) when start or
-        /// goal is outside the map or not a valid point. Computes the optimum once, here.
+        /// goal is outside the map or not a valid point. The optimum is computed at the first
+        /// optimum(), optimalPath() or describe(), within setOptimumTimeLimit() (none by default:
+        /// about (convex corners)^2 segment checks, 73 s on a random 1024 x 1024 map).
         GridScenario(GridMapPtr map, std::string name, Point start, Point goal);
 
         std::string name() const override
@@ -41,8 +45,10 @@ namespace ompl_mcoa::worlds::grid
         std::vector<double> toWorld(const ompl::base::State *state) const override;
         double optimum() const override
         {
-            return optimal_.length;
+            return optimalPath().length;
         }
+        void setOptimumTimeLimit(double seconds) override;
+        std::string optimumNote() const override;
         /// {"kind","name","source","width","height","rows":[".@.."...] (top row first),
         ///  "start","goal","optimum","optimal_path":[[x,y]...],"y_axis":"down"}.
         nlohmann::json describe() const override;
@@ -57,10 +63,8 @@ namespace ompl_mcoa::worlds::grid
         {
             return validity_;
         }
-        const GridPath &optimalPath() const
-        {
-            return optimal_;
-        }
+        /// The optimal path (computed at the first call); `stopped` when not within the limit.
+        const GridPath &optimalPath() const;
         const Point &start() const
         {
             return start_;
@@ -74,7 +78,11 @@ namespace ompl_mcoa::worlds::grid
         std::string name_;
         GridValidity validity_;
         Point start_, goal_;
-        GridPath optimal_;
+        double optimumLimit_ = std::numeric_limits<double>::infinity();
+        mutable std::mutex optimumMutex_;
+        mutable bool optimumDone_ = false;
+        mutable GridPath optimal_;
+        mutable std::string optimumNote_;
     };
 
     /// The directory holding maps/mcoa-*.map: $OMPL_MCOA_DATA_DIR when set, else the source
