@@ -23,13 +23,11 @@ namespace ompl_mcoa::worlds::uav
 
     namespace
     {
-        /// Limits of the format (docs/uav.md, docs/bad-input.md): coordinates and lengths in map
-        /// units, cost weights, the number of threats, the size and nesting of the text.
-        constexpr double kCoord = 1e7;
-        constexpr double kWeight = 1e6;
-        constexpr std::size_t kMaxThreats = 10000;
-        constexpr std::size_t kMaxBytes = 1 << 20;
-        constexpr int kMaxNesting = 64;
+        constexpr double kCoord = kMaxWorldCoordinate;
+        constexpr double kWeight = kMaxWorldWeight;
+        constexpr std::size_t kMaxThreats = kMaxWorldThreats;
+        constexpr std::size_t kMaxBytes = kMaxWorldFileBytes;
+        constexpr int kMaxNesting = kMaxWorldNesting;
 
         std::string interval(double lo, double hi)
         {
@@ -303,7 +301,7 @@ namespace ompl_mcoa::worlds::uav
                 w.dangerMargin = optNumber(root, "danger_margin", "danger_margin", 10 * w.droneRadius, 0, kCoord);
                 w.terrainClearance =
                     optNumber(root, "terrain_clearance", "terrain_clearance", w.droneRadius, 0, kCoord);
-                w.jInf = optNumber(root, "j_inf", "j_inf", 1e7, 1, 1e15);
+                w.jInf = optNumber(root, "j_inf", "j_inf", 1e7, 1, kMaxWorldJInf);
 
                 if (const YAML::Node wt = root["weights"])
                 {
