@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Fuzz every libFuzzer target (the map/image reader, the world-file reader, the .scen reader and
-# parameter parsing) for SECONDS each:
+# Fuzz every libFuzzer target (the map/image reader, the world-file reader, the .scen reader,
+# parameter parsing and the programs' option parsing) for SECONDS each:
 #   ./scripts/fuzz.sh SECONDS [CTEST ARGS]      e.g. ./scripts/fuzz.sh 600 -R fuzz.world
 # Builds the AddressSanitizer + UBSan tree (build-asan/, as run-tests.sh --sanitize) and runs
 # ctest's label fuzz there with that duration. The corpora grow in build-asan/tests/fuzz/corpus-*;

@@ -1,5 +1,5 @@
-# Fuzz targets (label fuzz): the map/image reader, the world-file reader, the .scen reader and
-# parameter parsing. With OMPL_MCOA_FUZZ=ON (clang, the --sanitize build) they are libFuzzer
+# Fuzz targets (label fuzz): the map/image reader, the world-file reader, the .scen reader,
+# parameter parsing and the programs' option parsing (fuzz_cli). With OMPL_MCOA_FUZZ=ON (clang, the --sanitize build) they are libFuzzer
 # programs: ctest runs each for OMPL_MCOA_FUZZ_SECONDS on a copy of its seed corpus, and once over
 # its regression inputs. Otherwise (GCC) a replay main() runs them over the seeds and the
 # regression inputs. scripts/fuzz.sh SECONDS runs longer campaigns.
@@ -8,7 +8,8 @@ set(_fuzz_libs_map ompl_mcoa_grid ompl_mcoa_images)
 set(_fuzz_libs_world ompl_mcoa_uav)
 set(_fuzz_libs_scen ompl_mcoa_programs)
 set(_fuzz_libs_params ompl_mcoa_planners)
-foreach(t map world scen params)
+set(_fuzz_libs_cli ompl_mcoa_programs)
+foreach(t map world scen params cli)
   set(src ${CMAKE_CURRENT_SOURCE_DIR})
   if(OMPL_MCOA_FUZZ)
     add_executable(fuzz_${t} fuzz_${t}.cpp)
