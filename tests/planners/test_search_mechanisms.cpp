@@ -94,7 +94,11 @@ TEST(SearchMechanisms, PersistNeverReturnsWithoutAnExactSolutionWhileTimeRemains
     const auto t0 = std::chrono::steady_clock::now();
     const auto status = ss->solve(limit);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    // Usually APPROXIMATE_SOLUTION (the best evaluated path); TIMEOUT when a loaded machine
+    // spends the whole limit before the first evaluation ends (seen once in 12 runs beside a
+    // build). Either is OMPL's answer for "no exact solution in time"; the claim is the time.
+    EXPECT_TRUE(status == ob::PlannerStatus::APPROXIMATE_SOLUTION || status == ob::PlannerStatus::TIMEOUT)
+        << status.asString();
     EXPECT_GE(s, limit);
 }
 
