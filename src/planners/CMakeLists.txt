@@ -4,6 +4,8 @@ ompl_mcoa_layer(ompl_mcoa_planners
   WaypointProblem.cpp
   PathPolish.cpp
   OmplPlanners.cpp
+  SerialPRMstar.cpp
+  CountedChecks.cpp
   WarmStart.cpp
   MetaheuristicPlanner.cpp
   PlannerFactory.cpp

@@ -13,6 +13,7 @@
 #include <ompl/util/Console.h>
 
 #include "ompl_mcoa/optim/Registry.h"
+#include "ompl_mcoa/planners/CountedChecks.h"
 #include "ompl_mcoa/planners/OmplPlanners.h"
 #include "ompl_mcoa/planners/PathPolish.h"
 #include "ompl_mcoa/planners/ValidatedParam.h"
@@ -47,6 +48,13 @@ namespace ompl_mcoa
         constexpr double kCoMinWeight = 1.0 / 16.0;
         /// Its largest share (after rounds whose paths became the best).
         constexpr double kCoMaxWeight = 4.0;
+        /// The relative gain over the best path that earns a co-planner credit.
+        constexpr double kCoCreditGain = 1e-3;
+        /// The roadmap of the warm start (warm_start_roadmap) and the co-planner `auto` chooses
+        /// when that roadmap gave the best seed.
+        const char *const kRoadmapPlanner = "SerialPRMstar";
+        /// The co-planner `auto` chooses otherwise.
+        const char *const kTreeCoPlanner = "InformedRRTstar";
 
         std::string canonicalOrThrow(const std::string &name)
         {
@@ -107,7 +115,8 @@ namespace ompl_mcoa
                                         0, 1000000));
         params().add(makeValidatedParam("persist", this, &P::setPersist, &P::getPersist));
         params().add(makeValidatedParam("restart_planner", this, &P::setRestartPlanner, &P::getRestartPlanner));
-        std::vector<std::string> coPlanners{"off"};
+        params().add(makeValidatedParam("warm_start_roadmap", this, &P::setWarmStartRoadmap, &P::getWarmStartRoadmap));
+        std::vector<std::string> coPlanners{"auto", "off"};
         coPlanners.insert(coPlanners.end(), omplPlanners.begin(), omplPlanners.end());
         params().add(makeValidatedParam("co_planner", this, &P::setCoPlanner, &P::getCoPlanner, coPlanners));
         params().add(makeValidatedParam("co_planner_share", this, &P::setCoPlannerShare, &P::getCoPlannerShare,
@@ -206,16 +215,16 @@ namespace ompl_mcoa
     {
         std::string lower = name;
         std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-        if (lower == "off")
+        if (lower == "off" || lower == "auto")
         {
-            coPlanner_ = "off";
+            coPlanner_ = lower;
             return;
         }
         const std::string c = canonicalOmplPlannerName(name);
         if (c.empty())
             throw std::invalid_argument(getName() + ": parameter 'co_planner': '" + name +
-                                        "' is neither off nor an OMPL planner of the factory (" + omplPlannerNames() +
-                                        ")");
+                                        "' is neither auto, off nor an OMPL planner of the factory (" +
+                                        omplPlannerNames() + ")");
         coPlanner_ = c;
     }
 
@@ -302,10 +311,10 @@ namespace ompl_mcoa
         restartRequested_.store(false);
         runIteration_.store(0);
         lastImprovementIteration_ = 0;
-        co_.reset();
-        coPdef_.reset();
+        coCandidates_.clear();
+        coSi_.reset();
+        coChecks_.reset();
         coPending_.reset();
-        coWeight_ = 1.0;
         coRounds_ = 0;
         coSeconds_ = 0.0;
     }
@@ -349,6 +358,7 @@ namespace ompl_mcoa
         // One schedule of `iterations`, cut into runs by stagnation restarts; then, while no
         // exact solution exists and time remains, the fallback planners (persist).
         std::size_t iterationsLeft = iterations_;
+        runSchedule_ = 0;
         // The optimizer asks ptc before every evaluation (Budget::stop); inside an evaluation
         // the problem polls between path segments (WaypointProblem::setInterrupt), from every
         // evaluation thread, and passes the question on to ptc once kInterruptInterval has
@@ -386,15 +396,30 @@ namespace ompl_mcoa
             WaypointProblem *problem = problem_.get();
             problem->setInterrupt(interrupt);
             optim::Budget budget;
-            budget.iterations = std::max<std::size_t>(1, iterationsLeft);
+            // A run keeps the schedule length it began with (MCOA's rules read t / T), when a
+            // co-planner round or a deadline cut it into several calls of resume().
+            if (runSchedule_ == 0)
+                runSchedule_ = std::max<std::size_t>(1, iterationsLeft);
+            budget.iterations = runSchedule_;
             if (maxEvaluations_ > 0)
                 budget.evaluations =
                     maxEvaluations_ > problem->fitnessCalls() ? maxEvaluations_ - problem->fitnessCalls() : 0;
             // With a co-planner, the optimizer's share of a round: n evaluations, n growing by
-            // half each round (the co-planner then gets coWeight_ x n of its iterations).
+            // half each round (each co-planner then gets its weight x n of its iterations).
             const bool co = coPlannerActive();
             const std::size_t slice = static_cast<std::size_t>(static_cast<double>(coPlannerSlice_) *
                                                                std::pow(1.5, std::min(coRounds_, 60u)));
+            if (co && coRounds_ == 0 && coFirst_)
+            {
+                // The co-planner's first round comes before the optimizer's: at short time limits
+                // its path decides (measured, docs/planner.md "Co-planner").
+                bool injected = false;
+                if (!coPlannerRound(ptc, slice, injected, kCoMaxWeight))
+                    break;
+                if (ptc())
+                    break;
+                continue;
+            }
             const std::size_t sliceEnd = co ? problem->fitnessCalls() + slice : std::numeric_limits<std::size_t>::max();
             budget.stop = [this, &ask, problem, sliceEnd]
             {
@@ -426,8 +451,7 @@ namespace ompl_mcoa
             if (co && problem->fitnessCalls() >= sliceEnd && iterationsLeft > 0)
             {
                 bool injected = false;
-                const auto coIterations = std::max<std::size_t>(1, static_cast<std::size_t>(coWeight_ * slice));
-                if (!coPlannerRound(ptc, coIterations, injected))
+                if (!coPlannerRound(ptc, slice, injected))
                     break;
                 if (injected || !restartRequested_.load())
                     continue;
@@ -458,7 +482,7 @@ namespace ompl_mcoa
         else
             polishBest(ptc);
         if (coRounds_ > 0)
-            OMPL_INFORM("%s: co-planner %s: %u rounds, %.3f s", getName().c_str(), coPlanner_.c_str(), coRounds_,
+            OMPL_INFORM("%s: co-planner %s: %u rounds, %.3f s", getName().c_str(), coPlannerUsed().c_str(), coRounds_,
                         coSeconds_);
         return report(*goal);
     }
@@ -644,6 +668,33 @@ namespace ompl_mcoa
                                   ob::Cost c = opt_->infiniteCost();
                                   improvePath(p, c, ptc);
                               });
+        // One run of a roadmap to its first path beside the tree planner's: the roadmap's
+        // shortest path chooses the route among all its samples, a tree's the first it grew.
+        ob::PlannerPtr roadmap;
+        ob::ProblemDefinitionPtr roadmapPdef;
+        if (warmStartRoadmap_ && warmStartPlanner_ != kRoadmapPlanner && !ptc())
+        {
+            WarmStart rws(
+                coSpace(), opt_, [](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(kRoadmapPlanner, si); },
+                getName() + ": " + kRoadmapPlanner);
+            rws.setRuns(1);
+            rws.setRunTime(warmStartTime_);
+            for (auto &p : rws.paths(problem_->start(), problem_->goal(), problem_->waypoints() + 2, ptc,
+                                     [this, &ptc](og::PathGeometric &q)
+                                     {
+                                         ob::Cost c = opt_->infiniteCost();
+                                         improvePath(q, c, ptc);
+                                     }))
+                paths.push_back(std::move(p));
+            roadmap = rws.lastPlanner();
+            roadmapPdef = rws.lastProblem();
+        }
+        else if (warmStartPlanner_ == kRoadmapPlanner)
+        {
+            roadmap = ws.lastPlanner();
+            roadmapPdef = ws.lastProblem();
+        }
+        prepareCoPlanners(roadmap, roadmapPdef);
         // A narrow passage the warm-start planner missed: the fallback planners now, rather than
         // after a schedule of the optimizer over infeasible paths.
         for (unsigned round = 0; paths.empty() && persist_ && round < kFirstRescueRounds && !ptc(); ++round)
@@ -849,6 +900,7 @@ namespace ompl_mcoa
         algorithm_->setInitialPoints(std::move(points));
         algorithm_->setSeed(restartSeed(++restarts_));
         lastImprovementIteration_ = 0;
+        runSchedule_ = 0;
         try
         {
             algorithm_->start(*problem_);
@@ -940,35 +992,105 @@ namespace ompl_mcoa
         return startRun(std::move(points));
     }
 
+    const ob::SpaceInformationPtr &MetaheuristicPlanner::coSpace()
+    {
+        if (!coSi_)
+        {
+            coChecks_ = std::make_shared<std::atomic<std::uint64_t>>(0);
+            coSi_ = countedSpaceInformation(si_, coChecks_);
+        }
+        return coSi_;
+    }
+
+    void MetaheuristicPlanner::prepareCoPlanners(const ob::PlannerPtr &roadmap,
+                                                 const ob::ProblemDefinitionPtr &roadmapPdef)
+    {
+        coCandidates_.clear();
+        std::vector<std::string> names{coPlanner_};
+        if (coPlanner_ == "auto")
+            names = {kTreeCoPlanner, kRoadmapPlanner};
+        for (const auto &name : names)
+        {
+            CoCandidate c{name, nullptr, nullptr, opt_->infiniteCost(), coStartWeight_};
+            if (name == kRoadmapPlanner && roadmap)
+            {
+                // The roadmap goes on from the warm start's samples.
+                c.planner = roadmap;
+                c.pdef = roadmapPdef;
+                c.planner->params().setParam("first_solution", "0");
+                const auto raw = std::static_pointer_cast<og::PathGeometric>(roadmapPdef->getSolutionPath());
+                if (raw)
+                    c.cost = problem_->pathCost(*raw);
+            }
+            coCandidates_.push_back(std::move(c));
+        }
+    }
+
+    std::string MetaheuristicPlanner::coPlannerUsed() const
+    {
+        std::string s;
+        for (const auto &c : coCandidates_)
+            s += (s.empty() ? "" : "+") + c.name;
+        return s;
+    }
+
     bool MetaheuristicPlanner::coPlannerActive() const
     {
         return coPlanner_ != "off" && runsPlanner(warmStart_, lineValid_);
     }
 
-    bool MetaheuristicPlanner::coPlannerRound(const ob::PlannerTerminationCondition &ptc, std::size_t n, bool &injected)
+    bool MetaheuristicPlanner::coPlannerRound(const ob::PlannerTerminationCondition &ptc, std::size_t slice,
+                                              bool &injected, double weight)
     {
         injected = false;
+        if (coCandidates_.empty())
+            prepareCoPlanners(nullptr, nullptr);
         ++coRounds_;
-        if (!co_)
+        for (auto &cand : coCandidates_)
         {
-            co_ = makeOmplPlanner(coPlanner_, si_);
-            if (!co_)
-                return true;
-            coPdef_ = std::make_shared<ob::ProblemDefinition>(si_);
-            coPdef_->addStartState(problem_->start());
-            coPdef_->setGoalState(problem_->goal());
-            coPdef_->setOptimizationObjective(opt_);
-            co_->setProblemDefinition(coPdef_);
-            co_->setup();
-            coCost_ = opt_->infiniteCost();
-            coWeight_ = coStartWeight_;
+            if (ptc())
+                break;
+            bool turnInjected = false;
+            const double w = weight > 0.0 ? weight : cand.weight;
+            const auto n = std::max<std::size_t>(1, static_cast<std::size_t>(w * static_cast<double>(slice)));
+            if (!coPlannerTurn(ptc, cand, n, turnInjected))
+                return false;
+            injected = injected || turnInjected;
         }
+        return true;
+    }
+
+    bool MetaheuristicPlanner::coPlannerTurn(const ob::PlannerTerminationCondition &ptc, CoCandidate &cand,
+                                             std::size_t n, bool &injected)
+    {
+        injected = false;
+        if (!cand.planner)
+        {
+            cand.planner = makeOmplPlanner(cand.name, coSpace());
+            if (!cand.planner)
+                return true;
+            cand.pdef = std::make_shared<ob::ProblemDefinition>(coSpace());
+            cand.pdef->addStartState(problem_->start());
+            cand.pdef->setGoalState(problem_->goal());
+            cand.pdef->setOptimizationObjective(opt_);
+            cand.planner->setProblemDefinition(cand.pdef);
+            cand.planner->setup();
+        }
+        const ob::PlannerPtr &co = cand.planner;
+        const ob::ProblemDefinitionPtr &coPdef = cand.pdef;
+        double &weight = cand.weight;
         // n iterations of the co-planner's own loop: its termination condition is called once per
         // iteration (RRT*, BIT*, PRM's growth loop), so a count, not a clock, bounds the round.
+        // The turn is bounded by checks (validity and motion checks through coSpace()): n
+        // evaluations' worth, an evaluation checking one motion per path segment. Its iterations
+        // are bounded too, for a planner whose iterations check nothing.
+        const std::uint64_t checks = static_cast<std::uint64_t>(n) * (problem_->waypoints() + 1);
+        const std::uint64_t until = coChecks_->load() + checks;
         std::size_t calls = 0;
-        const ob::PlannerTerminationCondition count([&calls, n] { return ++calls > n; });
+        const ob::PlannerTerminationCondition count([this, &calls, until, n]
+                                                    { return coChecks_->load() >= until || ++calls > n; });
         const auto t0 = std::chrono::steady_clock::now();
-        const auto status = co_->solve(ob::plannerOrTerminationCondition(ptc, count));
+        const auto status = co->solve(ob::plannerOrTerminationCondition(ptc, count));
         coSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         // Credit: the co-planner's share of the next round doubles (up to kCoMaxWeight) after a round
         // whose path became the best, and halves (down to kCoMinWeight) after any other round
@@ -976,16 +1098,23 @@ namespace ompl_mcoa
         bool credited = false;
         auto settle = [&]
         {
-            coWeight_ = credited ? std::min(kCoMaxWeight, 2.0 * coWeight_) : std::max(kCoMinWeight, 0.5 * coWeight_);
+            weight = credited ? std::min(kCoMaxWeight, 2.0 * weight) : std::max(kCoMinWeight, 0.5 * weight);
             return true;
         };
-        if (status != ob::PlannerStatus::EXACT_SOLUTION || !coPdef_->getSolutionPath())
-            return true;  // no path yet: the share stays
-        og::PathGeometric path(*std::static_pointer_cast<og::PathGeometric>(coPdef_->getSolutionPath()));
-        const ob::Cost raw = problem_->pathCost(path);
-        if (!opt_->isCostBetterThan(raw, coCost_))
+        if (status != ob::PlannerStatus::EXACT_SOLUTION || !coPdef->getSolutionPath())
+        {
+            // No path yet: the next round is longer (a tree that has not reached the goal needs
+            // iterations, not a smaller share).
+            credited = true;
             return settle();
-        coCost_ = raw;
+        }
+        og::PathGeometric path(si_);
+        for (const ob::State *st : std::static_pointer_cast<og::PathGeometric>(coPdef->getSolutionPath())->getStates())
+            path.append(st);
+        const ob::Cost raw = problem_->pathCost(path);
+        if (!opt_->isCostBetterThan(raw, cand.cost))
+            return settle();
+        cand.cost = raw;
         if (ptc())
         {
             // The deadline cut the round: the path as it is (the final polish refines the best
@@ -993,16 +1122,29 @@ namespace ompl_mcoa
             acceptBest(std::make_shared<og::PathGeometric>(path), raw);
             return true;
         }
-        reduceSeedPath(path, coPdef_->getGoal(), opt_, problem_->waypoints() + 2);
+        const og::PathGeometric rawPath(path);
+        reduceSeedPath(path, coPdef->getGoal(), opt_, problem_->waypoints() + 2);
         ob::Cost cost = opt_->infiniteCost();
         improvePath(path, cost, ptc);
-        if (!path.check())
+        cost = path.check() ? problem_->pathCost(path) : opt_->infiniteCost();
+        // The reduction serves the objective's additive cost (PathSimplifier); under a whole-path
+        // cost (PathCostObjective: turns, J4) it can make the path worse: then the raw path.
+        if (opt_->isCostBetterThan(raw, cost) && rawPath.check())
+        {
+            path = rawPath;
+            cost = raw;
+        }
+        if (!opt_->isFinite(cost))
             return settle();
-        cost = problem_->pathCost(path);
-        bool better;
+        bool better, gain;
         {
             std::lock_guard<std::mutex> lk(bestMutex_);
             better = !best_ || opt_->isCostBetterThan(cost, bestCost_);
+            // Credit only for a gain that matters (kCoCreditGain of the best): near the optimum a
+            // tree keeps finding improvements in the last digits while each of its iterations
+            // costs more (RRT*'s neighbourhoods grow with the tree).
+            gain = better && (!best_ || problem_->scalarise(bestCost_) - problem_->scalarise(cost) >
+                                            kCoCreditGain * std::abs(problem_->scalarise(bestCost_)));
         }
         if (!better)
         {
@@ -1011,9 +1153,19 @@ namespace ompl_mcoa
             coPending_ = std::make_shared<og::PathGeometric>(path);
             return settle();
         }
-        credited = true;
+        credited = gain;
         settle();
         acceptBest(std::make_shared<og::PathGeometric>(path), cost);
+        // The path is the answer at once; it enters the population at the optimizer's next
+        // stagnation restart, so that the optimizer's run is not cut short each time a
+        // co-planner improves (measured on the UAV world: restarting at every such path left
+        // the optimizer in its exploration phase, docs/planner.md "Co-planner"). Only an optimizer
+        // without a valid candidate is restarted from it at once.
+        if (WaypointProblem::isFeasibleFitness(algorithm_->result().bestValue))
+        {
+            coPending_ = std::make_shared<og::PathGeometric>(path);
+            return true;
+        }
         coPending_.reset();
         injected = true;
         return restartWith({path});

@@ -15,6 +15,8 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
+#include "ompl_mcoa/planners/SerialPRMstar.h"
+
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -46,6 +48,8 @@ namespace ompl_mcoa
             static const std::vector<Entry> t = {
                 entry<og::RRTstar>("RRTstar", "OMPL RRT*: asymptotically optimal rapidly-exploring random tree"),
                 entry<og::PRMstar>("PRMstar", "OMPL PRM*: asymptotically optimal probabilistic roadmap"),
+                entry<SerialPRMstar>("SerialPRMstar",
+                                     "OMPL PRM* grown in one thread: reproducible per seed (SerialPRMstar.h)"),
                 entry<og::InformedRRTstar>("InformedRRTstar", "OMPL Informed RRT*: RRT* sampling the informed set"),
                 entry<BenchmarkSafeBITstar>("BITstar", "OMPL BIT*: batch informed trees (Benchmark-safe properties)"),
                 entry<BenchmarkSafeABITstar>("ABITstar", "OMPL ABIT*: advanced BIT* (Benchmark-safe properties)"),

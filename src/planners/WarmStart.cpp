@@ -57,7 +57,7 @@ namespace ompl_mcoa
 
     std::vector<og::PathGeometric> WarmStart::paths(const ob::State *start, const ob::State *goal,
                                                     std::size_t reduceAbove, const ob::PlannerTerminationCondition &ptc,
-                                                    const PathImprover &improve) const
+                                                    const PathImprover &improve)
     {
         std::vector<og::PathGeometric> out;
         for (unsigned run = 0; allocator_ && runTime_ > 0.0 && run < runs_ && !ptc(); ++run)
@@ -65,6 +65,10 @@ namespace ompl_mcoa
             auto planner = allocator_(si_);
             if (!planner)
                 break;
+            // A planner that can stop at its first path (SerialPRMstar) is asked to: the warm
+            // start wants a path soon, the co-planner's rounds improve it.
+            if (planner->params().hasParam("first_solution"))
+                planner->params().setParam("first_solution", "1");
             auto pd = std::make_shared<ob::ProblemDefinition>(si_);
             pd->addStartState(start);
             pd->setGoalState(goal);
@@ -81,6 +85,8 @@ namespace ompl_mcoa
                 continue;
             }
             og::PathGeometric path(*std::static_pointer_cast<og::PathGeometric>(pd->getSolutionPath()));
+            lastPlanner_ = planner;
+            lastProblem_ = pd;
             reduceSeedPath(path, pd->getGoal(), opt_, reduceAbove);
             // Each seed is polished (and refined) like a final solution, so that the optimizer
             // compares the routes at their best rather than at the planner's first try.

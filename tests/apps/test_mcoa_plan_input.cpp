@@ -89,9 +89,10 @@ TEST(McoaPlanInput, UnknownParameterListsTheKnownOnes)
 TEST(McoaPlanInput, TheSpecsParametersReachThePlanner)
 {
     // The same seed with and without a parameter that changes the search: different results;
-    // the spec's value wins over the option (waypoints: 10 states = start, 8, goal).
-    const auto a = run("--json --iterations 30 --population 20 --seed 2");
-    const auto b = run("--json --iterations 30 --population 20 --seed 2 --planner MCOA/waypoints=5");
+    // the spec's value wins over the option (waypoints: 10 states = start, 8, goal). Without the
+    // co-planners, whose own paths can win with fewer states.
+    const auto a = run("--json --iterations 30 --population 20 --seed 2 --planner MCOA/co_planner=off");
+    const auto b = run("--json --iterations 30 --population 20 --seed 2 --planner MCOA/waypoints=5/co_planner=off");
     ASSERT_EQ(a.rc, 0) << a.err;
     ASSERT_EQ(b.rc, 0) << b.err;
     EXPECT_EQ(nlohmann::json::parse(a.out)["waypoints"].size(), 10u);

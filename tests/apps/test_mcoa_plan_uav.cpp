@@ -54,7 +54,9 @@ TEST(McoaPlan, JsonParsesAndMatchesTheWorld)
     ss->setup();
     const auto si = ss->getSpaceInformation();
     const auto wp = j["waypoints"].get<std::vector<std::vector<double>>>();
-    ASSERT_EQ(wp.size(), 10u);  // start + 8 waypoints + goal
+    // start + 8 waypoints + goal, or fewer when a co-planner's path is the answer
+    ASSERT_GE(wp.size(), 2u);
+    ASSERT_LE(wp.size(), 10u);
     const Point3 a = scen.startPoint(), b = scen.goalPoint();
     for (int i = 0; i < 3; ++i)
     {

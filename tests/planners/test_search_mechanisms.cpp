@@ -162,10 +162,12 @@ TEST(SearchMechanisms, CoPlannerParametersRefuseBadValues)
     EXPECT_FALSE(p->params().setParam("co_planner_share", "0"));
     EXPECT_TRUE(p->params().setParam("co_planner_share", "0.5"));
     EXPECT_EQ(p->getCoPlannerShare(), 0.5);
-    EXPECT_EQ(p->getCoPlanner(), "InformedRRTstar");
+    EXPECT_EQ(p->getCoPlanner(), "auto");
     EXPECT_TRUE(p->params().setParam("co_planner", "bitstar"));
     EXPECT_EQ(p->getCoPlanner(), "BITstar");
     EXPECT_THROW(p->setCoPlanner("nope"), std::invalid_argument);
+    EXPECT_TRUE(p->params().setParam("co_planner", "AUTO"));
+    EXPECT_EQ(p->getCoPlanner(), "auto");
 }
 
 TEST(SearchMechanisms, RestartsWithTheWarmStartPlannerAreDeterministicPerSeed)

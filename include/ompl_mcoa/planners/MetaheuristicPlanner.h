@@ -26,10 +26,12 @@
 ///   `absolute` as plain coordinates (WaypointProblem::Frame explains why it matters).
 /// - Warm start (parameter warm_start, WarmStartMode; WarmStart.h runs the planner): `off`,
 ///   `line` (seed the straight line), `auto` (default: the line, and when the line is invalid a
-///   path from warm_start_planner, default RRTConnect, run warm_start_runs = 8 times, each
-///   within warm_start_time seconds, so that routes on different sides of the obstacles are
-///   seeded), `planner` (the line and always the planner's paths). A path given with
-///   setWarmStartPath() is seeded in every mode.
+///   path from warm_start_planner, default RRTConnect, run warm_start_runs = 1 time within
+///   warm_start_time seconds, and one SerialPRMstar path, warm_start_roadmap), `planner` (the
+///   line and always the planners' paths). A path given with setWarmStartPath() is seeded in
+///   every mode.
+/// - Co-planners (co_planner, default `auto`: InformedRRTstar and SerialPRMstar) alternate with
+///   the optimizer in rounds bounded by counts; see setCoPlanner().
 /// - Adaptive waypoint count (parameter max_waypoints, default 32): when a warm-start path,
 ///   after OMPL's vertex reduction and shortcutting, still has more interior states than
 ///   `waypoints`, the search uses as many waypoints as it has (at most max_waypoints), so the
@@ -244,19 +246,37 @@ namespace ompl_mcoa
         {
             restartPlanner_ = on;
         }
-        /// The co-planner (default InformedRRTstar; "off" disables it): an OMPL planner that runs
+        /// The co-planner (default `auto`; "off" disables it; or any OMPL planner name of the
+        /// factory): an OMPL planner that runs
         /// beside the optimizer whenever the warm-start mode runs its planner (the straight
         /// line is invalid, or the mode is `planner`). The search alternates rounds: the optimizer
         /// n evaluations, then the co-planner n iterations of its own loop (counted calls of its
         /// termination condition, so a run is reproducible per seed), n starting at
         /// co_planner_slice and growing by half each round. The co-planner keeps its tree across
         /// rounds; each better path it finds is reduced, refined and written into the population
-        /// (the optimizer restarts from it, the best path and the best fifth).
+        /// (the optimizer restarts from it, the best path and the best fifth). `auto`: the warm
+        /// start's roadmap (SerialPRMstar, grown further) when its path was the best seed, else
+        /// InformedRRTstar; a co-planner named SerialPRMstar also goes on with that roadmap.
         std::string getCoPlanner() const
         {
             return coPlanner_;
         }
         void setCoPlanner(const std::string &name);
+        /// Default on (when the warm start runs its planner): besides the warm-start planner's
+        /// runs, one run of SerialPRMstar (OMPL's PRM*, reproducible per seed) to its first path,
+        /// refined like the others. A roadmap's shortest path chooses the route among all its
+        /// samples; a tree's path is the route it happened to grow first.
+        bool getWarmStartRoadmap() const
+        {
+            return warmStartRoadmap_;
+        }
+        void setWarmStartRoadmap(bool on)
+        {
+            warmStartRoadmap_ = on;
+        }
+        /// The co-planner of the current search: what `auto` chose, "A+B" while its race is
+        /// open, "" before the co-planner is set up.
+        std::string coPlannerUsed() const;
         /// The co-planner's share in its first round (its iterations per optimizer evaluation;
         /// 1/16 to 4, default 1); credit changes it from there.
         double getCoPlannerShare() const
@@ -365,12 +385,25 @@ namespace ompl_mcoa
         /// The fallback planners' first path (see setPersist), refined; empty when none was found.
         std::vector<ompl::geometric::PathGeometric> fallbackPaths(const ompl::base::PlannerTerminationCondition &ptc,
                                                                   unsigned int round);
+        /// The co-planners of a search: `co_planner`, or the two of `auto`; one named like
+        /// the warm start's roadmap takes that roadmap (null when there is none).
+        void prepareCoPlanners(const ompl::base::PlannerPtr &roadmap,
+                               const ompl::base::ProblemDefinitionPtr &roadmapPdef);
+        /// The co-planners' space information, created on first use in a search.
+        const ompl::base::SpaceInformationPtr &coSpace();
         /// Whether the co-planner runs in the current search (see setCoPlanner).
         bool coPlannerActive() const;
-        /// One round of the co-planner (n of its iterations, under ptc); when it found a better
-        /// path, the path (reduced, refined) enters the population through restartWith(). False
-        /// when the optimizer could not be restarted.
-        bool coPlannerRound(const ompl::base::PlannerTerminationCondition &ptc, std::size_t n, bool &injected);
+        /// One round of the co-planners: each runs its weight (or `weight` when it is positive: the
+        /// first round) x `slice` iterations (under ptc), in order. False when the optimizer could
+        /// not be restarted.
+        bool coPlannerRound(const ompl::base::PlannerTerminationCondition &ptc, std::size_t slice, bool &injected,
+                            double weight = 0.0);
+        struct CoCandidate;
+        /// One co-planner's turn of n iterations; when it found a better path, the path
+        /// (reduced, refined) enters the population through restartWith(); its weight changes by
+        /// credit.
+        bool coPlannerTurn(const ompl::base::PlannerTerminationCondition &ptc, CoCandidate &cand, std::size_t n,
+                           bool &injected);
         /// A new run of the optimizer seeded with `paths` (the waypoint count grows when one needs
         /// more, up to max_waypoints) and, when the count stays, the best fifth of the population.
         bool restartWith(const std::vector<ompl::geometric::PathGeometric> &paths);
@@ -427,7 +460,7 @@ namespace ompl_mcoa
         double warmStartTime_{0.25};
         std::shared_ptr<ompl::geometric::PathGeometric> userPath_;
         std::uint64_t usedSeed_{0};
-        unsigned int warmStartRuns_{8};
+        unsigned int warmStartRuns_{1};
         bool polish_{false};
         unsigned int maxWaypoints_{32};
         bool localRefinement_{true};
@@ -435,14 +468,26 @@ namespace ompl_mcoa
         bool persist_{true};
         bool restartPlanner_{true};
         bool lineValid_{false};  ///< whether the straight line of the current search is valid
-        std::string coPlanner_{"InformedRRTstar"};
+        std::string coPlanner_{"auto"};
+        bool warmStartRoadmap_{true};
+        bool coFirst_{true};
         unsigned int coPlannerSlice_{500};
-        ompl::base::PlannerPtr co_;                                  ///< the co-planner of the current search
-        ompl::base::ProblemDefinitionPtr coPdef_;                    ///< its problem (the search's start and goal)
-        ompl::base::Cost coCost_;                                    ///< cost of the last co-planner path taken
+        /// A co-planner of the current search: the planner, its problem (the search's start and
+        /// goal) and the cost of the last path of it that was taken.
+        struct CoCandidate
+        {
+            std::string name;
+            ompl::base::PlannerPtr planner;
+            ompl::base::ProblemDefinitionPtr pdef;
+            ompl::base::Cost cost;
+            double weight;  ///< its iterations per optimizer evaluation in a round (credit)
+        };
+        std::vector<CoCandidate> coCandidates_;  ///< `co_planner`, or the two of `auto`
+        /// The co-planners' space information (CountedChecks.h) and its count of checks.
+        ompl::base::SpaceInformationPtr coSi_;
+        std::shared_ptr<std::atomic<std::uint64_t>> coChecks_;
         std::shared_ptr<ompl::geometric::PathGeometric> coPending_;  ///< its last path, not better than the best
         double coStartWeight_{1.0};
-        double coWeight_{1.0};  ///< the co-planner's iterations per optimizer evaluation in a round
         unsigned int coRounds_{0};
         double coSeconds_{0.0};  ///< time in the co-planner (for the log only)
         unsigned int restarts_{0};
@@ -450,6 +495,7 @@ namespace ompl_mcoa
         std::atomic<bool> restartRequested_{false};
         std::atomic<std::size_t> runIteration_{0};  ///< iteration of the current optimizer run
         std::size_t lastImprovementIteration_{0};   ///< run iteration of the last improvement
+        std::size_t runSchedule_{0};                ///< schedule length T of the current optimizer run (0: not begun)
         PathRefiner refiner_;
 
         mutable std::mutex bestMutex_;  ///< guards best_ and bestCost_

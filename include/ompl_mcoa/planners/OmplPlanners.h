@@ -26,7 +26,7 @@ namespace ompl_mcoa
         std::string description;  ///< one line
     };
 
-    /// RRTstar, PRMstar, InformedRRTstar, BITstar, ABITstar, AITstar, LBTRRT, RRTConnect, PRM,
+    /// RRTstar, PRMstar, SerialPRMstar, InformedRRTstar, BITstar, ABITstar, AITstar, LBTRRT, RRTConnect, PRM,
     /// KPIECE1, BKPIECE1, RRT (in this order).
     const std::vector<OmplPlannerInfo> &listOmplPlanners();
 

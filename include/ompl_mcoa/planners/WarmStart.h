@@ -16,6 +16,7 @@
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/Planner.h>
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
 #include <ompl/geometric/PathGeometric.h>
 
 namespace ompl_mcoa
@@ -70,7 +71,19 @@ namespace ompl_mcoa
         std::vector<ompl::geometric::PathGeometric> paths(const ompl::base::State *start, const ompl::base::State *goal,
                                                           std::size_t reduceAbove,
                                                           const ompl::base::PlannerTerminationCondition &ptc,
-                                                          const PathImprover &improve) const;
+                                                          const PathImprover &improve);
+
+        /// The planner of the last run that found a path, with its problem definition (null
+        /// before one did): a caller may go on planning with it (the co-planner continues the
+        /// warm start's roadmap instead of growing a new one).
+        const ompl::base::PlannerPtr &lastPlanner() const
+        {
+            return lastPlanner_;
+        }
+        const ompl::base::ProblemDefinitionPtr &lastProblem() const
+        {
+            return lastProblem_;
+        }
 
     private:
         ompl::base::SpaceInformationPtr si_;
@@ -80,6 +93,8 @@ namespace ompl_mcoa
         unsigned int runs_{8};
         double runTime_{0.25};
         unsigned int giveUpAfter_{0};
+        ompl::base::PlannerPtr lastPlanner_;
+        ompl::base::ProblemDefinitionPtr lastProblem_;
     };
 
     /// A planner's path made fit to seed a search: when it has more than `reduceAbove` states,

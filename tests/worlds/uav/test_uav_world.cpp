@@ -364,7 +364,7 @@ TEST(UavPaperRun, McoaPlannerOnTheScenario)
         const auto status = ss->solve(30.0);
         ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << "seed " << seed;
         EXPECT_TRUE(ss->getSolutionPath().check()) << "seed " << seed;
-        EXPECT_EQ(ss->getSolutionPath().getStateCount(), 10u);
+        EXPECT_LE(ss->getSolutionPath().getStateCount(), 10u);  // at most start, 8 waypoints, goal
     }
 }
 

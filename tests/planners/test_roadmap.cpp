@@ -1,0 +1,144 @@
+// SerialPRMstar (OMPL's PRM* grown in one thread) and CountedChecks (the co-planners' space
+// information): what the metaheuristic planners rely on when they share time with a roadmap.
+#include <atomic>
+#include <memory>
+
+#include <gtest/gtest.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "TestWorlds.h"
+#include "ompl_mcoa/planners/CountedChecks.h"
+#include "ompl_mcoa/planners/OmplPlanners.h"
+#include "ompl_mcoa/planners/SerialPRMstar.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    struct Quiet
+    {
+        Quiet()
+        {
+            ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        }
+    } quiet;
+
+    /// A count of termination-condition calls: the only bound of a reproducible run.
+    ob::PlannerTerminationCondition calls(std::size_t n)
+    {
+        auto c = std::make_shared<std::size_t>(0);
+        return ob::PlannerTerminationCondition([c, n] { return ++*c > n; });
+    }
+
+    struct RoadmapRun
+    {
+        ob::PlannerStatus status;
+        std::vector<double> xy;  ///< the path's coordinates
+        double cost;
+        std::size_t vertices;
+    };
+
+    RoadmapRun solveOnce(const og::SimpleSetupPtr &ss, std::size_t n, bool firstSolution = false, int solves = 1)
+    {
+        auto p = std::make_shared<ompl_mcoa::SerialPRMstar>(ss->getSpaceInformation());
+        p->setFirstSolution(firstSolution);
+        auto pdef = ss->getProblemDefinition();
+        pdef->setOptimizationObjective(
+            std::make_shared<ob::PathLengthOptimizationObjective>(ss->getSpaceInformation()));
+        p->setProblemDefinition(pdef);
+        p->setup();
+        RoadmapRun r{ob::PlannerStatus::UNKNOWN, {}, 0.0, 0};
+        for (int i = 0; i < solves; ++i)
+            r.status = p->solve(calls(n));
+        if (auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath()))
+        {
+            for (const auto *s : path->getStates())
+                for (int k = 0; k < 2; ++k)
+                    r.xy.push_back(s->as<ob::RealVectorStateSpace::StateType>()->values[k]);
+            r.cost = path->length();
+            EXPECT_TRUE(path->check());
+        }
+        r.vertices = p->milestoneCount();
+        return r;
+    }
+}  // namespace
+
+TEST(SerialPRMstar, IsInTheFactoryUnderItsName)
+{
+    auto ss = testworlds::discWorld();
+    auto p = ompl_mcoa::makeOmplPlanner("serialprmstar", ss->getSpaceInformation());
+    ASSERT_NE(p, nullptr);
+    EXPECT_EQ(p->getName(), "SerialPRMstar");
+    EXPECT_TRUE(p->params().hasParam("first_solution"));
+    EXPECT_FALSE(p->params().hasParam("max_nearest_neighbors"));  // PRM*'s rule sets k
+}
+
+TEST(SerialPRMstar, TheSameSeedAndCountGiveTheSameRoadmapAndPath)
+{
+    std::vector<RoadmapRun> runs;
+    for (int i = 0; i < 2; ++i)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // "Random number generation already started"
+        ompl::RNG::setSeed(21);
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        runs.push_back(solveOnce(testworlds::discWorld(), 3000));
+    }
+    ASSERT_EQ(runs[0].status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(runs[0].xy, runs[1].xy);  // bit for bit
+    EXPECT_EQ(runs[0].vertices, runs[1].vertices);
+    // Around the disc of radius 2: longer than the tangent-arc-tangent optimum, not far off.
+    const double optimum = testworlds::tangentArcTangent(4.0, 2.0);
+    EXPECT_GE(runs[0].cost, optimum - 1e-9);
+    EXPECT_LT(runs[0].cost, 1.2 * optimum);
+}
+
+TEST(SerialPRMstar, FirstSolutionStopsEarlyAndASecondSolveGrowsTheRoadmap)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(5);
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    const RoadmapRun first = solveOnce(testworlds::discWorld(), 100000, true);
+    ASSERT_EQ(first.status, ob::PlannerStatus::EXACT_SOLUTION);
+    // 100000 calls would grow thousands of milestones; the first path comes long before.
+    EXPECT_LT(first.vertices, 2000u);
+    const RoadmapRun grown = solveOnce(testworlds::discWorld(), 2000, false, 2);
+    ASSERT_EQ(grown.status, ob::PlannerStatus::EXACT_SOLUTION);
+    const RoadmapRun once = solveOnce(testworlds::discWorld(), 2000, false, 1);
+    EXPECT_GT(grown.vertices, once.vertices);
+}
+
+TEST(SerialPRMstar, NoPathThroughAWallIsAnApproximateSolutionOrATimeout)
+{
+    const RoadmapRun r = solveOnce(testworlds::wallWorld(), 2000);
+    EXPECT_TRUE(r.status == ob::PlannerStatus::APPROXIMATE_SOLUTION || r.status == ob::PlannerStatus::TIMEOUT)
+        << r.status.asString();
+}
+
+TEST(CountedChecks, CountsEveryCheckAndAnswersLikeTheOriginal)
+{
+    auto ss = testworlds::discWorld();
+    const auto si = ss->getSpaceInformation();
+    auto counter = std::make_shared<std::atomic<std::uint64_t>>(0);
+    const auto counted = ompl_mcoa::countedSpaceInformation(si, counter);
+    EXPECT_EQ(counted->getStateSpace(), si->getStateSpace());
+    EXPECT_EQ(counted->getStateValidityCheckingResolution(), si->getStateValidityCheckingResolution());
+    ob::ScopedState<> a(si->getStateSpace()), b(si->getStateSpace()), c(si->getStateSpace());
+    a[0] = 1.0, a[1] = 5.0;  // start, free
+    b[0] = 9.0, b[1] = 5.0;  // goal, free; the segment a-b crosses the disc
+    c[0] = 5.0, c[1] = 5.0;  // the disc's centre
+    EXPECT_EQ(counted->isValid(a.get()), si->isValid(a.get()));
+    EXPECT_EQ(counted->isValid(c.get()), si->isValid(c.get()));
+    EXPECT_FALSE(counted->isValid(c.get()));
+    EXPECT_EQ(counter->load(), 3u);
+    EXPECT_EQ(counted->checkMotion(a.get(), b.get()), si->checkMotion(a.get(), b.get()));
+    EXPECT_FALSE(counted->checkMotion(a.get(), b.get()));
+    std::pair<ob::State *, double> last{nullptr, 0.0};
+    EXPECT_FALSE(counted->checkMotion(a.get(), b.get(), last));
+    EXPECT_EQ(counter->load(), 6u);  // three motion checks; the inner validator's own state checks are not counted
+    EXPECT_GT(last.second, 0.0);
+    EXPECT_LT(last.second, 1.0);
+}
