@@ -20,11 +20,11 @@ target_link_libraries(mcoa_benchmark PRIVATE ompl_mcoa_programs Boost::program_o
 
 # --- optimizers on the classical test functions at a fixed N and T (core) ---
 add_executable(mcoa_classic experiments/classic_functions.cpp)
-target_link_libraries(mcoa_classic PRIVATE ompl_mcoa_optim Boost::program_options ompl_mcoa_warnings)
+target_link_libraries(mcoa_classic PRIVATE ompl_mcoa_programs ompl_mcoa_optim ompl_mcoa_warnings)
 
 # --- the route study's seeded random block maps (core) ---
 add_executable(mcoa_route_maps experiments/route_maps.cpp)
-target_link_libraries(mcoa_route_maps PRIVATE ompl_mcoa_grid Boost::program_options ompl_mcoa_warnings)
+target_link_libraries(mcoa_route_maps PRIVATE ompl_mcoa_programs ompl_mcoa_grid ompl_mcoa_warnings)
 
 # --- evaluations per optimizer under the paper's budget ---
 add_executable(mcoa_count_evaluations experiments/count_evaluations.cpp)

@@ -19,6 +19,7 @@
 
 #include "ompl_mcoa/optim/Registry.h"
 #include "ompl_mcoa/programs/Cli.h"
+#include "ompl_mcoa/programs/CommandLine.h"
 #include "ompl_mcoa/programs/PlannerSpec.h"
 
 namespace po = boost::program_options;
@@ -78,13 +79,8 @@ int main(int argc, char **argv)
     try
     {
         po::variables_map vm;
-        po::store(po::parse_command_line(argc, argv, desc), vm);
-        if (vm.count("help"))
-        {
-            std::cout << desc << "\n";
-            return 0;
-        }
-        po::notify(vm);
+        if (!pr::readCommandLine(argc, argv, desc, vm))
+            return pr::kExitOk;
         const auto dim = static_cast<unsigned>(pr::parseInteger("--dim", dimText, 2, 100));
         if (dim != 2 && dim != 10 && dim != 20 && dim != 30 && dim != 50 && dim != 100)
             throw pr::BadInput("--dim: " + dimText +

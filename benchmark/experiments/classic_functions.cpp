@@ -8,17 +8,19 @@
 //       --iterations 500 --runs 25 --algorithms MCOA,MCOA/food_ratio=sign_safe
 //
 // An optimizer is NAME or NAME/param=value/... (parameters of Algorithm::params()).
-#include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "ompl_mcoa/optim/Registry.h"
 #include "ompl_mcoa/optim/TestFunctions.h"
+#include "ompl_mcoa/programs/Cli.h"
+#include "ompl_mcoa/programs/CommandLine.h"
+#include "ompl_mcoa/programs/PlannerSpec.h"
 
 namespace po = boost::program_options;
+namespace pr = ompl_mcoa::programs;
 using namespace ompl_mcoa::optim;
 
 namespace
@@ -39,68 +41,37 @@ namespace
         {"griewank", TestFunction::Griewank, 600.0, 0.0},
         {"schwefel", TestFunction::Schwefel226, 500.0, -418.9828872724338},
     };
-
-    std::vector<std::string> split(const std::string &s, char c)
-    {
-        std::vector<std::string> out;
-        std::stringstream ss(s);
-        for (std::string part; std::getline(ss, part, c);)
-            if (!part.empty())
-                out.push_back(part);
-        return out;
-    }
-
-    AlgorithmPtr make(const std::string &spec)
-    {
-        const auto parts = split(spec, '/');
-        if (parts.empty())
-            throw std::invalid_argument("empty optimizer spec");
-        auto a = createAlgorithm(parts[0]);
-        for (std::size_t i = 1; i < parts.size(); ++i)
-        {
-            const auto eq = parts[i].find('=');
-            if (eq == std::string::npos || eq == 0)
-                throw std::invalid_argument("optimizer '" + spec + "': '" + parts[i] + "' is not param=value");
-            a->params().set(parts[i].substr(0, eq), parts[i].substr(eq + 1));
-        }
-        return a;
-    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    std::size_t dim = 30, pop = 30, iterations = 500;
-    unsigned runs = 25;
-    std::string functions = "all", algorithms = "MCOA,COA", out;
+    std::string functions = "all", algorithms = "MCOA,COA", out, dimText, popText, iterationsText, runsText;
     po::options_description desc("mcoa_classic options");
     desc.add_options()("help,h", "this help")(
         "functions", po::value(&functions)->default_value("all"),
         "comma-separated: sphere, rosenbrock, rastrigin, ackley, griewank, schwefel (2.26, negative form), or all")(
-        "dim", po::value(&dim)->default_value(30),
-        "dimension D (1..1000)")("population", po::value(&pop)->default_value(30), "population size N")(
-        "iterations", po::value(&iterations)->default_value(500), "iterations T (1..100000)")(
-        "runs", po::value(&runs)->default_value(25), "runs per function and optimizer; run r has seed r + 1")(
+        "dim", po::value(&dimText)->default_value("30"),
+        "dimension D, 1..1000")("population", po::value(&popText)->default_value("30"), "population size N")(
+        "iterations", po::value(&iterationsText)->default_value("500"),
+        "iterations T, 1..100000")("runs", po::value(&runsText)->default_value("25"),
+                                   "runs per function and optimizer, 1..100000; run r has seed r + 1")(
         "algorithms", po::value(&algorithms)->default_value("MCOA,COA"),
-        "comma-separated optimizers, NAME or NAME/param=value/...")("out", po::value(&out),
-                                                                    "CSV file (default: stdout)");
+        "comma-separated optimizer specs NAME[/param=value...]")("out", po::value(&out), "CSV file (default: stdout)");
+    std::size_t dim = 0, pop = 0, iterations = 0;
+    unsigned runs = 0;
+    std::vector<std::size_t> chosen;
+    std::vector<pr::PlannerSpec> specs;
     try
     {
         po::variables_map vm;
-        po::store(po::parse_command_line(argc, argv, desc), vm);
-        if (vm.count("help"))
-        {
-            std::cout << desc << "\n";
-            return 0;
-        }
-        po::notify(vm);
-        if (dim < 1 || dim > 1000)
-            throw std::invalid_argument("--dim " + std::to_string(dim) + " is outside [1, 1000]");
-        if (iterations < 1 || iterations > 100000)
-            throw std::invalid_argument("--iterations " + std::to_string(iterations) + " is outside [1, 100000]");
-        if (runs < 1)
-            throw std::invalid_argument("--runs must be at least 1");
-        std::vector<std::size_t> chosen;
-        for (const auto &name : split(functions, ','))
+        if (!pr::readCommandLine(argc, argv, desc, vm))
+            return pr::kExitOk;
+        dim = pr::parseInteger("--dim", dimText, 1, 1000);
+        pop = pr::parseOptimizerCount("--population", popText, "population_size");
+        pr::checkPopulationMemory(pop, dim);
+        iterations = pr::parseInteger("--iterations", iterationsText, 1, 100000);
+        runs = static_cast<unsigned>(pr::parseInteger("--runs", runsText, 1, 100000));
+        for (const auto &name : pr::splitList(functions, ','))
         {
             bool found = false;
             for (std::size_t k = 0; k < std::size(kFunctions); ++k)
@@ -110,21 +81,30 @@ int main(int argc, char **argv)
                     found = true;
                 }
             if (!found)
-                throw std::invalid_argument("--functions: unknown '" + name +
-                                            "' (sphere, rosenbrock, rastrigin, ackley, griewank, schwefel, all)");
+                throw pr::BadInput("--functions: unknown '" + name +
+                                   "' (sphere, rosenbrock, rastrigin, ackley, griewank, schwefel, all)");
         }
-        const auto specs = split(algorithms, ',');
-        if (specs.empty())
-            throw std::invalid_argument("--algorithms names no optimizer");
-        for (const auto &s : specs)
+        if (chosen.empty())
+            throw pr::BadInput("--functions names no function");
+        specs = pr::parseOptimizerSpecs(algorithms, "--algorithms");
+        for (const auto &spec : specs)
         {
-            auto a = make(s);  // refuses a bad name or parameter before anything is written
-            a->setPopulationSize(pop);
+            // A bad parameter or a population below the optimizer's minimum is refused before
+            // anything is written.
+            auto a = createAlgorithm(spec.name);
+            pr::applyParams(*a, spec);
             if (pop < a->minPopulationSize())
-                throw std::invalid_argument(s + ": --population " + std::to_string(pop) + " is below its minimum " +
-                                            std::to_string(a->minPopulationSize()));
+                throw pr::BadInput(spec.text + ": --population " + popText + " is below its minimum " +
+                                   std::to_string(a->minPopulationSize()));
         }
-
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "mcoa_classic: " << e.what() << "\n";
+        return pr::kExitBadInput;
+    }
+    try
+    {
         std::ofstream file;
         if (!out.empty())
         {
@@ -143,25 +123,26 @@ int main(int argc, char **argv)
             {
                 for (unsigned r = 0; r < runs; ++r)
                 {
-                    auto a = make(spec);
+                    auto a = createAlgorithm(spec.name);
+                    pr::applyParams(*a, spec);
                     a->setPopulationSize(pop);
                     a->setSeed(r + 1);
                     Budget b;
                     b.iterations = iterations;
                     const Result res = a->run(*problem, b);
                     char line[512];
-                    std::snprintf(line, sizeof line, "%s,%zu,%u,%u,%.10e,%zu\n", spec.c_str(), k + 1, r, r + 1,
+                    std::snprintf(line, sizeof line, "%s,%zu,%u,%u,%.10e,%zu\n", spec.text.c_str(), k + 1, r, r + 1,
                                   res.bestValue - fstar, res.evaluations);
                     os << line;
                 }
-                std::fprintf(stderr, "%s %s done\n", f.name, spec.c_str());
+                std::fprintf(stderr, "%s %s done\n", f.name, spec.text.c_str());
             }
         }
     }
     catch (const std::exception &e)
     {
-        std::cerr << "error: " << e.what() << "\n";
-        return 2;
+        std::cerr << "mcoa_classic: " << e.what() << "\n";
+        return pr::kExitNoSolution;  // a failure after the input was accepted (Cli.h)
     }
-    return 0;
+    return pr::kExitOk;
 }

@@ -65,6 +65,7 @@
 #include "ompl_mcoa/planners/PlannerFactory.h"
 #include "ompl_mcoa/programs/BenchmarkLog.h"
 #include "ompl_mcoa/programs/Cli.h"
+#include "ompl_mcoa/programs/CommandLine.h"
 #include "ompl_mcoa/programs/PlannerSpec.h"
 
 namespace po = boost::program_options;
@@ -293,20 +294,8 @@ int main(int argc, char **argv)
     try
     {
         po::variables_map vm;
-        try
-        {
-            po::store(po::parse_command_line(argc, argv, desc), vm);
-            po::notify(vm);
-        }
-        catch (const po::error &e)
-        {
-            throw BadInput(e.what());
-        }
-        if (vm.count("help"))
-        {
-            std::cout << desc << "\n";
+        if (!ompl_mcoa::programs::readCommandLine(argc, argv, desc, vm))
             return kExitOk;
-        }
         if (vm.count("list"))
         {
             for (const auto &p : ompl_mcoa::listPlanners())

@@ -52,6 +52,7 @@
 #include "ompl_mcoa/planners/PlannerFactory.h"
 #include "ompl_mcoa/programs/BenchmarkLog.h"
 #include "ompl_mcoa/programs/Cli.h"
+#include "ompl_mcoa/programs/CommandLine.h"
 #include "ompl_mcoa/programs/Interrupt.h"
 #include "ompl_mcoa/programs/PathMetrics.h"
 #include "ompl_mcoa/programs/PlannerBuilder.h"
@@ -153,13 +154,9 @@ int main(int argc, char **argv)
     try
     {
         po::variables_map vm;
-        po::store(po::parse_command_line(argc, argv, desc), vm);
-        if (vm.count("help"))
-        {
-            std::cout << desc << "\nExit codes: 0 done, 1 failure, 2 bad input, 130 interrupted (SIGINT).\n";
+        if (!pr::readCommandLine(argc, argv, desc, vm,
+                                 "Exit codes: 0 done, 1 failure, 2 bad input, 130 interrupted (SIGINT)."))
             return pr::kExitOk;
-        }
-        po::notify(vm);
         plot = vm.count("no-plot") == 0;
         if (vm.count("list"))
         {
@@ -196,11 +193,6 @@ int main(int argc, char **argv)
             settings.iterations = static_cast<unsigned>(paperIterations);
         settings.evaluationBudget = evalBudget;
         specs = pr::parsePlannerSpecs(plannersText, "--planners");
-    }
-    catch (const po::error &e)
-    {
-        std::cerr << "mcoa_benchmark: " << e.what() << "\n";
-        return pr::kExitBadInput;
     }
     catch (const std::exception &e)
     {

@@ -41,6 +41,7 @@
 
 #include "ompl_mcoa/optim/Registry.h"
 #include "ompl_mcoa/programs/Cli.h"
+#include "ompl_mcoa/programs/CommandLine.h"
 #include "ompl_mcoa/programs/PlannerSpec.h"
 #include "ompl_mcoa/programs/Schedule.h"
 #include "ompl_mcoa/worlds/uav/PaperCost.h"
@@ -100,13 +101,8 @@ int main(int argc, char **argv)
     try
     {
         po::variables_map vm;
-        po::store(po::parse_command_line(argc, argv, desc), vm);
-        if (vm.count("help"))
-        {
-            std::cout << desc << "\n";
-            return 0;
-        }
-        po::notify(vm);
+        if (!pr::readCommandLine(argc, argv, desc, vm))
+            return pr::kExitOk;
         if (vm.count("list"))
         {
             for (const auto &info : optim::listAlgorithms())
@@ -277,11 +273,6 @@ int main(int argc, char **argv)
         return 0;
     }
     catch (const pr::BadInput &e)
-    {
-        std::cerr << "paper_uav: " << e.what() << "\n";
-        return pr::kExitBadInput;
-    }
-    catch (const po::error &e)
     {
         std::cerr << "paper_uav: " << e.what() << "\n";
         return pr::kExitBadInput;

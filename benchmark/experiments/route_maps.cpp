@@ -9,7 +9,6 @@
 // max-density], map seed = 100000 * seed + 1000 * k; when the bottom-left and top-right cells
 // are not connected, or the straight line between them is free (a trivial map), the map seed is
 // increased (at most 999 times) until they are. Deterministic for a seed (std::mt19937_64).
-#include <boost/program_options.hpp>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,43 +16,53 @@
 #include <iostream>
 #include <random>
 
+#include "ompl_mcoa/programs/Cli.h"
+#include "ompl_mcoa/programs/CommandLine.h"
 #include "ompl_mcoa/worlds/grid/GridMap.h"
 #include "ompl_mcoa/worlds/grid/GridScenario.h"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
+namespace pr = ompl_mcoa::programs;
 using namespace ompl_mcoa::worlds::grid;
 
 int main(int argc, char **argv)
 {
-    unsigned count = 20, seed = 1;
-    int minSize = 32, maxSize = 128;
-    double minDensity = 0.15, maxDensity = 0.35;
-    std::string out;
+    std::string countText, seedText, minSizeText, maxSizeText, minDensityText, maxDensityText, out;
     po::options_description desc("mcoa_route_maps: seeded random block maps for the route study\nOptions");
-    desc.add_options()("help,h", "this help")("count", po::value(&count)->default_value(20), "maps to write (1..1000)")(
-        "seed", po::value(&seed)->default_value(1), "seed of the size/density draws and of the map seeds")(
-        "min-size", po::value(&minSize)->default_value(32), "smallest width/height, cells (8..1024)")(
-        "max-size", po::value(&maxSize)->default_value(128), "largest width/height, cells (8..1024)")(
-        "min-density", po::value(&minDensity)->default_value(0.15), "smallest blocked fraction (0..0.6)")(
-        "max-density", po::value(&maxDensity)->default_value(0.35), "largest blocked fraction (0..0.6)")(
+    desc.add_options()("help,h", "this help")("count", po::value(&countText)->default_value("20"),
+                                              "maps to write, 1..1000")(
+        "seed", po::value(&seedText)->default_value("1"),
+        "seed of the size/density draws and of the map seeds, 1..4294967295")(
+        "min-size", po::value(&minSizeText)->default_value("32"), "smallest width/height, cells, 8..1024")(
+        "max-size", po::value(&maxSizeText)->default_value("128"), "largest width/height, cells, min-size..1024")(
+        "min-density", po::value(&minDensityText)->default_value("0.15"), "smallest blocked fraction, 0..0.6")(
+        "max-density", po::value(&maxDensityText)->default_value("0.35"), "largest blocked fraction, min-density..0.6")(
         "out", po::value(&out)->required(), "output directory (created); index.csv and the .map files");
+    unsigned count = 0;
+    std::uint64_t seed = 1;
+    int minSize = 0, maxSize = 0;
+    double minDensity = 0.0, maxDensity = 0.0;
     try
     {
         po::variables_map vm;
-        po::store(po::parse_command_line(argc, argv, desc), vm);
-        if (vm.count("help"))
-        {
-            std::cout << desc << "\n";
-            return 0;
-        }
-        po::notify(vm);
-        if (count < 1 || count > 1000)
-            throw std::invalid_argument("--count " + std::to_string(count) + " is outside [1, 1000]");
-        if (minSize < 8 || maxSize > 1024 || minSize > maxSize)
-            throw std::invalid_argument("sizes must satisfy 8 <= --min-size <= --max-size <= 1024");
-        if (!(minDensity >= 0.0 && maxDensity <= 0.6 && minDensity <= maxDensity))
-            throw std::invalid_argument("densities must satisfy 0 <= --min-density <= --max-density <= 0.6");
+        if (!pr::readCommandLine(argc, argv, desc, vm))
+            return pr::kExitOk;
+        count = static_cast<unsigned>(pr::parseInteger("--count", countText, 1, 1000));
+        seed = pr::parseSeed("--seed", seedText);
+        minSize = static_cast<int>(pr::parseInteger("--min-size", minSizeText, 8, 1024));
+        maxSize =
+            static_cast<int>(pr::parseInteger("--max-size", maxSizeText, static_cast<std::uint64_t>(minSize), 1024));
+        minDensity = pr::parseReal("--min-density", minDensityText, 0.0, 0.6, false);
+        maxDensity = pr::parseReal("--max-density", maxDensityText, minDensity, 0.6, false);
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "mcoa_route_maps: " << e.what() << "\n";
+        return pr::kExitBadInput;
+    }
+    try
+    {
         fs::create_directories(out);
         std::ofstream index(fs::path(out) / "index.csv");
         if (!index)
@@ -97,8 +106,8 @@ int main(int argc, char **argv)
     }
     catch (const std::exception &e)
     {
-        std::cerr << "error: " << e.what() << "\n";
-        return 2;
+        std::cerr << "mcoa_route_maps: " << e.what() << "\n";
+        return pr::kExitNoSolution;  // a failure after the input was accepted (Cli.h)
     }
-    return 0;
+    return pr::kExitOk;
 }

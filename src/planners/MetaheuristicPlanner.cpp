@@ -50,10 +50,9 @@ namespace ompl_mcoa
         constexpr double kCoMaxWeight = 4.0;
         /// The relative gain over the best path that earns a co-planner credit.
         constexpr double kCoCreditGain = 1e-3;
-        /// The roadmap of the warm start (warm_start_roadmap) and the co-planner `auto` chooses
-        /// when that roadmap gave the best seed.
+        /// The roadmap of the warm start (warm_start_roadmap), one of the two co-planners of `auto`.
         const char *const kRoadmapPlanner = "SerialPRMstar";
-        /// The co-planner `auto` chooses otherwise.
+        /// The other co-planner of `auto`, a tree.
         const char *const kTreeCoPlanner = "InformedRRTstar";
 
         std::string canonicalOrThrow(const std::string &name)
@@ -409,10 +408,12 @@ namespace ompl_mcoa
             const bool co = coPlannerActive();
             const std::size_t slice = static_cast<std::size_t>(static_cast<double>(coPlannerSlice_) *
                                                                std::pow(1.5, std::min(coRounds_, 60u)));
-            if (co && coRounds_ == 0 && coFirst_)
+            if (co && coRounds_ == 0)
             {
-                // The co-planner's first round comes before the optimizer's: at short time limits
-                // its path decides (measured, docs/planner.md "Co-planner").
+                // The co-planners' first round comes before the optimizer's, at the largest share:
+                // at short time limits their paths decide (measured, docs/planner.md
+                // "Co-planner"). A better path found then, before the optimizer has evaluated
+                // anything, becomes the population's seed in place of the warm-start seeds.
                 bool injected = false;
                 if (!coPlannerRound(ptc, slice, injected, kCoMaxWeight))
                     break;
@@ -1092,9 +1093,9 @@ namespace ompl_mcoa
         const auto t0 = std::chrono::steady_clock::now();
         const auto status = co->solve(ob::plannerOrTerminationCondition(ptc, count));
         coSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        // Credit: the co-planner's share of the next round doubles (up to kCoMaxWeight) after a round
-        // whose path became the best, and halves (down to kCoMinWeight) after any other round
-        // that had a path.
+        // Credit: the co-planner's share of the next round doubles (up to kCoMaxWeight) after a turn
+        // whose path became the best by kCoCreditGain, or that found no path yet, and halves (down
+        // to kCoMinWeight) after any other turn.
         bool credited = false;
         auto settle = [&]
         {

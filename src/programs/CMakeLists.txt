@@ -3,6 +3,7 @@
 add_library(ompl_mcoa_programs STATIC
   BenchmarkLog.cpp
   Cli.cpp
+  CommandLine.cpp
   Interrupt.cpp
   PathMetrics.cpp
   PlannerBuilder.cpp
@@ -13,7 +14,7 @@ add_library(ompl_mcoa_programs STATIC
 )
 target_include_directories(ompl_mcoa_programs PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(ompl_mcoa_programs PUBLIC ompl_mcoa_scenarios ompl_mcoa_planners ompl_mcoa_optim
-                      nlohmann_json::nlohmann_json PRIVATE ompl_mcoa_warnings)
+                      nlohmann_json::nlohmann_json Boost::program_options PRIVATE ompl_mcoa_warnings)
 target_compile_features(ompl_mcoa_programs PUBLIC cxx_std_17)
 # The plot scripts are run from the source tree (override: $OMPL_MCOA_PLOT_DIR).
 target_compile_definitions(ompl_mcoa_programs PRIVATE OMPL_MCOA_PLOT_DIR="${PROJECT_SOURCE_DIR}/scripts/plot")

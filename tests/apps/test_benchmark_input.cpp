@@ -1,6 +1,6 @@
-// mcoa_benchmark, paper_uav and mcoa_cec2014 refuse bad option values with exit code 2 and
-// exactly the message of docs/bad-input.md, before they write anything; mcoa_benchmark on
-// SIGINT leaves a valid log of the runs it finished and exits 130.
+// mcoa_benchmark, paper_uav, mcoa_cec2014, mcoa_classic and mcoa_route_maps refuse bad option values with exit code 2
+// and exactly the message of docs/bad-input.md, before they write anything; mcoa_benchmark on SIGINT leaves a valid log
+// of the runs it finished and exits 130.
 #include <gtest/gtest.h>
 
 #include "common/RunCommand.h"
@@ -112,6 +112,55 @@ TEST(BenchmarkInput, Cec2014RefusesBadValues)
         << r.err;
 }
 #endif
+
+TEST(BenchmarkInput, ClassicFunctionsRefusesBadValues)
+{
+    // Options read as text (Cli.h): a negative count is refused, not wrapped around.
+    expectRefused(
+        MCOA_CLASSIC_EXE, "mcoa_classic", "",
+        {
+            {"--dim -3", "--dim: -3 is outside [1, 1000]"},
+            {"--dim 0", "--dim: 0 is outside [1, 1000]"},
+            {"--runs -1", "--runs: -1 is outside [1, 100000]"},
+            {"--iterations 1e3", "--iterations: '1e3' is not an integer in [1, 100000]"},
+            {"--population -5", "--population: -5 is outside [1, 1000000] (the optimizer parameter 'population_size')"},
+            {"--functions nope",
+             "--functions: unknown 'nope' (sphere, rosenbrock, rastrigin, ackley, griewank, schwefel, all)"},
+            {"--algorithms MCOA/opposition=sometimes",
+             "MCOA: parameter 'opposition': 'sometimes' is not one of every, init, off"},
+            {"--bogus 1", "unrecognised option '--bogus'"},
+        });
+}
+
+TEST(BenchmarkInput, RouteMapsRefusesBadValuesAndWritesNothing)
+{
+    const std::string out = ::testing::TempDir() + "/route_maps_input";
+    fs::remove_all(out);
+    expectRefused(MCOA_ROUTE_MAPS_EXE, "mcoa_route_maps", "--out " + out,
+                  {
+                      {"--count -1", "--count: -1 is outside [1, 1000]"},
+                      {"--count 0", "--count: 0 is outside [1, 1000]"},
+                      {"--seed 0", "--seed: 0 is outside [1, 4294967295]"},
+                      {"--min-size 7", "--min-size: 7 is outside [8, 1024]"},
+                      {"--min-size 40 --max-size 20", "--max-size: 20 is outside [40, 1024]"},
+                      {"--max-density 0.7", "--max-density: 0.7 is outside [0.15, 0.6]"},
+                      {"--min-density nan", "--min-density: 'nan' is not a number in [0, 0.6]"},
+                  });
+    EXPECT_FALSE(fs::exists(out));
+    const auto r = ompl_mcoa::testing::runCommand(std::string(MCOA_ROUTE_MAPS_EXE) + " --count 1");
+    EXPECT_EQ(r.rc, 2);
+    EXPECT_EQ(r.err, "mcoa_route_maps: the option '--out' is required but missing\n");
+    // A good call: one map and its index, the same for the same seed.
+    const auto ok = ompl_mcoa::testing::runCommand(std::string(MCOA_ROUTE_MAPS_EXE) +
+                                                   " --count 1 --seed 3 --min-size 16 --max-size 20 --out " + out);
+    ASSERT_EQ(ok.rc, 0) << ok.err;
+    std::ifstream index(out + "/index.csv");
+    std::string header, row;
+    std::getline(index, header);
+    std::getline(index, row);
+    EXPECT_EQ(header, "file,width,height,density,map_seed,blocked,optimum");
+    EXPECT_EQ(row.rfind("random-01-", 0), 0u) << row;
+}
 
 TEST(BenchmarkInput, SigintLeavesAValidLogOfTheFinishedRuns)
 {

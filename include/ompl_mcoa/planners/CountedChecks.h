@@ -10,6 +10,8 @@
 /// path segment). The copy forwards every check to the original space information's checker and
 /// validator (whatever they are), so paths, validity and costs are the same; only the count is
 /// new. The counter is atomic: planners that check from several threads count correctly.
+/// Not carried over: a valid state sampler allocator set on the original (OMPL has no getter for
+/// it); planners on the copy sample with the space's default.
 
 #include <atomic>
 #include <cstdint>

@@ -277,8 +277,8 @@ namespace ompl_mcoa
         /// The co-planner of the current search: what `auto` chose, "A+B" while its race is
         /// open, "" before the co-planner is set up.
         std::string coPlannerUsed() const;
-        /// The co-planner's share in its first round (its iterations per optimizer evaluation;
-        /// 1/16 to 4, default 1); credit changes it from there.
+        /// Each co-planner's share after the first round (its iterations per optimizer evaluation;
+        /// 1/16 to 4, default 1; the first round gives each 4); credit changes it from there.
         double getCoPlannerShare() const
         {
             return coStartWeight_;
@@ -470,7 +470,6 @@ namespace ompl_mcoa
         bool lineValid_{false};  ///< whether the straight line of the current search is valid
         std::string coPlanner_{"auto"};
         bool warmStartRoadmap_{true};
-        bool coFirst_{true};
         unsigned int coPlannerSlice_{500};
         /// A co-planner of the current search: the planner, its problem (the search's start and
         /// goal) and the cost of the last path of it that was taken.
