@@ -1158,10 +1158,9 @@ namespace ompl_mcoa
         settle();
         acceptBest(std::make_shared<og::PathGeometric>(path), cost);
         // The path is the answer at once; it enters the population at the optimizer's next
-        // stagnation restart, so that the optimizer's run is not cut short each time a
-        // co-planner improves (measured on the UAV world: restarting at every such path left
-        // the optimizer in its exploration phase, docs/planner.md "Co-planner"). Only an optimizer
-        // without a valid candidate is restarted from it at once.
+        // stagnation restart, so that the optimizer's run (and the schedule its rules follow) is
+        // not cut short each time a co-planner improves (docs/planner.md "Co-planner"). Only an
+        // optimizer without a valid candidate is restarted from it at once.
         if (WaypointProblem::isFeasibleFitness(algorithm_->result().bestValue))
         {
             coPending_ = std::make_shared<og::PathGeometric>(path);
