@@ -655,47 +655,21 @@ namespace ompl_mcoa
             return {};
         // Several runs give routes on different sides of the obstacles; the optimizer then
         // chooses among them (one run often commits to a poor route).
-        const std::string name = warmStartPlanner_;
-        WarmStart ws(
-            si_, opt_, [name](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(name, si); },
-            getName() + ": " + name);
-        ws.setRuns(warmStartRuns_);
-        ws.setRunTime(warmStartTime_);
-        if (persist_)
-            ws.setGiveUpAfter(1);  // the fallback planners take over at once
-        auto paths = ws.paths(problem_->start(), problem_->goal(), problem_->waypoints() + 2, ptc,
-                              [this, &ptc](og::PathGeometric &p)
-                              {
-                                  ob::Cost c = opt_->infiniteCost();
-                                  improvePath(p, c, ptc);
-                              });
+        // with persist, the fallback planners take over at once after a first run that found nothing
+        PlannerRuns tree = runPlanner(warmStartPlanner_, warmStartRuns_, warmStartTime_, persist_, ptc);
+        auto paths = std::move(tree.paths);
         // One run of a roadmap to its first path beside the tree planner's: the roadmap's
         // shortest path chooses the route among all its samples, a tree's the first it grew.
-        ob::PlannerPtr roadmap;
-        ob::ProblemDefinitionPtr roadmapPdef;
-        if (warmStartRoadmap_ && warmStartPlanner_ != kRoadmapPlanner && !ptc())
+        PlannerRuns roadmap;
+        if (warmStartPlanner_ == kRoadmapPlanner)
+            roadmap.planner = tree.planner, roadmap.pdef = tree.pdef;
+        else if (warmStartRoadmap_ && !ptc())
         {
-            WarmStart rws(
-                coSpace(), opt_, [](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(kRoadmapPlanner, si); },
-                getName() + ": " + kRoadmapPlanner);
-            rws.setRuns(1);
-            rws.setRunTime(warmStartTime_);
-            for (auto &p : rws.paths(problem_->start(), problem_->goal(), problem_->waypoints() + 2, ptc,
-                                     [this, &ptc](og::PathGeometric &q)
-                                     {
-                                         ob::Cost c = opt_->infiniteCost();
-                                         improvePath(q, c, ptc);
-                                     }))
+            roadmap = runPlanner(kRoadmapPlanner, 1, warmStartTime_, false, ptc);
+            for (auto &p : roadmap.paths)
                 paths.push_back(std::move(p));
-            roadmap = rws.lastPlanner();
-            roadmapPdef = rws.lastProblem();
         }
-        else if (warmStartPlanner_ == kRoadmapPlanner)
-        {
-            roadmap = ws.lastPlanner();
-            roadmapPdef = ws.lastProblem();
-        }
-        prepareCoPlanners(roadmap, roadmapPdef);
+        prepareCoPlanners(roadmap.planner, roadmap.pdef);
         // A narrow passage the warm-start planner missed: the fallback planners now, rather than
         // after a schedule of the optimizer over infeasible paths.
         for (unsigned round = 0; paths.empty() && persist_ && round < kFirstRescueRounds && !ptc(); ++round)
@@ -861,17 +835,7 @@ namespace ompl_mcoa
                 break;
             OMPL_INFORM("%s: no exact solution yet; fallback planner %s for up to %g s", getName().c_str(),
                         name.c_str(), runTime);
-            WarmStart ws(
-                si_, opt_, [name](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(name, si); },
-                getName() + ": " + name);
-            ws.setRuns(1);
-            ws.setRunTime(runTime);
-            auto paths = ws.paths(problem_->start(), problem_->goal(), problem_->waypoints() + 2, ptc,
-                                  [this, &ptc](og::PathGeometric &p)
-                                  {
-                                      ob::Cost c = opt_->infiniteCost();
-                                      improvePath(p, c, ptc);
-                                  });
+            auto paths = runPlanner(name, 1, runTime, false, ptc).paths;
             if (!paths.empty())
             {
                 // Reported at once: an exact solution exists from here on.
@@ -942,18 +906,7 @@ namespace ompl_mcoa
         // can also change the route class, not only tighten the current one.
         if (restartPlanner_ && runsPlanner(warmStart_, lineValid_) && !ptc())
         {
-            const std::string name = warmStartPlanner_;
-            WarmStart ws(
-                si_, opt_, [name](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(name, si); },
-                getName() + ": " + name);
-            ws.setRuns(1);
-            ws.setRunTime(warmStartTime_);
-            for (auto &p : ws.paths(problem_->start(), problem_->goal(), problem_->waypoints() + 2, ptc,
-                                    [this, &ptc](og::PathGeometric &q)
-                                    {
-                                        ob::Cost c = opt_->infiniteCost();
-                                        improvePath(q, c, ptc);
-                                    }))
+            for (auto &p : runPlanner(warmStartPlanner_, 1, warmStartTime_, false, ptc).paths)
                 if (p.getStateCount() <= problem_->waypoints() + 2)
                 {
                     if (p.check())
@@ -991,6 +944,41 @@ namespace ompl_mcoa
                 points.emplace_back(pop.row(order[r]), pop.row(order[r]) + pop.dim);
         }
         return startRun(std::move(points));
+    }
+
+    MetaheuristicPlanner::PlannerRuns MetaheuristicPlanner::runPlanner(const std::string &name, unsigned int runs,
+                                                                       double runTime, bool giveUpAtOnce,
+                                                                       const ob::PlannerTerminationCondition &ptc)
+    {
+        // The roadmap runs on the counted space information, since a co-planner may go on with it.
+        WarmStart ws(
+            name == kRoadmapPlanner ? coSpace() : si_, opt_,
+            [name](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(name, si); }, getName() + ": " + name);
+        ws.setRuns(runs);
+        ws.setRunTime(runTime);
+        if (giveUpAtOnce)
+            ws.setGiveUpAfter(1);
+        PlannerRuns out;
+        for (const auto &p : ws.paths(problem_->start(), problem_->goal(), problem_->waypoints() + 2, ptc,
+                                      [this, &ptc](og::PathGeometric &q)
+                                      {
+                                          ob::Cost c = opt_->infiniteCost();
+                                          improvePath(q, c, ptc);
+                                      }))
+            out.paths.push_back(onOwnSpace(p));
+        out.planner = ws.lastPlanner();
+        out.pdef = ws.lastProblem();
+        return out;
+    }
+
+    og::PathGeometric MetaheuristicPlanner::onOwnSpace(const og::PathGeometric &path) const
+    {
+        if (path.getSpaceInformation() == si_)
+            return path;
+        og::PathGeometric own(si_);
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+            own.append(path.getState(i));
+        return own;
     }
 
     const ob::SpaceInformationPtr &MetaheuristicPlanner::coSpace()
@@ -1109,9 +1097,7 @@ namespace ompl_mcoa
             credited = true;
             return settle();
         }
-        og::PathGeometric path(si_);
-        for (const ob::State *st : std::static_pointer_cast<og::PathGeometric>(coPdef->getSolutionPath())->getStates())
-            path.append(st);
+        og::PathGeometric path = onOwnSpace(*std::static_pointer_cast<og::PathGeometric>(coPdef->getSolutionPath()));
         const ob::Cost raw = problem_->pathCost(path);
         if (!opt_->isCostBetterThan(raw, cand.cost))
             return settle();

@@ -389,6 +389,22 @@ namespace ompl_mcoa
         /// the warm start's roadmap takes that roadmap (null when there is none).
         void prepareCoPlanners(const ompl::base::PlannerPtr &roadmap,
                                const ompl::base::ProblemDefinitionPtr &roadmapPdef);
+        /// Paths of an OMPL planner between the problem's endpoints (WarmStart: `runs` runs of at
+        /// most `runTime` each, stopping after a first run that found nothing when `giveUpAtOnce`),
+        /// each polished like a final solution, on si_; with the last planner that found one and
+        /// its problem, so that a co-planner can go on with it. The warm start, the roadmap seed,
+        /// the fallback planners and the restarts' new routes all come from here.
+        struct PlannerRuns
+        {
+            std::vector<ompl::geometric::PathGeometric> paths;
+            ompl::base::PlannerPtr planner;
+            ompl::base::ProblemDefinitionPtr pdef;
+        };
+        PlannerRuns runPlanner(const std::string &name, unsigned int runs, double runTime, bool giveUpAtOnce,
+                               const ompl::base::PlannerTerminationCondition &ptc);
+        /// The same path on the planner's own space information (planners on coSpace() return
+        /// paths on the counted copy; a reported path must be on si_).
+        ompl::geometric::PathGeometric onOwnSpace(const ompl::geometric::PathGeometric &path) const;
         /// The co-planners' space information, created on first use in a search.
         const ompl::base::SpaceInformationPtr &coSpace();
         /// Whether the co-planner runs in the current search (see setCoPlanner).
