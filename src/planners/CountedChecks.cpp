@@ -4,6 +4,7 @@
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/samplers/InformedStateSampler.h>
 
 namespace ob = ompl::base;
 
@@ -76,7 +77,106 @@ namespace ompl_mcoa
             ob::MotionValidatorPtr inner_;
             Counter counter_;
         };
+
+        /// OMPL 2's subtractCosts and motionCostBestEstimate keep OMPL's defaults: no planner of
+        /// OMPL 2.0.2 calls them.
+        class CountedObjective : public ob::OptimizationObjective
+        {
+        public:
+            CountedObjective(ob::OptimizationObjectivePtr inner, Counter counter)
+              : ob::OptimizationObjective(inner->getSpaceInformation())
+              , inner_(std::move(inner))
+              , counter_(std::move(counter))
+            {
+                description_ = inner_->getDescription();
+                setCostThreshold(inner_->getCostThreshold());
+                if (inner_->hasCostToGoHeuristic())
+                {
+                    const ob::OptimizationObjective *in = inner_.get();
+                    setCostToGoHeuristic([in](const ob::State *s, const ob::Goal *g) { return in->costToGo(s, g); });
+                }
+            }
+            bool isSatisfied(ob::Cost c) const override
+            {
+                return inner_->isSatisfied(c);
+            }
+            bool isCostBetterThan(ob::Cost c1, ob::Cost c2) const override
+            {
+                return inner_->isCostBetterThan(c1, c2);
+            }
+            bool isCostEquivalentTo(ob::Cost c1, ob::Cost c2) const override
+            {
+                return inner_->isCostEquivalentTo(c1, c2);
+            }
+            bool isFinite(ob::Cost c) const override
+            {
+                return inner_->isFinite(c);
+            }
+            ob::Cost betterCost(ob::Cost c1, ob::Cost c2) const override
+            {
+                return inner_->betterCost(c1, c2);
+            }
+            ob::Cost stateCost(const ob::State *s) const override
+            {
+                return inner_->stateCost(s);
+            }
+            ob::Cost motionCost(const ob::State *s1, const ob::State *s2) const override
+            {
+                counter_->fetch_add(1, std::memory_order_relaxed);
+                return inner_->motionCost(s1, s2);
+            }
+            ob::Cost combineCosts(ob::Cost c1, ob::Cost c2) const override
+            {
+                return inner_->combineCosts(c1, c2);
+            }
+            ob::Cost identityCost() const override
+            {
+                return inner_->identityCost();
+            }
+            ob::Cost infiniteCost() const override
+            {
+                return inner_->infiniteCost();
+            }
+            ob::Cost initialCost(const ob::State *s) const override
+            {
+                return inner_->initialCost(s);
+            }
+            ob::Cost terminalCost(const ob::State *s) const override
+            {
+                return inner_->terminalCost(s);
+            }
+            bool isSymmetric() const override
+            {
+                return inner_->isSymmetric();
+            }
+            ob::Cost averageStateCost(unsigned int numStates) const override
+            {
+                return inner_->averageStateCost(numStates);
+            }
+            ob::Cost motionCostHeuristic(const ob::State *s1, const ob::State *s2) const override
+            {
+                return inner_->motionCostHeuristic(s1, s2);
+            }
+            ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr &pdef,
+                                                             unsigned int maxNumberCalls) const override
+            {
+                return inner_->allocInformedStateSampler(pdef, maxNumberCalls);
+            }
+            void print(std::ostream &out) const override
+            {
+                inner_->print(out);
+            }
+
+        private:
+            ob::OptimizationObjectivePtr inner_;
+            Counter counter_;
+        };
     }  // namespace
+
+    ob::OptimizationObjectivePtr countedObjective(const ob::OptimizationObjectivePtr &opt, Counter counter)
+    {
+        return std::make_shared<CountedObjective>(opt, std::move(counter));
+    }
 
     ob::SpaceInformationPtr countedSpaceInformation(const ob::SpaceInformationPtr &si, Counter counter)
     {

@@ -122,6 +122,7 @@ namespace ompl_mcoa
                                         kCoMinWeight, kCoMaxWeight));
         params().add(
             makeValidatedParam("co_planner_slice", this, &P::setCoPlannerSlice, &P::getCoPlannerSlice, 1, 100000000));
+        params().add(makeValidatedParam("co_planner_costs", this, &P::setCoPlannerCosts, &P::getCoPlannerCosts));
         declareOptimizerParams();
 
         addPlannerProgressProperty("best cost REAL", [this] { return realString(bestCostValue_.load()); });
@@ -312,6 +313,7 @@ namespace ompl_mcoa
         lastImprovementIteration_ = 0;
         coCandidates_.clear();
         coSi_.reset();
+        coOpt_.reset();
         coChecks_.reset();
         coPending_.reset();
         coRounds_ = 0;
@@ -951,8 +953,9 @@ namespace ompl_mcoa
                                                                        const ob::PlannerTerminationCondition &ptc)
     {
         // The roadmap runs on the counted space information, since a co-planner may go on with it.
+        const bool counted = name == kRoadmapPlanner;
         WarmStart ws(
-            name == kRoadmapPlanner ? coSpace() : si_, opt_,
+            counted ? coSpace() : si_, counted ? coObjective() : opt_,
             [name](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(name, si); }, getName() + ": " + name);
         ws.setRuns(runs);
         ws.setRunTime(runTime);
@@ -987,8 +990,15 @@ namespace ompl_mcoa
         {
             coChecks_ = std::make_shared<std::atomic<std::uint64_t>>(0);
             coSi_ = countedSpaceInformation(si_, coChecks_);
+            coOpt_ = countedObjective(opt_, coChecks_);
         }
         return coSi_;
+    }
+
+    const ob::OptimizationObjectivePtr &MetaheuristicPlanner::coObjective()
+    {
+        coSpace();
+        return coPlannerCosts_ ? coOpt_ : opt_;
     }
 
     void MetaheuristicPlanner::prepareCoPlanners(const ob::PlannerPtr &roadmap,
@@ -1061,7 +1071,7 @@ namespace ompl_mcoa
             cand.pdef = std::make_shared<ob::ProblemDefinition>(coSpace());
             cand.pdef->addStartState(problem_->start());
             cand.pdef->setGoalState(problem_->goal());
-            cand.pdef->setOptimizationObjective(opt_);
+            cand.pdef->setOptimizationObjective(coObjective());
             cand.planner->setProblemDefinition(cand.pdef);
             cand.planner->setup();
         }
@@ -1070,10 +1080,13 @@ namespace ompl_mcoa
         double &weight = cand.weight;
         // n iterations of the co-planner's own loop: its termination condition is called once per
         // iteration (RRT*, BIT*, PRM's growth loop), so a count, not a clock, bounds the round.
-        // The turn is bounded by checks (validity and motion checks through coSpace()): n
-        // evaluations' worth, an evaluation checking one motion per path segment. Its iterations
-        // are bounded too, for a planner whose iterations check nothing.
-        const std::uint64_t checks = static_cast<std::uint64_t>(n) * (problem_->waypoints() + 1);
+        // The turn is bounded by calls into the world (validity and motion checks through
+        // coSpace(), with co_planner_costs motion costs through coObjective() too:
+        // CountedChecks.h): n evaluations' worth, an evaluation checking one motion (and
+        // computing one motion's cost) per path segment. Its iterations are bounded too, for a
+        // planner whose iterations call nothing.
+        const std::uint64_t perSegment = coPlannerCosts_ ? 2 : 1;
+        const std::uint64_t checks = perSegment * static_cast<std::uint64_t>(n) * (problem_->waypoints() + 1);
         const std::uint64_t until = coChecks_->load() + checks;
         std::size_t calls = 0;
         const ob::PlannerTerminationCondition count([this, &calls, until, n]

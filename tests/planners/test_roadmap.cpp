@@ -142,3 +142,77 @@ TEST(CountedChecks, CountsEveryCheckAndAnswersLikeTheOriginal)
     EXPECT_GT(last.second, 0.0);
     EXPECT_LT(last.second, 1.0);
 }
+
+namespace
+{
+    /// Informed RRT* for `n` termination-condition calls on the disc world, with `objective` (a
+    /// function of the problem's space information): the path's coordinates and its cost.
+    template <typename MakeObjective>
+    std::pair<std::vector<double>, double> informedRun(std::size_t n, MakeObjective makeObjective)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+        ompl::RNG::setSeed(17);
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        auto ss = testworlds::discWorld();
+        auto p = ompl_mcoa::makeOmplPlanner("InformedRRTstar", ss->getSpaceInformation());
+        auto pdef = ss->getProblemDefinition();
+        pdef->setOptimizationObjective(makeObjective(ss->getSpaceInformation()));
+        p->setProblemDefinition(pdef);
+        p->setup();
+        EXPECT_EQ(p->solve(calls(n)), ob::PlannerStatus::EXACT_SOLUTION);
+        std::pair<std::vector<double>, double> out{{}, 0.0};
+        if (auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath()))
+        {
+            for (const auto *s : path->getStates())
+                for (int k = 0; k < 2; ++k)
+                    out.first.push_back(s->as<ob::RealVectorStateSpace::StateType>()->values[k]);
+            out.second = path->length();
+        }
+        return out;
+    }
+}  // namespace
+
+TEST(CountedChecks, TheObjectiveCountsMotionCostsAndAnswersLikeTheOriginal)
+{
+    auto ss = testworlds::discWorld();
+    const auto si = ss->getSpaceInformation();
+    auto inner = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    inner->setCostThreshold(ob::Cost(12.5));
+    inner->setCostToGoHeuristic(&ob::goalRegionCostToGo);
+    auto counter = std::make_shared<std::atomic<std::uint64_t>>(0);
+    const auto counted = ompl_mcoa::countedObjective(inner, counter);
+    ob::ScopedState<> a(si->getStateSpace()), b(si->getStateSpace());
+    a[0] = 1.0, a[1] = 5.0;
+    b[0] = 4.0, b[1] = 9.0;
+    EXPECT_DOUBLE_EQ(counted->motionCost(a.get(), b.get()).value(), 5.0);
+    EXPECT_DOUBLE_EQ(counted->motionCost(b.get(), a.get()).value(), 5.0);
+    EXPECT_EQ(counter->load(), 2u);
+    // The cost algebra, the heuristics and the threshold forward and do not count.
+    EXPECT_DOUBLE_EQ(counted->motionCostHeuristic(a.get(), b.get()).value(), 5.0);
+    EXPECT_DOUBLE_EQ(counted->combineCosts(ob::Cost(1.0), ob::Cost(2.0)).value(), 3.0);
+    EXPECT_TRUE(counted->isCostBetterThan(ob::Cost(1.0), ob::Cost(2.0)));
+    EXPECT_FALSE(counted->isFinite(counted->infiniteCost()));
+    EXPECT_DOUBLE_EQ(counted->getCostThreshold().value(), 12.5);
+    EXPECT_TRUE(counted->isSatisfied(ob::Cost(12.0)));
+    EXPECT_FALSE(counted->isSatisfied(ob::Cost(13.0)));
+    EXPECT_TRUE(counted->hasCostToGoHeuristic());
+    EXPECT_EQ(counted->getDescription(), inner->getDescription());
+    EXPECT_EQ(counter->load(), 2u);
+}
+
+TEST(CountedChecks, InformedRRTstarOnTheCountedObjectivePlansAsOnTheOriginalAndIsCounted)
+{
+    // The informed sampler comes from the original objective (the direct path-length sampler),
+    // so the same seed gives the same path bit for bit.
+    auto counter = std::make_shared<std::atomic<std::uint64_t>>(0);
+    const auto plain = informedRun(3000, [](const ob::SpaceInformationPtr &si)
+                                   { return std::make_shared<ob::PathLengthOptimizationObjective>(si); });
+    const auto counted = informedRun(
+        3000, [&](const ob::SpaceInformationPtr &si)
+        { return ompl_mcoa::countedObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si), counter); });
+    ASSERT_FALSE(plain.first.empty());
+    EXPECT_EQ(counted.first, plain.first);
+    EXPECT_EQ(counted.second, plain.second);
+    // Every iteration costs the motions to its new state's neighbours: thousands of calls.
+    EXPECT_GT(counter->load(), 3000u);
+}

@@ -120,23 +120,29 @@ TEST(SearchMechanisms, CoPlannerRunsWhenTheLineIsBlockedAndIsDeterministicPerSee
 {
     // The disc blocks the straight line, so the warm start runs its planner and the co-planner
     // (InformedRRTstar by default) alternates with the optimizer; its rounds are bounded by
-    // counts, not by a clock, so two runs of one seed are equal bit for bit.
-    std::vector<double> costs;
-    for (int run = 0; run < 2; ++run)
+    // counts, not by a clock, so two runs of one seed are equal bit for bit; so with the motion
+    // costs counted too (co_planner_costs).
+    for (const bool countCosts : {false, true})
     {
-        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // "Random number generation already started"
-        ompl::RNG::setSeed(5);
-        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-        auto ss = testworlds::discWorld();
-        auto p = planner(ss, 300);
-        p->setCoPlannerSlice(50);
-        ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
-        EXPECT_GT(p->coPlannerRounds(), 2u);
-        EXPECT_TRUE(testworlds::pathValidFine(ss->getSolutionPath(), testworlds::oneDisc()));
-        costs.push_back(ss->getSolutionPath().length());
+        std::vector<double> costs;
+        for (int run = 0; run < 2; ++run)
+        {
+            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // "Random number generation already started"
+            ompl::RNG::setSeed(5);
+            ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+            auto ss = testworlds::discWorld();
+            auto p = planner(ss, 300);
+            p->setCoPlannerSlice(50);
+            ASSERT_TRUE(p->params().setParam("co_planner_costs", countCosts ? "1" : "0"));
+            ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })),
+                      ob::PlannerStatus::EXACT_SOLUTION);
+            EXPECT_GT(p->coPlannerRounds(), 2u);
+            EXPECT_TRUE(testworlds::pathValidFine(ss->getSolutionPath(), testworlds::oneDisc()));
+            costs.push_back(ss->getSolutionPath().length());
+        }
+        EXPECT_EQ(costs[0], costs[1]) << "co_planner_costs " << countCosts;
+        EXPECT_LT(costs[0], testworlds::tangentArcTangent(4.0, 2.0) * 1.02) << "co_planner_costs " << countCosts;
     }
-    EXPECT_EQ(costs[0], costs[1]);
-    EXPECT_LT(costs[0], testworlds::tangentArcTangent(4.0, 2.0) * 1.02);
 }
 
 TEST(SearchMechanisms, CoPlannerStaysOffWhenSwitchedOffOrWithoutWarmStart)
@@ -160,6 +166,8 @@ TEST(SearchMechanisms, CoPlannerParametersRefuseBadValues)
     EXPECT_FALSE(p->params().setParam("co_planner_slice", "0"));
     EXPECT_FALSE(p->params().setParam("co_planner_share", "5"));
     EXPECT_FALSE(p->params().setParam("co_planner_share", "0"));
+    EXPECT_FALSE(p->params().setParam("co_planner_costs", "2"));
+    EXPECT_FALSE(p->getCoPlannerCosts());
     EXPECT_TRUE(p->params().setParam("co_planner_share", "0.5"));
     EXPECT_EQ(p->getCoPlannerShare(), 0.5);
     EXPECT_EQ(p->getCoPlanner(), "auto");

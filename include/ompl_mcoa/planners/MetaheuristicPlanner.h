@@ -274,6 +274,20 @@ namespace ompl_mcoa
         {
             warmStartRoadmap_ = on;
         }
+        /// Default off: a co-planner's turn is bounded by its validity and motion checks. On:
+        /// its motion-cost computations count too (CountedChecks.h, countedObjective), and an
+        /// evaluation counts a check and a cost per segment. On suits a world whose objective is
+        /// costly per motion when the run is bounded by iterations rather than time (the UAV
+        /// world: a 1000-iteration run takes 1.8 s instead of 9-10 s); at equal time it was
+        /// worse on both worlds (docs/planner.md, "Co-planner").
+        bool getCoPlannerCosts() const
+        {
+            return coPlannerCosts_;
+        }
+        void setCoPlannerCosts(bool on)
+        {
+            coPlannerCosts_ = on;
+        }
         /// The co-planner of the current search: what `auto` chose, "A+B" while its race is
         /// open, "" before the co-planner is set up.
         std::string coPlannerUsed() const;
@@ -407,6 +421,9 @@ namespace ompl_mcoa
         ompl::geometric::PathGeometric onOwnSpace(const ompl::geometric::PathGeometric &path) const;
         /// The co-planners' space information, created on first use in a search.
         const ompl::base::SpaceInformationPtr &coSpace();
+        /// The co-planners' objective: with co_planner_costs, opt_ with its motion costs counted
+        /// with coSpace()'s checks; else opt_.
+        const ompl::base::OptimizationObjectivePtr &coObjective();
         /// Whether the co-planner runs in the current search (see setCoPlanner).
         bool coPlannerActive() const;
         /// One round of the co-planners: each runs its weight (or `weight` when it is positive: the
@@ -486,6 +503,7 @@ namespace ompl_mcoa
         bool lineValid_{false};  ///< whether the straight line of the current search is valid
         std::string coPlanner_{"auto"};
         bool warmStartRoadmap_{true};
+        bool coPlannerCosts_{false};
         unsigned int coPlannerSlice_{500};
         /// A co-planner of the current search: the planner, its problem (the search's start and
         /// goal) and the cost of the last path of it that was taken.
@@ -498,8 +516,10 @@ namespace ompl_mcoa
             double weight;  ///< its iterations per optimizer evaluation in a round (credit)
         };
         std::vector<CoCandidate> coCandidates_;  ///< `co_planner`, or the two of `auto`
-        /// The co-planners' space information (CountedChecks.h) and its count of checks.
+        /// The co-planners' space information and objective (CountedChecks.h) and their count of
+        /// checks and motion costs.
         ompl::base::SpaceInformationPtr coSi_;
+        ompl::base::OptimizationObjectivePtr coOpt_;
         std::shared_ptr<std::atomic<std::uint64_t>> coChecks_;
         std::shared_ptr<ompl::geometric::PathGeometric> coPending_;  ///< its last path, not better than the best
         double coStartWeight_{1.0};
