@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The route study of issue 13 ("Evidence"): the MCOA planner alone (no world refiner) against
 # the other optimizers through the same planner pipeline, the null optimizer, and OMPL's
-# Informed RRT*, RRT* and BIT*, at equal wall time, on maps no one tuned on (seeded random block
+# Informed RRT*, RRT* and BIT* and the roadmap the MCOA planner runs beside it (SerialPRMstar), at
+# equal wall time, on maps no one tuned on (seeded random block
 # maps), the paper's three maps, two game maps (data/maps/hog2-*.map) and the UAV world.
 # Every run goes through mcoa_benchmark (ompl::tools::Benchmark logs); route_study.py reads the
 # logs (bench_tables.py / ompl_log.py) and writes the tables, the anytime plot and the ablation.
@@ -63,9 +64,11 @@ for exe in "$bench" "$mapgen"; do
   [[ -x "$exe" ]] || { echo "route-study.sh: $exe is missing: cmake --build $build --target mcoa_benchmark mcoa_route_maps" >&2; exit 1; }
 done
 
-# The ablation: each switch of the MCOA planner alone (see docs/planner.md), the null optimizer
-# and one iteration in the same pipeline, COA = MCOA with its three strategies off.
-ABLATION_DEFAULT="MCOA,MCOA/warm_start=off,MCOA/iterations=1,Random,MCOA/opposition=off,MCOA/centroid=0,MCOA/competition=0,COA"
+# The ablation: each switch of the MCOA planner alone (see docs/planner.md: the warm start, its
+# roadmap seed, local refinement, the co-planners together and one at a time, the restarts' new
+# routes), the null optimizer and one iteration in the same pipeline, MCOA's three strategies one
+# at a time, COA = MCOA with all three off.
+ABLATION_DEFAULT="MCOA,MCOA/warm_start=off,MCOA/warm_start_roadmap=0,MCOA/local_refinement=0,MCOA/co_planner=off,MCOA/co_planner=InformedRRTstar,MCOA/co_planner=SerialPRMstar,MCOA/restart_planner=0,MCOA/iterations=1,Random,MCOA/opposition=off,MCOA/centroid=0,MCOA/competition=0,COA"
 if [[ $quick == 1 ]]; then
   out="${out:-$root/results/route-quick}"
   seeds=2; long_seeds=2; nmaps=2; limits="0.1"
@@ -77,7 +80,7 @@ if [[ $quick == 1 ]]; then
 else
   out="${out:-$root/results/route-study}"
   map_args=()
-  PLANNERS="${ROUTE_PLANNERS:-MCOA,COA,GWO,PSO,Random,InformedRRTstar,RRTstar,BITstar}"
+  PLANNERS="${ROUTE_PLANNERS:-MCOA,COA,GWO,PSO,Random,InformedRRTstar,RRTstar,BITstar,SerialPRMstar}"
   ABLATION="${ROUTE_ABLATION:-$ABLATION_DEFAULT}"
   paper_maps="grid20 grid40 grid60"; game_maps="$(ls "$root"/data/maps/hog2-*.map)"; uav="uav"
   abl_limits="1"
