@@ -5,6 +5,7 @@ ompl_mcoa_layer(ompl_mcoa_planners
   PathPolish.cpp
   OmplPlanners.cpp
   SerialPRMstar.cpp
+  CoPlanners.cpp
   CountedChecks.cpp
   WarmStart.cpp
   MetaheuristicPlanner.cpp

@@ -173,6 +173,17 @@ namespace ompl_mcoa
         };
     }  // namespace
 
+    ompl::geometric::PathGeometric onSpaceInformation(const ompl::geometric::PathGeometric &path,
+                                                      const ob::SpaceInformationPtr &si)
+    {
+        if (path.getSpaceInformation() == si)
+            return path;
+        ompl::geometric::PathGeometric own(si);
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+            own.append(path.getState(i));
+        return own;
+    }
+
     ob::OptimizationObjectivePtr countedObjective(const ob::OptimizationObjectivePtr &opt, Counter counter)
     {
         return std::make_shared<CountedObjective>(opt, std::move(counter));

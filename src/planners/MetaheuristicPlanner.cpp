@@ -44,16 +44,6 @@ namespace ompl_mcoa
         constexpr std::chrono::microseconds kInterruptInterval{1000};
         /// Sweeps of slideVertices per refinement.
         constexpr unsigned kSlideSweeps = 30;
-        /// The co-planner's smallest share of a round (its iterations per optimizer evaluation).
-        constexpr double kCoMinWeight = 1.0 / 16.0;
-        /// Its largest share (after rounds whose paths became the best).
-        constexpr double kCoMaxWeight = 4.0;
-        /// The relative gain over the best path that earns a co-planner credit.
-        constexpr double kCoCreditGain = 1e-3;
-        /// The roadmap of the warm start (warm_start_roadmap), one of the two co-planners of `auto`.
-        const char *const kRoadmapPlanner = "SerialPRMstar";
-        /// The other co-planner of `auto`, a tree.
-        const char *const kTreeCoPlanner = "InformedRRTstar";
 
         std::string canonicalOrThrow(const std::string &name)
         {
@@ -119,7 +109,7 @@ namespace ompl_mcoa
         coPlanners.insert(coPlanners.end(), omplPlanners.begin(), omplPlanners.end());
         params().add(makeValidatedParam("co_planner", this, &P::setCoPlanner, &P::getCoPlanner, coPlanners));
         params().add(makeValidatedParam("co_planner_share", this, &P::setCoPlannerShare, &P::getCoPlannerShare,
-                                        kCoMinWeight, kCoMaxWeight));
+                                        CoPlanners::kMinWeight, CoPlanners::kMaxWeight));
         params().add(
             makeValidatedParam("co_planner_slice", this, &P::setCoPlannerSlice, &P::getCoPlannerSlice, 1, 100000000));
         params().add(makeValidatedParam("co_planner_costs", this, &P::setCoPlannerCosts, &P::getCoPlannerCosts));
@@ -230,7 +220,7 @@ namespace ompl_mcoa
 
     void MetaheuristicPlanner::setCoPlannerShare(double w)
     {
-        if (!(w >= kCoMinWeight && w <= kCoMaxWeight))
+        if (!(w >= CoPlanners::kMinWeight && w <= CoPlanners::kMaxWeight))
             throw std::invalid_argument(getName() + ": parameter 'co_planner_share' must lie in [0.0625, 4]");
         coStartWeight_ = w;
     }
@@ -311,13 +301,8 @@ namespace ompl_mcoa
         restartRequested_.store(false);
         runIteration_.store(0);
         lastImprovementIteration_ = 0;
-        coCandidates_.clear();
-        coSi_.reset();
-        coOpt_.reset();
-        coChecks_.reset();
+        co_.reset();
         coPending_.reset();
-        coRounds_ = 0;
-        coSeconds_ = 0.0;
     }
 
     ob::PlannerStatus MetaheuristicPlanner::solve(const ob::PlannerTerminationCondition &ptc)
@@ -409,15 +394,15 @@ namespace ompl_mcoa
             // half each round (each co-planner then gets its weight x n of its iterations).
             const bool co = coPlannerActive();
             const std::size_t slice = static_cast<std::size_t>(static_cast<double>(coPlannerSlice_) *
-                                                               std::pow(1.5, std::min(coRounds_, 60u)));
-            if (co && coRounds_ == 0)
+                                                               std::pow(1.5, std::min(coPlannerRounds(), 60u)));
+            if (co && coPlannerRounds() == 0)
             {
                 // The co-planners' first round comes before the optimizer's, at the largest share:
                 // at short time limits their paths decide (measured, docs/planner.md
                 // "Co-planner"). A better path found then, before the optimizer has evaluated
                 // anything, becomes the population's seed in place of the warm-start seeds.
                 bool injected = false;
-                if (!coPlannerRound(ptc, slice, injected, kCoMaxWeight))
+                if (!coPlannerRound(ptc, slice, injected, CoPlanners::kMaxWeight))
                     break;
                 if (ptc())
                     break;
@@ -484,9 +469,9 @@ namespace ompl_mcoa
             polishBest(ob::timedPlannerTerminationCondition(kPolishGrace));
         else
             polishBest(ptc);
-        if (coRounds_ > 0)
-            OMPL_INFORM("%s: co-planner %s: %u rounds, %.3f s", getName().c_str(), coPlannerUsed().c_str(), coRounds_,
-                        coSeconds_);
+        if (coPlannerRounds() > 0)
+            OMPL_INFORM("%s: co-planner %s: %u rounds, %.3f s", getName().c_str(), coPlannerUsed().c_str(),
+                        coPlannerRounds(), co_->seconds());
         return report(*goal);
     }
 
@@ -663,15 +648,16 @@ namespace ompl_mcoa
         // One run of a roadmap to its first path beside the tree planner's: the roadmap's
         // shortest path chooses the route among all its samples, a tree's the first it grew.
         PlannerRuns roadmap;
-        if (warmStartPlanner_ == kRoadmapPlanner)
+        if (warmStartPlanner_ == CoPlanners::kRoadmapPlanner)
             roadmap.planner = tree.planner, roadmap.pdef = tree.pdef;
         else if (warmStartRoadmap_ && !ptc())
         {
-            roadmap = runPlanner(kRoadmapPlanner, 1, warmStartTime_, false, ptc);
+            roadmap = runPlanner(CoPlanners::kRoadmapPlanner, 1, warmStartTime_, false, ptc);
             for (auto &p : roadmap.paths)
                 paths.push_back(std::move(p));
         }
-        prepareCoPlanners(roadmap.planner, roadmap.pdef);
+        coPlanners().prepare(roadmap.planner, roadmap.pdef,
+                             [this](const og::PathGeometric &p) { return problem_->pathCost(p); });
         // A narrow passage the warm-start planner missed: the fallback planners now, rather than
         // after a schedule of the optimizer over infeasible paths.
         for (unsigned round = 0; paths.empty() && persist_ && round < kFirstRescueRounds && !ptc(); ++round)
@@ -953,9 +939,9 @@ namespace ompl_mcoa
                                                                        const ob::PlannerTerminationCondition &ptc)
     {
         // The roadmap runs on the counted space information, since a co-planner may go on with it.
-        const bool counted = name == kRoadmapPlanner;
+        const bool counted = name == CoPlanners::kRoadmapPlanner;
         WarmStart ws(
-            counted ? coSpace() : si_, counted ? coObjective() : opt_,
+            counted ? coPlanners().space() : si_, counted ? coPlanners().objective() : opt_,
             [name](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(name, si); }, getName() + ": " + name);
         ws.setRuns(runs);
         ws.setRunTime(runTime);
@@ -976,61 +962,24 @@ namespace ompl_mcoa
 
     og::PathGeometric MetaheuristicPlanner::onOwnSpace(const og::PathGeometric &path) const
     {
-        if (path.getSpaceInformation() == si_)
-            return path;
-        og::PathGeometric own(si_);
-        for (std::size_t i = 0; i < path.getStateCount(); ++i)
-            own.append(path.getState(i));
-        return own;
+        return onSpaceInformation(path, si_);
     }
 
-    const ob::SpaceInformationPtr &MetaheuristicPlanner::coSpace()
+    CoPlanners &MetaheuristicPlanner::coPlanners()
     {
-        if (!coSi_)
-        {
-            coChecks_ = std::make_shared<std::atomic<std::uint64_t>>(0);
-            coSi_ = countedSpaceInformation(si_, coChecks_);
-            coOpt_ = countedObjective(opt_, coChecks_);
-        }
-        return coSi_;
+        if (!co_)
+            co_ = std::make_unique<CoPlanners>(si_, opt_, coPlanner_, coStartWeight_, coPlannerCosts_);
+        return *co_;
     }
 
-    const ob::OptimizationObjectivePtr &MetaheuristicPlanner::coObjective()
+    unsigned int MetaheuristicPlanner::coPlannerRounds() const
     {
-        coSpace();
-        return coPlannerCosts_ ? coOpt_ : opt_;
-    }
-
-    void MetaheuristicPlanner::prepareCoPlanners(const ob::PlannerPtr &roadmap,
-                                                 const ob::ProblemDefinitionPtr &roadmapPdef)
-    {
-        coCandidates_.clear();
-        std::vector<std::string> names{coPlanner_};
-        if (coPlanner_ == "auto")
-            names = {kTreeCoPlanner, kRoadmapPlanner};
-        for (const auto &name : names)
-        {
-            CoCandidate c{name, nullptr, nullptr, opt_->infiniteCost(), coStartWeight_};
-            if (name == kRoadmapPlanner && roadmap)
-            {
-                // The roadmap goes on from the warm start's samples.
-                c.planner = roadmap;
-                c.pdef = roadmapPdef;
-                c.planner->params().setParam("first_solution", "0");
-                const auto raw = std::static_pointer_cast<og::PathGeometric>(roadmapPdef->getSolutionPath());
-                if (raw)
-                    c.cost = problem_->pathCost(*raw);
-            }
-            coCandidates_.push_back(std::move(c));
-        }
+        return co_ ? co_->rounds() : 0;
     }
 
     std::string MetaheuristicPlanner::coPlannerUsed() const
     {
-        std::string s;
-        for (const auto &c : coCandidates_)
-            s += (s.empty() ? "" : "+") + c.name;
-        return s;
+        return co_ ? co_->used() : "";
     }
 
     bool MetaheuristicPlanner::coPlannerActive() const
@@ -1041,89 +990,32 @@ namespace ompl_mcoa
     bool MetaheuristicPlanner::coPlannerRound(const ob::PlannerTerminationCondition &ptc, std::size_t slice,
                                               bool &injected, double weight)
     {
-        injected = false;
-        if (coCandidates_.empty())
-            prepareCoPlanners(nullptr, nullptr);
-        ++coRounds_;
-        for (auto &cand : coCandidates_)
-        {
-            if (ptc())
-                break;
-            bool turnInjected = false;
-            const double w = weight > 0.0 ? weight : cand.weight;
-            const auto n = std::max<std::size_t>(1, static_cast<std::size_t>(w * static_cast<double>(slice)));
-            if (!coPlannerTurn(ptc, cand, n, turnInjected))
-                return false;
-            injected = injected || turnInjected;
-        }
-        return true;
+        // problem_ is read at each turn: an offer can replace it (restartWith, more waypoints).
+        CoPlanners::Search search;
+        search.start = [this] { return problem_->start(); };
+        search.goal = [this] { return problem_->goal(); };
+        search.segments = [this] { return problem_->waypoints() + 1; };
+        search.cost = [this](const og::PathGeometric &p) { return problem_->pathCost(p); };
+        search.offer = [this, &ptc](og::PathGeometric &path, const ob::Cost &raw, const ob::ProblemDefinitionPtr &pdef)
+        { return offerCoPath(ptc, path, raw, pdef); };
+        return coPlanners().round(ptc, slice, weight, search, injected);
     }
 
-    bool MetaheuristicPlanner::coPlannerTurn(const ob::PlannerTerminationCondition &ptc, CoCandidate &cand,
-                                             std::size_t n, bool &injected)
+    CoPlanners::Outcome MetaheuristicPlanner::offerCoPath(const ob::PlannerTerminationCondition &ptc,
+                                                          og::PathGeometric &path, const ob::Cost &raw,
+                                                          const ob::ProblemDefinitionPtr &pdef)
     {
-        injected = false;
-        if (!cand.planner)
-        {
-            cand.planner = makeOmplPlanner(cand.name, coSpace());
-            if (!cand.planner)
-                return true;
-            cand.pdef = std::make_shared<ob::ProblemDefinition>(coSpace());
-            cand.pdef->addStartState(problem_->start());
-            cand.pdef->setGoalState(problem_->goal());
-            cand.pdef->setOptimizationObjective(coObjective());
-            cand.planner->setProblemDefinition(cand.pdef);
-            cand.planner->setup();
-        }
-        const ob::PlannerPtr &co = cand.planner;
-        const ob::ProblemDefinitionPtr &coPdef = cand.pdef;
-        double &weight = cand.weight;
-        // n iterations of the co-planner's own loop: its termination condition is called once per
-        // iteration (RRT*, BIT*, PRM's growth loop), so a count, not a clock, bounds the round.
-        // The turn is bounded by calls into the world (validity and motion checks through
-        // coSpace(), with co_planner_costs motion costs through coObjective() too:
-        // CountedChecks.h): n evaluations' worth, an evaluation checking one motion (and
-        // computing one motion's cost) per path segment. Its iterations are bounded too, for a
-        // planner whose iterations call nothing.
-        const std::uint64_t perSegment = coPlannerCosts_ ? 2 : 1;
-        const std::uint64_t checks = perSegment * static_cast<std::uint64_t>(n) * (problem_->waypoints() + 1);
-        const std::uint64_t until = coChecks_->load() + checks;
-        std::size_t calls = 0;
-        const ob::PlannerTerminationCondition count([this, &calls, until, n]
-                                                    { return coChecks_->load() >= until || ++calls > n; });
-        const auto t0 = std::chrono::steady_clock::now();
-        const auto status = co->solve(ob::plannerOrTerminationCondition(ptc, count));
-        coSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        // Credit: the co-planner's share of the next round doubles (up to kCoMaxWeight) after a turn
-        // whose path became the best by kCoCreditGain, or that found no path yet, and halves (down
-        // to kCoMinWeight) after any other turn.
-        bool credited = false;
-        auto settle = [&]
-        {
-            weight = credited ? std::min(kCoMaxWeight, 2.0 * weight) : std::max(kCoMinWeight, 0.5 * weight);
-            return true;
-        };
-        if (status != ob::PlannerStatus::EXACT_SOLUTION || !coPdef->getSolutionPath())
-        {
-            // No path yet: the next round is longer (a tree that has not reached the goal needs
-            // iterations, not a smaller share).
-            credited = true;
-            return settle();
-        }
-        og::PathGeometric path = onOwnSpace(*std::static_pointer_cast<og::PathGeometric>(coPdef->getSolutionPath()));
-        const ob::Cost raw = problem_->pathCost(path);
-        if (!opt_->isCostBetterThan(raw, cand.cost))
-            return settle();
-        cand.cost = raw;
+        CoPlanners::Outcome out;
         if (ptc())
         {
             // The deadline cut the round: the path as it is (the final polish refines the best
             // within its grace period).
             acceptBest(std::make_shared<og::PathGeometric>(path), raw);
-            return true;
+            out.credit = 0;
+            return out;
         }
         const og::PathGeometric rawPath(path);
-        reduceSeedPath(path, coPdef->getGoal(), opt_, problem_->waypoints() + 2);
+        reduceSeedPath(path, pdef->getGoal(), opt_, problem_->waypoints() + 2);
         ob::Cost cost = opt_->infiniteCost();
         improvePath(path, cost, ptc);
         cost = path.check() ? problem_->pathCost(path) : opt_->infiniteCost();
@@ -1135,26 +1027,23 @@ namespace ompl_mcoa
             cost = raw;
         }
         if (!opt_->isFinite(cost))
-            return settle();
+            return out;
         bool better, gain;
         {
             std::lock_guard<std::mutex> lk(bestMutex_);
             better = !best_ || opt_->isCostBetterThan(cost, bestCost_);
-            // Credit only for a gain that matters (kCoCreditGain of the best): near the optimum a
-            // tree keeps finding improvements in the last digits while each of its iterations
-            // costs more (RRT*'s neighbourhoods grow with the tree).
+            // Credit only for a gain that matters (CoPlanners::kCreditGain of the best).
             gain = better && (!best_ || problem_->scalarise(bestCost_) - problem_->scalarise(cost) >
-                                            kCoCreditGain * std::abs(problem_->scalarise(bestCost_)));
+                                            CoPlanners::kCreditGain * std::abs(problem_->scalarise(bestCost_)));
         }
         if (!better)
         {
             // Not better than the optimizer's best: kept for the next stagnation restart rather
             // than interrupting a search that leads.
             coPending_ = std::make_shared<og::PathGeometric>(path);
-            return settle();
+            return out;
         }
-        credited = gain;
-        settle();
+        out.credit = gain ? 1 : -1;
         acceptBest(std::make_shared<og::PathGeometric>(path), cost);
         // The path is the answer at once; it enters the population at the optimizer's next
         // stagnation restart, so that the optimizer's run (and the schedule its rules follow) is
@@ -1163,11 +1052,12 @@ namespace ompl_mcoa
         if (WaypointProblem::isFeasibleFitness(algorithm_->result().bestValue))
         {
             coPending_ = std::make_shared<og::PathGeometric>(path);
-            return true;
+            return out;
         }
         coPending_.reset();
-        injected = true;
-        return restartWith({path});
+        out.injected = true;
+        out.ok = restartWith({path});
+        return out;
     }
 
     void MetaheuristicPlanner::onImprovement(const double *x, double value)

@@ -28,6 +28,7 @@
 
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
 
 namespace ompl_mcoa
 {
@@ -36,6 +37,11 @@ namespace ompl_mcoa
     /// counted; checkMotion). Same validity-checking resolution. Set up.
     ompl::base::SpaceInformationPtr countedSpaceInformation(const ompl::base::SpaceInformationPtr &si,
                                                             std::shared_ptr<std::atomic<std::uint64_t>> counter);
+
+    /// The same path on `si` (paths of planners that ran on a counted copy have the copy as their
+    /// space information; a path reported to a user must be on the user's).
+    ompl::geometric::PathGeometric onSpaceInformation(const ompl::geometric::PathGeometric &path,
+                                                      const ompl::base::SpaceInformationPtr &si);
 
     /// An objective that forwards everything to `opt` (costs, comparisons, heuristics, the cost
     /// threshold, the cost-to-go heuristic, the informed sampler), adding one to `counter` per

@@ -62,6 +62,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "ompl_mcoa/optim/Algorithm.h"
+#include "ompl_mcoa/planners/CoPlanners.h"
 #include "ompl_mcoa/planners/StateEncoder.h"
 #include "ompl_mcoa/planners/WarmStart.h"
 #include "ompl_mcoa/planners/WaypointProblem.h"
@@ -304,10 +305,7 @@ namespace ompl_mcoa
         }
         void setCoPlannerSlice(unsigned int n);
         /// Rounds the co-planner has run in the current search (0 when it did not run).
-        unsigned int coPlannerRounds() const
-        {
-            return coRounds_;
-        }
+        unsigned int coPlannerRounds() const;
         /// Default on (with a warm start other than off): while no exact solution exists and
         /// the termination condition allows, solve() does not return; it runs the fallback
         /// planners (PRM, then the warm-start planner, each round four times as long
@@ -416,14 +414,12 @@ namespace ompl_mcoa
         };
         PlannerRuns runPlanner(const std::string &name, unsigned int runs, double runTime, bool giveUpAtOnce,
                                const ompl::base::PlannerTerminationCondition &ptc);
-        /// The same path on the planner's own space information (planners on coSpace() return
-        /// paths on the counted copy; a reported path must be on si_).
+        /// The same path on the planner's own space information (planners on the co-planners'
+        /// counted space information return paths on it; a reported path must be on si_).
         ompl::geometric::PathGeometric onOwnSpace(const ompl::geometric::PathGeometric &path) const;
-        /// The co-planners' space information, created on first use in a search.
-        const ompl::base::SpaceInformationPtr &coSpace();
-        /// The co-planners' objective: with co_planner_costs, opt_ with its motion costs counted
-        /// with coSpace()'s checks; else opt_.
-        const ompl::base::OptimizationObjectivePtr &coObjective();
+        /// The co-planners of the current search, created on first use (the roadmap warm start
+        /// runs on their space information).
+        CoPlanners &coPlanners();
         /// Whether the co-planner runs in the current search (see setCoPlanner).
         bool coPlannerActive() const;
         /// One round of the co-planners: each runs its weight (or `weight` when it is positive: the
@@ -431,12 +427,13 @@ namespace ompl_mcoa
         /// not be restarted.
         bool coPlannerRound(const ompl::base::PlannerTerminationCondition &ptc, std::size_t slice, bool &injected,
                             double weight = 0.0);
-        struct CoCandidate;
-        /// One co-planner's turn of n iterations; when it found a better path, the path
-        /// (reduced, refined) enters the population through restartWith(); its weight changes by
-        /// credit.
-        bool coPlannerTurn(const ompl::base::PlannerTerminationCondition &ptc, CoCandidate &cand, std::size_t n,
-                           bool &injected);
+        /// A co-planner's better path: reduced and refined like a warm-start seed (the raw path
+        /// when that made it worse), then the best path at once when it is better than the best,
+        /// and the population's at the next stagnation restart (at once when the optimizer has no
+        /// valid candidate). Credit when it became the best by CoPlanners::kCreditGain.
+        CoPlanners::Outcome offerCoPath(const ompl::base::PlannerTerminationCondition &ptc,
+                                        ompl::geometric::PathGeometric &path, const ompl::base::Cost &raw,
+                                        const ompl::base::ProblemDefinitionPtr &pdef);
         /// A new run of the optimizer seeded with `paths` (the waypoint count grows when one needs
         /// more, up to max_waypoints) and, when the count stays, the best fifth of the population.
         bool restartWith(const std::vector<ompl::geometric::PathGeometric> &paths);
@@ -505,26 +502,10 @@ namespace ompl_mcoa
         bool warmStartRoadmap_{true};
         bool coPlannerCosts_{false};
         unsigned int coPlannerSlice_{500};
-        /// A co-planner of the current search: the planner, its problem (the search's start and
-        /// goal) and the cost of the last path of it that was taken.
-        struct CoCandidate
-        {
-            std::string name;
-            ompl::base::PlannerPtr planner;
-            ompl::base::ProblemDefinitionPtr pdef;
-            ompl::base::Cost cost;
-            double weight;  ///< its iterations per optimizer evaluation in a round (credit)
-        };
-        std::vector<CoCandidate> coCandidates_;  ///< `co_planner`, or the two of `auto`
-        /// The co-planners' space information and objective (CountedChecks.h) and their count of
-        /// checks and motion costs.
-        ompl::base::SpaceInformationPtr coSi_;
-        ompl::base::OptimizationObjectivePtr coOpt_;
-        std::shared_ptr<std::atomic<std::uint64_t>> coChecks_;
-        std::shared_ptr<ompl::geometric::PathGeometric> coPending_;  ///< its last path, not better than the best
+        std::unique_ptr<CoPlanners> co_;                             ///< of the current search (null before first use)
+        std::shared_ptr<ompl::geometric::PathGeometric> coPending_;  ///< a co-planner's last path, not better than the
+                                                                     ///< best
         double coStartWeight_{1.0};
-        unsigned int coRounds_{0};
-        double coSeconds_{0.0};  ///< time in the co-planner (for the log only)
         unsigned int restarts_{0};
         unsigned int rescueRounds_{0};  ///< rounds of fallback planners so far (persist)
         std::atomic<bool> restartRequested_{false};
