@@ -20,6 +20,7 @@ import argparse
 import glob
 import math
 import os
+import shutil
 import sys
 import warnings
 from collections import defaultdict
@@ -76,6 +77,14 @@ def fmt_p(p):
     return f"{p:.2g}" if p >= 1e-4 else f"{p:.1e}"
 
 
+def direction(ref, other):
+    """'a / b': pairs (same map and seed, both solved) where `other` is longer / shorter than `ref`."""
+    keys = set(ref) & set(other)
+    longer = sum(other[k] > ref[k] for k in keys)
+    shorter = sum(other[k] < ref[k] for k in keys)
+    return f"{longer} / {shorter}"
+
+
 def signed_rank(ref, other):
     """ref, other: dict (scenario, seed) -> ratio of successful runs. (p, pairs)."""
     keys = sorted(set(ref) & set(other))
@@ -110,7 +119,8 @@ def grid_table(rows, limit, order, title):
               for label, runs in by.items()}
     classes = [c for c in ("random", "paper", "game") if any(map_class(s) == c for runs in by.values() for s, _ in runs)]
     head = ["planner", "success"] + [f"mean ratio, {c} ({len({s for runs in by.values() for s, _ in runs if map_class(s) == c})} maps)"
-                                     for c in classes] + ["mean ratio, all", "median", "worst", f"p ({REF} vs)", "pairs"]
+                                     for c in classes] + ["mean ratio, all", "median", "worst", f"p ({REF} vs)", "pairs",
+                                                          f"longer / shorter than {REF}"]
     lines = [f"**{title}**", "", "| " + " | ".join(head) + " |", "|---" * len(head) + "|"]
     for label in order:
         if label not in by:
@@ -120,15 +130,15 @@ def grid_table(rows, limit, order, title):
         cells = [label, f"{succ}/{len(runs)}"]
         for c in classes:
             v = [r["raw_optimum_ratio"] for s, r in runs if ok(r) and map_class(s) == c]
-            cells.append(fmt(float(np.mean(v))) if v else "-")
+            cells.append(fmt(float(np.mean(v)), 5) if v else "-")
         v = [r["raw_optimum_ratio"] for _, r in runs if ok(r)]
-        cells += [fmt(float(np.mean(v))) if v else "-", fmt(float(np.median(v))) if v else "-",
+        cells += [fmt(float(np.mean(v)), 5) if v else "-", fmt(float(np.median(v)), 5) if v else "-",
                   fmt(float(np.max(v))) if v else "-"]
         if label == REF or REF not in ratios:
-            cells += ["", ""]
+            cells += ["", "", ""]
         else:
             p, n = signed_rank(ratios[REF], ratios[label])
-            cells += [fmt_p(p), str(n)]
+            cells += [fmt_p(p), str(n), direction(ratios[REF], ratios[label])]
         lines.append("| " + " | ".join(cells) + " |")
     return lines + [""]
 
@@ -234,7 +244,8 @@ def ablation_table(rows, order):
             by[(t, label)].append((scen, r))
     if not by:
         return []
-    head = ["limit", "variant", "success", "mean ratio", "median", f"mean vs {REF}", f"p ({REF} vs)", "pairs"]
+    head = ["limit", "variant", "success", "mean ratio", "median", f"mean vs {REF}", f"p ({REF} vs)", "pairs",
+            f"longer / shorter than {REF}"]
     lines = ["| " + " | ".join(head) + " |", "|---" * len(head) + "|"]
     for t in sorted({t for t, _ in by}):
         ref = {(s, int(r.get("seed", 0))): r["raw_optimum_ratio"] for s, r in by.get((t, REF), []) if ok(r)}
@@ -246,17 +257,18 @@ def ablation_table(rows, order):
             mine = {(s, int(r.get("seed", 0))): r["raw_optimum_ratio"] for s, r in runs if ok(r)}
             v = list(mine.values())
             m = float(np.mean(v)) if v else math.nan
-            cells = [f"{t:g} s", label, f"{len(v)}/{len(runs)}", fmt(m), fmt(float(np.median(v))) if v else "-"]
+            cells = [f"{t:g} s", label, f"{len(v)}/{len(runs)}", fmt(m, 5), fmt(float(np.median(v)), 5) if v else "-"]
             if label == REF:
-                cells += ["", "", ""]
+                cells += ["", "", "", ""]
             else:
                 p, n = signed_rank(ref, mine)
-                cells += [f"{100 * (m / rmean - 1):+.1f} %" if v and ref else "-", fmt_p(p), str(n)]
+                cells += [f"{100 * (m / rmean - 1):+.2f} %" if v and ref else "-", fmt_p(p), str(n),
+                          direction(ref, mine)]
             lines.append("| " + " | ".join(cells) + " |")
     return lines + [""]
 
 
-def report(out, timing, quick):
+def report(out, timing, quick, figure=None):
     main = load(out, "main")
     abl = load(out, "ablation")
     order = planner_order([label for _, _, _, label, _ in main])
@@ -273,8 +285,15 @@ def report(out, timing, quick):
         lines += grid_table(main, t, order, f"Time limit {t:g} s")
     if anytime_plot(main, order, os.path.join(out, "anytime.png")):
         root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-        rel = os.path.relpath(os.path.join(out, "anytime.png"), root)
-        lines += [f"Anytime plot (not committed; written by the command above): `{rel}`.", ""]
+        if figure:
+            # A copy in the repository (docs/images), linked from RESULTS.md (benchmark/).
+            shutil.copyfile(os.path.join(out, "anytime.png"), figure)
+            rel = os.path.relpath(os.path.abspath(figure), os.path.join(root, "benchmark"))
+            lines += [f"![Anytime plot: ratio to the optimum against the time limit, median and quartiles, "
+                      f"one line per planner]({rel})", ""]
+        else:
+            rel = os.path.relpath(os.path.join(out, "anytime.png"), root)
+            lines += [f"Anytime plot (not committed; written by the command above): `{rel}`.", ""]
     u = uav_table(main, order)
     if u:
         lines += ["### UAV world (the paper's, one UAV through OMPL)", ""] + u
@@ -295,8 +314,9 @@ def main():
     ap.add_argument("--timing")
     ap.add_argument("--results")
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--figure", help="also copy the anytime plot to this file and link it from the report")
     args = ap.parse_args()
-    lines = report(args.out, args.timing, args.quick)
+    lines = report(args.out, args.timing, args.quick, args.figure)
     text = "\n".join(lines) + "\n"
     with open(os.path.join(args.out, "route-study.md"), "w") as f:
         f.write(text)

@@ -21,14 +21,19 @@
 #   --ablation-maps N  random maps of the ablation (default 8; plus the game maps), at 1 s
 #   --limits L    time limits, seconds (default "0.1 0.3 1 3")
 #   --parts P     main (the planner comparison), ablation, or both (default main,ablation)
-#   --results F   also replace the route-study block of F (e.g. benchmark/RESULTS.md)
+#   --results F   also replace the route-study block of F (e.g. benchmark/RESULTS.md) and copy
+#                 the anytime plot to docs/images/route-study-anytime.png
 #   --estimate    print the job list's cost (sum of time limits + overhead, / jobs) and stop
 # Environment: PYTHON (default /usr/bin/python3), ROUTE_PLANNERS, ROUTE_ABLATION (override the
 # planner lists, comma-separated mcoa_benchmark planner specs), ROUTE_MAP_SEED (seed of the
 # random maps, default 1: other values give fresh maps never measured before).
 set -euo pipefail
 
+# The command as run, with the environment that changes what it measures.
 invocation="benchmark/experiments/route-study.sh $*"
+for v in ROUTE_PLANNERS ROUTE_ABLATION ROUTE_MAP_SEED; do
+  [[ -n "${!v:-}" ]] && invocation="$v=${!v} $invocation"
+done
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 PYTHON="${PYTHON:-/usr/bin/python3}"
@@ -49,7 +54,7 @@ while [[ $# -gt 0 ]]; do
     --parts) parts="$2"; shift ;;
     --results) results="$2"; shift ;;
     --estimate) estimate=1 ;;
-    -h|--help) sed -n '2,27p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,29p' "$0"; exit 0 ;;
     *) echo "route-study.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -134,6 +139,7 @@ elapsed=$(( $(date +%s) - start ))
 machine="$(nproc)-core $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $jobs parallel jobs"
 revision="$(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown)"
 echo "\`$invocation\`: $njobs experiments, $elapsed s of wall time (estimate $est s), binaries of revision $revision, $machine, finished $(date -u '+%F %H:%M') UTC" > "$out/timing.txt"
+# With --results the anytime plot is copied into the repository (docs/images) and linked.
 "$PYTHON" "$here/../analysis/route_study.py" --out "$out" --timing "$out/timing.txt" ${results:+--results "$results"} \
-  $([[ $quick == 1 ]] && echo --quick)
+  ${results:+--figure "$root/docs/images/route-study-anytime.png"} $([[ $quick == 1 ]] && echo --quick)
 echo "route-study.sh: done in $(( $(date +%s) - start )) s; report in $out/route-study.md"
