@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -13,6 +14,8 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 namespace testworlds
 {
@@ -97,6 +100,15 @@ namespace testworlds
     };
 
     /// The plane coordinates of a state of R^n or SE2.
+    /// ompl::RNG::setSeed without OMPL's "Random number generation already started" warning
+    /// (the tests reseed on purpose, to run one seed twice); the log level is ERROR afterwards.
+    inline void reseed(std::uint_fast32_t seed)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+        ompl::RNG::setSeed(seed);
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    }
+
     inline const double *xy(const ob::StateSpace &space, const ob::State *s)
     {
         if (space.getType() == ob::STATE_SPACE_SE2)

@@ -82,9 +82,7 @@ TEST(SerialPRMstar, TheSameSeedAndCountGiveTheSameRoadmapAndPath)
     std::vector<RoadmapRun> runs;
     for (int i = 0; i < 2; ++i)
     {
-        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // "Random number generation already started"
-        ompl::RNG::setSeed(21);
-        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        testworlds::reseed(21);
         runs.push_back(solveOnce(testworlds::discWorld(), 3000));
     }
     ASSERT_EQ(runs[0].status, ob::PlannerStatus::EXACT_SOLUTION);
@@ -98,9 +96,7 @@ TEST(SerialPRMstar, TheSameSeedAndCountGiveTheSameRoadmapAndPath)
 
 TEST(SerialPRMstar, FirstSolutionStopsEarlyAndASecondSolveGrowsTheRoadmap)
 {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    ompl::RNG::setSeed(5);
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    testworlds::reseed(5);
     const RoadmapRun first = solveOnce(testworlds::discWorld(), 100000, true);
     ASSERT_EQ(first.status, ob::PlannerStatus::EXACT_SOLUTION);
     // 100000 calls would grow thousands of milestones; the first path comes long before.
@@ -150,9 +146,7 @@ namespace
     template <typename MakeObjective>
     std::pair<std::vector<double>, double> informedRun(std::size_t n, MakeObjective makeObjective)
     {
-        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-        ompl::RNG::setSeed(17);
-        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        testworlds::reseed(17);
         auto ss = testworlds::discWorld();
         auto p = ompl_mcoa::makeOmplPlanner("InformedRRTstar", ss->getSpaceInformation());
         auto pdef = ss->getProblemDefinition();

@@ -127,9 +127,7 @@ TEST(SearchMechanisms, CoPlannerRunsWhenTheLineIsBlockedAndIsDeterministicPerSee
         std::vector<double> costs;
         for (int run = 0; run < 2; ++run)
         {
-            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // "Random number generation already started"
-            ompl::RNG::setSeed(5);
-            ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+            testworlds::reseed(5);
             auto ss = testworlds::discWorld();
             auto p = planner(ss, 300);
             p->setCoPlannerSlice(50);
@@ -184,9 +182,7 @@ TEST(SearchMechanisms, RestartsWithTheWarmStartPlannerAreDeterministicPerSeed)
     std::vector<double> costs;
     for (int run = 0; run < 2; ++run)
     {
-        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // "Random number generation already started"
-        ompl::RNG::setSeed(9);
-        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        testworlds::reseed(9);
         auto ss = testworlds::discWorld();
         auto p = planner(ss, 200);
         p->setCoPlanner("off");
