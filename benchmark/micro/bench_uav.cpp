@@ -113,14 +113,10 @@ static void BM_PaperCost_1UAV_Threats(benchmark::State &state)
 }
 BENCHMARK(BM_PaperCost_1UAV_Threats)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000);
 
-// The OMPL side: one exact threat check of a 130-unit segment (a typical waypoint step) with
-// the FCL DynamicAABBTree broadphase (arg 1 = 1) or the linear scan (arg 1 = 0).
-static void BM_SegmentThreatCheck(benchmark::State &state)
+// 1024 random 130-unit segments (a typical waypoint step) over the paper's map, 100..400 high.
+static std::vector<std::pair<Point3, Point3>> waypointSteps(unsigned seed)
 {
-    const World w = manyThreats(static_cast<std::size_t>(state.range(0)));
-    ThreatField f(w.threats, w.droneRadius, 0, 450);
-    f.setLinearScanLimit(state.range(1) ? 0 : w.threats.size());
-    std::mt19937_64 rng(9);
+    std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> U(100, 900), A(0, 6.283185307179586), Z(100, 400);
     std::vector<std::pair<Point3, Point3>> segs;
     for (int k = 0; k < 1024; ++k)
@@ -128,6 +124,17 @@ static void BM_SegmentThreatCheck(benchmark::State &state)
         const double x = U(rng), y = U(rng), a = A(rng);
         segs.push_back({{x, y, Z(rng)}, {x + 130 * std::cos(a), y + 130 * std::sin(a), Z(rng)}});
     }
+    return segs;
+}
+
+// The OMPL side: one exact threat check of a 130-unit segment (a typical waypoint step) with
+// the FCL DynamicAABBTree broadphase (arg 1 = 1) or the linear scan (arg 1 = 0).
+static void BM_SegmentThreatCheck(benchmark::State &state)
+{
+    const World w = manyThreats(static_cast<std::size_t>(state.range(0)));
+    ThreatField f(w.threats, w.droneRadius, 0, 450);
+    f.setLinearScanLimit(state.range(1) ? 0 : w.threats.size());
+    const auto segs = waypointSteps(9);
     std::size_t i = 0, clear = 0;
     for (auto _ : state)
     {
@@ -153,14 +160,7 @@ BENCHMARK(BM_SegmentThreatCheck)
 static void BM_MotionValidity_PaperWorld(benchmark::State &state)
 {
     const UavModel m(World::paper());
-    std::mt19937_64 rng(4);
-    std::uniform_real_distribution<double> U(100, 900), A(0, 6.283185307179586), Z(100, 400);
-    std::vector<std::pair<Point3, Point3>> segs;
-    for (int k = 0; k < 1024; ++k)
-    {
-        const double x = U(rng), y = U(rng), a = A(rng);
-        segs.push_back({{x, y, Z(rng)}, {x + 130 * std::cos(a), y + 130 * std::sin(a), Z(rng)}});
-    }
+    const auto segs = waypointSteps(4);
     std::size_t i = 0, ok = 0;
     for (auto _ : state)
     {
