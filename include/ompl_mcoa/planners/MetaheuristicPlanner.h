@@ -247,17 +247,17 @@ namespace ompl_mcoa
         {
             restartPlanner_ = on;
         }
-        /// The co-planner (default `auto`; "off" disables it; or any OMPL planner name of the
-        /// factory): an OMPL planner that runs
-        /// beside the optimizer whenever the warm-start mode runs its planner (the straight
-        /// line is invalid, or the mode is `planner`). The search alternates rounds: the optimizer
-        /// n evaluations, then the co-planner n iterations of its own loop (counted calls of its
-        /// termination condition, so a run is reproducible per seed), n starting at
-        /// co_planner_slice and growing by half each round. The co-planner keeps its tree across
-        /// rounds; each better path it finds is reduced, refined and written into the population
-        /// (the optimizer restarts from it, the best path and the best fifth). `auto`: the warm
-        /// start's roadmap (SerialPRMstar, grown further) when its path was the best seed, else
-        /// InformedRRTstar; a co-planner named SerialPRMstar also goes on with that roadmap.
+        /// The co-planners (default `auto`: InformedRRTstar and SerialPRMstar, the latter going
+        /// on with the warm start's roadmap; "off" disables them; or any one OMPL planner name
+        /// of the factory): OMPL planners that run beside the optimizer whenever the warm-start
+        /// mode runs its planner (the straight line is invalid, or the mode is `planner`). The
+        /// search alternates rounds, the co-planners' first: the optimizer n evaluations, then
+        /// each co-planner its share of n (credit changes it), bounded by counted checks and by
+        /// iterations of its own loop, so a run is reproducible per seed; n starts at
+        /// co_planner_slice and grows by half each round. A co-planner keeps its tree or roadmap
+        /// across rounds; a better path it finds is reduced, refined, becomes the best when it beats it
+        /// and enters the population at the next stagnation restart (CoPlanners.h, offerCoPath;
+        /// docs/planner.md "Co-planner").
         std::string getCoPlanner() const
         {
             return coPlanner_;
@@ -289,8 +289,7 @@ namespace ompl_mcoa
         {
             coPlannerCosts_ = on;
         }
-        /// The co-planner of the current search: what `auto` chose, "A+B" while its race is
-        /// open, "" before the co-planner is set up.
+        /// The co-planners of the current search, "A+B"; "" before they are set up.
         std::string coPlannerUsed() const;
         /// Each co-planner's share after the first round (its iterations per optimizer evaluation;
         /// 1/16 to 4, default 1; the first round gives each 4); credit changes it from there.
@@ -502,9 +501,10 @@ namespace ompl_mcoa
         bool warmStartRoadmap_{true};
         bool coPlannerCosts_{false};
         unsigned int coPlannerSlice_{500};
-        std::unique_ptr<CoPlanners> co_;                             ///< of the current search (null before first use)
-        std::shared_ptr<ompl::geometric::PathGeometric> coPending_;  ///< a co-planner's last path, not better than the
-                                                                     ///< best
+        /// The co-planners of the current search (null before first use).
+        std::unique_ptr<CoPlanners> co_;
+        /// A co-planner's last path that was not better than the best (for the next restart).
+        std::shared_ptr<ompl::geometric::PathGeometric> coPending_;
         double coStartWeight_{1.0};
         unsigned int restarts_{0};
         unsigned int rescueRounds_{0};  ///< rounds of fallback planners so far (persist)
