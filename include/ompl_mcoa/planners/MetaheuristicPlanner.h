@@ -396,10 +396,6 @@ namespace ompl_mcoa
         /// The fallback planners' first path (see setPersist), refined; empty when none was found.
         std::vector<ompl::geometric::PathGeometric> fallbackPaths(const ompl::base::PlannerTerminationCondition &ptc,
                                                                   unsigned int round);
-        /// The co-planners of a search: `co_planner`, or the two of `auto`; one named like
-        /// the warm start's roadmap takes that roadmap (null when there is none).
-        void prepareCoPlanners(const ompl::base::PlannerPtr &roadmap,
-                               const ompl::base::ProblemDefinitionPtr &roadmapPdef);
         /// Paths of an OMPL planner between the problem's endpoints (WarmStart: `runs` runs of at
         /// most `runTime` each, stopping after a first run that found nothing when `giveUpAtOnce`),
         /// each polished like a final solution, on si_; with the last planner that found one and
