@@ -656,8 +656,7 @@ namespace ompl_mcoa
             for (auto &p : roadmap.paths)
                 paths.push_back(std::move(p));
         }
-        coPlanners().prepare(roadmap.planner, roadmap.pdef,
-                             [this](const og::PathGeometric &p) { return problem_->pathCost(p); });
+        coPlanners().prepare(roadmap.planner, roadmap.pdef, searchCost());
         // A narrow passage the warm-start planner missed: the fallback planners now, rather than
         // after a schedule of the optimizer over infeasible paths.
         for (unsigned round = 0; paths.empty() && persist_ && round < kFirstRescueRounds && !ptc(); ++round)
@@ -954,15 +953,16 @@ namespace ompl_mcoa
                                           ob::Cost c = opt_->infiniteCost();
                                           improvePath(q, c, ptc);
                                       }))
-            out.paths.push_back(onOwnSpace(p));
+            out.paths.push_back(onSpaceInformation(p, si_));
         out.planner = ws.lastPlanner();
         out.pdef = ws.lastProblem();
         return out;
     }
 
-    og::PathGeometric MetaheuristicPlanner::onOwnSpace(const og::PathGeometric &path) const
+    CoPlanners::PathCost MetaheuristicPlanner::searchCost() const
     {
-        return onSpaceInformation(path, si_);
+        // problem_ is read at each call: it can be replaced during a search (more waypoints).
+        return [this](const og::PathGeometric &p) { return problem_->pathCost(p); };
     }
 
     CoPlanners &MetaheuristicPlanner::coPlanners()
@@ -995,7 +995,7 @@ namespace ompl_mcoa
         search.start = [this] { return problem_->start(); };
         search.goal = [this] { return problem_->goal(); };
         search.segments = [this] { return problem_->waypoints() + 1; };
-        search.cost = [this](const og::PathGeometric &p) { return problem_->pathCost(p); };
+        search.cost = searchCost();
         search.offer = [this, &ptc](og::PathGeometric &path, const ob::Cost &raw, const ob::ProblemDefinitionPtr &pdef)
         { return offerCoPath(ptc, path, raw, pdef); };
         return coPlanners().round(ptc, slice, weight, search, injected);

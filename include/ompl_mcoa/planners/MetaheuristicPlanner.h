@@ -409,9 +409,8 @@ namespace ompl_mcoa
         };
         PlannerRuns runPlanner(const std::string &name, unsigned int runs, double runTime, bool giveUpAtOnce,
                                const ompl::base::PlannerTerminationCondition &ptc);
-        /// The same path on the planner's own space information (planners on the co-planners'
-        /// counted space information return paths on it; a reported path must be on si_).
-        ompl::geometric::PathGeometric onOwnSpace(const ompl::geometric::PathGeometric &path) const;
+        /// The cost the search minimises (problem_'s pathCost), for the co-planners.
+        CoPlanners::PathCost searchCost() const;
         /// The co-planners of the current search, created on first use (the roadmap warm start
         /// runs on their space information).
         CoPlanners &coPlanners();
