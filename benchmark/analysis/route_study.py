@@ -268,7 +268,7 @@ def ablation_table(rows, order):
     return lines + [""]
 
 
-def report(out, timing, quick, figure=None):
+def report(out, timing, quick, figure=None, results=None):
     main = load(out, "main")
     abl = load(out, "ablation")
     order = planner_order([label for _, _, _, label, _ in main])
@@ -286,9 +286,10 @@ def report(out, timing, quick, figure=None):
     if anytime_plot(main, order, os.path.join(out, "anytime.png")):
         root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
         if figure:
-            # A copy in the repository (docs/images), linked from RESULTS.md (benchmark/).
+            # A copy (docs/images for the repository's RESULTS.md), linked from the results file.
             shutil.copyfile(os.path.join(out, "anytime.png"), figure)
-            rel = os.path.relpath(os.path.abspath(figure), os.path.join(root, "benchmark"))
+            base = os.path.dirname(os.path.abspath(results)) if results else os.path.join(root, "benchmark")
+            rel = os.path.relpath(os.path.abspath(figure), base)
             lines += [f"![Anytime plot: ratio to the optimum against the time limit, median and quartiles, "
                       f"one line per planner]({rel})", ""]
         else:
@@ -316,7 +317,7 @@ def main():
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--figure", help="also copy the anytime plot to this file and link it from the report")
     args = ap.parse_args()
-    lines = report(args.out, args.timing, args.quick, args.figure)
+    lines = report(args.out, args.timing, args.quick, args.figure, args.results)
     text = "\n".join(lines) + "\n"
     with open(os.path.join(args.out, "route-study.md"), "w") as f:
         f.write(text)

@@ -22,7 +22,8 @@
 #   --limits L    time limits, seconds (default "0.1 0.3 1 3")
 #   --parts P     main (the planner comparison), ablation, or both (default main,ablation)
 #   --results F   also replace the route-study block of F (e.g. benchmark/RESULTS.md) and copy
-#                 the anytime plot to docs/images/route-study-anytime.png
+#                 the anytime plot to docs/images/route-study-anytime.png (F = benchmark/RESULTS.md)
+#                 or beside F (any other file)
 #   --estimate    print the job list's cost (sum of time limits + overhead, / jobs) and stop
 # Environment: PYTHON (default /usr/bin/python3), ROUTE_PLANNERS, ROUTE_ABLATION (override the
 # planner lists, comma-separated mcoa_benchmark planner specs), ROUTE_MAP_SEED (seed of the
@@ -54,7 +55,7 @@ while [[ $# -gt 0 ]]; do
     --parts) parts="$2"; shift ;;
     --results) results="$2"; shift ;;
     --estimate) estimate=1 ;;
-    -h|--help) sed -n '2,29p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,30p' "$0"; exit 0 ;;
     *) echo "route-study.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -139,7 +140,18 @@ elapsed=$(( $(date +%s) - start ))
 machine="$(nproc)-core $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $jobs parallel jobs"
 revision="$(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown)"
 echo "\`$invocation\`: $njobs experiments, $elapsed s of wall time (estimate $est s), binaries of revision $revision, $machine, finished $(date -u '+%F %H:%M') UTC" > "$out/timing.txt"
-# With --results the anytime plot is copied into the repository (docs/images) and linked.
+# With --results the anytime plot is copied and linked: into docs/images for the repository's
+# benchmark/RESULTS.md, else beside the results file (a scratch file, e.g. the tests' in the
+# build folder, must never overwrite the repository's plot).
+figure=""
+if [[ -n "$results" ]]; then
+  results_dir="$(cd "$(dirname "$results")" && pwd)"
+  if [[ "$results_dir/$(basename "$results")" == "$root/benchmark/RESULTS.md" ]]; then
+    figure="$root/docs/images/route-study-anytime.png"
+  else
+    figure="$results_dir/route-study-anytime.png"
+  fi
+fi
 "$PYTHON" "$here/../analysis/route_study.py" --out "$out" --timing "$out/timing.txt" ${results:+--results "$results"} \
-  ${results:+--figure "$root/docs/images/route-study-anytime.png"} $([[ $quick == 1 ]] && echo --quick)
+  ${figure:+--figure "$figure"} $([[ $quick == 1 ]] && echo --quick)
 echo "route-study.sh: done in $(( $(date +%s) - start )) s; report in $out/route-study.md"

@@ -17,6 +17,9 @@ for s in "## Route study" "Time limit 0.1 s" "| MCOA | " "| Random | " "| RRTsta
   grep -qF -- "$s" "$report" || { echo "FAIL: '$s' missing from $report"; fail=1; }
 done
 [[ -s "$work/out/anytime.png" ]] || { echo "FAIL: no anytime plot"; fail=1; }
+# A results file outside the repository gets the plot beside it, never the repository's copy.
+[[ -s "$work/route-study-anytime.png" ]] || { echo "FAIL: no anytime plot beside $results"; fail=1; }
+grep -qF "](route-study-anytime.png)" "$results" || { echo "FAIL: $results does not link the plot beside it"; fail=1; }
 [[ $(ls "$work"/out/maps/random-*.map | wc -l) == 2 ]] || { echo "FAIL: expected 2 random maps"; fail=1; }
 # Every main-part run is counted: 3 scenarios x 2 seeds = 6 runs per planner, 3 planners.
 rows=$(grep -cE "^\| (MCOA|Random|RRTstar) \| [0-9]+/6 \|" "$report" || true)
