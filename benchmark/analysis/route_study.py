@@ -3,6 +3,7 @@
 mcoa_benchmark logs it wrote (read with bench_tables.py / ompl_log.py).
 
     /usr/bin/python3 benchmark/analysis/route_study.py --out results/route-study [--results benchmark/RESULTS.md]
+    /usr/bin/python3 benchmark/analysis/route_study.py --out B --versus A     # two studies, paired
 
 Maps: the ratio of the returned (raw) path's length to the exact optimum, per run. Success (an
 exact solution that passes the independent fine re-check) is reported apart from cost; the
@@ -99,6 +100,16 @@ def signed_rank(ref, other):
         return float(wilcoxon(a, b).pvalue), len(keys)
 
 
+def first_path(runs):
+    """'median / worst' time to the first exact path of the solved runs, or '-' when the planner
+    reports no intermediate solutions (its logged time is then only the run's time, an upper bound)."""
+    solved = [r for r in runs if ok(r)]
+    if not solved or not all(int(r.get("first_solution_reported", 0)) for r in solved):
+        return "-"
+    t = [float(r["first_solution_time"]) for r in solved]
+    return f"{np.median(t):.4f} / {np.max(t):.3f}"
+
+
 def planner_order(labels):
     seen = []
     for label in labels:
@@ -120,7 +131,7 @@ def grid_table(rows, limit, order, title):
     classes = [c for c in ("random", "paper", "game") if any(map_class(s) == c for runs in by.values() for s, _ in runs)]
     head = ["planner", "success"] + [f"mean ratio, {c} ({len({s for runs in by.values() for s, _ in runs if map_class(s) == c})} maps)"
                                      for c in classes] + ["mean ratio, all", "median", "worst", f"p ({REF} vs)", "pairs",
-                                                          f"longer / shorter than {REF}"]
+                                                          f"longer / shorter than {REF}", "first path s, median / worst"]
     lines = [f"**{title}**", "", "| " + " | ".join(head) + " |", "|---" * len(head) + "|"]
     for label in order:
         if label not in by:
@@ -139,6 +150,7 @@ def grid_table(rows, limit, order, title):
         else:
             p, n = signed_rank(ratios[REF], ratios[label])
             cells += [fmt_p(p), str(n), direction(ratios[REF], ratios[label])]
+        cells.append(first_path(r for _, r in runs))
         lines.append("| " + " | ".join(cells) + " |")
     return lines + [""]
 
@@ -309,6 +321,43 @@ def report(out, timing, quick, figure=None, results=None):
     return lines
 
 
+def versus(base_out, out):
+    """Markdown table: each planner of both studies' main parts against itself, study `base_out`
+    (A) against `out` (B), per grid time limit, paired by (map, seed) over the runs both solved:
+    what a code change did, when the two studies ran the same maps and seeds (route-study.sh
+    --build on two builds). Run them in one session: the time-limited runs depend on the
+    machine's speed, and two runs of one binary on different days differ too."""
+    a_rows, b_rows = load(base_out, "main"), load(out, "main")
+
+    def ratios(rows, label, t):
+        # keyed by the map's file name: each study writes its random maps into its own folder
+        return {(os.path.basename(s), int(r.get("seed", 0))): r["raw_optimum_ratio"]
+                for s, k, tt, lab, r in rows if k == "grid" and tt == t and lab == label and ok(r)}
+
+    def count(rows, label, t):
+        runs = [r for _, k, tt, lab, r in rows if k == "grid" and tt == t and lab == label]
+        return f"{sum(ok(r) for r in runs)}/{len(runs)}", runs
+
+    lines = [f"A: `{base_out}`, B: `{out}` (grid maps; ratio of the raw length to the exact optimum)", "",
+             "| limit | planner | success A | success B | mean A | mean B | first path A | first path B | pairs "
+             "| B longer / shorter | p (Wilcoxon) |", "|---" * 11 + "|"]
+    limits = sorted({t for _, k, t, _, _ in a_rows if k == "grid"} & {t for _, k, t, _, _ in b_rows if k == "grid"})
+    for t in limits:
+        labels = [lab for lab in planner_order([r[3] for r in a_rows]) if lab in {r[3] for r in b_rows}]
+        for label in labels:
+            ra, rb = ratios(a_rows, label, t), ratios(b_rows, label, t)
+            (sa, runs_a), (sb, runs_b) = count(a_rows, label, t), count(b_rows, label, t)
+            if not runs_a or not runs_b:
+                continue
+            p, n = signed_rank(ra, rb)
+            lines.append("| " + " | ".join([f"{t:g} s", label, sa, sb,
+                                            fmt(float(np.mean(list(ra.values()))), 5) if ra else "-",
+                                            fmt(float(np.mean(list(rb.values()))), 5) if rb else "-",
+                                            first_path(runs_a), first_path(runs_b), str(n), direction(ra, rb),
+                                            fmt_p(p)]) + " |")
+    return lines + [""]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", required=True)
@@ -316,7 +365,12 @@ def main():
     ap.add_argument("--results")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--figure", help="also copy the anytime plot to this file and link it from the report")
+    ap.add_argument("--versus", metavar="BASE_OUT",
+                    help="only compare: each planner of BASE_OUT's study against itself in --out's, paired")
     args = ap.parse_args()
+    if args.versus:
+        print("\n".join(versus(args.versus, args.out)))
+        return
     lines = report(args.out, args.timing, args.quick, args.figure, args.results)
     text = "\n".join(lines) + "\n"
     with open(os.path.join(args.out, "route-study.md"), "w") as f:

@@ -44,8 +44,9 @@ namespace ompl_mcoa
                 c.planner = roadmap;
                 c.pdef = roadmapPdef;
                 c.planner->params().setParam("first_solution", "0");
+                // (the race can stop it before its first path: then it has none, or an approximate one)
                 const auto raw = std::static_pointer_cast<og::PathGeometric>(roadmapPdef->getSolutionPath());
-                if (raw)
+                if (raw && roadmapPdef->hasExactSolution())
                     c.cost = cost(onSpaceInformation(*raw, si_));
             }
             candidates_.push_back(std::move(c));

@@ -597,14 +597,9 @@ namespace ompl_mcoa
         // represents every seed exactly instead of cutting its corners.
         const auto paths = warmStartPaths(ptc);
         std::vector<const og::PathGeometric *> seedPaths;
+        // Each valid seed is an exact solution already (runPlanner reported it).
         for (const auto &p : paths)
-        {
             seedPaths.push_back(&p);
-            // A valid seed is an exact solution already, even if the deadline comes before the
-            // optimizer evaluates it.
-            if (p.check())
-                acceptBest(std::make_shared<og::PathGeometric>(p), problem_->pathCost(p));
-        }
         if (userPath_)
             seedPaths.push_back(userPath_.get());
         std::size_t k = adaptiveWaypointCount(problem_->waypoints(), maxWaypoints_, seedPaths);
@@ -643,20 +638,12 @@ namespace ompl_mcoa
         // Several runs give routes on different sides of the obstacles; the optimizer then
         // chooses among them (one run often commits to a poor route).
         // with persist, the fallback planners take over at once after a first run that found nothing
-        PlannerRuns tree = runPlanner(warmStartPlanner_, warmStartRuns_, warmStartTime_, persist_, ptc);
-        auto paths = std::move(tree.paths);
-        // One run of a roadmap to its first path beside the tree planner's: the roadmap's
+        // A roadmap to its first path, raced against the tree planner's first run: the roadmap's
         // shortest path chooses the route among all its samples, a tree's the first it grew.
-        PlannerRuns roadmap;
-        if (warmStartPlanner_ == CoPlanners::kRoadmapPlanner)
-            roadmap.planner = tree.planner, roadmap.pdef = tree.pdef;
-        else if (warmStartRoadmap_ && !ptc())
-        {
-            roadmap = runPlanner(CoPlanners::kRoadmapPlanner, 1, warmStartTime_, false, ptc);
-            for (auto &p : roadmap.paths)
-                paths.push_back(std::move(p));
-        }
-        coPlanners().prepare(roadmap.planner, roadmap.pdef, searchCost());
+        const bool race = warmStartRoadmap_ && warmStartPlanner_ != CoPlanners::kRoadmapPlanner;
+        PlannerRuns runs = runPlanner(warmStartPlanner_, warmStartRuns_, warmStartTime_, persist_, ptc, race);
+        auto paths = std::move(runs.paths);
+        coPlanners().prepare(runs.roadmap, runs.roadmapPdef, searchCost());
         // A narrow passage the warm-start planner missed: the fallback planners now, rather than
         // after a schedule of the optimizer over infeasible paths.
         for (unsigned round = 0; paths.empty() && persist_ && round < kFirstRescueRounds && !ptc(); ++round)
@@ -822,14 +809,10 @@ namespace ompl_mcoa
                 break;
             OMPL_INFORM("%s: no exact solution yet; fallback planner %s for up to %g s", getName().c_str(),
                         name.c_str(), runTime);
+            // A path found is reported at once (runPlanner).
             auto paths = runPlanner(name, 1, runTime, false, ptc).paths;
             if (!paths.empty())
-            {
-                // Reported at once: an exact solution exists from here on.
-                const ob::Cost c = problem_->pathCost(paths.front());
-                acceptBest(std::make_shared<og::PathGeometric>(paths.front()), c);
                 return paths;
-            }
         }
         return {};
     }
@@ -895,11 +878,7 @@ namespace ompl_mcoa
         {
             for (auto &p : runPlanner(warmStartPlanner_, 1, warmStartTime_, false, ptc).paths)
                 if (p.getStateCount() <= problem_->waypoints() + 2)
-                {
-                    if (p.check())
-                        acceptBest(std::make_shared<og::PathGeometric>(p), problem_->pathCost(p));
                     paths.push_back(std::move(p));
-                }
         }
         if (coPending_)
         {
@@ -935,27 +914,41 @@ namespace ompl_mcoa
 
     MetaheuristicPlanner::PlannerRuns MetaheuristicPlanner::runPlanner(const std::string &name, unsigned int runs,
                                                                        double runTime, bool giveUpAtOnce,
-                                                                       const ob::PlannerTerminationCondition &ptc)
+                                                                       const ob::PlannerTerminationCondition &ptc,
+                                                                       bool roadmapRival)
     {
-        // The roadmap runs on the counted space information, since a co-planner may go on with it.
-        const bool counted = name == CoPlanners::kRoadmapPlanner;
-        WarmStart ws(
-            counted ? coPlanners().space() : si_, counted ? coPlanners().objective() : opt_,
-            [name](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(name, si); }, getName() + ": " + name);
+        // The roadmap runs on the counted space information, since a co-planner may go on with
+        // it; a race bounds its turns by that count too.
+        const bool counted = roadmapRival || name == CoPlanners::kRoadmapPlanner;
+        const auto allocator = [](const std::string &planner)
+        { return [planner](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(planner, si); }; };
+        WarmStart ws(counted ? coPlanners().space() : si_, counted ? coPlanners().objective() : opt_, allocator(name),
+                     getName() + ": " + name);
         ws.setRuns(runs);
         ws.setRunTime(runTime);
         if (giveUpAtOnce)
             ws.setGiveUpAfter(1);
+        if (roadmapRival)
+            ws.setRival(allocator(CoPlanners::kRoadmapPlanner), getName() + ": " + CoPlanners::kRoadmapPlanner,
+                        coPlanners().counter());
         PlannerRuns out;
-        for (const auto &p : ws.paths(problem_->start(), problem_->goal(), problem_->waypoints() + 2, ptc,
-                                      [this, &ptc](og::PathGeometric &q)
-                                      {
-                                          ob::Cost c = opt_->infiniteCost();
-                                          improvePath(q, c, ptc);
-                                      }))
+        for (const auto &p :
+             ws.paths(problem_->start(), problem_->goal(), problem_->waypoints() + 2, ptc,
+                      [this, &ptc](og::PathGeometric &q)
+                      {
+                          ob::Cost c = opt_->infiniteCost();
+                          improvePath(q, c, ptc);
+                          // Reported at once: an exact solution exists from here on,
+                          // whatever the deadline leaves of the rest.
+                          if (q.check())
+                              acceptBest(std::make_shared<og::PathGeometric>(onSpaceInformation(q, si_)),
+                                         problem_->pathCost(q));
+                      }))
             out.paths.push_back(onSpaceInformation(p, si_));
-        out.planner = ws.lastPlanner();
-        out.pdef = ws.lastProblem();
+        if (roadmapRival)
+            out.roadmap = ws.rivalPlanner(), out.roadmapPdef = ws.rivalProblem();
+        else if (name == CoPlanners::kRoadmapPlanner)
+            out.roadmap = ws.lastPlanner(), out.roadmapPdef = ws.lastProblem();
         return out;
     }
 

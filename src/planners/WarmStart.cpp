@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
+#include <cstdint>
 #include <stdexcept>
 
 #include <ompl/base/ProblemDefinition.h>
@@ -55,45 +57,110 @@ namespace ompl_mcoa
     {
     }
 
+    WarmStart::Entrant WarmStart::makeEntrant(const ob::PlannerAllocator &allocator, const std::string &name,
+                                              const ob::State *start, const ob::State *goal) const
+    {
+        Entrant e;
+        e.name = name;
+        e.planner = allocator(si_);
+        if (!e.planner)
+            return e;
+        // A planner that can stop at its first path (SerialPRMstar) is asked to: the warm
+        // start wants a path soon, the co-planner's rounds improve it.
+        if (e.planner->params().hasParam("first_solution"))
+            e.planner->params().setParam("first_solution", "1");
+        e.pdef = std::make_shared<ob::ProblemDefinition>(si_);
+        e.pdef->addStartState(start);
+        e.pdef->setGoalState(goal);
+        e.pdef->setOptimizationObjective(opt_);
+        e.planner->setProblemDefinition(e.pdef);
+        e.planner->setup();
+        return e;
+    }
+
+    void WarmStart::race(const std::vector<Entrant *> &entrants, std::size_t reduceAbove,
+                         const ob::PlannerTerminationCondition &ptc, const PathImprover &improve,
+                         std::vector<og::PathGeometric> &out)
+    {
+        for (std::uint64_t turn = kFirstTurn; !ptc(); turn = std::min<std::uint64_t>(2 * turn, UINT64_MAX / 2))
+        {
+            std::vector<Entrant *> left;
+            for (auto *e : entrants)
+                if (!e->done)
+                    left.push_back(e);
+            if (left.empty())
+                return;
+            for (auto *e : left)
+            {
+                if (ptc())
+                    return;
+                auto limit =
+                    ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(runTime_ - e->seconds));
+                if (left.size() > 1 && counter_)
+                {
+                    const std::uint64_t until = counter_->load() + turn;
+                    limit = ob::plannerOrTerminationCondition(
+                        limit, ob::PlannerTerminationCondition([this, until] { return counter_->load() >= until; }));
+                }
+                const auto t0 = std::chrono::steady_clock::now();
+                const auto status = e->planner->solve(limit);
+                e->seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                if (status == ob::PlannerStatus::EXACT_SOLUTION && e->pdef->hasExactSolution())
+                {
+                    e->done = e->found = true;
+                    og::PathGeometric path(*std::static_pointer_cast<og::PathGeometric>(e->pdef->getSolutionPath()));
+                    reduceSeedPath(path, e->pdef->getGoal(), opt_, reduceAbove);
+                    // Each seed is polished (and refined) like a final solution, so that the
+                    // optimizer compares the routes at their best rather than at the planner's
+                    // first try.
+                    if (improve)
+                        improve(path);
+                    OMPL_INFORM("warm start: a %zu-state path from %s", path.getStateCount(), e->name.c_str());
+                    out.push_back(std::move(path));
+                }
+                // A turn that ended without a path goes on next round, unless the run time is
+                // spent, a turn was unbounded, or the planner failed rather than ran out of turn.
+                else if (left.size() == 1 || e->seconds >= runTime_ ||
+                         (status != ob::PlannerStatus::TIMEOUT && status != ob::PlannerStatus::APPROXIMATE_SOLUTION))
+                {
+                    e->done = true;
+                    if (!ptc())
+                        OMPL_INFORM("warm start: %s found no path within %g s", e->name.c_str(), runTime_);
+                }
+            }
+        }
+    }
+
     std::vector<og::PathGeometric> WarmStart::paths(const ob::State *start, const ob::State *goal,
                                                     std::size_t reduceAbove, const ob::PlannerTerminationCondition &ptc,
                                                     const PathImprover &improve)
     {
         std::vector<og::PathGeometric> out;
+        rivalPlanner_.reset();
+        rivalProblem_.reset();
         for (unsigned run = 0; allocator_ && runTime_ > 0.0 && run < runs_ && !ptc(); ++run)
         {
-            auto planner = allocator_(si_);
-            if (!planner)
+            Entrant main = makeEntrant(allocator_, plannerName_, start, goal);
+            if (!main.planner)
                 break;
-            // A planner that can stop at its first path (SerialPRMstar) is asked to: the warm
-            // start wants a path soon, the co-planner's rounds improve it.
-            if (planner->params().hasParam("first_solution"))
-                planner->params().setParam("first_solution", "1");
-            auto pd = std::make_shared<ob::ProblemDefinition>(si_);
-            pd->addStartState(start);
-            pd->setGoalState(goal);
-            pd->setOptimizationObjective(opt_);
-            planner->setProblemDefinition(pd);
-            planner->setup();
-            const auto limit = ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(runTime_));
-            const auto status = planner->solve(limit);
-            if (status != ob::PlannerStatus::EXACT_SOLUTION || !pd->getSolutionPath())
+            std::vector<Entrant *> entrants{&main};
+            Entrant rival;
+            if (run == 0 && rivalAllocator_)
             {
-                OMPL_INFORM("warm start: %s found no path within %g s", plannerName_.c_str(), runTime_);
-                if (giveUpAfter_ > 0 && out.empty() && run + 1 >= giveUpAfter_)
-                    break;
-                continue;
+                rival = makeEntrant(rivalAllocator_, rivalName_, start, goal);
+                rivalPlanner_ = rival.planner;
+                rivalProblem_ = rival.pdef;
+                if (rival.planner)
+                    entrants.push_back(&rival);
             }
-            og::PathGeometric path(*std::static_pointer_cast<og::PathGeometric>(pd->getSolutionPath()));
-            lastPlanner_ = planner;
-            lastProblem_ = pd;
-            reduceSeedPath(path, pd->getGoal(), opt_, reduceAbove);
-            // Each seed is polished (and refined) like a final solution, so that the optimizer
-            // compares the routes at their best rather than at the planner's first try.
-            if (improve)
-                improve(path);
-            OMPL_INFORM("warm start: a %zu-state path from %s", path.getStateCount(), plannerName_.c_str());
-            out.push_back(std::move(path));
+            race(entrants, reduceAbove, ptc, improve, out);
+            if (main.found)
+            {
+                lastPlanner_ = main.planner;
+                lastProblem_ = main.pdef;
+            }
+            else if (giveUpAfter_ > 0 && out.empty() && run + 1 >= giveUpAfter_)
+                break;
         }
         return out;
     }

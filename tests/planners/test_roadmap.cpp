@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -13,6 +14,7 @@
 #include "ompl_mcoa/planners/CountedChecks.h"
 #include "ompl_mcoa/planners/OmplPlanners.h"
 #include "ompl_mcoa/planners/SerialPRMstar.h"
+#include "ompl_mcoa/planners/WarmStart.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -209,4 +211,82 @@ TEST(CountedChecks, InformedRRTstarOnTheCountedObjectivePlansAsOnTheOriginalAndI
     EXPECT_EQ(counted.second, plain.second);
     // Every iteration costs the motions to its new state's neighbours: thousands of calls.
     EXPECT_GT(counter->load(), 3000u);
+}
+
+namespace
+{
+    /// What a warm-start race gave: the paths' coordinates in the order found, how many paths the
+    /// improver saw, and whether the rival's planner and problem were handed out.
+    struct RaceRun
+    {
+        std::vector<std::vector<double>> paths;
+        int improved{0};
+        bool rivalKept{false};
+        bool allValid{true};
+    };
+
+    RaceRun race(const og::SimpleSetupPtr &ss, bool withRival, double runTime)
+    {
+        const auto si = ss->getSpaceInformation();
+        auto counter = std::make_shared<std::atomic<std::uint64_t>>(0);
+        const auto counted = ompl_mcoa::countedSpaceInformation(si, counter);
+        const auto opt = std::make_shared<ob::PathLengthOptimizationObjective>(counted);
+        const auto alloc = [](const char *name)
+        { return [name](const ob::SpaceInformationPtr &s) { return ompl_mcoa::makeOmplPlanner(name, s); }; };
+        ompl_mcoa::WarmStart ws(counted, opt, alloc("RRTConnect"), "RRTConnect");
+        ws.setRuns(1);
+        ws.setRunTime(runTime);
+        if (withRival)
+            ws.setRival(alloc("SerialPRMstar"), "SerialPRMstar", counter);
+        RaceRun r;
+        const auto found =
+            ws.paths(ss->getProblemDefinition()->getStartState(0), ss->getGoal()->as<ob::GoalState>()->getState(), 64,
+                     ob::plannerNonTerminatingCondition(), [&r](og::PathGeometric &) { ++r.improved; });
+        for (auto p : found)
+        {
+            r.allValid = r.allValid && ompl_mcoa::onSpaceInformation(p, si).check();
+            std::vector<double> xy;
+            for (const auto *s : p.getStates())
+                for (int k = 0; k < 2; ++k)
+                    xy.push_back(testworlds::xy(*si->getStateSpace(), s)[k]);
+            r.paths.push_back(std::move(xy));
+        }
+        r.rivalKept = ws.rivalPlanner() != nullptr && ws.rivalProblem() != nullptr;
+        return r;
+    }
+}  // namespace
+
+TEST(WarmStartRace, BothPlannersFindTheirPathTheSameWayForOneSeedAndEachIsHandedOver)
+{
+    std::vector<RaceRun> runs;
+    for (int i = 0; i < 2; ++i)
+    {
+        testworlds::reseed(33);
+        runs.push_back(race(testworlds::discWorld(), true, 30.0));
+    }
+    ASSERT_EQ(runs[0].paths.size(), 2u);  // the tree's path and the roadmap's
+    EXPECT_EQ(runs[0].improved, 2);       // each refined (and reportable) as it is found
+    EXPECT_TRUE(runs[0].allValid);
+    EXPECT_TRUE(runs[0].rivalKept);
+    // Turns are bounded by counted checks, not by the clock: the same seed, the same race.
+    EXPECT_EQ(runs[0].paths, runs[1].paths);
+}
+
+TEST(WarmStartRace, WithoutARivalOnePathAndNoRoadmap)
+{
+    testworlds::reseed(33);
+    const RaceRun r = race(testworlds::discWorld(), false, 30.0);
+    EXPECT_EQ(r.paths.size(), 1u);
+    EXPECT_EQ(r.improved, 1);
+    EXPECT_FALSE(r.rivalKept);
+}
+
+TEST(WarmStartRace, NoPathEndsWithinTheRunTimeWithNothingAndKeepsTheRoadmap)
+{
+    // Through a wall neither planner finds a path: both stop at the run time, nothing is
+    // handed over, and the roadmap is still there for the co-planner to go on with.
+    const RaceRun r = race(testworlds::wallWorld(), true, 0.2);
+    EXPECT_TRUE(r.paths.empty());
+    EXPECT_EQ(r.improved, 0);
+    EXPECT_TRUE(r.rivalKept);
 }

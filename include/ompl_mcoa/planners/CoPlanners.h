@@ -84,6 +84,11 @@ namespace ompl_mcoa
         {
             return countedSi_;
         }
+        /// The count of calls into the world through space() (and objective(), with countCosts).
+        const std::shared_ptr<std::atomic<std::uint64_t>> &counter() const
+        {
+            return counter_;
+        }
         /// The objective they plan with: with countCosts the search's objective with its motion
         /// costs counted, else the search's objective.
         const ompl::base::OptimizationObjectivePtr &objective() const

@@ -397,18 +397,20 @@ namespace ompl_mcoa
         std::vector<ompl::geometric::PathGeometric> fallbackPaths(const ompl::base::PlannerTerminationCondition &ptc,
                                                                   unsigned int round);
         /// Paths of an OMPL planner between the problem's endpoints (WarmStart: `runs` runs of at
-        /// most `runTime` each, stopping after a first run that found nothing when `giveUpAtOnce`),
-        /// each polished like a final solution, on si_; with the last planner that found one and
-        /// its problem, so that a co-planner can go on with it. The warm start, the roadmap seed,
-        /// the fallback planners and the restarts' new routes all come from here.
+        /// most `runTime` each, stopping after a first run that found nothing when `giveUpAtOnce`;
+        /// with `roadmapRival` the first run raced against SerialPRMstar), each polished like a
+        /// final solution and reported as the best path at once (acceptBest), on si_; with the
+        /// roadmap that ran (the rival, or the planner itself when it is SerialPRMstar) and its
+        /// problem, so that the roadmap co-planner can go on with it. The warm start, the roadmap
+        /// seed, the fallback planners and the restarts' new routes all come from here.
         struct PlannerRuns
         {
             std::vector<ompl::geometric::PathGeometric> paths;
-            ompl::base::PlannerPtr planner;
-            ompl::base::ProblemDefinitionPtr pdef;
+            ompl::base::PlannerPtr roadmap;
+            ompl::base::ProblemDefinitionPtr roadmapPdef;
         };
         PlannerRuns runPlanner(const std::string &name, unsigned int runs, double runTime, bool giveUpAtOnce,
-                               const ompl::base::PlannerTerminationCondition &ptc);
+                               const ompl::base::PlannerTerminationCondition &ptc, bool roadmapRival = false);
         /// The cost the search minimises (problem_'s pathCost), for the co-planners.
         CoPlanners::PathCost searchCost() const;
         /// The co-planners of the current search, created on first use (the roadmap warm start

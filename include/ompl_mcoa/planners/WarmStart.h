@@ -4,12 +4,16 @@
 /// and the decision of how many waypoints represent them.
 ///
 /// WarmStart runs an OMPL planner (given by OMPL's PlannerAllocator) a few times between a start
-/// and a goal and returns the paths it found, reduced with OMPL's PathSimplifier and improved by
-/// a caller's function. It changes nothing else: the planner that owns it encodes the paths
-/// into its own problem (MetaheuristicPlanner::startSearch).
+/// and a goal, its first run raced against a rival planner if one is set, and returns the paths
+/// found, reduced with OMPL's PathSimplifier and improved by a caller's function, each handed to
+/// the caller as soon as it is found. It changes nothing else: the planner that owns it encodes
+/// the paths into its own problem (MetaheuristicPlanner::startSearch).
 
+#include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -41,7 +45,8 @@ namespace ompl_mcoa
     class WarmStart
     {
     public:
-        /// Improves a found path in place (the owner's polish and world refiner).
+        /// Improves a found path in place (the owner's polish and world refiner), and may report
+        /// it (the owner's best path exists from then on).
         using PathImprover = std::function<void(ompl::geometric::PathGeometric &)>;
 
         /// `plannerName` is only for log lines.
@@ -63,11 +68,31 @@ namespace ompl_mcoa
         {
             giveUpAfter_ = failures;
         }
+        /// Races `rival` against the planner in the first run (the roadmap seed,
+        /// warm_start_roadmap). Why: which planner finds a first path soon depends on the map
+        /// (measured on a random 80 x 67 grid, seeds of one map: RRTConnect 10 ms and the roadmap
+        /// 38 ms, or RRTConnect 58 ms and the roadmap 4 ms), and one after the other the first
+        /// path waits for the sum. The two take turns, each turn bounded by a number of calls into
+        /// the world that doubles every round (counted into `counter`: the space information
+        /// given to the constructor must count into it, CountedChecks.h), so that the first path
+        /// comes in about twice the time of the faster one and the outcome depends on the seed,
+        /// not on the machine's speed. Once one has its path, the other runs unbounded to its
+        /// own (within the run time): both paths seed the search (ending the race at the first
+        /// path's round, the roadmap left to the co-planner, was worse: docs/planner.md, "Warm
+        /// start"). Each has the run time.
+        void setRival(ompl::base::PlannerAllocator rival, std::string rivalName,
+                      std::shared_ptr<std::atomic<std::uint64_t>> counter)
+        {
+            rivalAllocator_ = std::move(rival);
+            rivalName_ = std::move(rivalName);
+            counter_ = std::move(counter);
+        }
 
         /// Runs the planner up to `runs` times (each within the run time and `ptc`; stops early when
-        /// ptc is true). Every exact solution is kept: when it has more than `reduceAbove` states it
-        /// is first reduced (PathSimplifier: reduceVertices, partial shortcut), then `improve` runs on
-        /// it. Paths in the order found.
+        /// ptc is true), the first run raced against the rival. Every exact solution is kept: when
+        /// it has more than `reduceAbove` states it is first reduced (PathSimplifier:
+        /// reduceVertices, partial shortcut), then `improve` runs on it, before the search goes on
+        /// (the caller can report it at once). Paths in the order found.
         std::vector<ompl::geometric::PathGeometric> paths(const ompl::base::State *start, const ompl::base::State *goal,
                                                           std::size_t reduceAbove,
                                                           const ompl::base::PlannerTerminationCondition &ptc,
@@ -84,8 +109,39 @@ namespace ompl_mcoa
         {
             return lastProblem_;
         }
+        /// After paths(): the rival's planner and problem, whether it found a path or not (null
+        /// without a rival): the roadmap co-planner goes on growing it.
+        const ompl::base::PlannerPtr &rivalPlanner() const
+        {
+            return rivalPlanner_;
+        }
+        const ompl::base::ProblemDefinitionPtr &rivalProblem() const
+        {
+            return rivalProblem_;
+        }
 
     private:
+        /// A planner of a run: its problem, the time it has spent, whether it is done.
+        struct Entrant
+        {
+            std::string name;
+            ompl::base::PlannerPtr planner;
+            ompl::base::ProblemDefinitionPtr pdef;
+            double seconds{0.0};
+            bool done{false};
+            bool found{false};
+        };
+        /// The first turn of a race, in calls into the world (doubling each round).
+        static constexpr std::uint64_t kFirstTurn = 128;
+
+        Entrant makeEntrant(const ompl::base::PlannerAllocator &allocator, const std::string &name,
+                            const ompl::base::State *start, const ompl::base::State *goal) const;
+        /// Rounds of turns of the entrants (one alone runs unbounded) until each is done; every
+        /// path found is reduced, improved and appended to `out` at once.
+        void race(const std::vector<Entrant *> &entrants, std::size_t reduceAbove,
+                  const ompl::base::PlannerTerminationCondition &ptc, const PathImprover &improve,
+                  std::vector<ompl::geometric::PathGeometric> &out);
+
         ompl::base::SpaceInformationPtr si_;
         ompl::base::OptimizationObjectivePtr opt_;
         ompl::base::PlannerAllocator allocator_;
@@ -95,6 +151,11 @@ namespace ompl_mcoa
         unsigned int giveUpAfter_{0};
         ompl::base::PlannerPtr lastPlanner_;
         ompl::base::ProblemDefinitionPtr lastProblem_;
+        ompl::base::PlannerAllocator rivalAllocator_;
+        std::string rivalName_;
+        std::shared_ptr<std::atomic<std::uint64_t>> counter_;
+        ompl::base::PlannerPtr rivalPlanner_;
+        ompl::base::ProblemDefinitionPtr rivalProblem_;
     };
 
     /// A planner's path made fit to seed a search: when it has more than `reduceAbove` states,
