@@ -12,7 +12,6 @@
 // tests/optim/test_crayfish.cpp); other optimizers use --evals-per-iteration or N.
 #include <boost/program_options.hpp>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <pagmo/problems/cec2014.hpp>
 #include <sstream>
@@ -20,6 +19,7 @@
 #include "ompl_mcoa/optim/Registry.h"
 #include "ompl_mcoa/programs/Cli.h"
 #include "ompl_mcoa/programs/CommandLine.h"
+#include "ompl_mcoa/programs/Output.h"
 #include "ompl_mcoa/programs/PlannerSpec.h"
 
 namespace po = boost::program_options;
@@ -101,14 +101,8 @@ int main(int argc, char **argv)
             pr::applyParams(*a, spec);  // refuses a bad parameter before anything runs
         }
 
-        std::ofstream file;
-        if (!out.empty())
-        {
-            file.open(out);
-            if (!file)
-                throw std::runtime_error("cannot write " + out);
-        }
-        std::ostream &os = out.empty() ? std::cout : file;
+        pr::TableOutput table(out);
+        std::ostream &os = table.stream();
         os << "algorithm,function,run,seed,error,evaluations\n";
         const std::size_t budget = 10000u * dim;
         for (unsigned f = first; f <= last; ++f)
@@ -141,6 +135,7 @@ int main(int argc, char **argv)
                 std::fprintf(stderr, "F%u %s done\n", f, label.c_str());
             }
         }
+        table.finish();
     }
     catch (const std::exception &e)
     {

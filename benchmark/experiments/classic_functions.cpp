@@ -10,13 +10,13 @@
 // An optimizer is NAME or NAME/param=value/... (parameters of Algorithm::params()).
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 
 #include "ompl_mcoa/optim/Registry.h"
 #include "ompl_mcoa/optim/TestFunctions.h"
 #include "ompl_mcoa/programs/Cli.h"
 #include "ompl_mcoa/programs/CommandLine.h"
+#include "ompl_mcoa/programs/Output.h"
 #include "ompl_mcoa/programs/PlannerSpec.h"
 
 namespace po = boost::program_options;
@@ -105,14 +105,8 @@ int main(int argc, char **argv)
     }
     try
     {
-        std::ofstream file;
-        if (!out.empty())
-        {
-            file.open(out);
-            if (!file)
-                throw std::runtime_error("cannot write " + out);
-        }
-        std::ostream &os = out.empty() ? std::cout : file;
+        pr::TableOutput table(out);
+        std::ostream &os = table.stream();
         os << "algorithm,function,run,seed,error,evaluations\n";
         for (const std::size_t k : chosen)
         {
@@ -138,6 +132,7 @@ int main(int argc, char **argv)
                 std::fprintf(stderr, "%s %s done\n", f.name, spec.text.c_str());
             }
         }
+        table.finish();
     }
     catch (const std::exception &e)
     {

@@ -54,6 +54,7 @@
 #include "ompl_mcoa/programs/Cli.h"
 #include "ompl_mcoa/programs/CommandLine.h"
 #include "ompl_mcoa/programs/Interrupt.h"
+#include "ompl_mcoa/programs/Output.h"
 #include "ompl_mcoa/programs/PathMetrics.h"
 #include "ompl_mcoa/programs/PlannerBuilder.h"
 #include "ompl_mcoa/programs/PlannerSpec.h"
@@ -369,11 +370,15 @@ int main(int argc, char **argv)
         const std::string logFile = stem + ".log";
         pr::saveBenchmarkLog(b, logFile);
         {
-            std::ofstream pj(stem + ".paths.jsonl");
+            const std::string pathsFile = stem + ".paths.jsonl";
+            std::ofstream pj = pr::openOutput(pathsFile);
             for (const auto &rec : paths)
                 pj << rec.dump() << "\n";
-            std::ofstream wj((fs::path(out) / (name + ".world.json")).string());
+            pr::checkWritten(pj, pathsFile);
+            const std::string worldFile = (fs::path(out) / (name + ".world.json")).string();
+            std::ofstream wj = pr::openOutput(worldFile);
             wj << scenario->describe().dump() << "\n";
+            pr::checkWritten(wj, worldFile);
         }
         std::cout << "log: " << logFile << "\n";
         if (interrupted)

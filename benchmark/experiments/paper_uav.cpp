@@ -42,6 +42,7 @@
 #include "ompl_mcoa/optim/Registry.h"
 #include "ompl_mcoa/programs/Cli.h"
 #include "ompl_mcoa/programs/CommandLine.h"
+#include "ompl_mcoa/programs/Output.h"
 #include "ompl_mcoa/programs/PlannerSpec.h"
 #include "ompl_mcoa/programs/Schedule.h"
 #include "ompl_mcoa/worlds/uav/PaperCost.h"
@@ -147,19 +148,12 @@ int main(int argc, char **argv)
             pr::checkPopulationMemory(make(spec, population, seed)->populationSize(), problem.dimension());
         }
 
-        std::ofstream fout, hout, pout;
-        if (!out.empty())
-        {
-            fout.open(out);
-            if (!fout)
-                throw std::runtime_error("cannot write '" + out + "'");
-        }
-        std::ostream &csv = out.empty() ? std::cout : fout;
+        pr::TableOutput table(out);
+        std::ostream &csv = table.stream();
+        std::ofstream hout, pout;
         if (!history.empty())
         {
-            hout.open(history);
-            if (!hout)
-                throw std::runtime_error("cannot write '" + history + "'");
+            hout = pr::openOutput(history);
             hout << "algorithm,budget,run,iteration,evaluations,best";
             for (unsigned u = 1; u <= problem.uavs(); ++u)
                 hout << ",uav" << u;
@@ -167,18 +161,15 @@ int main(int argc, char **argv)
         }
         if (!pathsFile.empty())
         {
-            pout.open(pathsFile);
-            if (!pout)
-                throw std::runtime_error("cannot write '" + pathsFile + "'");
+            pout = pr::openOutput(pathsFile);
             pout << "algorithm,budget,run,uav,point,x,y,z_rel,z_abs\n";
             pout.precision(10);
         }
         if (!worldFile.empty())
         {
-            std::ofstream wout(worldFile);
+            std::ofstream wout = pr::openOutput(worldFile);
             wout << worlds::uav::UavScenario(world, "paper-uav").describe().dump() << '\n';
-            if (!wout)
-                throw std::runtime_error("cannot write '" + worldFile + "'");
+            pr::checkWritten(wout, worldFile);
         }
         csv << "algorithm,optimizer,budget,run,seed,population,schedule_T,iterations,evaluations,stop,"
                "J1,J2,J3,J4,total,collisions,time_s,cpu_s\n";
@@ -270,6 +261,11 @@ int main(int argc, char **argv)
             std::cerr << '\n';
             csv.flush();
         }
+        table.finish();
+        if (hout.is_open())
+            pr::checkWritten(hout, history);
+        if (pout.is_open())
+            pr::checkWritten(pout, pathsFile);
         return 0;
     }
     catch (const pr::BadInput &e)

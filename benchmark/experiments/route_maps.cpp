@@ -18,6 +18,7 @@
 
 #include "ompl_mcoa/programs/Cli.h"
 #include "ompl_mcoa/programs/CommandLine.h"
+#include "ompl_mcoa/programs/Output.h"
 #include "ompl_mcoa/worlds/grid/GridMap.h"
 #include "ompl_mcoa/worlds/grid/GridScenario.h"
 
@@ -64,9 +65,8 @@ int main(int argc, char **argv)
     try
     {
         fs::create_directories(out);
-        std::ofstream index(fs::path(out) / "index.csv");
-        if (!index)
-            throw std::runtime_error("cannot write " + (fs::path(out) / "index.csv").string());
+        const std::string indexFile = (fs::path(out) / "index.csv").string();
+        std::ofstream index = pr::openOutput(indexFile);
         index << "file,width,height,density,map_seed,blocked,optimum\n";
         std::mt19937_64 rng(seed);
         const auto uniform01 = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
@@ -89,12 +89,12 @@ int main(int argc, char **argv)
                     continue;
                 char name[128];
                 std::snprintf(name, sizeof name, "random-%02u-%dx%d.map", k + 1, w, h);
-                std::ofstream f(fs::path(out) / name);
+                const std::string mapFile = (fs::path(out) / name).string();
+                std::ofstream f = pr::openOutput(mapFile);
                 f << "type octile\nheight " << h << "\nwidth " << w << "\nmap\n";
                 for (const auto &row : map->rows())
                     f << row << "\n";
-                if (!f)
-                    throw std::runtime_error("cannot write " + (fs::path(out) / name).string());
+                pr::checkWritten(f, mapFile);
                 const double blocked = 1.0 - static_cast<double>(map->freeCount()) / (static_cast<double>(w) * h);
                 char line_[256];
                 std::snprintf(line_, sizeof line_, "%s,%d,%d,%.4f,%llu,%.4f,%.6f\n", name, w, h, density,
@@ -103,6 +103,7 @@ int main(int argc, char **argv)
                 break;
             }
         }
+        pr::checkWritten(index, indexFile);
     }
     catch (const std::exception &e)
     {

@@ -5,6 +5,7 @@ add_library(ompl_mcoa_programs STATIC
   Cli.cpp
   CommandLine.cpp
   Interrupt.cpp
+  Output.cpp
   PathMetrics.cpp
   PlannerBuilder.cpp
   PlannerSpec.cpp

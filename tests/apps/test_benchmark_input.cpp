@@ -222,3 +222,28 @@ TEST(BenchmarkInput, SigintLeavesAValidLogOfTheFinishedRuns)
     EXPECT_LT(logged, 400u);
     EXPECT_EQ(logged, lines);
 }
+
+TEST(BenchmarkInput, AnOutputThatCannotBeWrittenIsAnErrorNotALostTable)
+{
+    // /dev/full opens and then refuses every write: before Output.h the programs ended with
+    // exit 0 and no table.
+    struct Case
+    {
+        std::string command, message;
+    };
+    const std::string classic = std::string(MCOA_CLASSIC_EXE) + " --functions sphere --dim 5 --runs 1 --iterations 5 "
+                                                                "--algorithms PSO";
+    for (const Case &c : {
+             Case{classic + " --out /dev/full", "mcoa_classic: cannot write '/dev/full'\n"},
+             Case{classic + " > /dev/full", "mcoa_classic: cannot write 'standard output'\n"},
+             Case{std::string(PAPER_UAV_EXE) +
+                      " --algorithms PSO --runs 1 --iterations 2 --population 5 --out /dev/full",
+                  "paper_uav: cannot write '/dev/full'\n"},
+         })
+    {
+        const auto r = ompl_mcoa::testing::runCommand(c.command);
+        EXPECT_EQ(r.rc, 1) << c.command << ": " << r.err;
+        ASSERT_GE(r.err.size(), c.message.size()) << c.command << ": " << r.err;
+        EXPECT_EQ(r.err.substr(r.err.size() - c.message.size()), c.message) << c.command;
+    }
+}

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <functional>
 #include <string>
 
@@ -14,6 +17,7 @@
 #include "ompl_mcoa/optim/Registry.h"
 #include "ompl_mcoa/planners/MetaheuristicPlanner.h"
 #include "ompl_mcoa/programs/Cli.h"
+#include "ompl_mcoa/programs/Output.h"
 #include "ompl_mcoa/programs/PathMetrics.h"
 #include "ompl_mcoa/programs/PlannerBuilder.h"
 #include "ompl_mcoa/programs/PlannerSpec.h"
@@ -339,4 +343,37 @@ TEST(ProgramsPathMeter, TurningDegrees)
     EXPECT_DOUBLE_EQ(turningDegrees({{0, 0}, {1, 0}, {1, 1}}), 90.0);
     EXPECT_DOUBLE_EQ(turningDegrees({{0, 0}, {1, 0}, {1, 0}, {2, 0}}), 0.0);  // zero-length segment skipped
     EXPECT_NEAR(turningDegrees({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), 180.0, 1e-12);
+}
+
+TEST(ProgramsOutput, AFileThatCannotBeOpenedOrWrittenIsAnErrorNamingIt)
+{
+    const std::string missing = "/nonexistent-folder-of-ompl-mcoa/table.csv";
+    try
+    {
+        openOutput(missing);
+        FAIL() << "opened " << missing;
+    }
+    catch (const std::runtime_error &e)
+    {
+        EXPECT_EQ(std::string(e.what()), "cannot write '" + missing + "'");
+    }
+    EXPECT_THROW(TableOutput{missing}, std::runtime_error);
+    // A stream whose write failed (here: nothing behind it) is reported after the last write.
+    std::ostream broken(nullptr);
+    broken << "row\n";
+    EXPECT_THROW(checkWritten(broken, "table.csv"), std::runtime_error);
+}
+
+TEST(ProgramsOutput, ATableGoesToItsFileAndIsChecked)
+{
+    const std::string path = ::testing::TempDir() + "ompl-mcoa-table.csv";
+    {
+        TableOutput table(path);
+        table.stream() << "a,b\n1,2\n";
+        EXPECT_NO_THROW(table.finish());
+    }
+    std::ifstream in(path);
+    std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(all, "a,b\n1,2\n");
+    std::remove(path.c_str());
 }
