@@ -110,6 +110,15 @@ def first_path(runs):
     return f"{np.median(t):.4f} / {np.max(t):.3f}"
 
 
+def co_share(runs, limit):
+    """Mean fraction of the time limit the co-planners spent in their solve() (MCOA planner
+    pipelines only; '-' for planners without co-planners)."""
+    t = [float(r["co_planner_time"]) for _, r in runs if r.get("co_planner_time") not in (None, "")]
+    if not t or not any(x > 0 for x in t):
+        return "-"
+    return f"{np.mean(t) / limit:.2f}"
+
+
 def planner_order(labels):
     seen = []
     for label in labels:
@@ -131,7 +140,8 @@ def grid_table(rows, limit, order, title):
     classes = [c for c in ("random", "paper", "game") if any(map_class(s) == c for runs in by.values() for s, _ in runs)]
     head = ["planner", "success"] + [f"mean ratio, {c} ({len({s for runs in by.values() for s, _ in runs if map_class(s) == c})} maps)"
                                      for c in classes] + ["mean ratio, all", "median", "worst", f"p ({REF} vs)", "pairs",
-                                                          f"longer / shorter than {REF}", "first path s, median / worst"]
+                                                          f"longer / shorter than {REF}", "first path s, median / worst",
+                                                          "co-planners' share of the time"]
     lines = [f"**{title}**", "", "| " + " | ".join(head) + " |", "|---" * len(head) + "|"]
     for label in order:
         if label not in by:
@@ -151,6 +161,7 @@ def grid_table(rows, limit, order, title):
             p, n = signed_rank(ratios[REF], ratios[label])
             cells += [fmt_p(p), str(n), direction(ratios[REF], ratios[label])]
         cells.append(first_path(r for _, r in runs))
+        cells.append(co_share(runs, limit))
         lines.append("| " + " | ".join(cells) + " |")
     return lines + [""]
 

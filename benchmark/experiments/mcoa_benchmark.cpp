@@ -307,6 +307,8 @@ int main(int argc, char **argv)
                     run["evaluations INTEGER"] = std::to_string(mp->evaluationCount());
                     run["iterations INTEGER"] = std::to_string(mp->optimizer().result().iterations);
                     run["optimizer seed INTEGER"] = std::to_string(mp->usedSeed());
+                    run["co_planner rounds INTEGER"] = std::to_string(mp->coPlannerRounds());
+                    run["co_planner time REAL"] = num(mp->coPlannerSeconds());
                 }
                 else if (run.find("iterations INTEGER") == run.end())
                 {

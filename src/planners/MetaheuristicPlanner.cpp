@@ -471,7 +471,7 @@ namespace ompl_mcoa
             polishBest(ptc);
         if (coPlannerRounds() > 0)
             OMPL_INFORM("%s: co-planner %s: %u rounds, %.3f s", getName().c_str(), coPlannerUsed().c_str(),
-                        coPlannerRounds(), co_->seconds());
+                        coPlannerRounds(), coPlannerSeconds());
         return report(*goal);
     }
 
@@ -968,6 +968,11 @@ namespace ompl_mcoa
     unsigned int MetaheuristicPlanner::coPlannerRounds() const
     {
         return co_ ? co_->rounds() : 0;
+    }
+
+    double MetaheuristicPlanner::coPlannerSeconds() const
+    {
+        return co_ ? co_->seconds() : 0.0;
     }
 
     std::string MetaheuristicPlanner::coPlannerUsed() const

@@ -8,7 +8,8 @@ import sqlite3
 import sys
 
 # Columns whose value depends on time or the machine, not on the seeded computation.
-VOLATILE_RUN = {"id", "experimentid", "plannerid", "time", "memory", "simplify_time", "first_solution_time"}
+VOLATILE_RUN = {"id", "experimentid", "plannerid", "time", "memory", "simplify_time", "first_solution_time",
+                "co_planner_time"}
 VOLATILE_EXP = {"id", "totaltime", "hostname", "cpuinfo", "date", "setup"}
 
 

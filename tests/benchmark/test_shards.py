@@ -97,7 +97,7 @@ def main():
     check([r["raw cost REAL"] for r in s2.planners[0].runs] != [r["raw cost REAL"] for r in p.runs],
           "base seed 2 gives other runs")
     # Same runs in the single log and the merged log (volatile fields aside) ...
-    volatile = {"time REAL", "memory REAL", "simplify time REAL", "first solution time REAL"}
+    volatile = {"time REAL", "memory REAL", "simplify time REAL", "first solution time REAL", "co_planner time REAL"}
     same = all(
         [{k: v for k, v in r.items() if k not in volatile} for r in a.runs] ==
         [{k: v for k, v in r.items() if k not in volatile} for r in b.runs]

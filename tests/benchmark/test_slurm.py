@@ -248,7 +248,7 @@ def submit(work, env, name, runs, chunk, args):
 
 
 def same_runs(a, b):
-    volatile = {"time REAL", "memory REAL", "simplify time REAL", "first solution time REAL"}
+    volatile = {"time REAL", "memory REAL", "simplify time REAL", "first solution time REAL", "co_planner time REAL"}
     strip = lambda runs: [{k: v for k, v in r.items() if k not in volatile} for r in runs]  # noqa: E731
     return len(a.planners) == len(b.planners) and all(
         x.name == y.name and strip(x.runs) == strip(y.runs) for x, y in zip(a.planners, b.planners))

@@ -305,6 +305,9 @@ namespace ompl_mcoa
         void setCoPlannerSlice(unsigned int n);
         /// Rounds the co-planner has run in the current search (0 when it did not run).
         unsigned int coPlannerRounds() const;
+        /// Wall time the co-planners spent in their solve() in the current search (seconds; for
+        /// reports: how the time was shared with the optimizer).
+        double coPlannerSeconds() const;
         /// Default on (with a warm start other than off): while no exact solution exists and
         /// the termination condition allows, solve() does not return; it runs the fallback
         /// planners (PRM, then the warm-start planner, each round four times as long
