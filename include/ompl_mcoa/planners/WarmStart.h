@@ -75,11 +75,12 @@ namespace ompl_mcoa
         /// path waits for the sum. The two take turns, each turn bounded by a number of calls into
         /// the world that doubles every round (counted into `counter`: the space information
         /// given to the constructor must count into it, CountedChecks.h), so that the first path
-        /// comes in about twice the time of the faster one and the outcome depends on the seed,
-        /// not on the machine's speed. Once one has its path, the other runs unbounded to its
-        /// own (within the run time): both paths seed the search (ending the race at the first
-        /// path's round, the roadmap left to the co-planner, was worse: docs/planner.md, "Warm
-        /// start"). Each has the run time.
+        /// comes after about twice the calls the faster one needs alone (calls, not time: a
+        /// tree's calls grow costlier with the tree) and the outcome depends on the seed, not on
+        /// the machine's speed. Once one has its path, the other runs unbounded to its own
+        /// (within the run time): both paths seed the search (ending the race at the first
+        /// path's round, the roadmap left to the co-planner, was not better: docs/planner.md,
+        /// "Warm start"). Each has the run time.
         void setRival(ompl::base::PlannerAllocator rival, std::string rivalName,
                       std::shared_ptr<std::atomic<std::uint64_t>> counter)
         {
