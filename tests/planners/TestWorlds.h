@@ -99,7 +99,6 @@ namespace testworlds
         }
     };
 
-    /// The plane coordinates of a state of R^n or SE2.
     /// ompl::RNG::setSeed without OMPL's "Random number generation already started" warning
     /// (the tests reseed on purpose, to run one seed twice); the log level is ERROR afterwards.
     inline void reseed(std::uint_fast32_t seed)
@@ -109,6 +108,18 @@ namespace testworlds
         ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     }
 
+    /// Sets OMPL's log level before a test file's tests run: a file declares one at namespace
+    /// scope (`const testworlds::LogLevel quiet(ompl::msg::LOG_ERROR);`), so that the planners'
+    /// informational lines do not flood the test output.
+    struct LogLevel
+    {
+        explicit LogLevel(ompl::msg::LogLevel level)
+        {
+            ompl::msg::setLogLevel(level);
+        }
+    };
+
+    /// The plane coordinates of a state of R^n or SE2.
     inline const double *xy(const ob::StateSpace &space, const ob::State *s)
     {
         if (space.getType() == ob::STATE_SPACE_SE2)

@@ -26,13 +26,7 @@ using ompl_mcoa::MetaheuristicPlanner;
 
 namespace
 {
-    struct Quiet
-    {
-        Quiet()
-        {
-            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        }
-    } quiet;
+    const testworlds::LogLevel quiet(ompl::msg::LOG_WARN);
 
     std::shared_ptr<MetaheuristicPlanner> planner(const og::SimpleSetupPtr &ss, const std::string &name = "MCOA",
                                                   unsigned pop = 30, unsigned iters = 200, unsigned wps = 8)

@@ -21,13 +21,7 @@ namespace og = ompl::geometric;
 
 namespace
 {
-    struct Quiet
-    {
-        Quiet()
-        {
-            ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-        }
-    } quiet;
+    const testworlds::LogLevel quiet(ompl::msg::LOG_ERROR);
 
     /// A count of termination-condition calls: the only bound of a reproducible run.
     ob::PlannerTerminationCondition calls(std::size_t n)

@@ -14,13 +14,7 @@ namespace og = ompl::geometric;
 
 namespace
 {
-    struct Quiet
-    {
-        Quiet()
-        {
-            ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-        }
-    } quiet;
+    const testworlds::LogLevel quiet(ompl::msg::LOG_ERROR);
 
     std::shared_ptr<ompl_mcoa::MetaheuristicPlanner> planner(const og::SimpleSetupPtr &ss, unsigned iterations)
     {
