@@ -937,12 +937,13 @@ namespace ompl_mcoa
                       [this, &ptc](og::PathGeometric &q)
                       {
                           ob::Cost c = opt_->infiniteCost();
-                          improvePath(q, c, ptc);
+                          // A path improvePath changed is checked and costed already (c).
+                          const bool changed = improvePath(q, c, ptc);
                           // Reported at once: an exact solution exists from here on,
                           // whatever the deadline leaves of the rest.
-                          if (q.check())
+                          if (changed || q.check())
                               acceptBest(std::make_shared<og::PathGeometric>(onSpaceInformation(q, si_)),
-                                         problem_->pathCost(q));
+                                         changed ? c : problem_->pathCost(q));
                       }))
             out.paths.push_back(onSpaceInformation(p, si_));
         if (roadmapRival)
