@@ -291,6 +291,40 @@ def ablation_table(rows, order):
     return lines + [""]
 
 
+GAIN_SOURCES = [("planner", "OMPL planner runs"), ("optimizer", "optimizer"), ("co_planner", "co-planners"),
+                ("refinement", "refinement")]
+
+
+def gain_table(rows, order, kind):
+    """Who shortened the path after the first one (the planner's run properties `gain SOURCE`):
+    the mean improvement each source made, over the successful runs; grids in % of the exact
+    optimum, the UAV world in units of the cost the planner minimises. Empty when the logs have
+    no gain properties (planners other than the MCOA pipeline, older logs)."""
+    by = defaultdict(list)
+    for scen, k, t, label, r in rows:
+        if k == kind and ok(r) and r.get("gain_optimizer") not in (None, ""):
+            by[(t, label)].append(r)
+    if not by:
+        return []
+    head = ["limit", "planner", "runs"] + [name for _, name in GAIN_SOURCES]
+    lines = ["| " + " | ".join(head) + " |", "|---" * len(head) + "|"]
+    for t in sorted({t for t, _ in by}):
+        for label in order:
+            runs = by.get((t, label))
+            if not runs:
+                continue
+            cells = [f"{t:g} s", label, str(len(runs))]
+            for src, _ in GAIN_SOURCES:
+                if kind == "grid":
+                    v = [100.0 * float(r["gain_" + src]) * float(r["raw_optimum_ratio"]) / float(r["raw_length"])
+                         for r in runs]
+                    cells.append(f"{np.mean(v):.4f}")
+                else:
+                    cells.append(f"{np.mean([float(r['gain_' + src]) for r in runs]):.1f}")
+            lines.append("| " + " | ".join(cells) + " |")
+    return lines + [""]
+
+
 def report(out, timing, quick, figure=None, results=None):
     main = load(out, "main")
     abl = load(out, "ablation")
@@ -321,6 +355,14 @@ def report(out, timing, quick, figure=None, results=None):
     u = uav_table(main, order)
     if u:
         lines += ["### UAV world (the paper's, one UAV through OMPL)", ""] + u
+    g, gu = gain_table(main, order, "grid"), gain_table(main, order, "uav")
+    if g or gu:
+        lines += ["### Who shortened the path", "",
+                  "The MCOA pipeline's runs record who made the best path better after the first one "
+                  "(run properties `gain planner`: the warm start's and the restarts' OMPL planner runs, "
+                  "`gain optimizer`, `gain co_planner`, `gain refinement`: of the best path itself). "
+                  "Mean over the successful runs; grid maps in % of the exact optimum, the UAV world in "
+                  "units of the full objective.", ""] + g + gu
     a = ablation_table(abl, aorder)
     if a:
         lines += ["### Ablation of the MCOA planner (grid maps: random and game)", "",

@@ -309,6 +309,13 @@ int main(int argc, char **argv)
                     run["optimizer seed INTEGER"] = std::to_string(mp->usedSeed());
                     run["co_planner rounds INTEGER"] = std::to_string(mp->coPlannerRounds());
                     run["co_planner time REAL"] = num(mp->coPlannerSeconds());
+                    // Who made the best path better after the first one (the ablation's parts).
+                    for (std::size_t i = 0; i < ompl_mcoa::MetaheuristicPlanner::kSources; ++i)
+                    {
+                        const auto src = static_cast<ompl_mcoa::MetaheuristicPlanner::Source>(i);
+                        run[std::string("gain ") + ompl_mcoa::MetaheuristicPlanner::sourceName(src) + " REAL"] =
+                            num(mp->improvementBy(src));
+                    }
                 }
                 else if (run.find("iterations INTEGER") == run.end())
                 {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <utility>
 
 #include "ompl_mcoa/planners/CountedChecks.h"
@@ -51,6 +52,20 @@ namespace ompl_mcoa
             }
             candidates_.push_back(std::move(c));
         }
+    }
+
+    double CoPlanners::settle(double weight, int credit, double maxWeight)
+    {
+        if (credit > 0)
+            return std::min(maxWeight, 2.0 * weight);
+        if (credit < 0)
+            return std::max(kMinWeight, 0.5 * weight);
+        return weight;
+    }
+
+    bool CoPlanners::earnsCredit(double best, double gain)
+    {
+        return gain > kCreditGain * std::abs(best);
     }
 
     std::string CoPlanners::used() const
@@ -113,13 +128,7 @@ namespace ompl_mcoa
         const auto t0 = std::chrono::steady_clock::now();
         const auto status = cand.planner->solve(ob::plannerOrTerminationCondition(ptc, count));
         seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        auto settle = [&cand](int credit)
-        {
-            if (credit > 0)
-                cand.weight = std::min(kMaxWeight, 2.0 * cand.weight);
-            else if (credit < 0)
-                cand.weight = std::max(kMinWeight, 0.5 * cand.weight);
-        };
+        auto settle = [&cand](int credit) { cand.weight = CoPlanners::settle(cand.weight, credit, kMaxWeight); };
         if (status != ob::PlannerStatus::EXACT_SOLUTION || !cand.pdef->getSolutionPath())
         {
             // No path yet: the next turn is longer (a tree that has not reached the goal needs

@@ -113,6 +113,7 @@ namespace ompl_mcoa
         params().add(
             makeValidatedParam("co_planner_slice", this, &P::setCoPlannerSlice, &P::getCoPlannerSlice, 1, 100000000));
         params().add(makeValidatedParam("co_planner_costs", this, &P::setCoPlannerCosts, &P::getCoPlannerCosts));
+        params().add(makeValidatedParam("optimizer_credit", this, &P::setOptimizerCredit, &P::getOptimizerCredit));
         declareOptimizerParams();
 
         addPlannerProgressProperty("best cost REAL", [this] { return realString(bestCostValue_.load()); });
@@ -289,6 +290,8 @@ namespace ompl_mcoa
         {
             std::lock_guard<std::mutex> lk(bestMutex_);
             best_.reset();
+            improvements_.fill(0.0);
+            firstSource_ = Source::Planner;
         }
         lastApproximate_.reset();
         bestCostValue_.store(opt_ ? opt_->infiniteCost().value() : std::numeric_limits<double>::quiet_NaN());
@@ -303,6 +306,7 @@ namespace ompl_mcoa
         lastImprovementIteration_ = 0;
         co_.reset();
         coPending_.reset();
+        optimizerWeight_ = 1.0;
     }
 
     ob::PlannerStatus MetaheuristicPlanner::solve(const ob::PlannerTerminationCondition &ptc)
@@ -408,7 +412,19 @@ namespace ompl_mcoa
                     break;
                 continue;
             }
-            const std::size_t sliceEnd = co ? problem->fitnessCalls() + slice : std::numeric_limits<std::size_t>::max();
+            // The optimizer's own share of the round: its weight (optimizer_credit) x the slice.
+            const std::size_t sliceEnd =
+                co ? problem->fitnessCalls() +
+                         std::max<std::size_t>(
+                             1, static_cast<std::size_t>(optimizerWeight_ * static_cast<double>(slice))) :
+                     std::numeric_limits<std::size_t>::max();
+            const double gainBefore = improvementBy(Source::Optimizer);
+            double bestBefore = std::numeric_limits<double>::quiet_NaN();
+            {
+                std::lock_guard<std::mutex> lk(bestMutex_);
+                if (best_)
+                    bestBefore = problem->scalarise(bestCost_);
+            }
             budget.stop = [this, &ask, problem, sliceEnd]
             {
                 const std::size_t calls = problem->fitnessCalls();
@@ -436,6 +452,13 @@ namespace ompl_mcoa
                 break;
             if (maxEvaluations_ > 0 && problem->fitnessCalls() >= maxEvaluations_)
                 break;
+            // Credit for the optimizer's turn (its slice ended, or it stagnated), by the rule
+            // of the co-planners' credit: its weight doubles (up to 1, the whole slice) when what
+            // it found shortened the best path by CoPlanners::kCreditGain, and halves otherwise.
+            if (co && optimizerCredit_ && !std::isnan(bestBefore))
+                optimizerWeight_ = CoPlanners::settle(
+                    optimizerWeight_,
+                    CoPlanners::earnsCredit(bestBefore, improvementBy(Source::Optimizer) - gainBefore) ? 1 : -1, 1.0);
             if (co && problem->fitnessCalls() >= sliceEnd && iterationsLeft > 0)
             {
                 bool injected = false;
@@ -573,7 +596,8 @@ namespace ompl_mcoa
                 // Nothing to search: the start is already in the goal region.
                 OMPL_INFORM("%s: the start state satisfies the goal; the solution is start -> goal", getName().c_str());
                 auto path = std::make_shared<og::PathGeometric>(si_, s, s);
-                acceptBest(path, WaypointProblem(si_, opt_, encoder_, s, s, 1, frame_).pathCost(*path));
+                acceptBest(path, WaypointProblem(si_, opt_, encoder_, s, s, 1, frame_).pathCost(*path),
+                           Source::Planner);
                 return report(goal);
             }
         if (!fitsMemoryLimit(waypoints_))
@@ -719,10 +743,10 @@ namespace ompl_mcoa
             return;
         og::PathGeometric candidate(*best);
         if (improvePath(candidate, cost, ptc))
-            acceptBest(std::make_shared<og::PathGeometric>(candidate), cost);
+            acceptBest(std::make_shared<og::PathGeometric>(candidate), cost, Source::Refinement);
     }
 
-    void MetaheuristicPlanner::acceptBest(std::shared_ptr<og::PathGeometric> path, const ob::Cost &cost)
+    void MetaheuristicPlanner::acceptBest(std::shared_ptr<og::PathGeometric> path, const ob::Cost &cost, Source source)
     {
         {
             std::lock_guard<std::mutex> lk(bestMutex_);
@@ -730,6 +754,11 @@ namespace ompl_mcoa
             // the population holds.
             if (best_ && opt_->isCostBetterThan(bestCost_, cost))
                 return;
+            if (!best_)
+                firstSource_ = source;
+            else if (problem_ && opt_->isCostBetterThan(cost, bestCost_))
+                improvements_[static_cast<std::size_t>(source)] +=
+                    problem_->scalarise(bestCost_) - problem_->scalarise(cost);
             best_ = path;
             bestCost_ = cost;
         }
@@ -869,7 +898,7 @@ namespace ompl_mcoa
         {
             og::PathGeometric refined(*best);
             if (localRefinement_ && refinePath(refined, cost, ptc))
-                acceptBest(std::make_shared<og::PathGeometric>(refined), cost);
+                acceptBest(std::make_shared<og::PathGeometric>(refined), cost, Source::Refinement);
             paths.push_back(std::move(refined));
         }
         // A new route from the warm-start planner (when the mode uses one), so that a restart
@@ -943,7 +972,7 @@ namespace ompl_mcoa
                           // whatever the deadline leaves of the rest.
                           if (changed || q.check())
                               acceptBest(std::make_shared<og::PathGeometric>(onSpaceInformation(q, si_)),
-                                         changed ? c : problem_->pathCost(q));
+                                         changed ? c : problem_->pathCost(q), Source::Planner);
                       }))
             out.paths.push_back(onSpaceInformation(p, si_));
         if (roadmapRival)
@@ -969,6 +998,34 @@ namespace ompl_mcoa
     unsigned int MetaheuristicPlanner::coPlannerRounds() const
     {
         return co_ ? co_->rounds() : 0;
+    }
+
+    const char *MetaheuristicPlanner::sourceName(Source s)
+    {
+        switch (s)
+        {
+            case Source::Planner:
+                return "planner";
+            case Source::Optimizer:
+                return "optimizer";
+            case Source::CoPlanner:
+                return "co_planner";
+            case Source::Refinement:
+                return "refinement";
+        }
+        return "?";
+    }
+
+    double MetaheuristicPlanner::improvementBy(Source s) const
+    {
+        std::lock_guard<std::mutex> lk(bestMutex_);
+        return improvements_[static_cast<std::size_t>(s)];
+    }
+
+    MetaheuristicPlanner::Source MetaheuristicPlanner::firstSource() const
+    {
+        std::lock_guard<std::mutex> lk(bestMutex_);
+        return firstSource_;
     }
 
     double MetaheuristicPlanner::coPlannerSeconds() const
@@ -1009,7 +1066,7 @@ namespace ompl_mcoa
         {
             // The deadline cut the round: the path as it is (the final polish refines the best
             // within its grace period).
-            acceptBest(std::make_shared<og::PathGeometric>(path), raw);
+            acceptBest(std::make_shared<og::PathGeometric>(path), raw, Source::CoPlanner);
             out.credit = 0;
             return out;
         }
@@ -1032,8 +1089,9 @@ namespace ompl_mcoa
             std::lock_guard<std::mutex> lk(bestMutex_);
             better = !best_ || opt_->isCostBetterThan(cost, bestCost_);
             // Credit only for a gain that matters (CoPlanners::kCreditGain of the best).
-            gain = better && (!best_ || problem_->scalarise(bestCost_) - problem_->scalarise(cost) >
-                                            CoPlanners::kCreditGain * std::abs(problem_->scalarise(bestCost_)));
+            gain = better &&
+                   (!best_ || CoPlanners::earnsCredit(problem_->scalarise(bestCost_),
+                                                      problem_->scalarise(bestCost_) - problem_->scalarise(cost)));
         }
         if (!better)
         {
@@ -1043,7 +1101,7 @@ namespace ompl_mcoa
             return out;
         }
         out.credit = gain ? 1 : -1;
-        acceptBest(std::make_shared<og::PathGeometric>(path), cost);
+        acceptBest(std::make_shared<og::PathGeometric>(path), cost, Source::CoPlanner);
         // The path is the answer at once; it enters the population at the optimizer's next
         // stagnation restart, so that the optimizer's run (and the schedule its rules follow) is
         // not cut short each time a co-planner improves (docs/planner.md "Co-planner"). Only an
@@ -1066,7 +1124,7 @@ namespace ompl_mcoa
         lastImprovementIteration_ = runIteration_.load();
         auto path = std::make_shared<og::PathGeometric>(problem_->decode(x));
         const ob::Cost cost = problem_->pathCost(*path);
-        acceptBest(std::move(path), cost);
+        acceptBest(std::move(path), cost, Source::Optimizer);
     }
 
     ob::PlannerStatus MetaheuristicPlanner::report(const ob::GoalSampleableRegion &goal)

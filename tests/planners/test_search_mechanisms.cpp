@@ -187,3 +187,80 @@ TEST(SearchMechanisms, RestartsWithTheWarmStartPlannerAreDeterministicPerSeed)
     }
     EXPECT_EQ(costs[0], costs[1]);
 }
+
+TEST(SearchMechanisms, TheGainsOfTheSourcesAddUpToTheFirstPathMinusTheLast)
+{
+    // Who shortened the path: every improvement of the best path after the first one is credited
+    // to one source, so their sum is the first reported cost minus the last; the first path of a
+    // blocked line comes from the warm start's planner; clear() forgets them.
+    using Src = ompl_mcoa::MetaheuristicPlanner::Source;
+    testworlds::reseed(5);
+    auto ss = testworlds::discWorld();
+    auto p = planner(ss, 300);
+    p->setCoPlannerSlice(50);
+    std::vector<double> reported;
+    ss->getProblemDefinition()->setIntermediateSolutionCallback(
+        [&reported](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost &c)
+        { reported.push_back(c.value()); });
+    ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_GE(reported.size(), 2u);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < ompl_mcoa::MetaheuristicPlanner::kSources; ++i)
+    {
+        const double g = p->improvementBy(static_cast<Src>(i));
+        EXPECT_GE(g, 0.0) << ompl_mcoa::MetaheuristicPlanner::sourceName(static_cast<Src>(i));
+        sum += g;
+    }
+    EXPECT_NEAR(sum, reported.front() - reported.back(), 1e-9 * reported.front());
+    EXPECT_GT(sum, 0.0);
+    EXPECT_EQ(p->firstSource(), Src::Planner);
+    EXPECT_NEAR(reported.back(), ss->getSolutionPath().length(), 1e-9);
+    p->clear();
+    for (std::size_t i = 0; i < ompl_mcoa::MetaheuristicPlanner::kSources; ++i)
+        EXPECT_EQ(p->improvementBy(static_cast<Src>(i)), 0.0);
+    EXPECT_STREQ(ompl_mcoa::MetaheuristicPlanner::sourceName(Src::CoPlanner), "co_planner");
+}
+
+TEST(SearchMechanisms, WithoutAWarmStartEveryGainIsTheOptimizers)
+{
+    using Src = ompl_mcoa::MetaheuristicPlanner::Source;
+    auto ss = testworlds::discWorld();
+    auto p = planner(ss, 60);
+    p->setWarmStart("off");
+    ASSERT_TRUE(p->params().setParam("local_refinement", "0"));
+    ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(p->firstSource(), Src::Optimizer);
+    EXPECT_GT(p->improvementBy(Src::Optimizer), 0.0);
+    EXPECT_EQ(p->improvementBy(Src::Planner), 0.0);
+    EXPECT_EQ(p->improvementBy(Src::CoPlanner), 0.0);
+}
+
+TEST(SearchMechanisms, AnOptimizerThatShortensNothingGivesItsSliceToTheCoPlanners)
+{
+    // optimizer_credit: the null optimizer finds nothing shorter than the refined warm-start path,
+    // so its slices halve and, for the same optimizer iterations, the co-planners get more rounds
+    // than with the whole slice every round. Counts bound everything: equal per seed.
+    std::vector<unsigned> rounds;
+    for (const char *credit : {"1", "0", "1"})
+    {
+        testworlds::reseed(5);
+        auto ss = testworlds::discWorld();
+        auto p = std::make_shared<ompl_mcoa::MetaheuristicPlanner>(ss->getSpaceInformation(), "Random");
+        p->setPopulationSize(20);
+        p->setIterations(200);
+        p->setWaypoints(6);
+        p->setSeed(11);
+        p->setCoPlannerSlice(50);
+        ss->setPlanner(p);
+        ASSERT_TRUE(p->params().setParam("optimizer_credit", credit));
+        ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(p->improvementBy(ompl_mcoa::MetaheuristicPlanner::Source::Optimizer), 0.0);
+        rounds.push_back(p->coPlannerRounds());
+    }
+    EXPECT_EQ(rounds[0], rounds[2]);
+    EXPECT_GT(rounds[0], rounds[1]);
+    auto ss = testworlds::discWorld();
+    auto p = planner(ss, 10);
+    EXPECT_TRUE(p->getOptimizerCredit());
+    EXPECT_FALSE(p->params().setParam("optimizer_credit", "2"));
+}

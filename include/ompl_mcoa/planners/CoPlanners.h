@@ -35,10 +35,18 @@ namespace ompl_mcoa
         /// evaluation); the first round gives each the largest.
         static constexpr double kMinWeight = 1.0 / 16.0;
         static constexpr double kMaxWeight = 4.0;
-        /// The relative gain over the best path that earns a co-planner credit: near the optimum
-        /// a tree keeps finding improvements in the last digits while each of its iterations costs
-        /// more (RRT*'s neighbourhoods grow with the tree).
+        /// The relative gain over the best path that earns credit (a co-planner's, and the
+        /// optimizer's with optimizer_credit): near the optimum a tree keeps finding improvements
+        /// in the last digits while each of its iterations costs more (RRT*'s neighbourhoods grow
+        /// with the tree), and the optimizer's gains beside the co-planners are mostly rounding.
         static constexpr double kCreditGain = 1e-3;
+        /// The credit rule, for the co-planners' shares and the optimizer's (optimizer_credit):
+        /// `credit` +1 doubles `weight` (up to `maxWeight`), -1 halves it (down to kMinWeight),
+        /// 0 leaves it.
+        static double settle(double weight, int credit, double maxWeight);
+        /// Whether `gain` (a decrease of the scalarised cost) over the best path's scalarised
+        /// cost `best` earns credit: more than kCreditGain of it.
+        static bool earnsCredit(double best, double gain);
         /// The roadmap of the warm start (SerialPRMstar), one of the two co-planners of `auto`.
         static const char *const kRoadmapPlanner;
         /// The other co-planner of `auto`, a tree (InformedRRTstar).

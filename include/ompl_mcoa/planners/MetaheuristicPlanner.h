@@ -47,6 +47,7 @@
 ///   iterations, which applies to each solve(). The optimizer's own parameters are forwarded
 ///   under their names (as strings).
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -289,6 +290,20 @@ namespace ompl_mcoa
         {
             coPlannerCosts_ = on;
         }
+        /// Default on: with co-planners, the optimizer's share of a round is earned like theirs.
+        /// It starts at the whole slice, halves (down to 1/16) after a turn in which what it
+        /// found did not shorten the best path by CoPlanners::kCreditGain, and doubles back
+        /// (up to the whole slice) after one in which it did, so that the time goes to the part
+        /// that shortens the path (docs/planner.md, "Who shortens the path"). Off: the whole
+        /// slice always (the previous rule).
+        bool getOptimizerCredit() const
+        {
+            return optimizerCredit_;
+        }
+        void setOptimizerCredit(bool on)
+        {
+            optimizerCredit_ = on;
+        }
         /// The co-planners of the current search, "A+B"; "" before they are set up.
         std::string coPlannerUsed() const;
         /// Each co-planner's share after the first round (its iterations per optimizer evaluation;
@@ -305,6 +320,27 @@ namespace ompl_mcoa
         void setCoPlannerSlice(unsigned int n);
         /// Rounds the co-planner has run in the current search (0 when it did not run).
         unsigned int coPlannerRounds() const;
+        /// Who made the best path better (for reports: the ablation's "who did it").
+        /// `Planner`: an OMPL planner run by this planner (warm start, fallback, a restart's new
+        /// route); `Optimizer`: an evaluation of the optimizer; `CoPlanner`: a co-planner's path
+        /// (with its reduction and refinement); `Refinement`: local refinement or the polish of
+        /// the best path itself (at a restart, at the end).
+        enum class Source
+        {
+            Planner,
+            Optimizer,
+            CoPlanner,
+            Refinement
+        };
+        static constexpr std::size_t kSources = 4;
+        /// Lower-case name of a source ("planner", "optimizer", "co_planner", "refinement").
+        static const char *sourceName(Source s);
+        /// The sum of the improvements of the best path `s` made in the current search, in the
+        /// search's scalarised cost (the cost value for objectives that minimise; 0 before the
+        /// first path); the first path is not an improvement (firstSource()).
+        double improvementBy(Source s) const;
+        /// Who found the first valid path of the current search (Planner before any).
+        Source firstSource() const;
         /// Wall time the co-planners spent in their solve() in the current search (seconds; for
         /// reports: how the time was shared with the optimizer).
         double coPlannerSeconds() const;
@@ -467,9 +503,11 @@ namespace ompl_mcoa
         /// improvePath() on the best path; reports an improvement like any other. Runs only while
         /// `ptc` is false.
         void polishBest(const ompl::base::PlannerTerminationCondition &ptc);
-        /// Makes `path` the best unless the current best is better; reports it (progress value,
-        /// intermediate-solution callback, satisfied flag).
-        void acceptBest(std::shared_ptr<ompl::geometric::PathGeometric> path, const ompl::base::Cost &cost);
+        /// Makes `path`, found by `source`, the best unless the current best is better; reports it
+        /// (progress value, intermediate-solution callback, satisfied flag) and credits `source`
+        /// with the improvement (improvementBy).
+        void acceptBest(std::shared_ptr<ompl::geometric::PathGeometric> path, const ompl::base::Cost &cost,
+                        Source source);
 
         optim::AlgorithmPtr algorithm_;
         std::shared_ptr<const StateEncoder> encoder_;
@@ -514,9 +552,13 @@ namespace ompl_mcoa
         std::size_t runSchedule_{0};                ///< schedule length T of the current optimizer run (0: not begun)
         PathRefiner refiner_;
 
-        mutable std::mutex bestMutex_;  ///< guards best_ and bestCost_
+        mutable std::mutex bestMutex_;  ///< guards best_, bestCost_, improvements_, firstSource_
         std::shared_ptr<ompl::geometric::PathGeometric> best_;
         ompl::base::Cost bestCost_;
+        std::array<double, kSources> improvements_{};
+        Source firstSource_{Source::Planner};
+        bool optimizerCredit_{true};
+        double optimizerWeight_{1.0};  ///< the optimizer's share of a round (optimizer_credit)
         std::atomic<double> bestCostValue_;
         std::atomic<std::size_t> evaluations_{0};
         std::atomic<std::size_t> iterationCount_{0};
