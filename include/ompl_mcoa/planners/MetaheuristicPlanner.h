@@ -229,7 +229,8 @@ namespace ompl_mcoa
         }
         /// Iterations without an improvement of the best valid path after which the optimizer is
         /// restarted from the refined best and the best fifth of its population, the rest drawn
-        /// anew (default 40; 0: never).
+        /// anew (default 10, was 40: restarts shorten the path beside the co-planners more than
+        /// the optimizer's search does, benchmark/RESULTS.md "Who shortens the path"; 0: never).
         unsigned int getRestartStagnation() const
         {
             return restartStagnation_;
@@ -531,7 +532,7 @@ namespace ompl_mcoa
         bool polish_{false};
         unsigned int maxWaypoints_{32};
         bool localRefinement_{true};
-        unsigned int restartStagnation_{40};
+        unsigned int restartStagnation_{10};
         bool persist_{true};
         bool restartPlanner_{true};
         bool lineValid_{false};  ///< whether the straight line of the current search is valid
