@@ -128,12 +128,12 @@ namespace ompl_mcoa
         const auto t0 = std::chrono::steady_clock::now();
         const auto status = cand.planner->solve(ob::plannerOrTerminationCondition(ptc, count));
         seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        auto settle = [&cand](int credit) { cand.weight = CoPlanners::settle(cand.weight, credit, kMaxWeight); };
+        auto credit = [&cand](int c) { cand.weight = settle(cand.weight, c, kMaxWeight); };
         if (status != ob::PlannerStatus::EXACT_SOLUTION || !cand.pdef->getSolutionPath())
         {
             // No path yet: the next turn is longer (a tree that has not reached the goal needs
             // iterations, not a smaller share).
-            settle(+1);
+            credit(+1);
             return true;
         }
         og::PathGeometric path =
@@ -141,12 +141,12 @@ namespace ompl_mcoa
         const ob::Cost raw = search.cost(path);
         if (!opt_->isCostBetterThan(raw, cand.cost))
         {
-            settle(-1);
+            credit(-1);
             return true;
         }
         cand.cost = raw;
         const Outcome o = search.offer(path, raw, cand.pdef);
-        settle(o.credit);
+        credit(o.credit);
         injected = o.injected;
         return o.ok;
     }

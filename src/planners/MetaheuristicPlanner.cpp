@@ -1089,9 +1089,8 @@ namespace ompl_mcoa
             std::lock_guard<std::mutex> lk(bestMutex_);
             better = !best_ || opt_->isCostBetterThan(cost, bestCost_);
             // Credit only for a gain that matters (CoPlanners::kCreditGain of the best).
-            gain = better &&
-                   (!best_ || CoPlanners::earnsCredit(problem_->scalarise(bestCost_),
-                                                      problem_->scalarise(bestCost_) - problem_->scalarise(cost)));
+            const double b = best_ ? problem_->scalarise(bestCost_) : 0.0;
+            gain = better && (!best_ || CoPlanners::earnsCredit(b, b - problem_->scalarise(cost)));
         }
         if (!better)
         {

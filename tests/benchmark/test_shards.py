@@ -22,6 +22,7 @@ here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(os.path.dirname(here))
 sys.path.insert(0, os.path.join(root, "benchmark", "analysis"))
 import ompl_log  # noqa: E402
+from compare_db import VOLATILE_PROPERTIES  # noqa: E402  (this script's folder)
 
 PY = "/usr/bin/python3"
 failures = []
@@ -97,7 +98,7 @@ def main():
     check([r["raw cost REAL"] for r in s2.planners[0].runs] != [r["raw cost REAL"] for r in p.runs],
           "base seed 2 gives other runs")
     # Same runs in the single log and the merged log (volatile fields aside) ...
-    volatile = {"time REAL", "memory REAL", "simplify time REAL", "first solution time REAL", "co_planner time REAL"}
+    volatile = VOLATILE_PROPERTIES
     same = all(
         [{k: v for k, v in r.items() if k not in volatile} for r in a.runs] ==
         [{k: v for k, v in r.items() if k not in volatile} for r in b.runs]

@@ -38,6 +38,7 @@ here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(os.path.dirname(here))
 sys.path.insert(0, os.path.join(root, "benchmark", "analysis"))
 import ompl_log  # noqa: E402
+from compare_db import VOLATILE_PROPERTIES  # noqa: E402  (this script's folder)
 
 PY = "/usr/bin/python3"
 DEADLINE = 240  # seconds for the whole test; ctest's TIMEOUT is 300
@@ -248,7 +249,7 @@ def submit(work, env, name, runs, chunk, args):
 
 
 def same_runs(a, b):
-    volatile = {"time REAL", "memory REAL", "simplify time REAL", "first solution time REAL", "co_planner time REAL"}
+    volatile = VOLATILE_PROPERTIES
     strip = lambda runs: [{k: v for k, v in r.items() if k not in volatile} for r in runs]  # noqa: E731
     return len(a.planners) == len(b.planners) and all(
         x.name == y.name and strip(x.runs) == strip(y.runs) for x, y in zip(a.planners, b.planners))
