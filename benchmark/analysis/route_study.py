@@ -19,6 +19,7 @@ quartiles over every map and seed, failures counted as worst) and, with --result
 the block between the route-study markers of that file (appending it when absent)."""
 import argparse
 import glob
+import json
 import math
 import os
 import shutil
@@ -86,6 +87,16 @@ def direction(ref, other):
     return f"{longer} / {shorter}"
 
 
+def paired_means(ref, other):
+    """'a / b': mean ratio of `ref` and of `other` over the same pairs (same map and seed, both
+    solved). A planner's own mean is over its successes only; a planner that fails the hard runs
+    gets a lower mean than one that solves them, so the means compare only over the pairs."""
+    keys = set(ref) & set(other)
+    if not keys:
+        return "-"
+    return f"{fmt(float(np.mean([ref[k] for k in keys])), 5)} / {fmt(float(np.mean([other[k] for k in keys])), 5)}"
+
+
 def signed_rank(ref, other):
     """ref, other: dict (scenario, seed) -> ratio of successful runs. (p, pairs)."""
     keys = sorted(set(ref) & set(other))
@@ -140,7 +151,8 @@ def grid_table(rows, limit, order, title):
     classes = [c for c in ("random", "paper", "game") if any(map_class(s) == c for runs in by.values() for s, _ in runs)]
     head = ["planner", "success"] + [f"mean ratio, {c} ({len({s for runs in by.values() for s, _ in runs if map_class(s) == c})} maps)"
                                      for c in classes] + ["mean ratio, all", "median", "worst", f"p ({REF} vs)", "pairs",
-                                                          f"longer / shorter than {REF}", "first path s, median / worst",
+                                                          f"longer / shorter than {REF}", f"mean over the pairs, {REF} / this",
+                                                          "first path s, median / worst",
                                                           "co-planners' share of the time"]
     lines = [f"**{title}**", "", "| " + " | ".join(head) + " |", "|---" * len(head) + "|"]
     for label in order:
@@ -156,10 +168,11 @@ def grid_table(rows, limit, order, title):
         cells += [fmt(float(np.mean(v)), 5) if v else "-", fmt(float(np.median(v)), 5) if v else "-",
                   fmt(float(np.max(v))) if v else "-"]
         if label == REF or REF not in ratios:
-            cells += ["", "", ""]
+            cells += ["", "", "", ""]
         else:
             p, n = signed_rank(ratios[REF], ratios[label])
-            cells += [fmt_p(p), str(n), direction(ratios[REF], ratios[label])]
+            cells += [fmt_p(p), str(n), direction(ratios[REF], ratios[label]),
+                      paired_means(ratios[REF], ratios[label])]
         cells.append(first_path(r for _, r in runs))
         cells.append(co_share(runs, limit))
         lines.append("| " + " | ".join(cells) + " |")
@@ -325,6 +338,70 @@ def gain_table(rows, order, kind):
     return lines + [""]
 
 
+ROUTE_CELLS = 2.0  # a path within this many cells of the optimal path all along follows its route
+
+
+def sampled(path, step=0.5):
+    """The polyline's points every `step` (at least its vertices)."""
+    p = np.asarray(path, float)
+    out = [p[:1]]
+    for a, b in zip(p[:-1], p[1:]):
+        n = max(1, int(np.ceil(np.linalg.norm(b - a) / step)))
+        out.append(a + (b - a) * (np.arange(1, n + 1)[:, None] / n))
+    return np.concatenate(out)
+
+
+def hausdorff(a, b):
+    """Sampled Hausdorff distance of two polylines."""
+    A, B = sampled(a), sampled(b)
+    d = np.sqrt(((A[:, None, :] - B[None, :, :]) ** 2).sum(-1))
+    return max(d.min(1).max(), d.min(0).max())
+
+
+def route_table(out, order, part="main"):
+    """Route or tautness: of the solved grid runs, those whose raw path stays within ROUTE_CELLS of
+    the exact optimal path all along (and the optimal path within ROUTE_CELLS of it) follow the
+    optimum's route; what they lose is tautness (kinks), what the others lose is mostly the route.
+    A proxy: a 1-cell block passed on its other side is within 2 cells too. Read from the runs'
+    *.paths.jsonl and *.world.json."""
+    by = defaultdict(list)
+    for log in sorted(glob.glob(os.path.join(out, part, "*.log"))):
+        base = log[:-len(".log")]
+        if not (os.path.exists(base + ".paths.jsonl") and os.path.exists(base + ".world.json")):
+            continue
+        world = json.load(open(base + ".world.json"))
+        if world.get("kind") != "grid" or not world.get("optimal_path") or not world.get("optimum"):
+            continue
+        limit = float(bench_tables.from_log(log).params["time_limit"])
+        with open(base + ".paths.jsonl") as fh:
+            for line in fh:
+                r = json.loads(line)
+                if not r.get("exact") or not r.get("raw"):
+                    continue
+                raw = np.asarray(r["raw"], float)
+                ratio = float(np.linalg.norm(np.diff(raw, axis=0), axis=1).sum()) / float(world["optimum"])
+                by[(limit, r["planner"])].append((ratio, hausdorff(raw, world["optimal_path"]) < ROUTE_CELLS))
+    if not by:
+        return []
+    head = ["limit", "planner", "runs", f"on the optimum's route (within {ROUTE_CELLS:g} cells)", "their mean ratio",
+            "the others' mean ratio", "share of the excess length off the route"]
+    lines = ["| " + " | ".join(head) + " |", "|---" * len(head) + "|"]
+    for t in sorted({t for t, _ in by}):
+        for label in order:
+            runs = by.get((t, label))
+            if not runs:
+                continue
+            on = [x for x, same in runs if same]
+            off = [x for x, same in runs if not same]
+            excess = sum(x - 1.0 for x, _ in runs)
+            share = sum(x - 1.0 for x in off) / excess if excess > 0 else float("nan")
+            lines.append("| " + " | ".join([f"{t:g} s", label, str(len(runs)), str(len(on)),
+                                            fmt(float(np.mean(on)), 5) if on else "-",
+                                            fmt(float(np.mean(off)), 5) if off else "-",
+                                            f"{share:.2f}" if math.isfinite(share) else "-"]) + " |")
+    return lines + [""]
+
+
 def report(out, timing, quick, figure=None, results=None):
     main = load(out, "main")
     abl = load(out, "ablation")
@@ -352,6 +429,13 @@ def report(out, timing, quick, figure=None, results=None):
         else:
             rel = os.path.relpath(os.path.join(out, "anytime.png"), root)
             lines += [f"Anytime plot (not committed; written by the command above): `{rel}`.", ""]
+    rt = route_table(out, order)
+    if rt:
+        lines += ["### Route or tautness", "",
+                  f"Of each planner's solved grid runs, those whose path stays within {ROUTE_CELLS:g} cells of the "
+                  "exact optimal path all along (sampled Hausdorff distance) follow the optimum's route: what "
+                  "they lose to it is tautness. The last column is the part of the planner's excess length "
+                  "(ratio - 1, summed over its runs) that comes from the runs on other routes.", ""] + rt
     u = uav_table(main, order)
     if u:
         lines += ["### UAV world (the paper's, one UAV through OMPL)", ""] + u

@@ -104,6 +104,8 @@ namespace ompl_mcoa
                                         0, 1000000));
         params().add(makeValidatedParam("persist", this, &P::setPersist, &P::getPersist));
         params().add(makeValidatedParam("restart_planner", this, &P::setRestartPlanner, &P::getRestartPlanner));
+        params().add(makeValidatedParam("seed_box", this, &P::setSeedBox, &P::getSeedBox, 0.0, 1.0));
+        params().add(makeValidatedParam("seed_window", this, &P::setSeedWindow, &P::getSeedWindow, 0, 1000));
         params().add(makeValidatedParam("warm_start_roadmap", this, &P::setWarmStartRoadmap, &P::getWarmStartRoadmap));
         std::vector<std::string> coPlanners{"auto", "off"};
         coPlanners.insert(coPlanners.end(), omplPlanners.begin(), omplPlanners.end());
@@ -635,6 +637,10 @@ namespace ompl_mcoa
                 std::make_unique<WaypointProblem>(si_, opt_, encoder_, problem_->start(), problem_->goal(), k, frame_);
             OMPL_INFORM("%s: %zu waypoints, so that the warm-start path is represented exactly", getName().c_str(), k);
         }
+        {
+            std::vector<std::vector<double>> none;
+            boxAroundSeeds(seedPaths, none);
+        }
         algorithm_->setInitialPoints(encodeSeeds(paths));
         algorithm_->setImprovementCallback([this](const double *x, double v) { onImprovement(x, v); });
         algorithm_->setIterationCallback([this](const optim::HistoryEntry &h) { onIteration(h); });
@@ -880,6 +886,11 @@ namespace ompl_mcoa
     bool MetaheuristicPlanner::restartFromPaths(const std::vector<og::PathGeometric> &paths)
     {
         fitWaypoints(paths);
+        std::vector<const og::PathGeometric *> seedPaths;
+        for (const auto &p : paths)
+            seedPaths.push_back(&p);
+        std::vector<std::vector<double>> none;
+        boxAroundSeeds(seedPaths, none);
         return startRun(encodeSeeds(paths));
     }
 
@@ -922,9 +933,7 @@ namespace ompl_mcoa
     bool MetaheuristicPlanner::restartWith(const std::vector<og::PathGeometric> &paths)
     {
         fitWaypoints(paths);
-        std::vector<std::vector<double>> points;
-        for (const auto &p : paths)
-            points.push_back(problem_->encode(p));
+        std::vector<std::vector<double>> rows;
         const optim::Population &pop = algorithm_->population();
         if (pop.dim == problem_->dimension())
         {
@@ -936,9 +945,74 @@ namespace ompl_mcoa
                              [&](std::size_t a, std::size_t b) { return pop.f[a] < pop.f[b]; });
             const std::size_t keep = std::max<std::size_t>(1, pop.size() / 5);
             for (std::size_t r = 0; r < keep && r < order.size(); ++r)
-                points.emplace_back(pop.row(order[r]), pop.row(order[r]) + pop.dim);
+                rows.emplace_back(pop.row(order[r]), pop.row(order[r]) + pop.dim);
         }
+        std::vector<const og::PathGeometric *> seedPaths;
+        for (const auto &p : paths)
+            seedPaths.push_back(&p);
+        boxAroundSeeds(seedPaths, rows);
+        std::vector<std::vector<double>> points;
+        for (const auto &p : paths)
+            points.push_back(problem_->encode(p));
+        points.insert(points.end(), rows.begin(), rows.end());
         return startRun(std::move(points));
+    }
+
+    void MetaheuristicPlanner::boxAroundSeeds(const std::vector<const og::PathGeometric *> &paths,
+                                              std::vector<std::vector<double>> &rows)
+    {
+        if (seedBox_ <= 0.0 || frame_ != WaypointProblem::Frame::Line || !runsPlanner(warmStart_, lineValid_))
+            return;
+        std::shared_ptr<og::PathGeometric> best;
+        {
+            std::lock_guard<std::mutex> lk(bestMutex_);
+            best = best_;
+        }
+        if (!best)
+            return;
+        const auto absolute = [this](const og::PathGeometric &p)
+        {
+            const std::vector<double> x = problem_->encode(p);
+            return problem_->toAbsolute(x.data());
+        };
+        const std::vector<double> origin = absolute(*best);
+        std::vector<double> lower(origin), upper(origin);
+        const auto include = [&](const std::vector<double> &a)
+        {
+            for (std::size_t j = 0; j < a.size(); ++j)
+            {
+                lower[j] = std::min(lower[j], a[j]);
+                upper[j] = std::max(upper[j], a[j]);
+            }
+        };
+        for (const auto *p : paths)
+            include(absolute(*p));
+        for (auto &row : rows)
+        {
+            row = problem_->toAbsolute(row.data());
+            include(row);
+        }
+        const std::vector<double> &lo = problem_->spaceLower(), &hi = problem_->spaceUpper();
+        for (std::size_t j = 0; j < origin.size(); ++j)
+        {
+            const double margin = seedBox_ * (hi[j] - lo[j]);
+            lower[j] -= margin;
+            upper[j] += margin;
+        }
+        const std::size_t k = problem_->waypoints(), d = origin.size() / k;
+        if (seedWindow_ > 0 && seedWindow_ < k)
+        {
+            std::size_t first = (static_cast<std::size_t>(restarts_) * seedWindow_) % k;
+            first = std::min(first, k - seedWindow_);
+            for (std::size_t i = 0; i < k; ++i)
+                if (i < first || i >= first + seedWindow_)
+                    for (std::size_t j = i * d; j < (i + 1) * d; ++j)
+                        lower[j] = upper[j] = origin[j];
+        }
+        problem_->setSearchBox(origin, lower, upper);
+        for (auto &row : rows)
+            for (std::size_t j = 0; j < row.size(); ++j)
+                row[j] -= origin[j];
     }
 
     MetaheuristicPlanner::PlannerRuns MetaheuristicPlanner::runPlanner(const std::string &name, unsigned int runs,

@@ -71,6 +71,8 @@ namespace ompl_mcoa
             lower_.insert(lower_.end(), encoder_->lowerBounds().begin(), encoder_->lowerBounds().end());
             upper_.insert(upper_.end(), encoder_->upperBounds().begin(), encoder_->upperBounds().end());
         }
+        spaceLower_ = lower_;
+        spaceUpper_ = upper_;
         start_ = si_->cloneState(start);
         goal_ = si_->cloneState(goal);
         origin_.assign(lower_.size(), 0.0);
@@ -91,6 +93,28 @@ namespace ompl_mcoa
         for (std::size_t j = 0; j < a.size(); ++j)
             a[j] += origin_[j];
         return a;
+    }
+
+    void WaypointProblem::setSearchBox(const std::vector<double> &origin, const std::vector<double> &lower,
+                                       const std::vector<double> &upper)
+    {
+        const std::size_t n = spaceLower_.size();
+        if (origin.size() != n || lower.size() != n || upper.size() != n)
+            throw std::invalid_argument("WaypointProblem::setSearchBox: " + std::to_string(n) + " values expected");
+        std::vector<double> lo(n), hi(n);
+        for (std::size_t j = 0; j < n; ++j)
+        {
+            lo[j] = std::max(lower[j], spaceLower_[j]);
+            hi[j] = std::min(upper[j], spaceUpper_[j]);
+            if (!(lo[j] <= hi[j]))
+                throw std::invalid_argument("WaypointProblem::setSearchBox: empty box in value " + std::to_string(j));
+        }
+        origin_ = origin;
+        for (std::size_t j = 0; j < n; ++j)
+        {
+            lower_[j] = lo[j] - origin_[j];
+            upper_[j] = hi[j] - origin_[j];
+        }
     }
 
     WaypointProblem::~WaypointProblem()
@@ -262,7 +286,7 @@ namespace ompl_mcoa
     {
         std::vector<double> x = encodeAbsolute(path);
         for (std::size_t j = 0; j < x.size(); ++j)
-            x[j] = std::min(std::max(x[j] - origin_[j], lower_[j]), upper_[j]);
+            x[j] = std::min(std::max(x[j], spaceLower_[j]), spaceUpper_[j]) - origin_[j];
         return x;
     }
 

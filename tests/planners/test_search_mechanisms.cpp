@@ -1,6 +1,7 @@
 // The planner's own search mechanisms around the optimizer (docs/planner.md, "Search
 // mechanisms"): local refinement, stagnation restarts and persistence. Each is switchable.
 #include <chrono>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 #include <ompl/util/Console.h>
@@ -263,4 +264,38 @@ TEST(SearchMechanisms, AnOptimizerThatShortensNothingGivesItsSliceToTheCoPlanner
     auto p = planner(ss, 10);
     EXPECT_TRUE(p->getOptimizerCredit());
     EXPECT_FALSE(p->params().setParam("optimizer_credit", "2"));
+}
+
+TEST(SearchMechanisms, TheSeedBoxKeepsTheSearchNearTheBestPathAndIsDeterministicPerSeed)
+{
+    // seed_box with a window: after the warm start, the optimizer searches a box around the
+    // refined best path, two waypoints at a time. What it finds there counts as its own gain;
+    // two runs with one seed are equal; seed_box 0 is the search of the whole space.
+    using Src = ompl_mcoa::MetaheuristicPlanner::Source;
+    std::vector<double> gains, costs;
+    for (const char *box : {"0.05", "0.05", "0"})
+    {
+        testworlds::reseed(5);
+        auto ss = testworlds::discWorld();
+        auto p = planner(ss, 300);
+        ASSERT_TRUE(p->params().setParam("co_planner", "off"));
+        ASSERT_TRUE(p->params().setParam("seed_box", box));
+        ASSERT_TRUE(p->params().setParam("seed_window", "2"));
+        ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_TRUE(testworlds::pathValidFine(ss->getSolutionPath(), testworlds::oneDisc()));
+        gains.push_back(p->improvementBy(Src::Optimizer));
+        costs.push_back(ss->getSolutionPath().length());
+    }
+    EXPECT_EQ(costs[0], costs[1]);
+    EXPECT_EQ(gains[0], gains[1]);
+    EXPECT_GT(gains[0], 0.0);
+    std::printf("optimizer gain with the seed box %.3g, without %.3g; length %.6f against %.6f (optimum %.6f)\n",
+                gains[0], gains[2], costs[0], costs[2], testworlds::tangentArcTangent(4.0, 2.0));
+    auto ss = testworlds::discWorld();
+    auto p = planner(ss, 10);
+    EXPECT_EQ(p->getSeedBox(), 0.05);
+    EXPECT_EQ(p->getSeedWindow(), 2u);
+    EXPECT_FALSE(p->params().setParam("seed_box", "1.5"));
+    EXPECT_FALSE(p->params().setParam("seed_box", "-0.1"));
+    EXPECT_FALSE(p->params().setParam("seed_window", "-1"));
 }

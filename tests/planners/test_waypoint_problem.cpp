@@ -365,3 +365,41 @@ TEST(WaypointProblem, EncodeSplitsTheFirstLongestSegmentFirst)
     WaypointProblem five(si, opt, start, goal, 5, WaypointProblem::Frame::Absolute);
     EXPECT_EQ(five.encode(path), (std::vector<double>{0.5, 0, 1, 0, 2, 0, 3, 0, 4, 0}));
 }
+
+TEST(WaypointProblem, TheSearchBoxMovesTheZeroAndNarrowsTheBoxButNotTheEncoding)
+{
+    // setSearchBox (the planner's seed_box): the frame's zero becomes the given path, the box
+    // shrinks to [lower, upper] within the space's, and a path outside the box still encodes
+    // exactly (the optimizer clamps its own initial points).
+    auto ss = testworlds::discWorld();
+    auto si = ss->getSpaceInformation();
+    auto opt = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    const ob::State *start = ss->getProblemDefinition()->getStartState(0);
+    const ob::State *goal = ss->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState();
+    WaypointProblem p(si, opt, start, goal, 2);
+    const std::vector<double> spaceLo = p.spaceLower(), spaceHi = p.spaceUpper();
+    ASSERT_EQ(spaceLo.size(), 4u);
+    const std::vector<double> detour = {4.0, 8.0, 6.0, 8.0};  // absolute: (4, 8), (6, 8)
+    const std::vector<double> lineOrigin = p.toAbsolute(std::vector<double>(4, 0.0).data());
+    std::vector<double> x(detour);
+    for (std::size_t j = 0; j < x.size(); ++j)
+        x[j] -= lineOrigin[j];
+    const og::PathGeometric detourPath = p.decode(x.data());
+    p.setSearchBox(detour, {3.0, 7.5, 5.0, 7.5}, {5.0, 20.0, 7.0, 8.5});
+    // the zero is the detour; the box is relative to it and cut at the space's bound (10)
+    for (double v : p.encode(detourPath))
+        EXPECT_NEAR(v, 0.0, 1e-12);
+    EXPECT_DOUBLE_EQ(p.lowerBounds()[0], -1.0);
+    EXPECT_DOUBLE_EQ(p.upperBounds()[1], spaceHi[1] - 8.0);
+    EXPECT_DOUBLE_EQ(p.upperBounds()[3], 0.5);
+    EXPECT_EQ(p.spaceLower(), spaceLo);
+    // the straight line lies outside the box and still round-trips exactly
+    const og::PathGeometric line(si, start, goal);
+    const auto xl = p.encode(line);
+    EXPECT_LT(xl[1], p.lowerBounds()[1]);
+    const og::PathGeometric back = p.decode(xl.data());
+    ASSERT_EQ(back.getStateCount(), 4u);
+    EXPECT_NEAR(back.length(), line.length(), 1e-12);
+    EXPECT_THROW(p.setSearchBox({1.0}, {0.0}, {2.0}), std::invalid_argument);
+    EXPECT_THROW(p.setSearchBox(detour, {3.0, 7.5, 5.0, 9.0}, {5.0, 8.5, 7.0, 8.5}), std::invalid_argument);
+}

@@ -249,6 +249,36 @@ namespace ompl_mcoa
         {
             restartPlanner_ = on;
         }
+        /// Default 0.05; 0: the optimizer searches the space's whole box (the rule before this).
+        /// A fraction r in (0, 1], in the line frame, whenever the warm-start mode runs its
+        /// planner (as for the co-planners): at the start of every run that has a best valid
+        /// path (the first run after the warm start, each restart) the frame's zero moves onto
+        /// the best path and the search box shrinks to the bounding box of the run's seeds (the
+        /// best, the new routes, the best fifth carried on), widened by r of each coordinate's
+        /// range; seed_window then leaves only a few waypoints free. Beside the co-planners the
+        /// optimizer's search of the whole box shortened nothing (its candidates fell in the
+        /// obstacles); in the box it takes out the kinks that the refinement leaves
+        /// (benchmark/RESULTS.md, "The seed box").
+        double getSeedBox() const
+        {
+            return seedBox_;
+        }
+        void setSeedBox(double r)
+        {
+            seedBox_ = r;
+        }
+        /// Default 2; 0: all. With seed_box, the number of consecutive waypoints the box leaves
+        /// free at each run; the others are pinned to the best path (a box of zero width), and
+        /// the window moves on by its width at every restart, so that a short run of the
+        /// optimizer searches a few dimensions at a time.
+        unsigned int getSeedWindow() const
+        {
+            return seedWindow_;
+        }
+        void setSeedWindow(unsigned int w)
+        {
+            seedWindow_ = w;
+        }
         /// The co-planners (default `auto`: InformedRRTstar and SerialPRMstar, the latter going
         /// on with the warm start's roadmap; "off" disables them; or any one OMPL planner name
         /// of the factory): OMPL planners that run beside the optimizer whenever the warm-start
@@ -473,6 +503,12 @@ namespace ompl_mcoa
         /// A new run of the optimizer seeded with `paths` (the waypoint count grows when one needs
         /// more, up to max_waypoints) and, when the count stays, the best fifth of the population.
         bool restartWith(const std::vector<ompl::geometric::PathGeometric> &paths);
+        /// seed_box: moves the problem's frame onto the best path and its search box around the
+        /// best, \p paths and \p rows (decision vectors of the current frame, rewritten in the
+        /// new one). Nothing changes when seed_box is 0, the frame is absolute or no valid path
+        /// exists yet.
+        void boxAroundSeeds(const std::vector<const ompl::geometric::PathGeometric *> &paths,
+                            std::vector<std::vector<double>> &rows);
         /// Grows the problem's waypoint count when one of `paths` needs more (adaptive count, at
         /// most max_waypoints and within kMaxSearchMemoryBytes); a new problem then.
         void fitWaypoints(const std::vector<ompl::geometric::PathGeometric> &paths);
@@ -535,6 +571,8 @@ namespace ompl_mcoa
         unsigned int restartStagnation_{10};
         bool persist_{true};
         bool restartPlanner_{true};
+        double seedBox_{0.05};
+        unsigned int seedWindow_{2};
         bool lineValid_{false};  ///< whether the straight line of the current search is valid
         std::string coPlanner_{"auto"};
         bool warmStartRoadmap_{true};

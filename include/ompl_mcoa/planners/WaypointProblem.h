@@ -150,6 +150,24 @@ namespace ompl_mcoa
         }
         /// The absolute encoder coordinates of a decision vector (x + origin).
         std::vector<double> toAbsolute(const double *x) const;
+        /// Moves the frame: its zero becomes \p origin and the search box (lowerBounds(),
+        /// upperBounds()) becomes [lower, upper], all in absolute encoder coordinates; the box is
+        /// intersected with the space's. Decision vectors of the old frame mean other paths in
+        /// the new one (convert them with toAbsolute() first). encode() still clamps to the
+        /// space's box only, so a path outside the search box is represented exactly (the
+        /// optimizer clamps its initial points into its box). Throws std::invalid_argument on a
+        /// size mismatch or an empty box.
+        void setSearchBox(const std::vector<double> &origin, const std::vector<double> &lower,
+                          const std::vector<double> &upper);
+        /// The space's box in absolute encoder coordinates, one entry per decision value.
+        const std::vector<double> &spaceLower() const
+        {
+            return spaceLower_;
+        }
+        const std::vector<double> &spaceUpper() const
+        {
+            return spaceUpper_;
+        }
         const StateEncoder &encoder() const
         {
             return *encoder_;
@@ -210,8 +228,9 @@ namespace ompl_mcoa
         ompl::base::State *goal_{nullptr};
         std::size_t waypoints_;
         Frame frame_;
-        std::vector<double> origin_;  ///< absolute coordinates of the frame's zero
-        std::vector<double> lower_, upper_;
+        std::vector<double> origin_;                   ///< absolute coordinates of the frame's zero
+        std::vector<double> lower_, upper_;            ///< the search box, in the frame
+        std::vector<double> spaceLower_, spaceUpper_;  ///< the space's box, absolute
         bool ascending_{true};
         mutable std::atomic<std::size_t> calls_{0};
         std::function<bool()> interrupt_;
