@@ -45,6 +45,14 @@ namespace ompl_mcoa
         /// Sweeps of slideVertices per refinement.
         constexpr unsigned kSlideSweeps = 30;
 
+        std::vector<const og::PathGeometric *> pointersTo(const std::vector<og::PathGeometric> &paths)
+        {
+            std::vector<const og::PathGeometric *> out;
+            for (const auto &p : paths)
+                out.push_back(&p);
+            return out;
+        }
+
         std::string canonicalOrThrow(const std::string &name)
         {
             const std::string c = optim::canonicalAlgorithmName(name);
@@ -622,10 +630,8 @@ namespace ompl_mcoa
         // The seeds are encoded once the waypoint count is settled: the adaptive count
         // represents every seed exactly instead of cutting its corners.
         const auto paths = warmStartPaths(ptc);
-        std::vector<const og::PathGeometric *> seedPaths;
         // Each valid seed is an exact solution already (runPlanner reported it).
-        for (const auto &p : paths)
-            seedPaths.push_back(&p);
+        std::vector<const og::PathGeometric *> seedPaths = pointersTo(paths);
         if (userPath_)
             seedPaths.push_back(userPath_.get());
         std::size_t k = adaptiveWaypointCount(problem_->waypoints(), maxWaypoints_, seedPaths);
@@ -637,10 +643,7 @@ namespace ompl_mcoa
                 std::make_unique<WaypointProblem>(si_, opt_, encoder_, problem_->start(), problem_->goal(), k, frame_);
             OMPL_INFORM("%s: %zu waypoints, so that the warm-start path is represented exactly", getName().c_str(), k);
         }
-        {
-            std::vector<std::vector<double>> none;
-            boxAroundSeeds(seedPaths, none);
-        }
+        boxAroundSeeds(seedPaths);
         algorithm_->setInitialPoints(encodeSeeds(paths));
         algorithm_->setImprovementCallback([this](const double *x, double v) { onImprovement(x, v); });
         algorithm_->setIterationCallback([this](const optim::HistoryEntry &h) { onIteration(h); });
@@ -854,10 +857,7 @@ namespace ompl_mcoa
 
     void MetaheuristicPlanner::fitWaypoints(const std::vector<og::PathGeometric> &paths)
     {
-        std::vector<const og::PathGeometric *> seedPaths;
-        for (const auto &p : paths)
-            seedPaths.push_back(&p);
-        std::size_t k = adaptiveWaypointCount(problem_->waypoints(), maxWaypoints_, seedPaths);
+        std::size_t k = adaptiveWaypointCount(problem_->waypoints(), maxWaypoints_, pointersTo(paths));
         while (k > problem_->waypoints() && !fitsMemoryLimit(k, false))
             --k;
         if (k > problem_->waypoints())
@@ -886,11 +886,7 @@ namespace ompl_mcoa
     bool MetaheuristicPlanner::restartFromPaths(const std::vector<og::PathGeometric> &paths)
     {
         fitWaypoints(paths);
-        std::vector<const og::PathGeometric *> seedPaths;
-        for (const auto &p : paths)
-            seedPaths.push_back(&p);
-        std::vector<std::vector<double>> none;
-        boxAroundSeeds(seedPaths, none);
+        boxAroundSeeds(pointersTo(paths));
         return startRun(encodeSeeds(paths));
     }
 
@@ -947,10 +943,7 @@ namespace ompl_mcoa
             for (std::size_t r = 0; r < keep && r < order.size(); ++r)
                 rows.emplace_back(pop.row(order[r]), pop.row(order[r]) + pop.dim);
         }
-        std::vector<const og::PathGeometric *> seedPaths;
-        for (const auto &p : paths)
-            seedPaths.push_back(&p);
-        boxAroundSeeds(seedPaths, rows);
+        boxAroundSeeds(pointersTo(paths), &rows);
         std::vector<std::vector<double>> points;
         for (const auto &p : paths)
             points.push_back(problem_->encode(p));
@@ -959,7 +952,7 @@ namespace ompl_mcoa
     }
 
     void MetaheuristicPlanner::boxAroundSeeds(const std::vector<const og::PathGeometric *> &paths,
-                                              std::vector<std::vector<double>> &rows)
+                                              std::vector<std::vector<double>> *rows)
     {
         if (seedBox_ <= 0.0 || frame_ != WaypointProblem::Frame::Line || !runsPlanner(warmStart_, lineValid_))
             return;
@@ -987,7 +980,9 @@ namespace ompl_mcoa
         };
         for (const auto *p : paths)
             include(absolute(*p));
-        for (auto &row : rows)
+        std::vector<std::vector<double>> none;
+        std::vector<std::vector<double>> &carried = rows ? *rows : none;
+        for (auto &row : carried)
         {
             row = problem_->toAbsolute(row.data());
             include(row);
@@ -1010,7 +1005,7 @@ namespace ompl_mcoa
                         lower[j] = upper[j] = origin[j];
         }
         problem_->setSearchBox(origin, lower, upper);
-        for (auto &row : rows)
+        for (auto &row : carried)
             for (std::size_t j = 0; j < row.size(); ++j)
                 row[j] -= origin[j];
     }

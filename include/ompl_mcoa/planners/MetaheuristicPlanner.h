@@ -229,8 +229,9 @@ namespace ompl_mcoa
         }
         /// Iterations without an improvement of the best valid path after which the optimizer is
         /// restarted from the refined best and the best fifth of its population, the rest drawn
-        /// anew (default 10, was 40: restarts shorten the path beside the co-planners more than
-        /// the optimizer's search does, benchmark/RESULTS.md "Who shortens the path"; 0: never).
+        /// anew (default 3; it was 40, then 10: each restart refines the best path and, with the
+        /// seed box, moves the optimizer's window on; benchmark/RESULTS.md "Who shortens the
+        /// path" and "The seed box"; 0: never).
         unsigned int getRestartStagnation() const
         {
             return restartStagnation_;
@@ -508,7 +509,7 @@ namespace ompl_mcoa
         /// new one). Nothing changes when seed_box is 0, the frame is absolute or no valid path
         /// exists yet.
         void boxAroundSeeds(const std::vector<const ompl::geometric::PathGeometric *> &paths,
-                            std::vector<std::vector<double>> &rows);
+                            std::vector<std::vector<double>> *rows = nullptr);
         /// Grows the problem's waypoint count when one of `paths` needs more (adaptive count, at
         /// most max_waypoints and within kMaxSearchMemoryBytes); a new problem then.
         void fitWaypoints(const std::vector<ompl::geometric::PathGeometric> &paths);
@@ -568,7 +569,7 @@ namespace ompl_mcoa
         bool polish_{false};
         unsigned int maxWaypoints_{32};
         bool localRefinement_{true};
-        unsigned int restartStagnation_{10};
+        unsigned int restartStagnation_{3};
         bool persist_{true};
         bool restartPlanner_{true};
         double seedBox_{0.05};
