@@ -320,21 +320,30 @@ def gain_table(rows, order, kind):
     if not by:
         return []
     head = ["limit", "planner", "runs"] + [name for _, name in GAIN_SOURCES]
+
+    def cells(runs):
+        out = []
+        for src, _ in GAIN_SOURCES:
+            if kind == "grid":
+                v = [100.0 * float(r["gain_" + src]) * float(r["raw_optimum_ratio"]) / float(r["raw_length"])
+                     for r in runs]
+                out.append(f"{np.mean(v):.4f}")
+            else:
+                out.append(f"{np.mean([float(r['gain_' + src]) for r in runs]):.1f}")
+        return out
+
+    return per_limit_table(by, order, head, cells)
+
+
+def per_limit_table(by, order, head, cells):
+    """Markdown table, one row per (limit, planner) group of `by` in the planners' order:
+    limit, planner, runs, then cells(runs)."""
     lines = ["| " + " | ".join(head) + " |", "|---" * len(head) + "|"]
     for t in sorted({t for t, _ in by}):
         for label in order:
             runs = by.get((t, label))
-            if not runs:
-                continue
-            cells = [f"{t:g} s", label, str(len(runs))]
-            for src, _ in GAIN_SOURCES:
-                if kind == "grid":
-                    v = [100.0 * float(r["gain_" + src]) * float(r["raw_optimum_ratio"]) / float(r["raw_length"])
-                         for r in runs]
-                    cells.append(f"{np.mean(v):.4f}")
-                else:
-                    cells.append(f"{np.mean([float(r['gain_' + src]) for r in runs]):.1f}")
-            lines.append("| " + " | ".join(cells) + " |")
+            if runs:
+                lines.append("| " + " | ".join([f"{t:g} s", label, str(len(runs))] + cells(runs)) + " |")
     return lines + [""]
 
 
@@ -385,21 +394,16 @@ def route_table(out, order, part="main"):
         return []
     head = ["limit", "planner", "runs", f"on the optimum's route (within {ROUTE_CELLS:g} cells)", "their mean ratio",
             "the others' mean ratio", "share of the excess length off the route"]
-    lines = ["| " + " | ".join(head) + " |", "|---" * len(head) + "|"]
-    for t in sorted({t for t, _ in by}):
-        for label in order:
-            runs = by.get((t, label))
-            if not runs:
-                continue
-            on = [x for x, same in runs if same]
-            off = [x for x, same in runs if not same]
-            excess = sum(x - 1.0 for x, _ in runs)
-            share = sum(x - 1.0 for x in off) / excess if excess > 0 else float("nan")
-            lines.append("| " + " | ".join([f"{t:g} s", label, str(len(runs)), str(len(on)),
-                                            fmt(float(np.mean(on)), 5) if on else "-",
-                                            fmt(float(np.mean(off)), 5) if off else "-",
-                                            f"{share:.2f}" if math.isfinite(share) else "-"]) + " |")
-    return lines + [""]
+
+    def cells(runs):
+        on = [x for x, same in runs if same]
+        off = [x for x, same in runs if not same]
+        excess = sum(x - 1.0 for x, _ in runs)
+        share = sum(x - 1.0 for x in off) / excess if excess > 0 else float("nan")
+        return [str(len(on)), fmt(float(np.mean(on)), 5) if on else "-", fmt(float(np.mean(off)), 5) if off else "-",
+                f"{share:.2f}" if math.isfinite(share) else "-"]
+
+    return per_limit_table(by, order, head, cells)
 
 
 def report(out, timing, quick, figure=None, results=None):
