@@ -72,9 +72,9 @@ done
 
 # The ablation: each switch of the MCOA planner alone (see docs/planner.md: the warm start, its
 # roadmap seed, local refinement, the co-planners together and one at a time, the restarts' new
-# routes), the null optimizer and one iteration in the same pipeline, MCOA's three strategies one
+# routes, the seed box), the null optimizer and one iteration in the same pipeline, MCOA's three strategies one
 # at a time, COA = MCOA with all three off.
-ABLATION_DEFAULT="MCOA,MCOA/warm_start=off,MCOA/warm_start_roadmap=0,MCOA/local_refinement=0,MCOA/co_planner=off,MCOA/co_planner=InformedRRTstar,MCOA/co_planner=SerialPRMstar,MCOA/restart_planner=0,MCOA/iterations=1,Random,MCOA/opposition=off,MCOA/centroid=0,MCOA/competition=0,COA"
+ABLATION_DEFAULT="MCOA,MCOA/warm_start=off,MCOA/warm_start_roadmap=0,MCOA/local_refinement=0,MCOA/co_planner=off,MCOA/co_planner=InformedRRTstar,MCOA/co_planner=SerialPRMstar,MCOA/restart_planner=0,MCOA/seed_box=0,MCOA/iterations=1,Random,MCOA/opposition=off,MCOA/centroid=0,MCOA/competition=0,COA"
 if [[ $quick == 1 ]]; then
   out="${out:-$root/results/route-quick}"
   seeds=2; long_seeds=2; nmaps=2; limits="0.1"
