@@ -4,6 +4,7 @@ mcoa_benchmark logs it wrote (read with bench_tables.py / ompl_log.py).
 
     /usr/bin/python3 benchmark/analysis/route_study.py --out results/route-study [--results benchmark/RESULTS.md]
     /usr/bin/python3 benchmark/analysis/route_study.py --out B --versus A     # two studies, paired
+    /usr/bin/python3 benchmark/analysis/route_study.py --out A --ref 'Random(seed_window=8)'  # pair against another row
 
 Maps: the ratio of the returned (raw) path's length to the exact optimum, per run. Success (an
 exact solution that passes the independent fine re-check) is reported apart from cost; the
@@ -500,15 +501,20 @@ def versus(base_out, out):
 
 
 def main():
+    global REF
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", required=True)
     ap.add_argument("--timing")
     ap.add_argument("--results")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--figure", help="also copy the anytime plot to this file and link it from the report")
+    ap.add_argument("--ref", default="MCOA", metavar="LABEL",
+                    help="the planner every other one is paired against (default MCOA; a label as the "
+                         "report prints it, e.g. 'Random(seed_window=8)')")
     ap.add_argument("--versus", metavar="BASE_OUT",
                     help="only compare: each planner of BASE_OUT's study against itself in --out's, paired")
     args = ap.parse_args()
+    REF = args.ref
     if args.versus:
         print("\n".join(versus(args.versus, args.out)))
         return
