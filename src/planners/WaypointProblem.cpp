@@ -106,8 +106,9 @@ namespace ompl_mcoa
         {
             lo[j] = std::max(lower[j], spaceLower_[j]);
             hi[j] = std::min(upper[j], spaceUpper_[j]);
-            if (!(lo[j] <= hi[j]))
-                throw std::invalid_argument("WaypointProblem::setSearchBox: empty box in value " + std::to_string(j));
+            if (!(lo[j] <= hi[j]) || !std::isfinite(origin[j]))
+                throw std::invalid_argument("WaypointProblem::setSearchBox: empty box or non-finite origin in value " +
+                                            std::to_string(j));
         }
         origin_ = origin;
         for (std::size_t j = 0; j < n; ++j)

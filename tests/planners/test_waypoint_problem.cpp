@@ -402,4 +402,7 @@ TEST(WaypointProblem, TheSearchBoxMovesTheZeroAndNarrowsTheBoxButNotTheEncoding)
     EXPECT_NEAR(back.length(), line.length(), 1e-12);
     EXPECT_THROW(p.setSearchBox({1.0}, {0.0}, {2.0}), std::invalid_argument);
     EXPECT_THROW(p.setSearchBox(detour, {3.0, 7.5, 5.0, 9.0}, {5.0, 8.5, 7.0, 8.5}), std::invalid_argument);
+    EXPECT_THROW(p.setSearchBox({4.0, std::nan(""), 6.0, 8.0}, {3.0, 7.5, 5.0, 7.5}, {5.0, 20.0, 7.0, 8.5}),
+                 std::invalid_argument);
+    EXPECT_DOUBLE_EQ(p.upperBounds()[3], 0.5);  // a refused box changes nothing
 }

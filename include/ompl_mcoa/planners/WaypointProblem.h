@@ -156,7 +156,7 @@ namespace ompl_mcoa
         /// the new one (convert them with toAbsolute() first). encode() still clamps to the
         /// space's box only, so a path outside the search box is represented exactly (the
         /// optimizer clamps its initial points into its box). Throws std::invalid_argument on a
-        /// size mismatch or an empty box.
+        /// size mismatch, an empty box or a non-finite origin, and then changes nothing.
         void setSearchBox(const std::vector<double> &origin, const std::vector<double> &lower,
                           const std::vector<double> &upper);
         /// The space's box in absolute encoder coordinates, one entry per decision value.
