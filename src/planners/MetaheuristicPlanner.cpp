@@ -44,6 +44,8 @@ namespace ompl_mcoa
         constexpr std::chrono::microseconds kInterruptInterval{1000};
         /// Sweeps of slideVertices per refinement.
         constexpr unsigned kSlideSweeps = 30;
+        /// seed_window at most (the waypoint count's own bound, max_waypoints, is 1000 too).
+        constexpr unsigned kMaxSeedWindow = 1000;
 
         std::vector<const og::PathGeometric *> pointersTo(const std::vector<og::PathGeometric> &paths)
         {
@@ -113,7 +115,7 @@ namespace ompl_mcoa
         params().add(makeValidatedParam("persist", this, &P::setPersist, &P::getPersist));
         params().add(makeValidatedParam("restart_planner", this, &P::setRestartPlanner, &P::getRestartPlanner));
         params().add(makeValidatedParam("seed_box", this, &P::setSeedBox, &P::getSeedBox, 0.0, 1.0));
-        params().add(makeValidatedParam("seed_window", this, &P::setSeedWindow, &P::getSeedWindow, 0, 1000));
+        params().add(makeValidatedParam("seed_window", this, &P::setSeedWindow, &P::getSeedWindow, 0, kMaxSeedWindow));
         params().add(makeValidatedParam("warm_start_roadmap", this, &P::setWarmStartRoadmap, &P::getWarmStartRoadmap));
         std::vector<std::string> coPlanners{"auto", "off"};
         coPlanners.insert(coPlanners.end(), omplPlanners.begin(), omplPlanners.end());
@@ -248,6 +250,21 @@ namespace ompl_mcoa
         if (!(seconds >= 0.0) || !std::isfinite(seconds))
             throw std::invalid_argument(getName() + ": parameter 'warm_start_time' must be a finite number >= 0");
         warmStartTime_ = seconds;
+    }
+
+    void MetaheuristicPlanner::setSeedBox(double r)
+    {
+        if (!(r >= 0.0 && r <= 1.0))
+            throw std::invalid_argument(getName() + ": parameter 'seed_box' must lie in [0, 1]");
+        seedBox_ = r;
+    }
+
+    void MetaheuristicPlanner::setSeedWindow(unsigned int w)
+    {
+        if (w > kMaxSeedWindow)
+            throw std::invalid_argument(getName() + ": parameter 'seed_window' must lie in [0, " +
+                                        std::to_string(kMaxSeedWindow) + "]");
+        seedWindow_ = w;
     }
 
     void MetaheuristicPlanner::setWarmStartPath(const og::PathGeometric &path)

@@ -1,6 +1,7 @@
 // The planner's own search mechanisms around the optimizer (docs/planner.md, "Search
 // mechanisms"): local refinement, stagnation restarts and persistence. Each is switchable.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include <gtest/gtest.h>
@@ -298,4 +299,8 @@ TEST(SearchMechanisms, TheSeedBoxKeepsTheSearchNearTheBestPathAndIsDeterministic
     EXPECT_FALSE(p->params().setParam("seed_box", "1.5"));
     EXPECT_FALSE(p->params().setParam("seed_box", "-0.1"));
     EXPECT_FALSE(p->params().setParam("seed_window", "-1"));
+    EXPECT_FALSE(p->params().setParam("seed_window", "1001"));
+    EXPECT_THROW(p->setSeedBox(std::nan("")), std::invalid_argument);
+    EXPECT_THROW(p->setSeedWindow(1001), std::invalid_argument);
+    EXPECT_EQ(p->getSeedBox(), 0.05);  // refused values change nothing
 }

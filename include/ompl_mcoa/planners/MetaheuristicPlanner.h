@@ -264,10 +264,7 @@ namespace ompl_mcoa
         {
             return seedBox_;
         }
-        void setSeedBox(double r)
-        {
-            seedBox_ = r;
-        }
+        void setSeedBox(double r);
         /// Default 2; 0: all. With seed_box, the number of consecutive waypoints the box leaves
         /// free at each run; the others are pinned to the best path (a box of zero width), and
         /// the window moves on by its width at every restart, so that a short run of the
@@ -276,10 +273,7 @@ namespace ompl_mcoa
         {
             return seedWindow_;
         }
-        void setSeedWindow(unsigned int w)
-        {
-            seedWindow_ = w;
-        }
+        void setSeedWindow(unsigned int w);
         /// The co-planners (default `auto`: InformedRRTstar and SerialPRMstar, the latter going
         /// on with the warm start's roadmap; "off" disables them; or any one OMPL planner name
         /// of the factory): OMPL planners that run beside the optimizer whenever the warm-start
