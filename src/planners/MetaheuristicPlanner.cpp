@@ -44,6 +44,10 @@ namespace ompl_mcoa
         constexpr std::chrono::microseconds kInterruptInterval{1000};
         /// Sweeps of slideVertices per refinement.
         constexpr unsigned kSlideSweeps = 30;
+        /// Seconds of the fallback planners' first round at least (each round four times the
+        /// last): OMPL's PRM needs about 0.15 s for the HypercubeBenchmark corridor in 6-D, so a
+        /// short warm_start_time must not cut the fallback's first try short too.
+        constexpr double kFirstFallbackTime = 0.25;
         /// seed_window at most (the waypoint count's own bound, max_waypoints, is 1000 too).
         constexpr unsigned kMaxSeedWindow = 1000;
 
@@ -857,7 +861,8 @@ namespace ompl_mcoa
         std::vector<std::string> names(std::begin(kFallbackPlanners), std::end(kFallbackPlanners));
         if (std::find(names.begin(), names.end(), warmStartPlanner_) == names.end())
             names.push_back(warmStartPlanner_);
-        const double runTime = std::max(warmStartTime_, 0.05) * std::ldexp(1.0, 2 * static_cast<int>(round));
+        const double runTime =
+            std::max(warmStartTime_, kFirstFallbackTime) * std::ldexp(1.0, 2 * static_cast<int>(round));
         for (const auto &name : names)
         {
             if (ptc())
