@@ -556,7 +556,7 @@ namespace ompl_mcoa
         WaypointProblem::Frame frame_{WaypointProblem::Frame::Line};
         WarmStartMode warmStart_{WarmStartMode::Auto};
         std::string warmStartPlanner_{"RRTConnect"};
-        double warmStartTime_{0.25};
+        double warmStartTime_{0.05};
         std::shared_ptr<ompl::geometric::PathGeometric> userPath_;
         std::uint64_t usedSeed_{0};
         unsigned int warmStartRuns_{1};
