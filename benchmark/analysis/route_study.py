@@ -19,6 +19,7 @@ Writes OUT/route-study.md, OUT/anytime.png (ratio against the time limit, median
 quartiles over every map and seed, failures counted as worst) and, with --results, replaces
 the block between the route-study markers of that file (appending it when absent)."""
 import argparse
+import functools
 import glob
 import json
 import math
@@ -52,11 +53,17 @@ def map_class(scenario):
     return "other"
 
 
+@functools.lru_cache(maxsize=None)
+def parsed(path):
+    """A log, parsed once per process (the report reads each log for several tables)."""
+    return bench_tables.from_log(path)
+
+
 def load(out, part):
     """[(scenario, kind, limit, label, run dict)] for every run of the part's logs."""
     rows = []
     for path in sorted(glob.glob(os.path.join(out, part, "*.log"))):
-        e = bench_tables.from_log(path)
+        e = parsed(path)
         scen = e.params.get("scenario", "?")
         kind = e.params.get("scenario_kind", "?")
         limit = float(e.params["time_limit"])
@@ -382,7 +389,7 @@ def route_table(out, order, part="main"):
         world = json.load(open(base + ".world.json"))
         if world.get("kind") != "grid" or not world.get("optimal_path") or not world.get("optimum"):
             continue
-        limit = float(bench_tables.from_log(log).params["time_limit"])
+        limit = float(parsed(log).params["time_limit"])
         with open(base + ".paths.jsonl") as fh:
             for line in fh:
                 r = json.loads(line)

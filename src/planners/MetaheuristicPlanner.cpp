@@ -985,12 +985,7 @@ namespace ompl_mcoa
         }
         if (!best)
             return;
-        const auto absolute = [this](const og::PathGeometric &p)
-        {
-            const std::vector<double> x = problem_->encode(p);
-            return problem_->toAbsolute(x.data());
-        };
-        const std::vector<double> origin = absolute(*best);
+        const std::vector<double> origin = problem_->encodeInSpace(*best);
         std::vector<double> lower(origin), upper(origin);
         const auto include = [&](const std::vector<double> &a)
         {
@@ -1001,7 +996,7 @@ namespace ompl_mcoa
             }
         };
         for (const auto *p : paths)
-            include(absolute(*p));
+            include(problem_->encodeInSpace(*p));
         std::vector<std::vector<double>> none;
         std::vector<std::vector<double>> &carried = rows ? *rows : none;
         for (auto &row : carried)

@@ -285,9 +285,17 @@ namespace ompl_mcoa
 
     std::vector<double> WaypointProblem::encode(const og::PathGeometric &path) const
     {
+        std::vector<double> x = encodeInSpace(path);
+        for (std::size_t j = 0; j < x.size(); ++j)
+            x[j] -= origin_[j];
+        return x;
+    }
+
+    std::vector<double> WaypointProblem::encodeInSpace(const og::PathGeometric &path) const
+    {
         std::vector<double> x = encodeAbsolute(path);
         for (std::size_t j = 0; j < x.size(); ++j)
-            x[j] = std::min(std::max(x[j], spaceLower_[j]), spaceUpper_[j]) - origin_[j];
+            x[j] = std::min(std::max(x[j], spaceLower_[j]), spaceUpper_[j]);
         return x;
     }
 

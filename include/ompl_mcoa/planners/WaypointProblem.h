@@ -150,6 +150,9 @@ namespace ompl_mcoa
         }
         /// The absolute encoder coordinates of a decision vector (x + origin).
         std::vector<double> toAbsolute(const double *x) const;
+        /// encode() in absolute encoder coordinates (clamped to the space's box, no origin
+        /// subtracted): what setSearchBox() takes.
+        std::vector<double> encodeInSpace(const ompl::geometric::PathGeometric &path) const;
         /// Moves the frame: its zero becomes \p origin and the search box (lowerBounds(),
         /// upperBounds()) becomes [lower, upper], all in absolute encoder coordinates; the box is
         /// intersected with the space's. Decision vectors of the old frame mean other paths in
