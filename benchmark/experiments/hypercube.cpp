@@ -62,6 +62,7 @@
 
 #include "ompl_mcoa/optim/Strings.h"
 #include "ompl_mcoa/planners/MetaheuristicPlanner.h"
+#include "ompl_mcoa/planners/OmplPlanners.h"
 #include "ompl_mcoa/planners/PlannerFactory.h"
 #include "ompl_mcoa/programs/BenchmarkLog.h"
 #include "ompl_mcoa/programs/Cli.h"
@@ -159,9 +160,14 @@ namespace
     const std::vector<ExtraPlanner> &extraPlanners()
     {
         static const std::vector<ExtraPlanner> t = {
-            extra<og::LazyPRM>("LazyPRM"), extra<og::LBKPIECE1>("LBKPIECE1"),
-            extra<og::EST>("EST"),         extra<og::BiEST>("BiEST"),
-            extra<og::SBL>("SBL"),         extra<og::STRIDE>("STRIDE"),
+            // The projection planners with the factory's safe projection (OmplPlanners.h): in
+            // 2-D OMPL's default one aborts.
+            extra<og::LazyPRM>("LazyPRM"),
+            extra<ompl_mcoa::WithSafeProjection<og::LBKPIECE1>>("LBKPIECE1"),
+            extra<og::EST>("EST"),
+            extra<og::BiEST>("BiEST"),
+            extra<ompl_mcoa::WithSafeProjection<og::SBL>>("SBL"),
+            extra<ompl_mcoa::WithSafeProjection<og::STRIDE>>("STRIDE"),
         };
         return t;
     }

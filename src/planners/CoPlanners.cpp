@@ -17,12 +17,13 @@ namespace ompl_mcoa
     const char *const CoPlanners::kTreePlanner = "InformedRRTstar";
 
     CoPlanners::CoPlanners(ob::SpaceInformationPtr si, ob::OptimizationObjectivePtr opt, std::string planner,
-                           double weight, bool countCosts)
+                           double weight, bool countCosts, double range)
       : si_(std::move(si))
       , opt_(std::move(opt))
       , planner_(std::move(planner))
       , startWeight_(weight)
       , countCosts_(countCosts)
+      , range_(range)
       , counter_(std::make_shared<std::atomic<std::uint64_t>>(0))
     {
         countedSi_ = countedSpaceInformation(si_, counter_);
@@ -103,7 +104,7 @@ namespace ompl_mcoa
         injected = false;
         if (!cand.planner)
         {
-            cand.planner = makeOmplPlanner(cand.name, countedSi_);
+            cand.planner = makeOmplPlanner(cand.name, countedSi_, range_);
             if (!cand.planner)
                 return true;
             cand.pdef = std::make_shared<ob::ProblemDefinition>(countedSi_);

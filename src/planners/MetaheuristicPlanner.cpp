@@ -35,10 +35,9 @@ namespace ompl_mcoa
         /// Rounds of fallback planners right after a warm start that found no path (0.25, 1
         /// and 4 s with the default warm_start_time), before the optimizer's first schedule.
         constexpr unsigned kFirstRescueRounds = 3;
-        /// The fallback planners of `persist`, tried before the warm-start planner: PRM solves
-        /// OMPL's HypercubeBenchmark corridor fastest with KPIECE1; KPIECE1 is not used because in
-        /// Debian's OMPL 1.5.2 its default projection of a 1-D or 2-D RealVector space (the
-        /// identity projection) aborts on an Eigen assertion.
+        /// The fallback planners of `persist`, tried before the explorer (warm_start_explorer) and
+        /// the warm-start planner: PRM solves OMPL's HypercubeBenchmark corridor in 6-D in about
+        /// 0.12 s whatever the seed, and needs no projection.
         const char *const kFallbackPlanners[] = {"PRM"};
         /// How often an evaluation in progress asks the termination condition at most (see solve()).
         constexpr std::chrono::microseconds kInterruptInterval{1000};
@@ -50,6 +49,8 @@ namespace ompl_mcoa
         constexpr double kFirstFallbackTime = 0.25;
         /// seed_window at most (the waypoint count's own bound, max_waypoints, is 1000 too).
         constexpr unsigned kMaxSeedWindow = 1000;
+        /// range at most (any finite motion length is accepted; this bounds the string parameter).
+        constexpr double kMaxRange = 1e12;
 
         std::vector<const og::PathGeometric *> pointersTo(const std::vector<og::PathGeometric> &paths)
         {
@@ -121,6 +122,11 @@ namespace ompl_mcoa
         params().add(makeValidatedParam("seed_box", this, &P::setSeedBox, &P::getSeedBox, 0.0, 1.0));
         params().add(makeValidatedParam("seed_window", this, &P::setSeedWindow, &P::getSeedWindow, 0, kMaxSeedWindow));
         params().add(makeValidatedParam("warm_start_roadmap", this, &P::setWarmStartRoadmap, &P::getWarmStartRoadmap));
+        std::vector<std::string> explorers{"off"};
+        explorers.insert(explorers.end(), omplPlanners.begin(), omplPlanners.end());
+        params().add(makeValidatedParam("warm_start_explorer", this, &P::setWarmStartExplorer, &P::getWarmStartExplorer,
+                                        explorers));
+        params().add(makeValidatedParam("range", this, &P::setRange, &P::getRange, 0.0, kMaxRange));
         std::vector<std::string> coPlanners{"auto", "off"};
         coPlanners.insert(coPlanners.end(), omplPlanners.begin(), omplPlanners.end());
         params().add(makeValidatedParam("co_planner", this, &P::setCoPlanner, &P::getCoPlanner, coPlanners));
@@ -233,6 +239,31 @@ namespace ompl_mcoa
                                         "' is neither auto, off nor an OMPL planner of the factory (" +
                                         omplPlannerNames() + ")");
         coPlanner_ = c;
+    }
+
+    void MetaheuristicPlanner::setWarmStartExplorer(const std::string &name)
+    {
+        std::string lower = name;
+        std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+        if (lower == "off")
+        {
+            warmStartExplorer_ = lower;
+            return;
+        }
+        const std::string c = canonicalOmplPlannerName(name);
+        if (c.empty())
+            throw std::invalid_argument(getName() + ": parameter 'warm_start_explorer': '" + name +
+                                        "' is neither off nor an OMPL planner of the factory (" + omplPlannerNames() +
+                                        ")");
+        warmStartExplorer_ = c;
+    }
+
+    void MetaheuristicPlanner::setRange(double r)
+    {
+        if (!(r >= 0.0 && r <= kMaxRange))
+            throw std::invalid_argument(getName() +
+                                        ": parameter 'range' must lie in [0, 1e12] (0: each planner's default)");
+        range_ = r;
     }
 
     void MetaheuristicPlanner::setCoPlannerShare(double w)
@@ -694,8 +725,7 @@ namespace ompl_mcoa
         // with persist, the fallback planners take over at once after a first run that found nothing
         // A roadmap to its first path, raced against the tree planner's first run: the roadmap's
         // shortest path chooses the route among all its samples, a tree's the first it grew.
-        const bool race = warmStartRoadmap_ && warmStartPlanner_ != CoPlanners::kRoadmapPlanner;
-        PlannerRuns runs = runPlanner(warmStartPlanner_, warmStartRuns_, warmStartTime_, persist_, ptc, race);
+        PlannerRuns runs = runPlanner(warmStartPlanner_, warmStartRuns_, warmStartTime_, persist_, ptc, true);
         auto paths = std::move(runs.paths);
         coPlanners().prepare(runs.roadmap, runs.roadmapPdef, searchCost());
         // A narrow passage the warm-start planner missed: the fallback planners now, rather than
@@ -858,9 +888,19 @@ namespace ompl_mcoa
     std::vector<og::PathGeometric> MetaheuristicPlanner::fallbackPaths(const ob::PlannerTerminationCondition &ptc,
                                                                        unsigned int round)
     {
-        std::vector<std::string> names(std::begin(kFallbackPlanners), std::end(kFallbackPlanners));
-        if (std::find(names.begin(), names.end(), warmStartPlanner_) == names.end())
-            names.push_back(warmStartPlanner_);
+        // PRM first, then the explorer, then the warm-start planner. PRM before the explorer:
+        // a projection planner's speed in a corridor depends on the random projection it gets,
+        // PRM's does not (docs/planner.md, "Warm start").
+        std::vector<std::string> names;
+        const auto add = [&names](const std::string &n)
+        {
+            if (n != "off" && std::find(names.begin(), names.end(), n) == names.end())
+                names.push_back(n);
+        };
+        for (const char *n : kFallbackPlanners)
+            add(n);
+        add(warmStartExplorer_);
+        add(warmStartPlanner_);
         const double runTime =
             std::max(warmStartTime_, kFirstFallbackTime) * std::ldexp(1.0, 2 * static_cast<int>(round));
         for (const auto &name : names)
@@ -1030,13 +1070,17 @@ namespace ompl_mcoa
     MetaheuristicPlanner::PlannerRuns MetaheuristicPlanner::runPlanner(const std::string &name, unsigned int runs,
                                                                        double runTime, bool giveUpAtOnce,
                                                                        const ob::PlannerTerminationCondition &ptc,
-                                                                       bool roadmapRival)
+                                                                       bool race)
     {
+        const bool roadmapRival = race && warmStartRoadmap_ && name != CoPlanners::kRoadmapPlanner;
+        const bool explorer = race && warmStartExplorer_ != "off" && warmStartExplorer_ != name &&
+                              !(roadmapRival && warmStartExplorer_ == CoPlanners::kRoadmapPlanner);
         // The roadmap runs on the counted space information, since a co-planner may go on with
         // it; a race bounds its turns by that count too.
-        const bool counted = roadmapRival || name == CoPlanners::kRoadmapPlanner;
-        const auto allocator = [](const std::string &planner)
-        { return [planner](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(planner, si); }; };
+        const bool counted = roadmapRival || explorer || name == CoPlanners::kRoadmapPlanner;
+        const double range = range_;
+        const auto allocator = [range](const std::string &planner)
+        { return [planner, range](const ob::SpaceInformationPtr &si) { return makeOmplPlanner(planner, si, range); }; };
         WarmStart ws(counted ? coPlanners().space() : si_, counted ? coPlanners().objective() : opt_, allocator(name),
                      getName() + ": " + name);
         ws.setRuns(runs);
@@ -1046,6 +1090,20 @@ namespace ompl_mcoa
         if (roadmapRival)
             ws.setRival(allocator(CoPlanners::kRoadmapPlanner), getName() + ": " + CoPlanners::kRoadmapPlanner,
                         coPlanners().counter());
+        // With persist the race's roadmap is the first fallback (WarmStart::setRivalPatience).
+        if (roadmapRival && giveUpAtOnce)
+            ws.setRivalPatience(kFirstFallbackTime);
+        if (explorer)
+            ws.setExplorer(allocator(warmStartExplorer_), getName() + ": " + warmStartExplorer_,
+                           coPlanners().counter());
+        // Each path is reported as found, then again once reduced and improved (when better).
+        ws.setOnFound(
+            [this](const og::PathGeometric &q)
+            {
+                if (q.check())
+                    acceptBest(std::make_shared<og::PathGeometric>(onSpaceInformation(q, si_)), problem_->pathCost(q),
+                               Source::Planner);
+            });
         PlannerRuns out;
         for (const auto &p :
              ws.paths(problem_->start(), problem_->goal(), problem_->waypoints() + 2, ptc,
@@ -1077,7 +1135,7 @@ namespace ompl_mcoa
     CoPlanners &MetaheuristicPlanner::coPlanners()
     {
         if (!co_)
-            co_ = std::make_unique<CoPlanners>(si_, opt_, coPlanner_, coStartWeight_, coPlannerCosts_);
+            co_ = std::make_unique<CoPlanners>(si_, opt_, coPlanner_, coStartWeight_, coPlannerCosts_, range_);
         return *co_;
     }
 
@@ -1232,10 +1290,12 @@ namespace ompl_mcoa
                         cost.value(), r.evaluations, r.iterations, optim::toString(r.reason));
             return ob::PlannerStatus(true, false);
         }
-        // When the fallback planners took the whole time (persist), the straight line stands in
-        // for the candidate the optimizer did not get to evaluate.
+        // When the warm-start planners or the fallback planners (persist) took the whole time,
+        // the straight line (evaluated before they ran) stands in for the candidate the
+        // optimizer did not get to evaluate.
+        const bool plannersRan = rescueRounds_ > 0 || runsPlanner(warmStart_, lineValid_);
         const std::vector<double> candidate = !r.bestPoint.empty() ? r.bestPoint :
-                                              rescueRounds_ > 0    ? problem_->straightLine() :
+                                              plannersRan          ? problem_->straightLine() :
                                                                      std::vector<double>();
         if (candidate.empty())
         {

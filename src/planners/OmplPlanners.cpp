@@ -4,6 +4,11 @@
 #include <cctype>
 #include <functional>
 
+#include <numeric>
+#include <sstream>
+
+#include <ompl/base/spaces/RealVectorStateProjections.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/planners/informedtrees/AITstar.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
@@ -57,8 +62,10 @@ namespace ompl_mcoa
                 entry<og::LBTRRT>("LBTRRT", "OMPL LBT-RRT: lower-bound tree RRT, near-optimal"),
                 entry<og::RRTConnect>("RRTConnect", "OMPL RRT-Connect: bidirectional RRT, fast first solution"),
                 entry<og::PRM>("PRM", "OMPL PRM: probabilistic roadmap, feasibility"),
-                entry<og::KPIECE1>("KPIECE1", "OMPL KPIECE1: projection-based exploration, feasibility"),
-                entry<og::BKPIECE1>("BKPIECE1", "OMPL BKPIECE1: bidirectional KPIECE1, feasibility"),
+                entry<WithSafeProjection<og::KPIECE1>>("KPIECE1",
+                                                       "OMPL KPIECE1: projection-based exploration, feasibility"),
+                entry<WithSafeProjection<og::BKPIECE1>>("BKPIECE1",
+                                                        "OMPL BKPIECE1: bidirectional KPIECE1, feasibility"),
                 entry<og::RRT>("RRT", "OMPL RRT: rapidly-exploring random tree, feasibility"),
             };
             return t;
@@ -90,6 +97,25 @@ namespace ompl_mcoa
         dropUnsafeProgressProperties(plannerProgressProperties_);
     }
 
+    ob::ProjectionEvaluatorPtr safeDefaultProjection(const ob::SpaceInformationPtr &si)
+    {
+        if (!si)
+            return nullptr;
+        if (!si->isSetup())
+            si->setup();
+        const auto &space = si->getStateSpace();
+        if (!space->hasDefaultProjection() ||
+            !dynamic_cast<const ob::RealVectorIdentityProjectionEvaluator *>(space->getDefaultProjection().get()))
+            return nullptr;
+        std::vector<unsigned int> axes(space->getDimension());
+        std::iota(axes.begin(), axes.end(), 0u);
+        auto proj = std::make_shared<ob::RealVectorOrthogonalProjectionEvaluator>(space, axes);
+        const auto &identity = space->getDefaultProjection();
+        if (!identity->getCellSizes().empty())
+            proj->setCellSizes(identity->getCellSizes());
+        return proj;
+    }
+
     const std::vector<OmplPlannerInfo> &listOmplPlanners()
     {
         static const std::vector<OmplPlannerInfo> list = []
@@ -102,10 +128,20 @@ namespace ompl_mcoa
         return list;
     }
 
-    ob::PlannerPtr makeOmplPlanner(const std::string &name, const ob::SpaceInformationPtr &si)
+    ob::PlannerPtr makeOmplPlanner(const std::string &name, const ob::SpaceInformationPtr &si, double range)
     {
         const Entry *e = find(name);
-        return e ? e->make(si) : nullptr;
+        if (!e)
+            return nullptr;
+        auto planner = e->make(si);
+        if (range > 0.0 && planner->params().hasParam("range"))
+        {
+            std::ostringstream s;
+            s.precision(17);
+            s << range;
+            planner->params().setParam("range", s.str());
+        }
+        return planner;
     }
 
     std::string canonicalOmplPlannerName(const std::string &name)

@@ -74,7 +74,16 @@ namespace ompl_mcoa
         e.pdef->setGoalState(goal);
         e.pdef->setOptimizationObjective(opt_);
         e.planner->setProblemDefinition(e.pdef);
-        e.planner->setup();
+        try
+        {
+            e.planner->setup();
+        }
+        catch (const std::exception &ex)
+        {
+            // E.g. a projection planner on a space without a default projection: it sits out.
+            OMPL_WARN("warm start: %s cannot run here: %s", name.c_str(), ex.what());
+            e.planner.reset();
+        }
         return e;
     }
 
@@ -84,18 +93,60 @@ namespace ompl_mcoa
     {
         for (std::uint64_t turn = kFirstTurn; !ptc(); turn = std::min<std::uint64_t>(2 * turn, UINT64_MAX / 2))
         {
+            const auto anyFound = [&entrants]
+            { return std::any_of(entrants.begin(), entrants.end(), [](const Entrant *e) { return e->found; }); };
+            const auto othersSpent = [this, &entrants](const Entrant *self)
+            {
+                return std::all_of(entrants.begin(), entrants.end(),
+                                   [this, self](const Entrant *e) {
+                                       return e == self || e->untilFirstPath || e->done ||
+                                              e->seconds >= kExplorerWait * runTime_;
+                                   });
+            };
             std::vector<Entrant *> left;
             for (auto *e : entrants)
+            {
+                if (e->untilFirstPath && anyFound())
+                    e->done = true;
                 if (!e->done)
                     left.push_back(e);
+            }
             if (left.empty())
                 return;
             for (auto *e : left)
             {
                 if (ptc())
                     return;
+                if (e->untilFirstPath && anyFound())
+                {
+                    e->done = true;
+                    continue;
+                }
+                // The explorer waits until the others have spent kExplorerWait of the run time
+                // without a path.
+                if (e->untilFirstPath && !othersSpent(e))
+                    continue;
+                if (!e->planner && e->create)
+                {
+                    Entrant made = e->create();
+                    e->planner = std::move(made.planner);
+                    e->pdef = std::move(made.pdef);
+                    e->create = nullptr;
+                    if (!e->planner)
+                    {
+                        e->done = true;
+                        continue;
+                    }
+                }
+                // The rival's patience applies while no entrant has a path (setRivalPatience).
+                const double budget = e->patient && !anyFound() ? std::max(runTime_, rivalPatience_) : runTime_;
+                if (e->seconds >= budget)
+                {
+                    e->done = true;
+                    continue;
+                }
                 auto limit =
-                    ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(runTime_ - e->seconds));
+                    ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(budget - e->seconds));
                 if (left.size() > 1 && counter_)
                 {
                     const std::uint64_t until = counter_->load() + turn;
@@ -109,23 +160,26 @@ namespace ompl_mcoa
                 {
                     e->done = e->found = true;
                     og::PathGeometric path(*std::static_pointer_cast<og::PathGeometric>(e->pdef->getSolutionPath()));
+                    if (onFound_)
+                        onFound_(path);
                     reduceSeedPath(path, e->pdef->getGoal(), opt_, reduceAbove);
                     // Each seed is polished (and refined) like a final solution, so that the
                     // optimizer compares the routes at their best rather than at the planner's
                     // first try.
                     if (improve)
                         improve(path);
-                    OMPL_INFORM("warm start: a %zu-state path from %s", path.getStateCount(), e->name.c_str());
+                    OMPL_INFORM("warm start: a %zu-state path from %s after %.3f s of its own", path.getStateCount(),
+                                e->name.c_str(), e->seconds);
                     out.push_back(std::move(path));
                 }
                 // A turn that ended without a path goes on next round, unless the run time is
                 // spent, a turn was unbounded, or the planner failed rather than ran out of turn.
-                else if (left.size() == 1 || e->seconds >= runTime_ ||
+                else if (left.size() == 1 || e->seconds >= budget ||
                          (status != ob::PlannerStatus::TIMEOUT && status != ob::PlannerStatus::APPROXIMATE_SOLUTION))
                 {
                     e->done = true;
                     if (!ptc())
-                        OMPL_INFORM("warm start: %s found no path within %g s", e->name.c_str(), runTime_);
+                        OMPL_INFORM("warm start: %s found no path within %g s", e->name.c_str(), budget);
                 }
             }
         }
@@ -148,10 +202,20 @@ namespace ompl_mcoa
             if (run == 0 && rivalAllocator_)
             {
                 rival = makeEntrant(rivalAllocator_, rivalName_, start, goal);
+                rival.patient = true;
                 rivalPlanner_ = rival.planner;
                 rivalProblem_ = rival.pdef;
                 if (rival.planner)
                     entrants.push_back(&rival);
+            }
+            Entrant explorer;
+            if (run == 0 && explorerAllocator_)
+            {
+                explorer.name = explorerName_;
+                explorer.untilFirstPath = true;
+                explorer.create = [this, start, goal]
+                { return makeEntrant(explorerAllocator_, explorerName_, start, goal); };
+                entrants.push_back(&explorer);
             }
             race(entrants, reduceAbove, ptc, improve, out);
             if (main.found)

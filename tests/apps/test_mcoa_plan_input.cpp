@@ -89,10 +89,11 @@ TEST(McoaPlanInput, UnknownParameterListsTheKnownOnes)
 TEST(McoaPlanInput, TheSpecsParametersReachThePlanner)
 {
     // The same seed with and without a parameter that changes the search: different results;
-    // the spec's value wins over the option (waypoints: 10 states = start, 8, goal). Without the
-    // co-planners, whose own paths can win with fewer states.
-    const auto a = run("--json --iterations 30 --population 20 --seed 2 --planner MCOA/co_planner=off");
-    const auto b = run("--json --iterations 30 --population 20 --seed 2 --planner MCOA/waypoints=5/co_planner=off");
+    // the spec's value wins over the option (waypoints: 10 states = start, 8, goal). Seeded with
+    // the straight line only: the warm-start planners' and co-planners' own paths are reported
+    // as found and can win with fewer states.
+    const auto a = run("--json --iterations 30 --population 20 --seed 2 --planner MCOA/warm_start=line");
+    const auto b = run("--json --iterations 30 --population 20 --seed 2 --planner MCOA/waypoints=5/warm_start=line");
     ASSERT_EQ(a.rc, 0) << a.err;
     ASSERT_EQ(b.rc, 0) << b.err;
     EXPECT_EQ(nlohmann::json::parse(a.out)["waypoints"].size(), 10u);

@@ -74,6 +74,19 @@ if os.path.isfile(log_path):
         check(os.path.getsize(db) > 0 if os.path.exists(db) else False, "no database " + db)
         check("database: " + db in res.stdout, "the database is not announced")
 
+# The projection planners in 2-D, where OMPL's default projection (the identity) aborts: each
+# gets the factory's safe projection (OmplPlanners.h), so the program runs to its end.
+proj_log = os.path.join(work, "proj", "hypercube_2.log")
+res2 = subprocess.run([exe, "--dimension", "2", "--runs", "1", "--time", "0.1", "--planners",
+                       "KPIECE1,BKPIECE1,LBKPIECE1,SBL,STRIDE", "--out", proj_log, "--no-db", "-q"],
+                      capture_output=True, text=True, timeout=120)
+check(res2.returncode == 0, "2-D projection planners: exit code %d (%s)" % (res2.returncode, res2.stderr[-300:]))
+if os.path.isfile(proj_log):
+    check([p.label for p in ompl_log.read(proj_log).planners] == ["KPIECE1", "BKPIECE1", "LBKPIECE1", "SBL", "STRIDE"],
+          "2-D projection planners: the log's planners")
+else:
+    check(False, "2-D projection planners: no log at " + proj_log)
+
 # Bad input: exit code 2, the option and its range named, no log written.
 bad = [(["--dimension", "1"], "--dimension: 1 is outside [2, 32]"),
        (["--dimension", "6x"], "--dimension: '6x' is not an integer in [2, 32]"),

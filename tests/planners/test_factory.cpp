@@ -1,9 +1,11 @@
-// PlannerFactory: every name, case-insensitivity, the error listing valid names, and the
-// Benchmark-safe BIT*/ABIT*.
+// PlannerFactory: every name, case-insensitivity, the error listing valid names, the
+// Benchmark-safe BIT*/ABIT*; OmplPlanners: the safe projection and the range.
 #include <sstream>
 #include <type_traits>
 
 #include <gtest/gtest.h>
+#include <ompl/base/spaces/RealVectorStateProjections.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 
@@ -14,6 +16,7 @@
 #include "ompl_mcoa/planners/PlannerFactory.h"
 
 namespace ob = ompl::base;
+namespace og = ompl::geometric;
 using namespace ompl_mcoa;
 
 TEST(PlannerFactory, ListsEveryOptimizerAndTheOmplPlanners)
@@ -108,4 +111,65 @@ TEST(PlannerFactory, BenchmarkRunsBITstarAndMCOAFromTheFactory)
         ASSERT_EQ(p.runs.size(), 1u);
         EXPECT_EQ(p.runs[0].at("solved BOOLEAN"), "1") << p.name;
     }
+}
+
+TEST(OmplPlanners, ProjectionPlannersSolveInOneAndTwoDimensions)
+{
+    // OMPL's identity projection (the default of a 1-D or 2-D RealVectorStateSpace) aborts at
+    // its first projection; the factory's KPIECE1 and BKPIECE1 use an orthogonal one instead.
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    // The segment [0, 10], free; and the plane around a disc.
+    const auto line = []
+    {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(1);
+        space->setBounds(0.0, 10.0);
+        auto ss = std::make_shared<og::SimpleSetup>(space);
+        ss->setStateValidityChecker([](const ob::State *) { return true; });
+        ob::ScopedState<> s(space), g(space);
+        s[0] = 1.0;
+        g[0] = 9.0;
+        ss->setStartAndGoalStates(s, g);
+        return ss;
+    };
+    for (int dim : {1, 2})
+        for (const char *name : {"KPIECE1", "BKPIECE1"})
+        {
+            auto ss = dim == 1 ? line() : testworlds::discWorld();
+            ss->setPlanner(makeOmplPlanner(name, ss->getSpaceInformation()));
+            EXPECT_EQ(ss->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION) << name << " " << dim;
+            EXPECT_TRUE(ss->getSolutionPath().check()) << name;
+        }
+}
+
+TEST(OmplPlanners, TheSafeProjectionReplacesOnlyTheIdentityProjection)
+{
+    const auto two = testworlds::free({1, 1}, {9, 9})->getSpaceInformation();
+    const auto proj = safeDefaultProjection(two);
+    ASSERT_NE(proj, nullptr);
+    EXPECT_NE(std::dynamic_pointer_cast<ob::RealVectorOrthogonalProjectionEvaluator>(proj), nullptr);
+    EXPECT_EQ(proj->getDimension(), 2u);
+    // Three dimensions: OMPL's default is a random linear projection, which works.
+    EXPECT_EQ(safeDefaultProjection(testworlds::free({1, 1, 1}, {9, 9, 9})->getSpaceInformation()), nullptr);
+    // SE(2): its own default projection (the position), which works too.
+    auto se2 = std::make_shared<ob::SE2StateSpace>();
+    ob::RealVectorBounds b(2);
+    b.setLow(0.0);
+    b.setHigh(10.0);
+    se2->setBounds(b);
+    EXPECT_EQ(safeDefaultProjection(std::make_shared<ob::SpaceInformation>(se2)), nullptr);
+    EXPECT_EQ(safeDefaultProjection(nullptr), nullptr);
+}
+
+TEST(OmplPlanners, RangeIsSetOnThePlannersThatHaveIt)
+{
+    const auto si = testworlds::free({1, 1}, {9, 9})->getSpaceInformation();
+    const auto rrt = makeOmplPlanner("RRTConnect", si, 0.25);
+    EXPECT_EQ(std::stod(rrt->params().getParam("range")->getValue()), 0.25);
+    EXPECT_EQ(std::stod(makeOmplPlanner("BKPIECE1", si, 0.5)->params().getParam("range")->getValue()), 0.5);
+    // 0 leaves the planner's own default; a planner without the parameter is created as usual.
+    EXPECT_EQ(makeOmplPlanner("RRTConnect", si, 0.0)->params().getParam("range")->getValue(),
+              makeOmplPlanner("RRTConnect", si)->params().getParam("range")->getValue());
+    const auto prm = makeOmplPlanner("PRM", si, 0.25);
+    ASSERT_NE(prm, nullptr);
+    EXPECT_FALSE(prm->params().hasParam("range"));
 }

@@ -217,9 +217,12 @@ namespace
         int improved{0};
         bool rivalKept{false};
         bool allValid{true};
+        int found{0};  ///< paths handed to the onFound callback (before the reduction)
+        std::size_t roadmapMilestones{0};
     };
 
-    RaceRun race(const og::SimpleSetupPtr &ss, bool withRival, double runTime)
+    RaceRun race(const og::SimpleSetupPtr &ss, bool withRival, double runTime, const char *explorer = nullptr,
+                 double patience = 0.0)
     {
         const auto si = ss->getSpaceInformation();
         auto counter = std::make_shared<std::atomic<std::uint64_t>>(0);
@@ -232,7 +235,11 @@ namespace
         ws.setRunTime(runTime);
         if (withRival)
             ws.setRival(alloc("SerialPRMstar"), "SerialPRMstar", counter);
+        if (explorer)
+            ws.setExplorer(alloc(explorer), explorer, counter);
+        ws.setRivalPatience(patience);
         RaceRun r;
+        ws.setOnFound([&r](const og::PathGeometric &) { ++r.found; });
         const auto found =
             ws.paths(ss->getProblemDefinition()->getStartState(0), ss->getGoal()->as<ob::GoalState>()->getState(), 64,
                      ob::plannerNonTerminatingCondition(), [&r](og::PathGeometric &) { ++r.improved; });
@@ -246,6 +253,8 @@ namespace
             r.paths.push_back(std::move(xy));
         }
         r.rivalKept = ws.rivalPlanner() != nullptr && ws.rivalProblem() != nullptr;
+        if (auto roadmap = std::dynamic_pointer_cast<ompl_mcoa::SerialPRMstar>(ws.rivalPlanner()))
+            r.roadmapMilestones = roadmap->milestoneCount();
         return r;
     }
 }  // namespace
@@ -283,4 +292,34 @@ TEST(WarmStartRace, NoPathEndsWithinTheRunTimeWithNothingAndKeepsTheRoadmap)
     EXPECT_TRUE(r.paths.empty());
     EXPECT_EQ(r.improved, 0);
     EXPECT_TRUE(r.rivalKept);
+}
+
+TEST(WarmStartRace, TheExplorerWaitsWhileTheOthersFindAPathInTime)
+{
+    // Around the disc RRTConnect and the roadmap find their paths well within the run time:
+    // the explorer (BKPIECE1) never takes a turn, so the race is the one without it, path for
+    // path, and every path is shown to onFound before it is reduced and improved.
+    testworlds::reseed(33);
+    const RaceRun without = race(testworlds::discWorld(), true, 30.0);
+    testworlds::reseed(33);
+    const RaceRun with = race(testworlds::discWorld(), true, 30.0, "BKPIECE1");
+    ASSERT_EQ(with.paths.size(), 2u);
+    EXPECT_EQ(with.paths, without.paths);
+    EXPECT_EQ(with.found, 2);
+    EXPECT_EQ(with.improved, 2);
+    EXPECT_TRUE(with.allValid);
+}
+
+TEST(WarmStartRace, ThroughAWallTheExplorerEndsWithinTheRunTimeAndThePatientRoadmapGrowsOn)
+{
+    // No path exists: without patience every entrant stops at the run time (0.05 s); with a
+    // patience of 0.5 s the roadmap goes on growing alone, to several times the milestones.
+    const RaceRun brief = race(testworlds::wallWorld(), true, 0.05, "BKPIECE1");
+    const RaceRun patient = race(testworlds::wallWorld(), true, 0.05, "BKPIECE1", 0.5);
+    EXPECT_TRUE(brief.paths.empty());
+    EXPECT_TRUE(patient.paths.empty());
+    EXPECT_EQ(patient.found, 0);
+    ASSERT_TRUE(patient.rivalKept);
+    EXPECT_GT(patient.roadmapMilestones, 3 * brief.roadmapMilestones)
+        << brief.roadmapMilestones << " against " << patient.roadmapMilestones;
 }

@@ -172,6 +172,46 @@ TEST(SearchMechanisms, CoPlannerParametersRefuseBadValues)
     EXPECT_EQ(p->getCoPlanner(), "auto");
 }
 
+TEST(SearchMechanisms, ExplorerAndRangeParametersRefuseBadValues)
+{
+    auto ss = testworlds::discWorld();
+    auto p = planner(ss, 10);
+    EXPECT_EQ(p->getWarmStartExplorer(), "BKPIECE1");
+    EXPECT_EQ(p->getRange(), 0.0);
+    EXPECT_FALSE(p->params().setParam("warm_start_explorer", "NoSuchPlanner"));
+    EXPECT_FALSE(p->params().setParam("range", "-1"));
+    EXPECT_FALSE(p->params().setParam("range", "1e13"));
+    EXPECT_FALSE(p->params().setParam("range", "nan"));
+    EXPECT_EQ(p->getRange(), 0.0);
+    EXPECT_EQ(p->getWarmStartExplorer(), "BKPIECE1");
+    EXPECT_THROW(p->setWarmStartExplorer("nope"), std::invalid_argument);
+    EXPECT_THROW(p->setRange(-0.5), std::invalid_argument);
+    EXPECT_TRUE(p->params().setParam("warm_start_explorer", "kpiece1"));
+    EXPECT_EQ(p->getWarmStartExplorer(), "KPIECE1");
+    EXPECT_TRUE(p->params().setParam("warm_start_explorer", "OFF"));
+    EXPECT_EQ(p->getWarmStartExplorer(), "off");
+    EXPECT_TRUE(p->params().setParam("range", "0.5"));
+    EXPECT_EQ(p->getRange(), 0.5);
+}
+
+TEST(SearchMechanisms, TheExplorerAndTheRangeKeepTheSearchDeterministicPerSeed)
+{
+    // The blocked line: the race runs RRTConnect, the roadmap and the explorer (with the range
+    // given to each); counted turns and iterations only: two runs of one seed are equal.
+    std::vector<double> costs;
+    for (int i = 0; i < 2; ++i)
+    {
+        testworlds::reseed(5);
+        auto ss = testworlds::discWorld();
+        auto p = planner(ss, 40);
+        p->setRange(0.5);
+        ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_TRUE(testworlds::pathValidFine(ss->getSolutionPath(), testworlds::oneDisc()));
+        costs.push_back(ss->getSolutionPath().length());
+    }
+    EXPECT_EQ(costs[0], costs[1]);
+}
+
 TEST(SearchMechanisms, RestartsWithTheWarmStartPlannerAreDeterministicPerSeed)
 {
     // restart_planner: each stagnation restart runs the warm-start planner once more.

@@ -83,9 +83,10 @@ namespace ompl_mcoa
 
         /// `planner`: "auto" (kTreePlanner and kRoadmapPlanner) or one planner of the factory;
         /// `weight`: each one's share after the first round (co_planner_share); `countCosts`:
-        /// motion costs count in a turn's bound as well as checks (co_planner_costs).
+        /// motion costs count in a turn's bound as well as checks (co_planner_costs); `range`: the
+        /// planners' "range" (makeOmplPlanner; 0: their defaults).
         CoPlanners(ompl::base::SpaceInformationPtr si, ompl::base::OptimizationObjectivePtr opt, std::string planner,
-                   double weight, bool countCosts);
+                   double weight, bool countCosts, double range = 0.0);
 
         /// The space information co-planners plan on: si's, its checks counted.
         const ompl::base::SpaceInformationPtr &space() const
@@ -148,6 +149,7 @@ namespace ompl_mcoa
         std::string planner_;
         double startWeight_;
         bool countCosts_;
+        double range_;
         std::shared_ptr<std::atomic<std::uint64_t>> counter_;
         ompl::base::SpaceInformationPtr countedSi_;
         ompl::base::OptimizationObjectivePtr countedOpt_;

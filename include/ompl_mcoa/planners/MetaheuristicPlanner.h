@@ -302,6 +302,26 @@ namespace ompl_mcoa
         {
             warmStartRoadmap_ = on;
         }
+        /// Default BKPIECE1: a feasibility planner raced in the warm start's first run (with
+        /// warm_start_planner and the roadmap) until one of them has a path, and the first of the
+        /// fallback planners (persist); "off" races none. For narrow passages: on OMPL's
+        /// HypercubeBenchmark corridor RRTConnect and the roadmap find nothing in the race where
+        /// BKPIECE1 needs milliseconds (docs/planner.md, "Warm start"). An OMPL planner name of
+        /// OmplPlanners.h (case-insensitive) or off.
+        std::string getWarmStartExplorer() const
+        {
+            return warmStartExplorer_;
+        }
+        void setWarmStartExplorer(const std::string &name);
+        /// OMPL's "range" (the longest motion a tree adds at once) for every OMPL planner this
+        /// planner runs that has one (warm start, explorer, fallback, restart, co-planners); 0
+        /// (default): each planner's own default. As OMPL's benchmarks set it on every planner
+        /// that has the parameter, so that MCOA's inner planners take the problem's scale too.
+        double getRange() const
+        {
+            return range_;
+        }
+        void setRange(double r);
         /// Default off: a co-planner's turn is bounded by its validity and motion checks. On:
         /// its motion-cost computations count too (CountedChecks.h, countedObjective), and an
         /// evaluation counts a check and a cost per segment. On suits a world whose objective is
@@ -474,8 +494,10 @@ namespace ompl_mcoa
             ompl::base::PlannerPtr roadmap;
             ompl::base::ProblemDefinitionPtr roadmapPdef;
         };
+        /// `race`: the first run races the roadmap (warm_start_roadmap) and the explorer
+        /// (warm_start_explorer) too.
         PlannerRuns runPlanner(const std::string &name, unsigned int runs, double runTime, bool giveUpAtOnce,
-                               const ompl::base::PlannerTerminationCondition &ptc, bool roadmapRival = false);
+                               const ompl::base::PlannerTerminationCondition &ptc, bool race = false);
         /// The cost the search minimises (problem_'s pathCost), for the co-planners.
         CoPlanners::PathCost searchCost() const;
         /// The co-planners of the current search, created on first use (the roadmap warm start
@@ -571,6 +593,8 @@ namespace ompl_mcoa
         bool lineValid_{false};  ///< whether the straight line of the current search is valid
         std::string coPlanner_{"auto"};
         bool warmStartRoadmap_{true};
+        std::string warmStartExplorer_{"BKPIECE1"};
+        double range_{0.0};
         bool coPlannerCosts_{false};
         unsigned int coPlannerSlice_{500};
         /// The co-planners of the current search (null before first use).

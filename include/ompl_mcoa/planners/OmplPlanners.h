@@ -10,11 +10,19 @@
 /// modifying; ompl::tools::Benchmark reads progress properties from another thread and can
 /// crash (upstream issue 779, fixed in OMPL 1.6.0). The table returns subclasses without
 /// those two properties.
+///
+/// OMPL pitfall (1.5.2 to 2.0.2) handled here: the default projection of a RealVectorStateSpace
+/// of 1 or 2 dimensions, RealVectorIdentityProjectionEvaluator, maps the state with its size in
+/// bytes as the count of values and aborts on an Eigen assertion at its first projection: KPIECE1
+/// and BKPIECE1 crashed on every 2-D grid. The projection planners of the table (and of the
+/// programs that use WithSafeProjection) get the same projection written as an orthogonal one
+/// over every axis instead, in that case only.
 
 #include <string>
 #include <vector>
 
 #include <ompl/base/Planner.h>
+#include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/geometric/planners/informedtrees/ABITstar.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 
@@ -31,13 +39,39 @@ namespace ompl_mcoa
     const std::vector<OmplPlannerInfo> &listOmplPlanners();
 
     /// Creates one of listOmplPlanners() by name, case-insensitively; nullptr for any other name.
-    ompl::base::PlannerPtr makeOmplPlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si);
+    /// `range` > 0 sets the planner's parameter "range" (the longest motion it adds at once) when
+    /// it has one; 0 leaves the planner's default.
+    ompl::base::PlannerPtr makeOmplPlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si,
+                                           double range = 0.0);
 
     /// The canonical spelling of an OMPL planner name of the list, or "" when it is not one.
     std::string canonicalOmplPlannerName(const std::string &name);
 
     /// The names of listOmplPlanners(), comma-separated (for error messages).
     std::string omplPlannerNames();
+
+    /// The projection a projection planner should use instead of the space's default, or null
+    /// when the default is fine: for a RealVectorStateSpace whose default projection is OMPL's
+    /// identity projection (1 or 2 dimensions), an orthogonal projection on every axis with the
+    /// same cells. Sets the space information up if it is not yet (the default projections are
+    /// registered then).
+    ompl::base::ProjectionEvaluatorPtr safeDefaultProjection(const ompl::base::SpaceInformationPtr &si);
+
+    /// A projection planner P (KPIECE1, BKPIECE1, LBKPIECE1, SBL, ...) whose setup() takes
+    /// safeDefaultProjection() when no projection was set on it.
+    template <class P>
+    class WithSafeProjection : public P
+    {
+    public:
+        using P::P;
+        void setup() override
+        {
+            if (!this->getProjectionEvaluator())
+                if (auto proj = safeDefaultProjection(this->getSpaceInformation()))
+                    this->setProjectionEvaluator(proj);
+            P::setup();
+        }
+    };
 
     /// BIT* without the two progress properties that are not thread-safe in OMPL 1.5.2.
     class BenchmarkSafeBITstar : public ompl::geometric::BITstar

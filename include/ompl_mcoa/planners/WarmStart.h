@@ -89,6 +89,40 @@ namespace ompl_mcoa
             counter_ = std::move(counter);
         }
 
+        /// While no entrant has a path, the rival may run for up to `seconds` of its own (when
+        /// more than the run time; 0, the default: the run time). Why: with persist the owner
+        /// falls back on other planners after a race without a path, and the roadmap is the
+        /// first of them: growing the race's roadmap on costs less than a fallback planner that
+        /// starts from nothing (on OMPL's HypercubeBenchmark corridor SerialPRMstar needs about
+        /// 0.13 s, PRM 0.12 s, where the race gives each 0.05 s).
+        void setRivalPatience(double seconds)
+        {
+            rivalPatience_ = seconds;
+        }
+
+        /// Races `explorer` too in the first run, from when the others have spent a quarter of
+        /// the run time without a path (kExplorerWait) until an entrant has one: a feasibility planner for narrow
+        /// passages (warm_start_explorer, default BKPIECE1). Why: on OMPL's HypercubeBenchmark corridor RRTConnect and
+        /// the roadmap find nothing within the run time, where BKPIECE1 often needs a few milliseconds; where they find
+        /// a path soon, racing it from the start only delayed their paths (a third of the turns; on fresh maps at 0.1 s
+        /// the worst run got worse), so there it never runs and the race is the one without it. Its path is kept like
+        /// the others'. Its turns count into `counter` like the rival's.
+        void setExplorer(ompl::base::PlannerAllocator explorer, std::string explorerName,
+                         std::shared_ptr<std::atomic<std::uint64_t>> counter)
+        {
+            explorerAllocator_ = std::move(explorer);
+            explorerName_ = std::move(explorerName);
+            counter_ = std::move(counter);
+        }
+
+        /// Called with each exact path as its planner returned it, before the reduction and the
+        /// improver: the owner can report a solution at once (on the hypercube's corridor the
+        /// reduction and refinement of a first path took several times the planner's own time).
+        void setOnFound(std::function<void(const ompl::geometric::PathGeometric &)> onFound)
+        {
+            onFound_ = std::move(onFound);
+        }
+
         /// Runs the planner up to `runs` times (each within the run time and `ptc`; stops early when
         /// ptc is true), the first run raced against the rival. Every exact solution is kept: when
         /// it has more than `reduceAbove` states it is first reduced (PathSimplifier:
@@ -131,9 +165,20 @@ namespace ompl_mcoa
             double seconds{0.0};
             bool done{false};
             bool found{false};
+            /// Leaves the race once any entrant has a path (the explorer).
+            bool untilFirstPath{false};
+            /// Has the rival's patience (setRivalPatience).
+            bool patient{false};
+            /// Created at its first turn (the explorer), so that a race it never joins draws
+            /// the same random numbers as a race without it: `create` makes the planner.
+            std::function<Entrant()> create;
         };
         /// The first turn of a race, in calls into the world (doubling each round).
         static constexpr std::uint64_t kFirstTurn = 128;
+        /// The part of the run time every other entrant spends without a path before the
+        /// explorer joins: on the route study's fresh maps the median first path takes about
+        /// 2 ms of a 50 ms run time, and on OMPL's hypercube corridor the others never find one.
+        static constexpr double kExplorerWait = 0.25;
 
         Entrant makeEntrant(const ompl::base::PlannerAllocator &allocator, const std::string &name,
                             const ompl::base::State *start, const ompl::base::State *goal) const;
@@ -155,6 +200,10 @@ namespace ompl_mcoa
         ompl::base::PlannerAllocator rivalAllocator_;
         std::string rivalName_;
         std::shared_ptr<std::atomic<std::uint64_t>> counter_;
+        ompl::base::PlannerAllocator explorerAllocator_;
+        std::string explorerName_;
+        std::function<void(const ompl::geometric::PathGeometric &)> onFound_;
+        double rivalPatience_{0.0};
         ompl::base::PlannerPtr rivalPlanner_;
         ompl::base::ProblemDefinitionPtr rivalProblem_;
     };
