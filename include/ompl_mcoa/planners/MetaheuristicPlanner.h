@@ -27,7 +27,8 @@
 /// - Warm start (parameter warm_start, WarmStartMode; WarmStart.h runs the planner): `off`,
 ///   `line` (seed the straight line), `auto` (default: the line, and when the line is invalid a
 ///   path from warm_start_planner, default RRTConnect, run warm_start_runs = 1 time within
-///   warm_start_time seconds, and one SerialPRMstar path, warm_start_roadmap), `planner` (the
+///   warm_start_time seconds, and one SerialPRMstar path, warm_start_roadmap, raced; a
+///   feasibility planner joins when both find nothing soon, warm_start_explorer), `planner` (the
 ///   line and always the planners' paths). A path given with setWarmStartPath() is seeded in
 ///   every mode.
 /// - Co-planners (co_planner, default `auto`: InformedRRTstar and SerialPRMstar) alternate with
@@ -302,11 +303,12 @@ namespace ompl_mcoa
         {
             warmStartRoadmap_ = on;
         }
-        /// Default BKPIECE1: a feasibility planner raced in the warm start's first run (with
-        /// warm_start_planner and the roadmap) until one of them has a path, and the first of the
-        /// fallback planners (persist); "off" races none. For narrow passages: on OMPL's
-        /// HypercubeBenchmark corridor RRTConnect and the roadmap find nothing in the race where
-        /// BKPIECE1 needs milliseconds (docs/planner.md, "Warm start"). An OMPL planner name of
+        /// Default BKPIECE1: a feasibility planner that joins the warm start's race once
+        /// warm_start_planner and the roadmap have spent a quarter of warm_start_time without a
+        /// path, and leaves it at the first path; also a fallback planner of persist, after PRM;
+        /// "off": none. For narrow passages: on OMPL's HypercubeBenchmark corridor RRTConnect and
+        /// the roadmap find nothing in the race where BKPIECE1 often needs milliseconds
+        /// (docs/planner.md, "The explorer and the patient roadmap"). An OMPL planner name of
         /// OmplPlanners.h (case-insensitive) or off.
         std::string getWarmStartExplorer() const
         {

@@ -101,12 +101,14 @@ namespace ompl_mcoa
         }
 
         /// Races `explorer` too in the first run, from when the others have spent a quarter of
-        /// the run time without a path (kExplorerWait) until an entrant has one: a feasibility planner for narrow
-        /// passages (warm_start_explorer, default BKPIECE1). Why: on OMPL's HypercubeBenchmark corridor RRTConnect and
-        /// the roadmap find nothing within the run time, where BKPIECE1 often needs a few milliseconds; where they find
-        /// a path soon, racing it from the start only delayed their paths (a third of the turns; on fresh maps at 0.1 s
-        /// the worst run got worse), so there it never runs and the race is the one without it. Its path is kept like
-        /// the others'. Its turns count into `counter` like the rival's.
+        /// the run time without a path (kExplorerWait) until an entrant has one: a feasibility
+        /// planner for narrow passages (warm_start_explorer, default BKPIECE1). Why: on OMPL's
+        /// HypercubeBenchmark corridor RRTConnect and the roadmap find nothing within the run
+        /// time, where BKPIECE1 often needs a few milliseconds; where they find a path soon,
+        /// racing it from the start only delayed their paths (a third of the turns; on fresh
+        /// maps at 0.1 s the worst run got worse), so there it never runs and the race is the
+        /// one without it. Its path is kept like the others'. Its turns count into `counter`
+        /// like the rival's.
         void setExplorer(ompl::base::PlannerAllocator explorer, std::string explorerName,
                          std::shared_ptr<std::atomic<std::uint64_t>> counter)
         {
