@@ -76,31 +76,41 @@ int main(int argc, char **argv)
         "last function, first..30")("population", po::value(&popText)->default_value("50"), "population size")(
         "algorithms", po::value(&algorithms)->default_value("MCOA,COA"),
         "comma-separated optimizer specs NAME[/param=value...]")("out", po::value(&out), "CSV file (default: stdout)");
+    unsigned dim = 0, runs = 0, first = 0, last = 0;
+    std::size_t pop = 0;
+    std::vector<pr::PlannerSpec> specs;
     try
     {
         po::variables_map vm;
         if (!pr::readCommandLine(argc, argv, desc, vm))
             return pr::kExitOk;
-        const auto dim = static_cast<unsigned>(pr::parseInteger("--dim", dimText, 2, 100));
+        dim = static_cast<unsigned>(pr::parseInteger("--dim", dimText, 2, 100));
         if (dim != 2 && dim != 10 && dim != 20 && dim != 30 && dim != 50 && dim != 100)
             throw pr::BadInput("--dim: " + dimText +
                                " is not one of 2, 10, 20, 30, 50, 100 (the dimensions of "
                                "CEC2014's data)");
-        const auto runs = static_cast<unsigned>(pr::parseInteger("--runs", runsText, 1, 1000));
-        const auto first = static_cast<unsigned>(pr::parseInteger("--first", firstText, 1, 30));
-        const auto last = static_cast<unsigned>(pr::parseInteger("--last", lastText, first, 30));
-        const std::size_t pop = pr::parseOptimizerCount("--population", popText, "population_size");
+        runs = static_cast<unsigned>(pr::parseInteger("--runs", runsText, 1, 1000));
+        first = static_cast<unsigned>(pr::parseInteger("--first", firstText, 1, 30));
+        last = static_cast<unsigned>(pr::parseInteger("--last", lastText, first, 30));
+        pop = pr::parseOptimizerCount("--population", popText, "population_size");
         pr::checkPopulationMemory(pop, dim);
         if (pop >= 10000u * dim)
             throw pr::BadInput("--population: " + popText + " is not below the budget of 10000 x " + dimText +
                                " evaluations");
-        const auto specs = pr::parseOptimizerSpecs(algorithms, "--algorithms");
+        specs = pr::parseOptimizerSpecs(algorithms, "--algorithms");
         for (const auto &spec : specs)
         {
             auto a = createAlgorithm(spec.name);
             pr::applyParams(*a, spec);  // refuses a bad parameter before anything runs
         }
-
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "mcoa_cec2014: " << e.what() << "\n";
+        return pr::kExitBadInput;
+    }
+    try
+    {
         pr::TableOutput table(out);
         std::ostream &os = table.stream();
         os << "algorithm,function,run,seed,error,evaluations\n";
@@ -140,7 +150,7 @@ int main(int argc, char **argv)
     catch (const std::exception &e)
     {
         std::cerr << "mcoa_cec2014: " << e.what() << "\n";
-        return pr::kExitBadInput;
+        return pr::kExitNoSolution;  // a failure after the input was accepted (Cli.h)
     }
-    return 0;
+    return pr::kExitOk;
 }

@@ -246,4 +246,12 @@ TEST(BenchmarkInput, AnOutputThatCannotBeWrittenIsAnErrorNotALostTable)
         ASSERT_GE(r.err.size(), c.message.size()) << c.command << ": " << r.err;
         EXPECT_EQ(r.err.substr(r.err.size() - c.message.size()), c.message) << c.command;
     }
+#ifdef CEC2014_EXE
+    // The same rule for mcoa_cec2014 (it exited 2, the bad-input code, until 2026-12-17).
+    const auto r =
+        ompl_mcoa::testing::runCommand(std::string(CEC2014_EXE) + " --dim 2 --runs 1 --first 1 --last 1 --population 5 "
+                                                                  "--algorithms PSO --out /dev/full");
+    EXPECT_EQ(r.rc, 1) << r.err;
+    EXPECT_NE(r.err.find("mcoa_cec2014: cannot write '/dev/full'"), std::string::npos) << r.err;
+#endif
 }
