@@ -138,6 +138,16 @@ def co_share(runs, limit):
     return f"{np.mean(t) / limit:.2f}"
 
 
+def forward_order(out, part):
+    """The planners in the order the study lists them: from the experiments that ran them in that
+    order (route-study.sh reverses every other one; those logs end in -reversed.log)."""
+    labels = []
+    for path in sorted(glob.glob(os.path.join(out, part, "*.log"))):
+        if not path.endswith("-reversed.log"):
+            labels += parsed(path).planners
+    return planner_order(labels)
+
+
 def planner_order(labels):
     seen = []
     for label in labels:
@@ -417,8 +427,8 @@ def route_table(out, order, part="main"):
 def report(out, timing, quick, figure=None, results=None):
     main = load(out, "main")
     abl = load(out, "ablation")
-    order = planner_order([label for _, _, _, label, _ in main])
-    aorder = planner_order([label for _, _, _, label, _ in abl])
+    order = forward_order(out, "main") or planner_order([label for _, _, _, label, _ in main])
+    aorder = forward_order(out, "ablation") or planner_order([label for _, _, _, label, _ in abl])
     lines = [BEGIN, "", "## Route study (issue 13)" + (" -- quick smoke run" if quick else ""), ""]
     if timing and os.path.exists(timing):
         lines += ["Command and cost: " + open(timing).read().strip(), ""]

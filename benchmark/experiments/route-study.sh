@@ -6,6 +6,8 @@
 # maps), the paper's three maps, two game maps (data/maps/hog2-*.map) and the UAV world.
 # Every run goes through mcoa_benchmark (ompl::tools::Benchmark logs); route_study.py reads the
 # logs (bench_tables.py / ompl_log.py) and writes the tables, the anytime plot and the ablation.
+# Every other experiment lists the planners in reverse order (its files end in -reversed), so
+# that the order a process runs them in, which favoured the second at 1 s, is counterbalanced.
 #
 #   benchmark/experiments/route-study.sh [--quick] [--build DIR] [--out DIR] [--jobs N] [--seeds N]
 #                            [--long-seeds N] [--maps N] [--limits "0.1 0.3 1 3"]
@@ -100,11 +102,21 @@ jobsfile="$out/jobs.txt"; : > "$jobsfile"
 q() { printf '%q' "$1"; }
 tag() { local b; b="$(basename "$1")"; echo "${b%.map}"; }
 long() { awk "BEGIN { exit !($1 >= 3) }"; }
-# One experiment per (part, scenario, limit): all planners of the part, seeds 1..n.
+# One experiment per (part, scenario, limit): all planners of the part, seeds 1..n. Every other
+# experiment runs the planners in reverse order (its name ends in -reversed): in an A/A test
+# (one configuration under two names, 2026-12-17) the planner listed second got shorter paths
+# at 1 s in 58 pairs against 23 (p = 0.0035), so the order is counterbalanced across maps.
+nexp=0
 add() {  # part scenario limit planners
   local part=$1 scen=$2 t=$3 planners=$4 n=$seeds
   long "$t" && n=$long_seeds
   local name="$part-$(tag "$scen")-${t/./_}s"
+  if (( nexp++ % 2 == 1 )); then
+    local list rev="" i
+    IFS=, read -ra list <<< "$planners"
+    for (( i = ${#list[@]} - 1; i >= 0; i-- )); do rev+="${rev:+,}${list[i]}"; done
+    planners=$rev name+="-reversed"
+  fi
   mkdir -p "$out/$part"
   echo "$(q "$bench") --scenario $(q "$scen") --planners $(q "$planners") --runs $n --time $t --budget time --seed 1 --name $name --out $(q "$out/$part") --no-db -q > $(q "$out/$part/$name.stdout") 2>&1" >> "$jobsfile"
   echo "$n $t $(awk -F, '{print NF}' <<< "$planners")" >> "$out/cost.txt"
