@@ -7,7 +7,7 @@
 # Every run goes through mcoa_benchmark (ompl::tools::Benchmark logs); route_study.py reads the
 # logs (bench_tables.py / ompl_log.py) and writes the tables, the anytime plot and the ablation.
 # Every other experiment lists the planners in reverse order (its files end in -reversed), so
-# that the order a process runs them in, which favoured the second at 1 s, is counterbalanced.
+# that the order a process runs them in is counterbalanced across the maps.
 #
 #   benchmark/experiments/route-study.sh [--quick] [--build DIR] [--out DIR] [--jobs N] [--seeds N]
 #                            [--long-seeds N] [--maps N] [--limits "0.1 0.3 1 3"]
@@ -103,9 +103,10 @@ q() { printf '%q' "$1"; }
 tag() { local b; b="$(basename "$1")"; echo "${b%.map}"; }
 long() { awk "BEGIN { exit !($1 >= 3) }"; }
 # One experiment per (part, scenario, limit): all planners of the part, seeds 1..n. Every other
-# experiment runs the planners in reverse order (its name ends in -reversed): in an A/A test
-# (one configuration under two names, 2026-12-17) the planner listed second got shorter paths
-# at 1 s in 58 pairs against 23 (p = 0.0035), so the order is counterbalanced across maps.
+# experiment runs the planners in reverse order (its name ends in -reversed): an A/A test (one
+# configuration under two names, 2026-12-17) once gave the planner listed second shorter paths
+# at 1 s in 58 pairs against 23 (p = 0.0035); rerun with the reversal, p = 0.41 (RESULTS.md,
+# "Narrow passages"). Chance or drift, the order no longer decides it.
 nexp=0
 add() {  # part scenario limit planners
   local part=$1 scen=$2 t=$3 planners=$4 n=$seeds
