@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
 #include <ompl/base/ProblemDefinition.h>
@@ -13,6 +12,7 @@
 #include <ompl/util/Console.h>
 
 #include "ompl_mcoa/optim/Registry.h"
+#include "ompl_mcoa/optim/Strings.h"
 #include "ompl_mcoa/planners/CountedChecks.h"
 #include "ompl_mcoa/planners/OmplPlanners.h"
 #include "ompl_mcoa/planners/PathPolish.h"
@@ -68,12 +68,28 @@ namespace ompl_mcoa
             return c;
         }
 
-        std::string realString(double v)
+        /// The value of a parameter that names an OMPL planner of the factory or one of
+        /// `keywords` (case-insensitive): the keyword in lower case or the planner's canonical
+        /// name; otherwise std::invalid_argument naming the parameter and the valid values.
+        std::string plannerChoice(const std::string &planner, const char *param, const std::string &name,
+                                  const std::vector<std::string> &keywords)
         {
-            std::ostringstream s;
-            s.precision(17);
-            s << v;
-            return s.str();
+            const std::string lower = optim::toLower(name);
+            if (std::find(keywords.begin(), keywords.end(), lower) != keywords.end())
+                return lower;
+            const std::string c = canonicalOmplPlannerName(name);
+            if (!c.empty())
+                return c;
+            std::string what = "is not";
+            if (!keywords.empty())
+            {
+                what = "is neither ";
+                for (std::size_t i = 0; i < keywords.size(); ++i)
+                    what += (i ? ", " : "") + keywords[i];
+                what += " nor";
+            }
+            throw std::invalid_argument(planner + ": parameter '" + param + "': '" + name + "' " + what +
+                                        " an OMPL planner of the factory (" + omplPlannerNames() + ")");
         }
     }  // namespace
 
@@ -138,7 +154,7 @@ namespace ompl_mcoa
         params().add(makeValidatedParam("optimizer_credit", this, &P::setOptimizerCredit, &P::getOptimizerCredit));
         declareOptimizerParams();
 
-        addPlannerProgressProperty("best cost REAL", [this] { return realString(bestCostValue_.load()); });
+        addPlannerProgressProperty("best cost REAL", [this] { return optim::exactString(bestCostValue_.load()); });
         addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterationCount_.load()); });
         addPlannerProgressProperty("evaluations INTEGER", [this] { return std::to_string(evaluations_.load()); });
     }
@@ -217,45 +233,17 @@ namespace ompl_mcoa
 
     void MetaheuristicPlanner::setWarmStartPlanner(const std::string &name)
     {
-        const std::string c = canonicalOmplPlannerName(name);
-        if (c.empty())
-            throw std::invalid_argument(getName() + ": parameter 'warm_start_planner': '" + name +
-                                        "' is not an OMPL planner of the factory (" + omplPlannerNames() + ")");
-        warmStartPlanner_ = c;
+        warmStartPlanner_ = plannerChoice(getName(), "warm_start_planner", name, {});
     }
 
     void MetaheuristicPlanner::setCoPlanner(const std::string &name)
     {
-        std::string lower = name;
-        std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-        if (lower == "off" || lower == "auto")
-        {
-            coPlanner_ = lower;
-            return;
-        }
-        const std::string c = canonicalOmplPlannerName(name);
-        if (c.empty())
-            throw std::invalid_argument(getName() + ": parameter 'co_planner': '" + name +
-                                        "' is neither auto, off nor an OMPL planner of the factory (" +
-                                        omplPlannerNames() + ")");
-        coPlanner_ = c;
+        coPlanner_ = plannerChoice(getName(), "co_planner", name, {"auto", "off"});
     }
 
     void MetaheuristicPlanner::setWarmStartExplorer(const std::string &name)
     {
-        std::string lower = name;
-        std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-        if (lower == "off")
-        {
-            warmStartExplorer_ = lower;
-            return;
-        }
-        const std::string c = canonicalOmplPlannerName(name);
-        if (c.empty())
-            throw std::invalid_argument(getName() + ": parameter 'warm_start_explorer': '" + name +
-                                        "' is neither off nor an OMPL planner of the factory (" + omplPlannerNames() +
-                                        ")");
-        warmStartExplorer_ = c;
+        warmStartExplorer_ = plannerChoice(getName(), "warm_start_explorer", name, {"off"});
     }
 
     void MetaheuristicPlanner::setRange(double r)

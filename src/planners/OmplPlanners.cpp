@@ -5,7 +5,6 @@
 #include <functional>
 
 #include <numeric>
-#include <sstream>
 
 #include <ompl/base/spaces/RealVectorStateProjections.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -20,6 +19,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
+#include "ompl_mcoa/optim/Strings.h"
 #include "ompl_mcoa/planners/SerialPRMstar.h"
 
 namespace ob = ompl::base;
@@ -135,12 +135,7 @@ namespace ompl_mcoa
             return nullptr;
         auto planner = e->make(si);
         if (range > 0.0 && planner->params().hasParam("range"))
-        {
-            std::ostringstream s;
-            s.precision(17);
-            s << range;
-            planner->params().setParam("range", s.str());
-        }
+            planner->params().setParam("range", optim::exactString(range));
         return planner;
     }
 

@@ -196,8 +196,9 @@ TEST(SearchMechanisms, ExplorerAndRangeParametersRefuseBadValues)
 
 TEST(SearchMechanisms, TheExplorerAndTheRangeKeepTheSearchDeterministicPerSeed)
 {
-    // The blocked line: the race runs RRTConnect, the roadmap and the explorer (with the range
-    // given to each); counted turns and iterations only: two runs of one seed are equal.
+    // The blocked line: the race of RRTConnect and the roadmap (the explorer waits, and joins
+    // only if both find nothing soon), each with the range; counted turns and iterations only:
+    // two runs of one seed are equal.
     std::vector<double> costs;
     for (int i = 0; i < 2; ++i)
     {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <sstream>
 #include <string>
 
 namespace ompl_mcoa::optim
@@ -15,5 +16,15 @@ namespace ompl_mcoa::optim
         std::transform(s.begin(), s.end(), s.begin(),
                        [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
         return s;
+    }
+
+    /// A double with 17 significant digits, so that it reads back as the same value (parameter
+    /// strings, progress properties).
+    inline std::string exactString(double v)
+    {
+        std::ostringstream s;
+        s.precision(17);
+        s << v;
+        return s.str();
     }
 }  // namespace ompl_mcoa::optim
