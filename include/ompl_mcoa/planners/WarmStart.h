@@ -94,7 +94,7 @@ namespace ompl_mcoa
         /// falls back on other planners after a race without a path, and the roadmap is the
         /// first of them: growing the race's roadmap on costs less than a fallback planner that
         /// starts from nothing (on OMPL's HypercubeBenchmark corridor SerialPRMstar needs about
-        /// 0.13 s, PRM 0.12 s, where the race gives each 0.05 s).
+        /// 0.14 s, PRM 0.12 s, where the race gives each 0.05 s).
         void setRivalPatience(double seconds)
         {
             rivalPatience_ = seconds;
