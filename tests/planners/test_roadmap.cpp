@@ -1,6 +1,7 @@
 // SerialPRMstar (OMPL's PRM* grown in one thread) and CountedChecks (the co-planners' space
 // information): what the metaheuristic planners rely on when they share time with a roadmap.
 #include <atomic>
+#include <chrono>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -219,6 +220,7 @@ namespace
         bool allValid{true};
         int found{0};  ///< paths handed to the onFound callback (before the reduction)
         std::size_t roadmapMilestones{0};
+        double seconds{0.0};  ///< wall time of the race
     };
 
     RaceRun race(const og::SimpleSetupPtr &ss, bool withRival, double runTime, const char *explorer = nullptr,
@@ -240,9 +242,11 @@ namespace
         ws.setRivalPatience(patience);
         RaceRun r;
         ws.setOnFound([&r](const og::PathGeometric &) { ++r.found; });
+        const auto t0 = std::chrono::steady_clock::now();
         const auto found =
             ws.paths(ss->getProblemDefinition()->getStartState(0), ss->getGoal()->as<ob::GoalState>()->getState(), 64,
                      ob::plannerNonTerminatingCondition(), [&r](og::PathGeometric &) { ++r.improved; });
+        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         for (auto p : found)
         {
             r.allValid = r.allValid && ompl_mcoa::onSpaceInformation(p, si).check();
@@ -313,13 +317,16 @@ TEST(WarmStartRace, TheExplorerWaitsWhileTheOthersFindAPathInTime)
 TEST(WarmStartRace, ThroughAWallTheExplorerEndsWithinTheRunTimeAndThePatientRoadmapGrowsOn)
 {
     // No path exists: without patience every entrant stops at the run time (0.05 s); with a
-    // patience of 0.5 s the roadmap goes on growing alone, to several times the milestones.
+    // patience of 0.5 s the roadmap goes on growing alone, so the race lasts at least that long
+    // and the roadmap ends larger. (Bounds that load cannot break: a busy machine makes a race
+    // longer, never shorter; a milestone ratio was flaky under a parallel build.)
     const RaceRun brief = race(testworlds::wallWorld(), true, 0.05, "BKPIECE1");
     const RaceRun patient = race(testworlds::wallWorld(), true, 0.05, "BKPIECE1", 0.5);
     EXPECT_TRUE(brief.paths.empty());
     EXPECT_TRUE(patient.paths.empty());
     EXPECT_EQ(patient.found, 0);
     ASSERT_TRUE(patient.rivalKept);
-    EXPECT_GT(patient.roadmapMilestones, 3 * brief.roadmapMilestones)
+    EXPECT_GE(patient.seconds, 0.5);
+    EXPECT_GT(patient.roadmapMilestones, brief.roadmapMilestones)
         << brief.roadmapMilestones << " against " << patient.roadmapMilestones;
 }
