@@ -359,9 +359,15 @@ namespace ompl_mcoa
         optimizerWeight_ = 1.0;
     }
 
-    ob::PlannerStatus MetaheuristicPlanner::solve(const ob::PlannerTerminationCondition &ptc)
+    ob::PlannerStatus MetaheuristicPlanner::solve(const ob::PlannerTerminationCondition &callerPtc)
     {
         checkValidity();
+        // A path that satisfies the objective ends the run wherever it is found, as RRT* and
+        // PRM stop there: the warm start's race, the co-planners and the fallback planners
+        // included, not only the optimizer (on OMPL's HypercubeBenchmark, whose objective any
+        // exact path satisfies, MCOA went on for about twice its first path's time).
+        const ob::PlannerTerminationCondition ptc = ob::plannerOrTerminationCondition(
+            callerPtc, ob::PlannerTerminationCondition([this] { return satisfied_.load(); }));
         if (!encoder_)
         {
             OMPL_ERROR("%s: cannot plan in this state space: %s", getName().c_str(), unsupported_.c_str());
@@ -456,7 +462,7 @@ namespace ompl_mcoa
                 // "Co-planner"). A better path found then, before the optimizer has evaluated
                 // anything, becomes the population's seed in place of the warm-start seeds.
                 bool injected = false;
-                if (!coPlannerRound(ptc, slice, injected, CoPlanners::kMaxWeight))
+                if (ptc() || !coPlannerRound(ptc, slice, injected, CoPlanners::kMaxWeight))
                     break;
                 if (ptc())
                     break;
@@ -498,7 +504,7 @@ namespace ompl_mcoa
             evaluations_.store(problem->fitnessCalls());
             const std::size_t done = algorithm_->result().iterations - before;
             iterationsLeft = done >= iterationsLeft ? 0 : iterationsLeft - done;
-            if (satisfied_.load() || ptc())
+            if (ptc())
                 break;
             if (maxEvaluations_ > 0 && problem->fitnessCalls() >= maxEvaluations_)
                 break;
@@ -537,11 +543,10 @@ namespace ompl_mcoa
             iterationsLeft = iterations_;
         }
         // The polish runs after the search: under the caller's ptc while it is still false, else
-        // within a short grace period, so that solve() keeps its deadline.
-        if (ptc())
-            polishBest(ob::timedPlannerTerminationCondition(kPolishGrace));
-        else
-            polishBest(ptc);
+        // within a short grace period, so that solve() keeps its deadline; not at all once the
+        // objective is satisfied.
+        if (!satisfied_.load())
+            polishBest(ptc() ? ob::timedPlannerTerminationCondition(kPolishGrace) : ptc);
         if (coPlannerRounds() > 0)
             OMPL_INFORM("%s: co-planner %s: %u rounds, %.3f s", getName().c_str(), coPlannerUsed().c_str(),
                         coPlannerRounds(), coPlannerSeconds());

@@ -1,10 +1,13 @@
 // The planner's own search mechanisms around the optimizer (docs/planner.md, "Search
 // mechanisms"): local refinement, stagnation restarts and persistence. Each is switchable.
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include <gtest/gtest.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/util/Console.h>
 
 #include "TestWorlds.h"
@@ -29,6 +32,65 @@ namespace
         return p;
     }
 }  // namespace
+
+TEST(SearchMechanisms, APathThatSatisfiesTheObjectiveEndsTheRunWhereItIsFound)
+{
+    // Any exact path satisfies the objective (as in OMPL's HypercubeBenchmark): the warm start's
+    // race ends at its first path, reported as found and once more after its (unbounded, cheap)
+    // vertex reduction; the other entrant does not run on to its own, and neither the
+    // co-planners nor the optimizer run. Only the initial population is evaluated after it (at
+    // most 20 individuals x (6 waypoints + 7 segments) checks here; the exact motion validator
+    // checks one state per segment).
+    for (const bool threshold : {true, false})
+    {
+        testworlds::reseed(3);
+        auto ss = testworlds::discWorld();
+        const auto si = ss->getSpaceInformation();
+        auto checks = std::make_shared<std::atomic<std::size_t>>(0);
+        struct Counting : testworlds::Checker
+        {
+            Counting(const ob::SpaceInformationPtr &si, std::shared_ptr<std::atomic<std::size_t>> n)
+              : testworlds::Checker(si, testworlds::oneDisc()), n_(std::move(n))
+            {
+            }
+            bool isValid(const ob::State *s) const override
+            {
+                ++*n_;
+                return testworlds::Checker::isValid(s);
+            }
+            std::shared_ptr<std::atomic<std::size_t>> n_;
+        };
+        ss->setStateValidityChecker(std::make_shared<Counting>(si, checks));
+        auto p = planner(ss, 50);
+        auto opt = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+        if (threshold)
+            opt->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+        ss->setOptimizationObjective(opt);
+        unsigned reported = 0;
+        std::size_t atFirst = 0;
+        ss->getProblemDefinition()->setIntermediateSolutionCallback(
+            [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost &)
+            {
+                if (reported++ == 0)
+                    atFirst = checks->load();
+            });
+        ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_TRUE(ss->getSolutionPath().check());
+        if (threshold)
+        {
+            EXPECT_LE(reported, 2u);
+            EXPECT_LE(checks->load() - atFirst, 20u * (6u + 7u));
+            EXPECT_EQ(p->coPlannerRounds(), 0u);
+            EXPECT_EQ(p->iterationCount(), 0u);
+        }
+        else  // the same run without the threshold goes on: the assertions above could fail
+        {
+            EXPECT_GT(reported, 2u);
+            EXPECT_GT(checks->load() - atFirst, 20u * (6u + 7u));
+            EXPECT_GT(p->iterationCount(), 0u);
+        }
+    }
+}
 
 TEST(SearchMechanisms, SlideVerticesNeverLengthensAndKeepsTheStateCount)
 {
