@@ -74,6 +74,26 @@ if os.path.isfile(log_path):
         check(os.path.getsize(db) > 0 if os.path.exists(db) else False, "no database " + db)
         check("database: " + db in res.stdout, "the database is not announced")
 
+# benchmark/analysis/first_path.py pools the first exact path's time over logs: on the log twice
+# it counts two runs per planner, the solved ones as the log says, and a missing log exits 2.
+fp = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "benchmark", "analysis", "first_path.py")
+if os.path.isfile(log_path):
+    r = subprocess.run([sys.executable, fp, log_path, log_path], capture_output=True, text=True, timeout=60)
+    check(r.returncode == 0, "first_path.py: exit code %d (%s)" % (r.returncode, r.stderr))
+    for p in ompl_log.read(log_path).planners:
+        run = p.runs[0]
+        solved = run.get("solved BOOLEAN") == "1" and run.get("approximate solution BOOLEAN") == "0"
+        m = re.search(r"^%s\s+(\d+)\s+(\d+)\s+(\S+)" % p.label, r.stdout, re.M)
+        check(m is not None and m.group(1) == "2" and m.group(2) == ("2" if solved else "0"),
+              "first_path.py: %s line in %r" % (p.label, r.stdout))
+        if m and solved:
+            first = float(run["first exact solution time REAL"])
+            check(abs(float(m.group(3)) - first) < 1e-3, "first_path.py: %s median %s, the log %g" % (p.label, m.group(3), first))
+        if m and not solved:
+            check(m.group(3) == "-", "first_path.py: %s unsolved but median %s" % (p.label, m.group(3)))
+r = subprocess.run([sys.executable, fp, os.path.join(work, "no-such.log")], capture_output=True, text=True, timeout=60)
+check(r.returncode == 2 and "no-such.log" in r.stderr, "first_path.py on a missing log: %d %r" % (r.returncode, r.stderr))
+
 # The projection planners in 2-D, where OMPL's default projection (the identity) aborts: each
 # gets the factory's safe projection (OmplPlanners.h), so the program runs to its end.
 proj_log = os.path.join(work, "proj", "hypercube_2.log")
