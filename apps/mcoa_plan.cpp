@@ -29,6 +29,7 @@
 #include "ompl_mcoa/programs/PlannerBuilder.h"
 #include "ompl_mcoa/programs/PlannerSpec.h"
 #include "ompl_mcoa/programs/Plot.h"
+#include "ompl_mcoa/programs/Revision.h"
 #include "ompl_mcoa/programs/Scen.h"
 #include "ompl_mcoa/worlds/Scenario.h"
 
@@ -146,7 +147,7 @@ int main(int argc, char **argv)
     Request rq;
 
     po::options_description opts("mcoa_plan: plan a path with MCOA or another planner.\nOptions");
-    opts.add_options()("help,h", "this help")(
+    opts.add_options()("help,h", "this help")("version", "the program's version, source revision and OMPL version")(
         "scenario", po::value(&rq.scenario)->default_value("uav"),
         "uav (the paper's world, default), a UAV world file (.yaml/.yml/.json) or another built-in scenario")(
         "planner", po::value(&plannerText)->default_value("MCOA"),
@@ -186,6 +187,11 @@ int main(int argc, char **argv)
         po::variables_map vm;
         po::store(po::parse_command_line(argc, argv, all), vm);
         po::notify(vm);
+        if (vm.count("version"))
+        {
+            std::cout << pr::versionLine("mcoa_plan") << "\n";
+            return pr::kExitOk;
+        }
         if (vm.count("help"))
         {
             std::cout << opts << "\nExit codes: 0 solved, 1 no solution, 2 bad input, 130 interrupted (SIGINT).\n";

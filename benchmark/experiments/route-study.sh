@@ -151,7 +151,10 @@ else
 fi
 elapsed=$(( $(date +%s) - start ))
 machine="$(nproc)-core $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $jobs parallel jobs"
-revision="$(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown)"
+# The revision the binaries were built from (they print it), not the checkout's: with --build
+# the two may differ.
+revision="$("$build/benchmark/mcoa_benchmark" --version 2>/dev/null | sed -n 's/.*revision \([^,]*\),.*/\1/p')"
+revision="${revision:-unknown}"
 echo "\`$invocation\`: $njobs experiments, $elapsed s of wall time (estimate $est s), binaries of revision $revision, $machine, finished $(date -u '+%F %H:%M') UTC" > "$out/timing.txt"
 # With --results the anytime plot is copied and linked: into docs/images for the repository's
 # benchmark/RESULTS.md, else beside the results file (a scratch file, e.g. the tests' in the

@@ -107,6 +107,12 @@ if os.path.isfile(proj_log):
 else:
     check(False, "2-D projection planners: no log at " + proj_log)
 
+# --version: exit code 0 and one line naming the program, the version, the source revision and OMPL.
+r = subprocess.run([exe, "--version"], capture_output=True, text=True, timeout=60)
+check(r.returncode == 0 and re.fullmatch(r"mcoa_hypercube \(ompl-mcoa \d+\.\d+\.\d+, revision [0-9a-z-]+, OMPL "
+                                         r"\d+\.\d+\.\d+\)\n", r.stdout) is not None,
+      "--version: %d %r" % (r.returncode, r.stdout))
+
 # Bad input: exit code 2, the option and its range named, no log written.
 bad = [(["--dimension", "1"], "--dimension: 1 is outside [2, 32]"),
        (["--dimension", "6x"], "--dimension: '6x' is not an integer in [2, 32]"),
