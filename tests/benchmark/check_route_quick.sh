@@ -24,9 +24,13 @@ grep -qF "](route-study-anytime.png)" "$results" || { echo "FAIL: $results does 
 # Every main-part run is counted: 3 scenarios x 2 seeds = 6 runs per planner, 3 planners.
 rows=$(grep -cE "^\| (MCOA|Random|RRTstar) \| [0-9]+/6 \|" "$report" || true)
 [[ "$rows" == 3 ]] || { echo "FAIL: $rows planner rows with 6 runs each, expected 3"; fail=1; }
-# The timing line names the revision the binaries print (mcoa_benchmark --version), not "unknown".
+# The timing line names the revision the binaries print (mcoa_benchmark --version); built from a
+# git checkout, that is a revision, not "unknown".
 rev=$("$build/benchmark/mcoa_benchmark" --version | sed -n 's/.*revision \([^,]*\),.*/\1/p')
-[[ -n "$rev" && "$rev" != unknown ]] || { echo "FAIL: mcoa_benchmark --version names no revision"; fail=1; }
+[[ -n "$rev" ]] || { echo "FAIL: mcoa_benchmark --version names no revision"; fail=1; }
+if git -C "$src" rev-parse --git-dir >/dev/null 2>&1 && [[ "$rev" == unknown ]]; then
+  echo "FAIL: built from a git checkout, yet the revision is unknown"; fail=1
+fi
 grep -qF "binaries of revision $rev," "$work/out/timing.txt" || { echo "FAIL: timing.txt lacks revision $rev"; fail=1; }
 grep -qF "stale" "$results" && { echo "FAIL: the old block was not replaced"; fail=1; }
 for s in "# kept above" "# kept below" "## Route study"; do
