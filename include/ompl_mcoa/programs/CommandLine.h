@@ -13,9 +13,9 @@ namespace ompl_mcoa::programs
     /// Parses argv by `desc` (plus --version) into `vm`. Returns false when --help or --version
     /// was given: the usage (`desc`, then `epilogue` when it is not empty) or the version line
     /// (Revision.h) is printed to stdout and the caller exits with 0; both are answered before
-    /// required options are checked. Otherwise notifies (required
-    /// options, stored values) and returns true. Boost's errors (an unknown option, a missing or
-    /// repeated value, an absent required option) throw BadInput with boost's message.
+    /// required options are checked. Otherwise notifies (required options, stored values) and
+    /// returns true. Boost's errors (an unknown option, a missing or repeated value, an absent
+    /// required option) throw BadInput with boost's message.
     bool readCommandLine(int argc, const char *const argv[], const boost::program_options::options_description &desc,
                          boost::program_options::variables_map &vm, const std::string &epilogue = "");
 }  // namespace ompl_mcoa::programs
