@@ -743,7 +743,7 @@ namespace ompl_mcoa
     }
 
     bool MetaheuristicPlanner::improvePath(og::PathGeometric &path, ob::Cost &cost,
-                                           const ob::PlannerTerminationCondition &ptc) const
+                                           const ob::PlannerTerminationCondition &ptc, bool seed) const
     {
         auto better = [&](const og::PathGeometric &p, ob::Cost &c)
         {
@@ -766,7 +766,7 @@ namespace ompl_mcoa
                 changed = true;
             }
         }
-        if (localRefinement_ && refinePath(path, cost, ptc))
+        if (localRefinement_ && refinePath(path, cost, ptc, seed))
             changed = true;
         if (refiner_ && !ptc())
         {
@@ -849,8 +849,10 @@ namespace ompl_mcoa
     }
 
     bool MetaheuristicPlanner::refinePath(og::PathGeometric &path, ob::Cost &cost,
-                                          const ob::PlannerTerminationCondition &ptc) const
+                                          const ob::PlannerTerminationCondition &ptc, bool seed) const
     {
+        const std::size_t fits = problem_->waypoints() + 2;
+        const std::size_t most = seed ? std::max<std::size_t>(fits, maxWaypoints_ + 2) : fits;
         bool changed = false;
         for (int round = 0; round < 2 && !ptc(); ++round)
         {
@@ -862,10 +864,12 @@ namespace ompl_mcoa
                 break;  // interrupted: the rest (encoding, checking) is not worth the overshoot
             // Represented on the search's waypoints (longest segments split: same geometry), so
             // that a refined path can be written back exactly and a reported path keeps the
-            // waypoint count a user asked for.
-            if (candidate.getStateCount() > problem_->waypoints() + 2)
+            // waypoint count a user asked for. A seed with more states keeps them: the search's
+            // count adapts to it when it is seeded.
+            if (candidate.getStateCount() > most)
                 break;
-            candidate = problem_->decode(problem_->encode(candidate).data());
+            if (candidate.getStateCount() <= fits)
+                candidate = problem_->decode(problem_->encode(candidate).data());
             if (!candidate.check())
                 break;
             const ob::Cost c = problem_->pathCost(candidate);
@@ -1104,7 +1108,7 @@ namespace ompl_mcoa
                       {
                           ob::Cost c = opt_->infiniteCost();
                           // A path improvePath changed is checked and costed already (c).
-                          const bool changed = improvePath(q, c, ptc);
+                          const bool changed = improvePath(q, c, ptc, true);
                           // Reported at once: an exact solution exists from here on,
                           // whatever the deadline leaves of the rest.
                           if (changed || q.check())

@@ -112,6 +112,44 @@ TEST(SearchMechanisms, SlideVerticesNeverLengthensAndKeepsTheStateCount)
     EXPECT_GE(path.length(), testworlds::tangentArcTangent(4.0, 2.0) - 1e-9);
 }
 
+TEST(SearchMechanisms, AWarmStartPathIsRefinedEvenWhenItNeedsMoreCornersThanTheWaypoints)
+{
+    // Two staggered walls: the taut route has 4 corners (6 states), more than waypoints = 2
+    // allows (4 states). The warm-start path is refined before it seeds the search, whose
+    // waypoint count then adapts to it; refinement used to be dropped when the refined path did
+    // not fit the default count, so the seed stayed as long as the planner's path after its
+    // vertex reduction. The optimizer, the co-planners and restarts are off, and the gain
+    // credited to the planner runs is the raw path's length less the refined seed's. Measured:
+    // the seeds came out 1.03-1.11 times the optimum, 1.14-1.26 before the change.
+    const testworlds::Obstacles walls{{}, {{3.0, -1.0, 3.5, 7.0}, {6.5, 3.0, 7.0, 11.0}}};
+    const double optimum = 2.0 * std::hypot(2.0, 6.0) + 0.5 + 5.0 + 0.5;  // (1,1) (3,7) (3.5,7) (6.5,3) (7,3) (9,9)
+    double ratios = 0.0;
+    for (unsigned seed : {1u, 2u, 3u})
+    {
+        testworlds::reseed(seed);
+        auto ss = testworlds::plane(walls, {1.0, 1.0}, {9.0, 9.0});
+        auto p = planner(ss, 1);
+        p->setWaypoints(2);
+        p->setCoPlanner("off");
+        p->setRestartStagnation(0);
+        p->setSeed(seed);
+        double first = 0.0;
+        ss->getProblemDefinition()->setIntermediateSolutionCallback(
+            [&first](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost &c)
+            {
+                if (first == 0.0)
+                    first = c.value();
+            });
+        ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_TRUE(testworlds::pathValidFine(ss->getSolutionPath(), walls));
+        const double seeded = first - p->improvementBy(ompl_mcoa::MetaheuristicPlanner::Source::Planner);
+        EXPECT_GE(seeded, optimum - 1e-6) << "seed " << seed;
+        EXPECT_LT(seeded, first) << "seed " << seed;
+        ratios += seeded / optimum;
+    }
+    EXPECT_LT(ratios / 3.0, 1.12);
+}
+
 TEST(SearchMechanisms, LocalRefinementReachesTheDiscOptimumInFewIterations)
 {
     const double opt = testworlds::tangentArcTangent(4.0, 2.0);

@@ -540,9 +540,12 @@ namespace ompl_mcoa
         /// new run of the optimizer on the same problem.
         bool restartFromPopulation(const ompl::base::PlannerTerminationCondition &ptc);
         /// Local refinement of a path (slideVertices with its states, then greedyShortcut); keeps
-        /// the result only when valid and better under the objective.
+        /// the result only when valid and better under the objective. A refined path must fit the
+        /// search's waypoints, or with `seed` (a planner's path before it seeds the search, whose
+        /// waypoint count then adapts to it: adaptiveWaypointCount) max_waypoints: a winding route
+        /// needs more corners than the default count, and was left unrefined.
         bool refinePath(ompl::geometric::PathGeometric &path, ompl::base::Cost &cost,
-                        const ompl::base::PlannerTerminationCondition &ptc) const;
+                        const ompl::base::PlannerTerminationCondition &ptc, bool seed = false) const;
         /// The optimizer's seed for the n-th restart.
         std::uint64_t restartSeed(unsigned int n) const;
         /// Whether a search of `waypoints` waypoints fits kMaxSearchMemoryBytes (OMPL_ERROR when
@@ -555,7 +558,7 @@ namespace ompl_mcoa
         /// Generic polish and the user's refiner on a path of cost `cost`: keeps what is valid
         /// and better under the objective (updating path and cost); returns whether it changed.
         bool improvePath(ompl::geometric::PathGeometric &path, ompl::base::Cost &cost,
-                         const ompl::base::PlannerTerminationCondition &ptc) const;
+                         const ompl::base::PlannerTerminationCondition &ptc, bool seed = false) const;
         /// improvePath() on the best path; reports an improvement like any other. Runs only while
         /// `ptc` is false.
         void polishBest(const ompl::base::PlannerTerminationCondition &ptc);
