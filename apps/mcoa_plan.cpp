@@ -147,7 +147,7 @@ int main(int argc, char **argv)
     Request rq;
 
     po::options_description opts("mcoa_plan: plan a path with MCOA or another planner.\nOptions");
-    opts.add_options()("help,h", "this help")("version", "the program's version, source revision and OMPL version")(
+    opts.add_options()("help,h", "this help")("version", pr::kVersionOptionHelp)(
         "scenario", po::value(&rq.scenario)->default_value("uav"),
         "uav (the paper's world, default), a UAV world file (.yaml/.yml/.json) or another built-in scenario")(
         "planner", po::value(&plannerText)->default_value("MCOA"),

@@ -485,7 +485,7 @@ namespace ompl_mcoa
             {
                 const std::size_t calls = problem->fitnessCalls();
                 evaluations_.store(calls);
-                return satisfied_.load() || restartRequested_.load() || calls >= sliceEnd || ask();
+                return restartRequested_.load() || calls >= sliceEnd || ask();  // ask(): ptc includes 'satisfied'
             };
             restartRequested_.store(false);
             OMPL_INFORM("%s: %s search (%u individuals, %u waypoints, %u iterations per schedule)", getName().c_str(),

@@ -14,7 +14,7 @@ namespace ompl_mcoa::programs
     {
         // Every program answers --version the same way.
         po::options_description all(desc);
-        all.add_options()("version", "the program's version, source revision and OMPL version");
+        all.add_options()("version", kVersionOptionHelp);
         try
         {
             po::store(po::parse_command_line(argc, argv, all), vm);

@@ -12,6 +12,9 @@ namespace ompl_mcoa::programs
     /// "e1143be" or "e1143be-dirty"), or "unknown" when it was not a git checkout.
     const char *buildRevision();
 
+    /// The --version option's description in every program's usage.
+    inline constexpr const char *kVersionOptionHelp = "the program's version, source revision and OMPL version";
+
     /// "PROGRAM (ompl-mcoa VERSION, revision REV, OMPL X.Y.Z)": what `--version` prints.
     std::string versionLine(const std::string &program);
 }  // namespace ompl_mcoa::programs
