@@ -76,6 +76,8 @@ TEST(SearchMechanisms, APathThatSatisfiesTheObjectiveEndsTheRunWhereItIsFound)
             });
         ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
         EXPECT_TRUE(ss->getSolutionPath().check());
+        std::printf("threshold %s: %u reports, %zu validity checks after the first\n", threshold ? "infinity" : "0",
+                    reported, checks->load() - atFirst);
         if (threshold)
         {
             EXPECT_LE(reported, 2u);
@@ -143,6 +145,7 @@ TEST(SearchMechanisms, AWarmStartPathIsRefinedEvenWhenItNeedsMoreCornersThanTheW
         ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
         EXPECT_TRUE(testworlds::pathValidFine(ss->getSolutionPath(), walls));
         const double seeded = first - p->improvementBy(ompl_mcoa::MetaheuristicPlanner::Source::Planner);
+        std::printf("seed %u: the refined seed is %.4f times the optimum\n", seed, seeded / optimum);
         EXPECT_GE(seeded, optimum - 1e-6) << "seed " << seed;
         EXPECT_LT(seeded, first) << "seed " << seed;
         ratios += seeded / optimum;
