@@ -6,6 +6,8 @@ ompl_mcoa_layer(ompl_mcoa_optim
   Evaluator.cpp
   Algorithm.cpp
   Population.cpp
+  SubBox.cpp
+  Restarts.cpp
   Registry.cpp
   TestFunctions.cpp
   algorithms/MCOA.cpp
