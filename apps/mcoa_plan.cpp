@@ -155,12 +155,14 @@ int main(int argc, char **argv)
         "PRMstar, InformedRRTstar, BITstar, RRTConnect, ...), with planner parameters by their OMPL names, e.g. "
         "MCOA/opposition=init/warm_start=off or RRTstar/range=5; see --list-planners and docs/planner.md")(
         "seed", po::value(&seedText)->default_value("1"), "random seed (optimizer and OMPL), 1..4294967295")(
-        "time", po::value(&timeText)->default_value("10"),
-        "time limit in seconds, (0, 86400] (the budget of OMPL planners; a cap for the optimizers)")(
+        "time", po::value(&timeText)->default_value("1"),
+        "time limit in seconds, (0, 86400]: every planner's budget (the optimizers run schedule after schedule "
+        "until it, unless --iterations is given)")(
         "optimum-time", po::value(&optimumTimeText),
         "grids: seconds, [0, 86400], the exact optimum may take (computed after planning, reported beside the "
         "path; not part of --time); 0: do not compute it. Default 1")(
-        "iterations", po::value(&iterationsText)->default_value("1000"), "optimizer iterations T")(
+        "iterations", po::value(&iterationsText)->default_value("1000"),
+        "optimizer iterations T of a schedule; given, a budget: one schedule, then the run ends (within --time)")(
         "population", po::value(&populationText)->default_value("50"), "optimizer population N")(
         "waypoints", po::value(&waypointsText)->default_value("8"), "free waypoints of the optimizers' paths")(
         "start", po::value(&startText), "start x,y[,z] (UAV: z above the terrain; grid: cell c,r)")(
@@ -209,8 +211,13 @@ int main(int argc, char **argv)
         rq.seconds = pr::parseReal("--time", timeText, 0.0, pr::kMaxSeconds, true);
         if (vm.count("optimum-time"))
             rq.optimumSeconds = pr::parseReal("--optimum-time", optimumTimeText, 0.0, pr::kMaxSeconds, false);
-        rq.settings.iterations =
-            static_cast<unsigned>(pr::parsePlannerCount("--iterations", iterationsText, "iterations"));
+        if (!vm["iterations"].defaulted())
+        {
+            // Given, the iterations are a budget: one schedule, then the run ends.
+            rq.settings.iterations =
+                static_cast<unsigned>(pr::parsePlannerCount("--iterations", iterationsText, "iterations"));
+            rq.settings.schedules = 1;
+        }
         rq.settings.population =
             static_cast<unsigned>(pr::parsePlannerCount("--population", populationText, "population_size"));
         rq.settings.waypoints = static_cast<unsigned>(pr::parsePlannerCount("--waypoints", waypointsText, "waypoints"));

@@ -191,7 +191,10 @@ int main(int argc, char **argv)
         else if (budgetText != "paper" && budgetText != "time")
             throw pr::BadInput("--budget '" + budgetText + "': expected paper, evals=N or time");
         if (budgetText == "paper")
+        {
             settings.iterations = static_cast<unsigned>(paperIterations);
+            settings.schedules = 1;  // the paper's budget: one schedule of T iterations
+        }
         settings.evaluationBudget = evalBudget;
         specs = pr::parsePlannerSpecs(plannersText, "--planners");
     }

@@ -131,10 +131,11 @@ namespace ompl_mcoa::optim
         inner_.start(*frame_);
     }
 
-    void Restarts::beginSchedule(std::size_t iterations)
+    void Restarts::beginSchedule(std::size_t iterations, bool keepRun)
     {
         iterationsLeft_ = iterations;
-        runSchedule_ = 0;
+        if (!keepRun)
+            runSchedule_ = 0;
     }
 
     Result Restarts::resume(std::size_t evaluations, const std::function<bool()> &stop)

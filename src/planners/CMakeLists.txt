@@ -8,7 +8,19 @@ ompl_mcoa_layer(ompl_mcoa_planners
   CoPlanners.cpp
   CountedChecks.cpp
   WarmStart.cpp
+  BestPath.cpp
+  ThrottledTermination.cpp
+  pipeline/WaypointSearch.cpp
+  pipeline/Refinement.cpp
+  pipeline/PlannerRunner.cpp
+  pipeline/FirstPath.cpp
+  pipeline/Rescue.cpp
+  pipeline/Routes.cpp
+  pipeline/Search.cpp
+  pipeline/CoPlannerStage.cpp
+  pipeline/Endpoints.cpp
   MetaheuristicPlanner.cpp
+  PortfolioPlanner.cpp
   PlannerFactory.cpp
   ValidatedParam.cpp
 )

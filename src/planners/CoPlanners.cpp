@@ -16,18 +16,17 @@ namespace ompl_mcoa
     const char *const CoPlanners::kRoadmapPlanner = "SerialPRMstar";
     const char *const CoPlanners::kTreePlanner = "InformedRRTstar";
 
-    CoPlanners::CoPlanners(ob::SpaceInformationPtr si, ob::OptimizationObjectivePtr opt, std::string planner,
-                           double weight, bool countCosts, double range)
-      : si_(std::move(si))
+    CoPlanners::CoPlanners(std::shared_ptr<const CountedSpace> counted, ob::SpaceInformationPtr si,
+                           ob::OptimizationObjectivePtr opt, std::string planner, double weight, bool countCosts,
+                           double range)
+      : counted_(std::move(counted))
+      , si_(std::move(si))
       , opt_(std::move(opt))
       , planner_(std::move(planner))
       , startWeight_(weight)
       , countCosts_(countCosts)
       , range_(range)
-      , counter_(std::make_shared<std::atomic<std::uint64_t>>(0))
     {
-        countedSi_ = countedSpaceInformation(si_, counter_);
-        countedOpt_ = countedObjective(opt_, counter_);
     }
 
     void CoPlanners::prepare(const ob::PlannerPtr &roadmap, const ob::ProblemDefinitionPtr &roadmapPdef,
@@ -104,10 +103,10 @@ namespace ompl_mcoa
         injected = false;
         if (!cand.planner)
         {
-            cand.planner = makeOmplPlanner(cand.name, countedSi_, range_);
+            cand.planner = makeOmplPlanner(cand.name, counted_->si, range_);
             if (!cand.planner)
                 return true;
-            cand.pdef = std::make_shared<ob::ProblemDefinition>(countedSi_);
+            cand.pdef = std::make_shared<ob::ProblemDefinition>(counted_->si);
             cand.pdef->addStartState(search.start());
             cand.pdef->setGoalState(search.goal());
             cand.pdef->setOptimizationObjective(objective());
@@ -122,10 +121,10 @@ namespace ompl_mcoa
         // per path segment. The iteration bound serves a planner whose iterations call nothing.
         const std::uint64_t perSegment = countCosts_ ? 2 : 1;
         const std::uint64_t checks = perSegment * static_cast<std::uint64_t>(n) * search.segments();
-        const std::uint64_t until = counter_->load() + checks;
+        const std::uint64_t until = counted_->counter->load() + checks;
         std::size_t calls = 0;
         const ob::PlannerTerminationCondition count([this, &calls, until, n]
-                                                    { return counter_->load() >= until || ++calls > n; });
+                                                    { return counted_->counter->load() >= until || ++calls > n; });
         const auto t0 = std::chrono::steady_clock::now();
         const auto status = cand.planner->solve(ob::plannerOrTerminationCondition(ptc, count));
         seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

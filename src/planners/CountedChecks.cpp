@@ -200,4 +200,11 @@ namespace ompl_mcoa
         counted->setup();
         return counted;
     }
+
+    CountedSpace::CountedSpace(const ob::SpaceInformationPtr &original, const ob::OptimizationObjectivePtr &opt)
+      : counter(std::make_shared<std::atomic<std::uint64_t>>(0))
+    {
+        si = countedSpaceInformation(original, counter);
+        objective = countedObjective(opt, counter);
+    }
 }  // namespace ompl_mcoa

@@ -5,6 +5,7 @@
 #include <functional>
 
 #include <numeric>
+#include <stdexcept>
 
 #include <ompl/base/spaces/RealVectorStateProjections.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -62,6 +63,9 @@ namespace ompl_mcoa
                 entry<og::LBTRRT>("LBTRRT", "OMPL LBT-RRT: lower-bound tree RRT, near-optimal"),
                 entry<og::RRTConnect>("RRTConnect", "OMPL RRT-Connect: bidirectional RRT, fast first solution"),
                 entry<og::PRM>("PRM", "OMPL PRM: probabilistic roadmap, feasibility"),
+                entry<SerialPRM>("SerialPRM",
+                                 "OMPL PRM grown in one thread: a feasibility roadmap, reproducible per seed "
+                                 "(SerialPRMstar.h)"),
                 entry<WithSafeProjection<og::KPIECE1>>("KPIECE1",
                                                        "OMPL KPIECE1: projection-based exploration, feasibility"),
                 entry<WithSafeProjection<og::BKPIECE1>>("BKPIECE1",
@@ -151,5 +155,37 @@ namespace ompl_mcoa
         for (const auto &e : table())
             s += (s.empty() ? "" : ", ") + e.info.name;
         return s;
+    }
+}  // namespace ompl_mcoa
+
+namespace ompl_mcoa
+{
+    std::string omplPlannerChoice(const std::string &planner, const char *param, const std::string &name,
+                                  const std::vector<std::string> &keywords)
+    {
+        const std::string lower = optim::toLower(name);
+        if (std::find(keywords.begin(), keywords.end(), lower) != keywords.end())
+            return lower;
+        const std::string c = canonicalOmplPlannerName(name);
+        if (!c.empty())
+            return c;
+        std::string what = "is not";
+        if (!keywords.empty())
+        {
+            what = "is neither ";
+            for (std::size_t i = 0; i < keywords.size(); ++i)
+                what += (i ? ", " : "") + keywords[i];
+            what += " nor";
+        }
+        throw std::invalid_argument(planner + ": parameter '" + param + "': '" + name + "' " + what +
+                                    " an OMPL planner of the factory (" + omplPlannerNames() + ")");
+    }
+
+    std::vector<std::string> omplPlannerChoices(const std::vector<std::string> &keywords)
+    {
+        std::vector<std::string> out(keywords);
+        for (const auto &p : listOmplPlanners())
+            out.push_back(p.name);
+        return out;
     }
 }  // namespace ompl_mcoa

@@ -5,6 +5,7 @@
 #include "ompl_mcoa/optim/Registry.h"
 #include "ompl_mcoa/planners/MCOAPlanner.h"
 #include "ompl_mcoa/planners/MetaheuristicPlanner.h"
+#include "ompl_mcoa/planners/PortfolioPlanner.h"
 
 namespace ob = ompl::base;
 
@@ -15,6 +16,12 @@ namespace ompl_mcoa
         std::vector<PlannerInfo> out;
         for (const auto &a : optim::listAlgorithms())
             out.push_back({a.name, "waypoint optimisation with " + a.description, true});
+        for (const auto &a : optim::listAlgorithms())
+            out.push_back({PortfolioPlanner::nameFor(a.name),
+                           "portfolio: " + a.name +
+                               " waypoint optimisation beside OMPL's InformedRRTstar and "
+                               "SerialPRMstar (co-planners)",
+                           true});
         for (const auto &e : listOmplPlanners())
             out.push_back({e.name, e.description, false});
         return out;
@@ -23,7 +30,10 @@ namespace ompl_mcoa
     std::string canonicalPlannerName(const std::string &name)
     {
         const std::string c = optim::canonicalAlgorithmName(name);
-        return c.empty() ? canonicalOmplPlannerName(name) : c;
+        if (!c.empty())
+            return c;
+        const std::string p = PortfolioPlanner::optimizerOf(name);
+        return p.empty() ? canonicalOmplPlannerName(name) : PortfolioPlanner::nameFor(p);
     }
 
     ob::PlannerPtr makePlanner(const std::string &name, const ob::SpaceInformationPtr &si)
@@ -33,6 +43,9 @@ namespace ompl_mcoa
             return std::make_shared<MCOAPlanner>(si);
         if (!c.empty())
             return std::make_shared<MetaheuristicPlanner>(si, c);
+        const std::string portfolio = PortfolioPlanner::optimizerOf(name);
+        if (!portfolio.empty())
+            return std::make_shared<PortfolioPlanner>(si, portfolio);
         if (auto p = makeOmplPlanner(name, si))
             return p;
         std::string valid;

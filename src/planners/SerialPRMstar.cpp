@@ -1,6 +1,12 @@
 #include "ompl_mcoa/planners/SerialPRMstar.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <set>
+#include <unordered_map>
 
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -11,15 +17,15 @@ namespace og = ompl::geometric;
 
 namespace ompl_mcoa
 {
-    SerialPRMstar::SerialPRMstar(const ob::SpaceInformationPtr &si) : og::PRM(si, true)
+    SerialPRM::SerialPRM(const ob::SpaceInformationPtr &si, bool star) : og::PRM(si, star)
     {
-        setName("SerialPRMstar");
-        params().remove("max_nearest_neighbors");  // PRM*'s rule sets k
-        declareParam<bool>("first_solution", this, &SerialPRMstar::setFirstSolution, &SerialPRMstar::getFirstSolution,
-                           "0,1");
+        setName(star ? "SerialPRMstar" : "SerialPRM");
+        if (star)
+            params().remove("max_nearest_neighbors");  // PRM*'s rule sets k
+        declareParam<bool>("first_solution", this, &SerialPRM::setFirstSolution, &SerialPRM::getFirstSolution, "0,1");
     }
 
-    ob::PlannerStatus SerialPRMstar::solve(const ob::PlannerTerminationCondition &ptc)
+    ob::PlannerStatus SerialPRM::solve(const ob::PlannerTerminationCondition &ptc)
     {
         checkValidity();
         auto *goal = dynamic_cast<ob::GoalSampleableRegion *>(pdef_->getGoal().get());
@@ -89,5 +95,72 @@ namespace ompl_mcoa
             return ob::PlannerStatus::TIMEOUT;
         pdef_->addSolutionPath(approximate, true, gap.value(), getName());
         return ob::PlannerStatus::APPROXIMATE_SOLUTION;
+    }
+
+    std::vector<og::PathGeometric> SerialPRM::routes(std::size_t count, double penalty) const
+    {
+        std::vector<og::PathGeometric> out;
+        if (startM_.empty() || goalM_.empty())
+            return out;
+        const std::size_t n = boost::num_vertices(g_);
+        const auto key = [n](Vertex a, Vertex b)
+        { return static_cast<std::uint64_t>(std::min(a, b)) * n + static_cast<std::uint64_t>(std::max(a, b)); };
+        std::unordered_map<std::uint64_t, double> factor;
+        std::set<std::vector<Vertex>> seen;
+        for (std::size_t attempt = 0; attempt < 2 * count && out.size() < count; ++attempt)
+        {
+            // Dijkstra from every start to the nearest goal, over the penalised values.
+            std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+            std::vector<Vertex> parent(n, std::numeric_limits<Vertex>::max());
+            using Item = std::pair<double, Vertex>;
+            std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+            for (Vertex s : startM_)
+                open.emplace(dist[s] = 0.0, s);
+            const std::set<Vertex> goals(goalM_.begin(), goalM_.end());
+            Vertex reached = std::numeric_limits<Vertex>::max();
+            while (!open.empty())
+            {
+                const auto [d, v] = open.top();
+                open.pop();
+                if (d > dist[v])
+                    continue;
+                if (goals.count(v))
+                {
+                    reached = v;
+                    break;
+                }
+                for (const auto &e : boost::make_iterator_range(boost::out_edges(v, g_)))
+                {
+                    const Vertex u = boost::target(e, g_);
+                    const auto f = factor.find(key(v, u));
+                    const double w = weightProperty_[e].value() * (f == factor.end() ? 1.0 : f->second);
+                    if (d + w < dist[u])
+                    {
+                        parent[u] = v;
+                        open.emplace(dist[u] = d + w, u);
+                    }
+                }
+            }
+            if (reached == std::numeric_limits<Vertex>::max())
+                break;
+            std::vector<Vertex> chain;
+            for (Vertex v = reached; v != std::numeric_limits<Vertex>::max(); v = parent[v])
+                chain.push_back(v);
+            std::reverse(chain.begin(), chain.end());
+            if (seen.insert(chain).second)
+            {
+                og::PathGeometric path(si_);
+                for (Vertex v : chain)
+                    path.append(stateProperty_[v]);
+                out.push_back(std::move(path));
+            }
+            for (std::size_t i = 1; i + 1 < chain.size(); ++i)
+                for (const auto &e : boost::make_iterator_range(boost::out_edges(chain[i], g_)))
+                {
+                    auto &f = factor.emplace(key(chain[i], boost::target(e, g_)), 1.0).first->second;
+                    f *= 1.0 + penalty;
+                }
+        }
+        return out;
     }
 }  // namespace ompl_mcoa

@@ -43,21 +43,17 @@ namespace ompl_mcoa
     }  // namespace
 
     WaypointProblem::WaypointProblem(ob::SpaceInformationPtr si, ob::OptimizationObjectivePtr objective,
-                                     const ob::State *start, const ob::State *goal, std::size_t waypoints, Frame frame)
+                                     const ob::State *start, const ob::State *goal, std::size_t waypoints)
       : WaypointProblem(si, std::move(objective),
                         std::make_shared<const StateEncoder>(si ? si->getStateSpace() : ob::StateSpacePtr()), start,
-                        goal, waypoints, frame)
+                        goal, waypoints)
     {
     }
 
     WaypointProblem::WaypointProblem(ob::SpaceInformationPtr si, ob::OptimizationObjectivePtr objective,
                                      std::shared_ptr<const StateEncoder> encoder, const ob::State *start,
-                                     const ob::State *goal, std::size_t waypoints, Frame frame)
-      : si_(std::move(si))
-      , opt_(std::move(objective))
-      , encoder_(std::move(encoder))
-      , waypoints_(waypoints)
-      , frame_(frame)
+                                     const ob::State *goal, std::size_t waypoints)
+      : si_(std::move(si)), opt_(std::move(objective)), encoder_(std::move(encoder)), waypoints_(waypoints)
     {
         if (!si_ || !opt_ || !encoder_ || !start || !goal)
             throw std::invalid_argument("WaypointProblem: space information, objective, encoder, start and goal "
@@ -71,51 +67,8 @@ namespace ompl_mcoa
             lower_.insert(lower_.end(), encoder_->lowerBounds().begin(), encoder_->lowerBounds().end());
             upper_.insert(upper_.end(), encoder_->upperBounds().begin(), encoder_->upperBounds().end());
         }
-        spaceLower_ = lower_;
-        spaceUpper_ = upper_;
         start_ = si_->cloneState(start);
         goal_ = si_->cloneState(goal);
-        origin_.assign(lower_.size(), 0.0);
-        if (frame_ == Frame::Line)
-        {
-            origin_ = encodeAbsolute(og::PathGeometric(si_, start_, goal_));
-            for (std::size_t j = 0; j < origin_.size(); ++j)
-            {
-                lower_[j] -= origin_[j];
-                upper_[j] -= origin_[j];
-            }
-        }
-    }
-
-    std::vector<double> WaypointProblem::toAbsolute(const double *x) const
-    {
-        std::vector<double> a(x, x + lower_.size());
-        for (std::size_t j = 0; j < a.size(); ++j)
-            a[j] += origin_[j];
-        return a;
-    }
-
-    void WaypointProblem::setSearchBox(const std::vector<double> &origin, const std::vector<double> &lower,
-                                       const std::vector<double> &upper)
-    {
-        const std::size_t n = spaceLower_.size();
-        if (origin.size() != n || lower.size() != n || upper.size() != n)
-            throw std::invalid_argument("WaypointProblem::setSearchBox: " + std::to_string(n) + " values expected");
-        std::vector<double> lo(n), hi(n);
-        for (std::size_t j = 0; j < n; ++j)
-        {
-            lo[j] = std::max(lower[j], spaceLower_[j]);
-            hi[j] = std::min(upper[j], spaceUpper_[j]);
-            if (!(lo[j] <= hi[j]) || !std::isfinite(origin[j]))
-                throw std::invalid_argument("WaypointProblem::setSearchBox: empty box or non-finite origin in value " +
-                                            std::to_string(j));
-        }
-        origin_ = origin;
-        for (std::size_t j = 0; j < n; ++j)
-        {
-            lower_[j] = lo[j] - origin_[j];
-            upper_[j] = hi[j] - origin_[j];
-        }
     }
 
     WaypointProblem::~WaypointProblem()
@@ -127,9 +80,8 @@ namespace ompl_mcoa
     void WaypointProblem::fill(const double *x, std::vector<ob::State *> &wps) const
     {
         const std::size_t d = encoder_->dimension();
-        const std::vector<double> a = toAbsolute(x);
         for (std::size_t i = 0; i < waypoints_; ++i)
-            encoder_->decode(a.data() + i * d, wps[i]);
+            encoder_->decode(x + i * d, wps[i]);
     }
 
     ob::Cost WaypointProblem::pathCost(const std::vector<const ob::State *> &states) const
@@ -266,10 +218,9 @@ namespace ompl_mcoa
         path.append(start_);
         ob::State *s = si_->allocState();
         const std::size_t d = encoder_->dimension();
-        const std::vector<double> a = toAbsolute(x);
         for (std::size_t i = 0; i < waypoints_; ++i)
         {
-            encoder_->decode(a.data() + i * d, s);
+            encoder_->decode(x + i * d, s);
             path.append(s);
         }
         si_->freeState(s);
@@ -285,17 +236,9 @@ namespace ompl_mcoa
 
     std::vector<double> WaypointProblem::encode(const og::PathGeometric &path) const
     {
-        std::vector<double> x = encodeInSpace(path);
-        for (std::size_t j = 0; j < x.size(); ++j)
-            x[j] -= origin_[j];
-        return x;
-    }
-
-    std::vector<double> WaypointProblem::encodeInSpace(const og::PathGeometric &path) const
-    {
         std::vector<double> x = encodeAbsolute(path);
         for (std::size_t j = 0; j < x.size(); ++j)
-            x[j] = std::min(std::max(x[j], spaceLower_[j]), spaceUpper_[j]);
+            x[j] = std::min(std::max(x[j], lower_[j]), upper_[j]);
         return x;
     }
 

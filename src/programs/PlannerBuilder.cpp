@@ -35,6 +35,7 @@ namespace ompl_mcoa::programs
             };
             setCount("population_size", settings.population);
             setCount("iterations", settings.iterations);
+            setCount("schedules", settings.schedules);
             setCount("waypoints", settings.waypoints);
             if (settings.seed)
                 mh->setSeed(static_cast<unsigned long>(*settings.seed));

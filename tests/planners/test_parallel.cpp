@@ -30,6 +30,7 @@ namespace
         auto p = std::make_shared<ompl_mcoa::MetaheuristicPlanner>(ss->getSpaceInformation(), optimizer);
         p->setPopulationSize(16);
         p->setIterations(25);
+        p->set("schedules", "1");
         p->setWaypoints(4);
         p->setSeed(seed);
         p->setThreads(evaluationThreads);

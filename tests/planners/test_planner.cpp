@@ -34,12 +34,14 @@ namespace
         auto p = std::make_shared<MetaheuristicPlanner>(ss->getSpaceInformation(), name);
         p->setPopulationSize(pop);
         p->setIterations(iters);
+        p->set("schedules", "1");  // the iterations are the budget: no clock
         p->setWaypoints(wps);
         p->setSeed(7);
-        p->setWarmStart("off");        // tests measure the optimizer, not RRTConnect
-        p->setLocalRefinement(false);  // nor the planner's refinement and restarts (own tests)
-        p->setRestartStagnation(0);
-        p->setPersist(false);
+        p->setWarmStart("off");           // tests measure the optimizer, not RRTConnect
+        p->set("local_refinement", "0");  // nor the planner's refinement and restarts (own tests)
+        p->set("restart_stagnation", "0");
+        p->set("simplify", "0");
+        p->set("persist", "0");
         ss->setPlanner(p);
         return p;
     }
@@ -83,7 +85,7 @@ TEST(Planner, FreeR2ConvergesToTheStraightLine)
     // translation-invariant optimizer in absolute coordinates shows real convergence.
     auto ss2 = testworlds::free({1, 2}, {9, 8});
     auto p = planner(ss2, "PSO", 30, 300);
-    p->setFrame("absolute");
+    p->set("frame", "absolute");
     ASSERT_EQ(solveAll(ss2), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_NEAR(solutionCost(ss2), 10.0, 1e-3 * 10.0);
 }
@@ -433,9 +435,9 @@ TEST(Planner, ParametersThroughDeclareParam)
     EXPECT_FALSE(p->params().setParam("warm_start", "maybe"));
     EXPECT_EQ(p->getWarmStart(), "auto");
     EXPECT_TRUE(p->params().setParam("frame", "absolute"));
-    EXPECT_EQ(p->getFrame(), "absolute");
-    EXPECT_THROW(p->setFrame("polar"), std::invalid_argument);
-    EXPECT_THROW(p->setWarmStartPlanner("GWO"), std::invalid_argument);
+    EXPECT_EQ(p->searchSettings().frame, "absolute");
+    EXPECT_THROW(p->set("frame", "polar"), std::invalid_argument);
+    EXPECT_THROW(p->set("warm_start_planner", "GWO"), std::invalid_argument);
     std::string v;
     p->params().getParam("centroid", v);
     EXPECT_EQ(v, "1");

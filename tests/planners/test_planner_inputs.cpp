@@ -56,6 +56,7 @@ namespace
         auto p = std::make_shared<ompl_mcoa::MCOAPlanner>(ss->getSpaceInformation());
         p->setPopulationSize(20);
         p->setIterations(50);
+        p->set("schedules", "1");
         p->setSeed(3);
         p->setWarmStart("off");
         ss->setPlanner(p);
@@ -212,8 +213,8 @@ TEST(PlannerInputs, ADeadlineInsideOneLongEvaluationCutsIt)
     auto p = planner(ss);
     p->setWaypoints(1000);
     p->setPopulationSize(50);
-    p->setPolish(false);
-    p->setLocalRefinement(false);
+    p->set("polish", "0");
+    p->set("local_refinement", "0");
     ss->setup();
     // The checks before the search (the straight line, evaluated to choose the endpoints) are
     // not counted: the count starts at the condition's first call.

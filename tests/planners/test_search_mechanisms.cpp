@@ -13,6 +13,7 @@
 #include "TestWorlds.h"
 #include "ompl_mcoa/planners/MCOAPlanner.h"
 #include "ompl_mcoa/planners/PathPolish.h"
+#include "ompl_mcoa/planners/PortfolioPlanner.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -26,6 +27,21 @@ namespace
         auto p = std::make_shared<ompl_mcoa::MCOAPlanner>(ss->getSpaceInformation());
         p->setPopulationSize(20);
         p->setIterations(iterations);
+        p->set("schedules", "1");  // the iterations are the budget: no clock
+        p->setWaypoints(6);
+        p->setSeed(11);
+        ss->setPlanner(p);
+        return p;
+    }
+
+    /// The portfolio (co-planners beside the optimizer) with the same settings.
+    std::shared_ptr<ompl_mcoa::PortfolioPlanner> portfolio(const og::SimpleSetupPtr &ss, unsigned iterations,
+                                                           const std::string &optimizer = "MCOA")
+    {
+        auto p = std::make_shared<ompl_mcoa::PortfolioPlanner>(ss->getSpaceInformation(), optimizer);
+        p->setPopulationSize(20);
+        p->setIterations(iterations);
+        p->set("schedules", "1");
         p->setWaypoints(6);
         p->setSeed(11);
         ss->setPlanner(p);
@@ -132,8 +148,7 @@ TEST(SearchMechanisms, AWarmStartPathIsRefinedEvenWhenItNeedsMoreCornersThanTheW
         auto ss = testworlds::plane(walls, {1.0, 1.0}, {9.0, 9.0});
         auto p = planner(ss, 1);
         p->setWaypoints(2);
-        p->setCoPlanner("off");
-        p->setRestartStagnation(0);
+        p->set("restart_stagnation", "0");
         p->setSeed(seed);
         double first = 0.0;
         ss->getProblemDefinition()->setIntermediateSolutionCallback(
@@ -173,7 +188,7 @@ TEST(SearchMechanisms, RestartsAreDeterministicPerSeed)
         auto ss = testworlds::discWorld();
         auto p = planner(ss, 200);
         p->setWarmStart("off");
-        p->setRestartStagnation(5);  // many restarts
+        p->set("restart_stagnation", "5");  // many restarts
         ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
         costs.push_back(ss->getSolutionPath().length());
     }
@@ -187,8 +202,8 @@ TEST(SearchMechanisms, PersistNeverReturnsWithoutAnExactSolutionWhileTimeRemains
     // lower bound on the time is asserted.
     auto ss = testworlds::wallWorld();
     auto p = planner(ss, 5);
-    p->setWarmStartTime(0.05);
-    p->setWarmStartRuns(1);
+    p->set("warm_start_time", "0.05");
+    p->set("warm_start_runs", "1");
     const double limit = 0.6;
     const auto t0 = std::chrono::steady_clock::now();
     const auto status = ss->solve(limit);
@@ -209,8 +224,9 @@ TEST(SearchMechanisms, PersistFindsANarrowPassageTheWarmStartMissed)
         testworlds::Obstacles{{}, {testworlds::Box{4.5, -1.0, 5.5, 4.95}, testworlds::Box{4.5, 5.05, 5.5, 11.0}}},
         {1.0, 5.0}, {9.0, 2.0});
     auto p = planner(ss, 5);
-    p->setWarmStartTime(0.001);
-    p->setWarmStartRuns(1);
+    p->set("warm_start_time", "0.001");
+    p->set("warm_start_runs", "1");
+    p->set("schedules", "1");
     EXPECT_EQ(ss->solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(ss->getSolutionPath().check());
 }
@@ -228,8 +244,8 @@ TEST(SearchMechanisms, CoPlannerRunsWhenTheLineIsBlockedAndIsDeterministicPerSee
         {
             testworlds::reseed(5);
             auto ss = testworlds::discWorld();
-            auto p = planner(ss, 300);
-            p->setCoPlannerSlice(50);
+            auto p = portfolio(ss, 300);
+            p->set("co_planner_slice", "50");
             ASSERT_TRUE(p->params().setParam("co_planner_costs", countCosts ? "1" : "0"));
             ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })),
                       ob::PlannerStatus::EXACT_SOLUTION);
@@ -247,7 +263,7 @@ TEST(SearchMechanisms, CoPlannerStaysOffWhenSwitchedOffOrWithoutWarmStart)
     for (const std::string &setting : {std::string("co_planner=off"), std::string("warm_start=off")})
     {
         auto ss = testworlds::discWorld();
-        auto p = planner(ss, 60);
+        auto p = portfolio(ss, 60);
         const auto eq = setting.find('=');
         ASSERT_TRUE(p->params().setParam(setting.substr(0, eq), setting.substr(eq + 1)));
         ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
@@ -258,43 +274,43 @@ TEST(SearchMechanisms, CoPlannerStaysOffWhenSwitchedOffOrWithoutWarmStart)
 TEST(SearchMechanisms, CoPlannerParametersRefuseBadValues)
 {
     auto ss = testworlds::discWorld();
-    auto p = planner(ss, 10);
+    auto p = portfolio(ss, 10);
     EXPECT_FALSE(p->params().setParam("co_planner", "NoSuchPlanner"));
     EXPECT_FALSE(p->params().setParam("co_planner_slice", "0"));
     EXPECT_FALSE(p->params().setParam("co_planner_share", "5"));
     EXPECT_FALSE(p->params().setParam("co_planner_share", "0"));
     EXPECT_FALSE(p->params().setParam("co_planner_costs", "2"));
-    EXPECT_FALSE(p->getCoPlannerCosts());
+    EXPECT_FALSE(p->coPlannerSettings().costs);
     EXPECT_TRUE(p->params().setParam("co_planner_share", "0.5"));
-    EXPECT_EQ(p->getCoPlannerShare(), 0.5);
-    EXPECT_EQ(p->getCoPlanner(), "auto");
+    EXPECT_EQ(p->coPlannerSettings().share, 0.5);
+    EXPECT_EQ(p->coPlannerSettings().planner, "auto");
     EXPECT_TRUE(p->params().setParam("co_planner", "bitstar"));
-    EXPECT_EQ(p->getCoPlanner(), "BITstar");
-    EXPECT_THROW(p->setCoPlanner("nope"), std::invalid_argument);
+    EXPECT_EQ(p->coPlannerSettings().planner, "BITstar");
+    EXPECT_THROW(p->set("co_planner", "nope"), std::invalid_argument);
     EXPECT_TRUE(p->params().setParam("co_planner", "AUTO"));
-    EXPECT_EQ(p->getCoPlanner(), "auto");
+    EXPECT_EQ(p->coPlannerSettings().planner, "auto");
 }
 
 TEST(SearchMechanisms, ExplorerAndRangeParametersRefuseBadValues)
 {
     auto ss = testworlds::discWorld();
     auto p = planner(ss, 10);
-    EXPECT_EQ(p->getWarmStartExplorer(), "BKPIECE1");
-    EXPECT_EQ(p->getRange(), 0.0);
+    EXPECT_EQ(p->plannerRunSettings().explorer, "BKPIECE1");
+    EXPECT_EQ(p->plannerRunSettings().range, 0.0);
     EXPECT_FALSE(p->params().setParam("warm_start_explorer", "NoSuchPlanner"));
     EXPECT_FALSE(p->params().setParam("range", "-1"));
     EXPECT_FALSE(p->params().setParam("range", "1e13"));
     EXPECT_FALSE(p->params().setParam("range", "nan"));
-    EXPECT_EQ(p->getRange(), 0.0);
-    EXPECT_EQ(p->getWarmStartExplorer(), "BKPIECE1");
-    EXPECT_THROW(p->setWarmStartExplorer("nope"), std::invalid_argument);
-    EXPECT_THROW(p->setRange(-0.5), std::invalid_argument);
+    EXPECT_EQ(p->plannerRunSettings().range, 0.0);
+    EXPECT_EQ(p->plannerRunSettings().explorer, "BKPIECE1");
+    EXPECT_THROW(p->set("warm_start_explorer", "nope"), std::invalid_argument);
+    EXPECT_THROW(p->set("range", "-0.5"), std::invalid_argument);
     EXPECT_TRUE(p->params().setParam("warm_start_explorer", "kpiece1"));
-    EXPECT_EQ(p->getWarmStartExplorer(), "KPIECE1");
+    EXPECT_EQ(p->plannerRunSettings().explorer, "KPIECE1");
     EXPECT_TRUE(p->params().setParam("warm_start_explorer", "OFF"));
-    EXPECT_EQ(p->getWarmStartExplorer(), "off");
+    EXPECT_EQ(p->plannerRunSettings().explorer, "off");
     EXPECT_TRUE(p->params().setParam("range", "0.5"));
-    EXPECT_EQ(p->getRange(), 0.5);
+    EXPECT_EQ(p->plannerRunSettings().range, 0.5);
 }
 
 TEST(SearchMechanisms, TheExplorerAndTheRangeKeepTheSearchDeterministicPerSeed)
@@ -308,7 +324,7 @@ TEST(SearchMechanisms, TheExplorerAndTheRangeKeepTheSearchDeterministicPerSeed)
         testworlds::reseed(5);
         auto ss = testworlds::discWorld();
         auto p = planner(ss, 40);
-        p->setRange(0.5);
+        p->set("range", "0.5");
         ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
         EXPECT_TRUE(testworlds::pathValidFine(ss->getSolutionPath(), testworlds::oneDisc()));
         costs.push_back(ss->getSolutionPath().length());
@@ -325,9 +341,8 @@ TEST(SearchMechanisms, RestartsWithTheWarmStartPlannerAreDeterministicPerSeed)
         testworlds::reseed(9);
         auto ss = testworlds::discWorld();
         auto p = planner(ss, 200);
-        p->setCoPlanner("off");
-        p->setRestartStagnation(5);
-        ASSERT_TRUE(p->getRestartPlanner());
+        p->set("restart_stagnation", "5");
+        ASSERT_TRUE(p->searchSettings().restartPlanner);
         ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
         costs.push_back(ss->getSolutionPath().length());
     }
@@ -342,8 +357,8 @@ TEST(SearchMechanisms, TheGainsOfTheSourcesAddUpToTheFirstPathMinusTheLast)
     using Src = ompl_mcoa::MetaheuristicPlanner::Source;
     testworlds::reseed(5);
     auto ss = testworlds::discWorld();
-    auto p = planner(ss, 300);
-    p->setCoPlannerSlice(50);
+    auto p = portfolio(ss, 300);
+    p->set("co_planner_slice", "50");
     std::vector<double> reported;
     ss->getProblemDefinition()->setIntermediateSolutionCallback(
         [&reported](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost &c)
@@ -391,12 +406,13 @@ TEST(SearchMechanisms, AnOptimizerThatShortensNothingGivesItsSliceToTheCoPlanner
     {
         testworlds::reseed(5);
         auto ss = testworlds::discWorld();
-        auto p = std::make_shared<ompl_mcoa::MetaheuristicPlanner>(ss->getSpaceInformation(), "Random");
+        auto p = std::make_shared<ompl_mcoa::PortfolioPlanner>(ss->getSpaceInformation(), "Random");
         p->setPopulationSize(20);
         p->setIterations(200);
+        p->set("schedules", "1");
         p->setWaypoints(6);
         p->setSeed(11);
-        p->setCoPlannerSlice(50);
+        p->set("co_planner_slice", "50");
         ss->setPlanner(p);
         ASSERT_TRUE(p->params().setParam("optimizer_credit", credit));
         ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
@@ -406,8 +422,8 @@ TEST(SearchMechanisms, AnOptimizerThatShortensNothingGivesItsSliceToTheCoPlanner
     EXPECT_EQ(rounds[0], rounds[2]);
     EXPECT_GT(rounds[0], rounds[1]);
     auto ss = testworlds::discWorld();
-    auto p = planner(ss, 10);
-    EXPECT_TRUE(p->getOptimizerCredit());
+    auto p = portfolio(ss, 10);
+    EXPECT_TRUE(p->coPlannerSettings().optimizerCredit);
     EXPECT_FALSE(p->params().setParam("optimizer_credit", "2"));
 }
 
@@ -423,7 +439,6 @@ TEST(SearchMechanisms, TheSeedBoxKeepsTheSearchNearTheBestPathAndIsDeterministic
         testworlds::reseed(5);
         auto ss = testworlds::discWorld();
         auto p = planner(ss, 300);
-        ASSERT_TRUE(p->params().setParam("co_planner", "off"));
         ASSERT_TRUE(p->params().setParam("seed_box", box));
         ASSERT_TRUE(p->params().setParam("seed_window", "2"));
         ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
@@ -438,13 +453,13 @@ TEST(SearchMechanisms, TheSeedBoxKeepsTheSearchNearTheBestPathAndIsDeterministic
                 gains[0], gains[2], costs[0], costs[2], testworlds::tangentArcTangent(4.0, 2.0));
     auto ss = testworlds::discWorld();
     auto p = planner(ss, 10);
-    EXPECT_EQ(p->getSeedBox(), 0.05);
-    EXPECT_EQ(p->getSeedWindow(), 2u);
+    EXPECT_EQ(p->searchSettings().seedBox, 0.05);
+    EXPECT_EQ(p->searchSettings().seedWindow, 2u);
     EXPECT_FALSE(p->params().setParam("seed_box", "1.5"));
     EXPECT_FALSE(p->params().setParam("seed_box", "-0.1"));
     EXPECT_FALSE(p->params().setParam("seed_window", "-1"));
     EXPECT_FALSE(p->params().setParam("seed_window", "1001"));
-    EXPECT_THROW(p->setSeedBox(std::nan("")), std::invalid_argument);
-    EXPECT_THROW(p->setSeedWindow(1001), std::invalid_argument);
-    EXPECT_EQ(p->getSeedBox(), 0.05);  // refused values change nothing
+    EXPECT_THROW(p->set("seed_box", "nan"), std::invalid_argument);
+    EXPECT_THROW(p->set("seed_window", "1001"), std::invalid_argument);
+    EXPECT_EQ(p->searchSettings().seedBox, 0.05);  // refused values change nothing
 }

@@ -12,7 +12,9 @@
 
 #include "TestWorlds.h"
 #include "ompl_mcoa/optim/Problem.h"
+#include "ompl_mcoa/optim/Registry.h"
 #include "ompl_mcoa/planners/WaypointProblem.h"
+#include "ompl_mcoa/planners/pipeline/WaypointSearch.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -185,8 +187,7 @@ TEST(WaypointProblem, FeasibleAlwaysRanksAboveInfeasible)
     auto si = ss->getSpaceInformation();
     auto opt = std::make_shared<ob::PathLengthOptimizationObjective>(si);
     WaypointProblem p(si, opt, ss->getProblemDefinition()->getStartState(0),
-                      ss->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState(), 3,
-                      WaypointProblem::Frame::Absolute);
+                      ss->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState(), 3);
     // straight line crosses the disc: infeasible
     const auto line = p.straightLine();
     const auto e = p.evaluate(line.data());
@@ -216,8 +217,7 @@ TEST(WaypointProblem, ReversedOrderObjectiveIsScalarisedDescending)
     auto si = ss->getSpaceInformation();
     auto opt = std::make_shared<ob::MaximizeMinClearanceObjective>(si);
     WaypointProblem p(si, opt, ss->getProblemDefinition()->getStartState(0),
-                      ss->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState(), 3,
-                      WaypointProblem::Frame::Absolute);
+                      ss->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState(), 3);
     EXPECT_FALSE(p.ascending());
     const std::vector<double> near = {3.0, 7.5, 5.0, 7.5, 7.0, 7.5};  // passes 0.5 above the disc
     const std::vector<double> far = {3.0, 9.5, 5.0, 9.5, 7.0, 9.5};   // passes 2.5 above it
@@ -281,27 +281,29 @@ TEST(WaypointProblem, EncodeKeepsAShortPathsGeometry)
     EXPECT_NEAR(p.decode(y.data()).length(), path.length(), 1e-9);
 }
 
-TEST(WaypointProblem, LineFrameIsATranslationWhoseZeroIsTheStraightLine)
+TEST(WaypointSearch, LineFrameIsATranslationWhoseZeroIsTheStraightLine)
 {
     auto ss = testworlds::discWorld();
     auto si = ss->getSpaceInformation();
     auto opt = std::make_shared<ob::PathLengthOptimizationObjective>(si);
     const ob::State *start = ss->getProblemDefinition()->getStartState(0);
     const ob::State *goal = ss->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState();
-    WaypointProblem line(si, opt, start, goal, 3), abs(si, opt, start, goal, 3, WaypointProblem::Frame::Absolute);
-    EXPECT_EQ(line.frame(), WaypointProblem::Frame::Line);
-    for (double v : line.straightLine())
+    auto pso = ompl_mcoa::optim::createAlgorithm("PSO");
+    ompl_mcoa::WaypointSearch search(*pso, {}, ompl_mcoa::Frame::Line);
+    search.setProblem(std::make_unique<WaypointProblem>(si, opt, start, goal, 3));
+    const WaypointProblem &abs = search.problem();
+    for (double v : search.straightLine())
         EXPECT_EQ(v, 0.0);
     // waypoints at x = 3, 5, 7 on y = 5: the box [0, 10] shifts by them
-    EXPECT_EQ(line.lowerBounds()[0], -3.0);
-    EXPECT_EQ(line.upperBounds()[3], 5.0);
+    EXPECT_EQ(search.frame().lowerBounds()[0], -3.0);
+    EXPECT_EQ(search.frame().upperBounds()[3], 5.0);
     const std::vector<double> xa = {3.0, 8.0, 5.0, 8.0, 7.0, 8.0};
     std::vector<double> xl = xa;
     const auto ref = abs.straightLine();
     for (std::size_t j = 0; j < xl.size(); ++j)
         xl[j] -= ref[j];
-    EXPECT_DOUBLE_EQ(line.fitness(xl.data()), abs.fitness(xa.data()));
-    const auto back = line.encode(line.decode(xl.data()));
+    EXPECT_DOUBLE_EQ(search.frame().fitness(xl.data()), abs.fitness(xa.data()));
+    const auto back = search.encodeInFrame(search.decode(xl.data()));
     for (std::size_t j = 0; j < xl.size(); ++j)
         EXPECT_NEAR(back[j], xl[j], 1e-12);
 }
@@ -360,49 +362,44 @@ TEST(WaypointProblem, EncodeSplitsTheFirstLongestSegmentFirst)
         s[1] = 0.0;
         path.append(s.get());
     }
-    WaypointProblem four(si, opt, start, goal, 4, WaypointProblem::Frame::Absolute);
+    WaypointProblem four(si, opt, start, goal, 4);
     EXPECT_EQ(four.encode(path), (std::vector<double>{1, 0, 2, 0, 3, 0, 4, 0}));
-    WaypointProblem five(si, opt, start, goal, 5, WaypointProblem::Frame::Absolute);
+    WaypointProblem five(si, opt, start, goal, 5);
     EXPECT_EQ(five.encode(path), (std::vector<double>{0.5, 0, 1, 0, 2, 0, 3, 0, 4, 0}));
 }
 
-TEST(WaypointProblem, TheSearchBoxMovesTheZeroAndNarrowsTheBoxButNotTheEncoding)
+TEST(WaypointSearch, ARunsBoxMovesTheZeroOntoItsAnchorButNotTheEncoding)
 {
-    // setSearchBox (the planner's seed_box): the frame's zero becomes the given path, the box
-    // shrinks to [lower, upper] within the space's, and a path outside the box still encodes
+    // A run anchored at a path (the planner's seed box): the frame's zero becomes the path, the
+    // box shrinks around it within the space's, and a path outside the box still encodes
     // exactly (the optimizer clamps its own initial points).
     auto ss = testworlds::discWorld();
     auto si = ss->getSpaceInformation();
     auto opt = std::make_shared<ob::PathLengthOptimizationObjective>(si);
     const ob::State *start = ss->getProblemDefinition()->getStartState(0);
     const ob::State *goal = ss->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState();
-    WaypointProblem p(si, opt, start, goal, 2);
-    const std::vector<double> spaceLo = p.spaceLower(), spaceHi = p.spaceUpper();
-    ASSERT_EQ(spaceLo.size(), 4u);
+    auto pso = ompl_mcoa::optim::createAlgorithm("PSO");
+    ompl_mcoa::optim::Restarts::Settings box;
+    box.margin = 0.05;  // of the range 10: 0.5
+    box.block = 2;
+    ompl_mcoa::WaypointSearch search(*pso, box, ompl_mcoa::Frame::Line);
+    search.setProblem(std::make_unique<WaypointProblem>(si, opt, start, goal, 2));
     const std::vector<double> detour = {4.0, 8.0, 6.0, 8.0};  // absolute: (4, 8), (6, 8)
-    const std::vector<double> lineOrigin = p.toAbsolute(std::vector<double>(4, 0.0).data());
-    std::vector<double> x(detour);
-    for (std::size_t j = 0; j < x.size(); ++j)
-        x[j] -= lineOrigin[j];
-    const og::PathGeometric detourPath = p.decode(x.data());
-    p.setSearchBox(detour, {3.0, 7.5, 5.0, 7.5}, {5.0, 20.0, 7.0, 8.5});
-    // the zero is the detour; the box is relative to it and cut at the space's bound (10)
-    for (double v : p.encode(detourPath))
+    const og::PathGeometric detourPath = search.problem().decode(detour.data());
+    ompl_mcoa::optim::Restarts::Seeds seeds;
+    seeds.anchor = detour;
+    seeds.boxed = {{5.0, 9.8, 6.0, 8.0}};
+    search.restarts().startRun(seeds);
+    for (double v : search.encodeInFrame(detourPath))
         EXPECT_NEAR(v, 0.0, 1e-12);
-    EXPECT_DOUBLE_EQ(p.lowerBounds()[0], -1.0);
-    EXPECT_DOUBLE_EQ(p.upperBounds()[1], spaceHi[1] - 8.0);
-    EXPECT_DOUBLE_EQ(p.upperBounds()[3], 0.5);
-    EXPECT_EQ(p.spaceLower(), spaceLo);
+    EXPECT_DOUBLE_EQ(search.frame().lowerBounds()[0], -0.5);
+    EXPECT_DOUBLE_EQ(search.frame().upperBounds()[0], 1.5);  // the boxed seed's 5, plus the margin
+    EXPECT_DOUBLE_EQ(search.frame().upperBounds()[1], 2.0);  // 9.8 + 0.5, cut at the space's 10
     // the straight line lies outside the box and still round-trips exactly
     const og::PathGeometric line(si, start, goal);
-    const auto xl = p.encode(line);
-    EXPECT_LT(xl[1], p.lowerBounds()[1]);
-    const og::PathGeometric back = p.decode(xl.data());
+    const auto xl = search.encodeInFrame(line);
+    EXPECT_LT(xl[1], search.frame().lowerBounds()[1]);
+    const og::PathGeometric back = search.decode(xl.data());
     ASSERT_EQ(back.getStateCount(), 4u);
     EXPECT_NEAR(back.length(), line.length(), 1e-12);
-    EXPECT_THROW(p.setSearchBox({1.0}, {0.0}, {2.0}), std::invalid_argument);
-    EXPECT_THROW(p.setSearchBox(detour, {3.0, 7.5, 5.0, 9.0}, {5.0, 8.5, 7.0, 8.5}), std::invalid_argument);
-    EXPECT_THROW(p.setSearchBox({4.0, std::nan(""), 6.0, 8.0}, {3.0, 7.5, 5.0, 7.5}, {5.0, 20.0, 7.0, 8.5}),
-                 std::invalid_argument);
-    EXPECT_DOUBLE_EQ(p.upperBounds()[3], 0.5);  // a refused box changes nothing
 }

@@ -159,7 +159,7 @@ TEST_F(ProgramsPlanner, ParametersAreCheckedAgainstTheDeclaredRange)
     applyParam(p, "warm_start", "off");
     EXPECT_EQ(p.getWarmStart(), "off");
     applyParam(p, "polish", "true");
-    EXPECT_TRUE(p.getPolish());
+    EXPECT_TRUE(p.refinementSettings().polish);
 
     EXPECT_EQ(refusal([&] { applyParam(p, "population_size", "-5"); }),
               "MCOA: parameter 'population_size': -5 is outside " + R("population_size"));
@@ -239,6 +239,7 @@ TEST_F(ProgramsPlanner, TheWorldRefinerIsInstalledWhenAsked)
     {
         PlannerSettings s;
         s.iterations = 1;
+        s.schedules = 1;
         s.seed = 3;
         s.worldRefiner = refiner;
         auto setup = scenario->makeSetup();

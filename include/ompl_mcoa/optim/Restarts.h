@@ -126,8 +126,9 @@ namespace ompl_mcoa::optim
         void startRun(const Seeds &seeds);
 
         /// A schedule of \p iterations (the inner algorithm's T), cut into runs by restarts: each
-        /// run gets the schedule's iterations left when it begins as its T.
-        void beginSchedule(std::size_t iterations);
+        /// run gets the schedule's iterations left when it begins as its T. With \p keepRun the
+        /// current run keeps the T it has (the schedule is refilled, the run goes on as it was).
+        void beginSchedule(std::size_t iterations, bool keepRun = false);
         std::size_t iterationsLeft() const
         {
             return iterationsLeft_;

@@ -26,6 +26,8 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include "ompl_mcoa/planners/CountedChecks.h"
+
 namespace ompl_mcoa
 {
     class CoPlanners
@@ -81,28 +83,21 @@ namespace ompl_mcoa
             Offer offer;
         };
 
-        /// `planner`: "auto" (kTreePlanner and kRoadmapPlanner) or one planner of the factory;
-        /// `weight`: each one's share after the first round (co_planner_share); `countCosts`:
-        /// motion costs count in a turn's bound as well as checks (co_planner_costs); `range`: the
-        /// planners' "range" (makeOmplPlanner; 0: their defaults).
-        CoPlanners(ompl::base::SpaceInformationPtr si, ompl::base::OptimizationObjectivePtr opt, std::string planner,
-                   double weight, bool countCosts, double range = 0.0);
+        /// `counted`: the counted copies of si and opt they plan on (shared with the first-path
+        /// race, whose roadmap the roadmap co-planner goes on with); `planner`: "auto"
+        /// (kTreePlanner and kRoadmapPlanner) or one planner of the factory; `weight`: each one's
+        /// share after the first round (co_planner_share); `countCosts`: motion costs count in a
+        /// turn's bound as well as checks (co_planner_costs); `range`: the planners' "range"
+        /// (makeOmplPlanner; 0: their defaults).
+        CoPlanners(std::shared_ptr<const CountedSpace> counted, ompl::base::SpaceInformationPtr si,
+                   ompl::base::OptimizationObjectivePtr opt, std::string planner, double weight, bool countCosts,
+                   double range = 0.0);
 
-        /// The space information co-planners plan on: si's, its checks counted.
-        const ompl::base::SpaceInformationPtr &space() const
-        {
-            return countedSi_;
-        }
-        /// The count of calls into the world through space() (and objective(), with countCosts).
-        const std::shared_ptr<std::atomic<std::uint64_t>> &counter() const
-        {
-            return counter_;
-        }
         /// The objective they plan with: with countCosts the search's objective with its motion
         /// costs counted, else the search's objective.
         const ompl::base::OptimizationObjectivePtr &objective() const
         {
-            return countCosts_ ? countedOpt_ : opt_;
+            return countCosts_ ? counted_->objective : opt_;
         }
 
         /// The co-planners of a new search; `roadmap` and its problem (may be null), a planner run
@@ -144,15 +139,13 @@ namespace ompl_mcoa
         bool turn(const ompl::base::PlannerTerminationCondition &ptc, Candidate &cand, std::size_t n,
                   const Search &search, bool &injected);
 
+        std::shared_ptr<const CountedSpace> counted_;
         ompl::base::SpaceInformationPtr si_;
         ompl::base::OptimizationObjectivePtr opt_;
         std::string planner_;
         double startWeight_;
         bool countCosts_;
         double range_;
-        std::shared_ptr<std::atomic<std::uint64_t>> counter_;
-        ompl::base::SpaceInformationPtr countedSi_;
-        ompl::base::OptimizationObjectivePtr countedOpt_;
         std::vector<Candidate> candidates_;
         unsigned int rounds_{0};
         double seconds_{0.0};

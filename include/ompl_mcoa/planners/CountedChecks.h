@@ -50,4 +50,14 @@ namespace ompl_mcoa
     /// cheap by OMPL's contract.
     ompl::base::OptimizationObjectivePtr countedObjective(const ompl::base::OptimizationObjectivePtr &opt,
                                                           std::shared_ptr<std::atomic<std::uint64_t>> counter);
+
+    /// A counted copy of a space information and of an objective that count into one counter:
+    /// what the first-path race and the co-planners bound their turns with.
+    struct CountedSpace
+    {
+        CountedSpace(const ompl::base::SpaceInformationPtr &si, const ompl::base::OptimizationObjectivePtr &opt);
+        std::shared_ptr<std::atomic<std::uint64_t>> counter;
+        ompl::base::SpaceInformationPtr si;              ///< countedSpaceInformation()
+        ompl::base::OptimizationObjectivePtr objective;  ///< countedObjective()
+    };
 }  // namespace ompl_mcoa

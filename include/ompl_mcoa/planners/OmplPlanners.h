@@ -35,7 +35,7 @@ namespace ompl_mcoa
     };
 
     /// RRTstar, PRMstar, SerialPRMstar, InformedRRTstar, BITstar, ABITstar, AITstar, LBTRRT, RRTConnect, PRM,
-    /// KPIECE1, BKPIECE1, RRT (in this order).
+    /// SerialPRM, KPIECE1, BKPIECE1, RRT (in this order).
     const std::vector<OmplPlannerInfo> &listOmplPlanners();
 
     /// Creates one of listOmplPlanners() by name, case-insensitively; nullptr for any other name.
@@ -49,6 +49,15 @@ namespace ompl_mcoa
 
     /// The names of listOmplPlanners(), comma-separated (for error messages).
     std::string omplPlannerNames();
+
+    /// The value of a parameter \p param of planner \p planner that names an OMPL planner of
+    /// the list or one of \p keywords (case-insensitive): the keyword in lower case or the
+    /// planner's canonical name; otherwise std::invalid_argument naming the parameter and the
+    /// valid values.
+    std::string omplPlannerChoice(const std::string &planner, const char *param, const std::string &name,
+                                  const std::vector<std::string> &keywords);
+    /// The names of listOmplPlanners() after \p keywords (a parameter's range suggestion).
+    std::vector<std::string> omplPlannerChoices(const std::vector<std::string> &keywords = {});
 
     /// The projection a projection planner should use instead of the space's default, or null
     /// when the default is fine: for a RealVectorStateSpace whose default projection is OMPL's

@@ -99,4 +99,38 @@ namespace ompl_mcoa
                                                              [owner, set](const std::string &v) { (owner->*set)(v); },
                                                              [owner, get] { return (owner->*get)(); }});
     }
+
+    /// The same kinds bound to a field of a stage's settings (the pipeline's stages declare their
+    /// parameters this way): an unsigned integer in [lo, hi], a finite real in [lo, hi], a boolean.
+    template <typename T>
+    ValidatedParamPtr makeFieldParam(
+        const std::string &name, T &field, std::uint64_t lo, std::uint64_t hi,
+        std::enable_if_t<std::is_integral_v<T> && std::is_unsigned_v<T> && !std::is_same_v<T, bool>, int> = 0)
+    {
+        return std::make_shared<ValidatedParam>(optim::unsignedParam(
+            name, "", lo, hi, [&field](std::uint64_t v) { field = static_cast<T>(v); },
+            [&field] { return static_cast<std::uint64_t>(field); }));
+    }
+    inline ValidatedParamPtr makeFieldParam(const std::string &name, double &field, double lo, double hi)
+    {
+        return std::make_shared<ValidatedParam>(optim::realParam(
+            name, "", lo, hi, [&field](double v) { field = v; }, [&field] { return field; }));
+    }
+    inline ValidatedParamPtr makeFieldParam(const std::string &name, bool &field)
+    {
+        return std::make_shared<ValidatedParam>(optim::boolParam(
+            name, "", [&field](bool v) { field = v; }, [&field] { return field; }));
+    }
+    /// A string field whose \p parse turns a value into the stored one or throws
+    /// std::invalid_argument; `choices` is the range suggestion "a,b,c".
+    inline ValidatedParamPtr makeFieldParam(const std::string &name, std::string &field,
+                                            const std::vector<std::string> &choices,
+                                            std::function<std::string(const std::string &)> parse)
+    {
+        std::string range;
+        for (const auto &c : choices)
+            range += (range.empty() ? "" : ",") + c;
+        return std::make_shared<ValidatedParam>(optim::Param{
+            name, "", range, [&field, parse](const std::string &v) { field = parse(v); }, [&field] { return field; }});
+    }
 }  // namespace ompl_mcoa

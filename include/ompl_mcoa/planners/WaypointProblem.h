@@ -3,20 +3,13 @@
 /// \brief A path between two fixed states through `waypoints` free states, posed as a
 /// box-bounded minimisation problem for any optimizer of the core.
 ///
-/// Decision vector: the StateEncoder coordinates of waypoints w1..wk, concatenated, expressed in
-/// a frame (see Frame): by default as offsets from the straight line start -> goal (the point
-/// i/(k+1) of the way along it), so that the zero vector is the straight line. The path is
-/// start -> w1 -> ... -> wk -> goal.
-///
-/// Why a frame: the frame is a pure translation of the box, so a translation-invariant
-/// optimizer (PSO, DE, GWO, ...) sees exactly the same problem in either frame; but several
-/// published metaheuristics (COA and MCOA among them: the food term shrinks coordinates toward
-/// 0) are pulled toward the origin. In absolute coordinates that origin is an arbitrary map
-/// corner and such optimizers collapse every waypoint onto it (measured: COA and MCOA stall
-/// at 14.28 on a free 10 x 10 problem whose straight line is 10, PSO reaches 10.006); in the
-/// line frame the origin is the straight line, the shortest path when nothing is in the way. fitness() is pure and
-/// thread-safe (OMPL states are allocated per call; the objective, the validity checker and the motion validator must
-/// be const-safe, which OMPL's own are, except for DiscreteMotionValidator's check counters).
+/// Decision vector: the StateEncoder coordinates of waypoints w1..wk, concatenated, in the
+/// encoder's own (absolute) coordinates; the path is start -> w1 -> ... -> wk -> goal. A search
+/// usually sees it through a frame whose zero is the straight line (WaypointSearch.h,
+/// optim::SubBox): that is a translation, made where the optimizer's box is made. fitness() is
+/// pure and thread-safe (OMPL states are allocated per call; the objective, the validity checker
+/// and the motion validator must be const-safe, which OMPL's own are, except for
+/// DiscreteMotionValidator's check counters).
 ///
 /// Fitness (a single double, smaller is better, compared with `<` by the core):
 /// - feasible path (MotionValidator accepts every segment): the objective's cost c, mapped by a
@@ -59,22 +52,14 @@ namespace ompl_mcoa
             double fitness{0.0};          ///< what fitness() returns
         };
 
-        /// The coordinates of the decision vector.
-        enum class Frame
-        {
-            Absolute,  ///< the encoder's coordinates as they are
-            Line       ///< offsets from the straight line's evenly spaced points (default)
-        };
-
         /// `start` and `goal` are copied. Throws std::invalid_argument when the space is not
         /// supported (see StateEncoder) or waypoints == 0. The space information must be set up.
         WaypointProblem(ompl::base::SpaceInformationPtr si, ompl::base::OptimizationObjectivePtr objective,
-                        const ompl::base::State *start, const ompl::base::State *goal, std::size_t waypoints,
-                        Frame frame = Frame::Line);
+                        const ompl::base::State *start, const ompl::base::State *goal, std::size_t waypoints);
         /// Same, reusing an existing encoder (the planner builds it once in setup()).
         WaypointProblem(ompl::base::SpaceInformationPtr si, ompl::base::OptimizationObjectivePtr objective,
                         std::shared_ptr<const StateEncoder> encoder, const ompl::base::State *start,
-                        const ompl::base::State *goal, std::size_t waypoints, Frame frame = Frame::Line);
+                        const ompl::base::State *goal, std::size_t waypoints);
         ~WaypointProblem() override;
         WaypointProblem(const WaypointProblem &) = delete;
         WaypointProblem &operator=(const WaypointProblem &) = delete;
@@ -106,11 +91,11 @@ namespace ompl_mcoa
         /// Encodes a path from start to goal as a decision vector: the path is resampled to
         /// `waypoints` interior states. When it has at most waypoints + 2 states, its longest
         /// segments are split (the geometry, hence validity, is unchanged); otherwise states are
-        /// placed at equal arc-length fractions (corners may be cut).
+        /// placed at equal arc-length fractions (corners may be cut). Clamped to the box.
         std::vector<double> encode(const ompl::geometric::PathGeometric &path) const;
 
-        /// The straight line start -> goal with the waypoints evenly spaced on it (the zero
-        /// vector in the line frame).
+        /// The straight line start -> goal with the waypoints evenly spaced on it (the zero of
+        /// the line frame).
         std::vector<double> straightLine() const;
 
         /// The objective's cost of a path (PathCostObjective when implemented).
@@ -143,33 +128,6 @@ namespace ompl_mcoa
         std::size_t waypoints() const
         {
             return waypoints_;
-        }
-        Frame frame() const
-        {
-            return frame_;
-        }
-        /// The absolute encoder coordinates of a decision vector (x + origin).
-        std::vector<double> toAbsolute(const double *x) const;
-        /// encode() in absolute encoder coordinates (clamped to the space's box, no origin
-        /// subtracted): what setSearchBox() takes.
-        std::vector<double> encodeInSpace(const ompl::geometric::PathGeometric &path) const;
-        /// Moves the frame: its zero becomes \p origin and the search box (lowerBounds(),
-        /// upperBounds()) becomes [lower, upper], all in absolute encoder coordinates; the box is
-        /// intersected with the space's. Decision vectors of the old frame mean other paths in
-        /// the new one (convert them with toAbsolute() first). encode() still clamps to the
-        /// space's box only, so a path outside the search box is represented exactly (the
-        /// optimizer clamps its initial points into its box). Throws std::invalid_argument on a
-        /// size mismatch, an empty box or a non-finite origin, and then changes nothing.
-        void setSearchBox(const std::vector<double> &origin, const std::vector<double> &lower,
-                          const std::vector<double> &upper);
-        /// The space's box in absolute encoder coordinates, one entry per decision value.
-        const std::vector<double> &spaceLower() const
-        {
-            return spaceLower_;
-        }
-        const std::vector<double> &spaceUpper() const
-        {
-            return spaceUpper_;
         }
         const StateEncoder &encoder() const
         {
@@ -230,10 +188,7 @@ namespace ompl_mcoa
         ompl::base::State *start_{nullptr};
         ompl::base::State *goal_{nullptr};
         std::size_t waypoints_;
-        Frame frame_;
-        std::vector<double> origin_;                   ///< absolute coordinates of the frame's zero
-        std::vector<double> lower_, upper_;            ///< the search box, in the frame
-        std::vector<double> spaceLower_, spaceUpper_;  ///< the space's box, absolute
+        std::vector<double> lower_, upper_;  ///< the space's box, one entry per decision value
         bool ascending_{true};
         mutable std::atomic<std::size_t> calls_{0};
         std::function<bool()> interrupt_;

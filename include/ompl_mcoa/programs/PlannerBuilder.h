@@ -20,9 +20,12 @@ namespace ompl_mcoa::programs
     {
         std::optional<unsigned> population;  ///< population_size
         std::optional<unsigned> iterations;  ///< iterations (the paper budget's T)
-        std::optional<unsigned> waypoints;   ///< waypoints
-        std::optional<std::uint64_t> seed;   ///< the optimizer's seed
-        std::string warmStart;               ///< warm_start; empty: the planner's default
+        /// schedules: 1 under an iteration budget (the run ends after `iterations`); unset: the
+        /// planner's default (as many as the time allows).
+        std::optional<unsigned> schedules;
+        std::optional<unsigned> waypoints;  ///< waypoints
+        std::optional<std::uint64_t> seed;  ///< the optimizer's seed
+        std::string warmStart;              ///< warm_start; empty: the planner's default
         /// Install the scenario's path refiner (Scenario::pathRefiner(), e.g. the grids' corner
         /// refinement), as mcoa_plan does by default (docs/grid.md).
         bool worldRefiner{false};

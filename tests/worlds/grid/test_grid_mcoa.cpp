@@ -30,10 +30,11 @@ namespace
             auto ss = sc.makeSetup();
             auto planner = std::make_shared<ompl_mcoa::MCOA>(ss->getSpaceInformation());
             planner->setSeed(static_cast<unsigned long>(seed));
+            planner->set("schedules", "1");  // one schedule of the default iterations: no clock
             if (withRefiner)
                 planner->setPathRefiner(sc.pathRefiner());
             ss->setPlanner(planner);
-            ss->solve(30.0);  // ends when the default iteration budget is spent
+            ss->solve(30.0);  // ends when the schedule is spent
             EXPECT_TRUE(ss->haveExactSolutionPath()) << name << " seed " << seed;
             if (!ss->haveExactSolutionPath())
                 return 1e9;

@@ -359,6 +359,7 @@ TEST(UavPaperRun, McoaPlannerOnTheScenario)
         auto planner = std::make_shared<ompl_mcoa::MetaheuristicPlanner>(ss->getSpaceInformation(), "MCOA");
         planner->setSeed(seed);
         planner->setIterations(200);
+        planner->set("schedules", "1");
         ss->setPlanner(planner);
         ss->setup();
         const auto status = ss->solve(30.0);

@@ -1,0 +1,92 @@
+#pragma once
+/// \file Refinement.h
+/// \brief The pipeline's path improvement: what a found path goes through before it seeds the
+/// search or is reported, and what the best path goes through at a restart and at the end.
+///
+/// In order, each result kept only when it is valid and better under the objective: the greedy
+/// shortcut (`polish`), the local refinement (`local_refinement`: PathPolish.h's slideVertices
+/// and greedyShortcut, on the search's waypoints), a world's own refiner
+/// (MetaheuristicPlanner::setPathRefiner), and before the report OMPL's B-spline smoothing
+/// (`simplify`). So no step can make a path worse or invalid. Every path a step checks and costs
+/// counts as an evaluation of the search, within its budget (WaypointSearch::takePath).
+
+#include <functional>
+
+#include <ompl/base/Cost.h>
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/GenericParam.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include "ompl_mcoa/planners/pipeline/WaypointSearch.h"
+
+namespace ompl_mcoa
+{
+    class Refinement
+    {
+    public:
+        struct Settings
+        {
+            bool polish{false};           ///< greedy deterministic shortcut (parameter polish)
+            bool localRefinement{true};   ///< slideVertices + greedyShortcut (local_refinement)
+            unsigned int maxWaypoints{32};  ///< the seeds' bound (max_waypoints)
+            /// OMPL's B-spline smoothing of the best path before it is reported (simplify).
+            bool simplify{true};
+        };
+        /// A world's refiner: may change the path in place, returns whether it did; should stop
+        /// soon once the condition is true.
+        using PathRefiner =
+            std::function<bool(ompl::geometric::PathGeometric &, const ompl::base::PlannerTerminationCondition &)>;
+
+        Settings &settings()
+        {
+            return settings_;
+        }
+        const Settings &settings() const
+        {
+            return settings_;
+        }
+        /// Declares the stage's parameters on a planner's ParamSet (messages name \p planner,
+        /// which must outlive the parameters, as a planner's name does).
+        void declareParams(ompl::base::ParamSet &params, const std::string &planner);
+        void setRefiner(PathRefiner refiner)
+        {
+            refiner_ = std::move(refiner);
+        }
+        bool hasRefiner() const
+        {
+            return static_cast<bool>(refiner_);
+        }
+
+        /// Polish, local refinement and the world's refiner on \p path of cost \p cost, on
+        /// \p search's problem; keeps what is valid and better (updating path and cost). With
+        /// \p seed the refined path may keep up to max_waypoints interior states (a planner's
+        /// path before it seeds the search, whose waypoint count then adapts to it). Returns
+        /// whether it changed.
+        bool improve(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
+                     ompl::geometric::PathGeometric &path, ompl::base::Cost &cost,
+                     const ompl::base::PlannerTerminationCondition &ptc, bool seed = false) const;
+
+        /// The local refinement alone (two rounds of subdivide, slideVertices, greedyShortcut),
+        /// represented on the search's waypoints when it fits them.
+        bool refine(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
+                    ompl::geometric::PathGeometric &path, ompl::base::Cost &cost,
+                    const ompl::base::PlannerTerminationCondition &ptc, bool seed = false) const;
+
+        /// OMPL's B-spline smoothing (PathSimplifier::smoothBSpline, as simplifySolution() ends
+        /// with) and the greedy shortcut, kept when valid and better (the final polish; with
+        /// `simplify`). The path may then have more states than the search's waypoints.
+        bool simplify(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
+                      ompl::geometric::PathGeometric &path, ompl::base::Cost &cost,
+                      const ompl::base::PlannerTerminationCondition &ptc) const;
+
+    private:
+        /// Sweeps of slideVertices per refinement.
+        static constexpr unsigned kSlideSweeps = 30;
+        /// B-spline steps of the final smoothing (PathSimplifier::simplify uses 3).
+        static constexpr unsigned kSmoothSteps = 3;
+
+        Settings settings_;
+        PathRefiner refiner_;
+    };
+}  // namespace ompl_mcoa

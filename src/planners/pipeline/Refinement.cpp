@@ -1,0 +1,123 @@
+#include "ompl_mcoa/planners/pipeline/Refinement.h"
+
+#include <algorithm>
+
+#include <ompl/geometric/PathSimplifier.h>
+
+#include "ompl_mcoa/planners/PathPolish.h"
+#include "ompl_mcoa/planners/ValidatedParam.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace ompl_mcoa
+{
+    bool Refinement::improve(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
+                             og::PathGeometric &path, ob::Cost &cost, const ob::PlannerTerminationCondition &ptc,
+                             bool seed) const
+    {
+        const auto better = [&](const og::PathGeometric &p, ob::Cost &c)
+        {
+            if (!search.takePath() || !p.check())
+                return false;
+            c = search.problem().pathCost(p);
+            return opt->isCostBetterThan(c, cost);
+        };
+        bool changed = false;
+        ob::Cost c;
+        if (settings_.polish)
+        {
+            // Deterministic greedy shortcut (PathPolish.h): OMPL's PathSimplifier draws from a
+            // fresh RNG, which would make the result depend on what ran before.
+            og::PathGeometric candidate = greedyShortcut(path, ptc);
+            if (better(candidate, c))
+            {
+                path = candidate;
+                cost = c;
+                changed = true;
+            }
+        }
+        if (settings_.localRefinement && refine(search, opt, path, cost, ptc, seed))
+            changed = true;
+        if (refiner_ && !ptc())
+        {
+            og::PathGeometric refined(path);
+            if (refiner_(refined, ptc) && better(refined, c))
+            {
+                path = refined;
+                cost = c;
+                changed = true;
+            }
+        }
+        return changed;
+    }
+
+    bool Refinement::refine(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
+                            og::PathGeometric &path, ob::Cost &cost, const ob::PlannerTerminationCondition &ptc,
+                            bool seed) const
+    {
+        const std::size_t fits = search.waypoints() + 2;
+        const std::size_t most = seed ? std::max<std::size_t>(fits, settings_.maxWaypoints + 2) : fits;
+        bool changed = false;
+        for (int round = 0; round < 2 && !ptc(); ++round)
+        {
+            og::PathGeometric candidate(path);
+            subdivide(candidate);
+            slideVertices(candidate, kSlideSweeps, ptc);
+            candidate = greedyShortcut(candidate, ptc);
+            if (ptc())
+                break;  // interrupted: the rest (encoding, checking) is not worth the overshoot
+            // Represented on the search's waypoints (longest segments split: same geometry), so
+            // that a refined path can be written back exactly and a reported path keeps the
+            // waypoint count a user asked for. A seed with more states keeps them: the search's
+            // count adapts to it when it is seeded.
+            if (candidate.getStateCount() > most)
+                break;
+            if (candidate.getStateCount() <= fits)
+                candidate = search.represent(candidate);
+            if (!search.takePath() || !candidate.check())
+                break;
+            const ob::Cost c = search.problem().pathCost(candidate);
+            if (!opt->isCostBetterThan(c, cost))
+                break;
+            path = candidate;
+            cost = c;
+            changed = true;
+        }
+        return changed;
+    }
+}  // namespace ompl_mcoa
+
+namespace ompl_mcoa
+{
+    bool Refinement::simplify(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
+                              og::PathGeometric &path, ob::Cost &cost, const ob::PlannerTerminationCondition &ptc) const
+    {
+        if (!settings_.simplify || ptc() || path.getStateCount() < 3 || !search.takePath())
+            return false;
+        // OMPL's B-spline smoothing (deterministic, unlike PathSimplifier's random shortcuts and
+        // vertex reduction, whose generator cannot be seeded), then the greedy shortcut
+        // (PathPolish.h) to drop the states smoothing left on straight stretches.
+        og::PathGeometric candidate(path);
+        og::PathSimplifier simplifier(path.getSpaceInformation(), ob::GoalPtr(), opt);
+        simplifier.smoothBSpline(candidate, kSmoothSteps, candidate.length() / 100.0);
+        candidate = greedyShortcut(candidate, ptc);
+        if (!candidate.check())
+            return false;
+        const ob::Cost c = search.problem().pathCost(candidate);
+        if (!opt->isCostBetterThan(c, cost))
+            return false;
+        path = candidate;
+        cost = c;
+        return true;
+    }
+
+    void Refinement::declareParams(ob::ParamSet &params, const std::string &)
+    {
+        Settings &s = settings_;
+        params.add(makeFieldParam("polish", s.polish));
+        params.add(makeFieldParam("local_refinement", s.localRefinement));
+        params.add(makeFieldParam("max_waypoints", s.maxWaypoints, 0, 1000));
+        params.add(makeFieldParam("simplify", s.simplify));
+    }
+}  // namespace ompl_mcoa
