@@ -26,6 +26,10 @@ find_package(fcl 0.7 REQUIRED)           # libfcl-dev
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3.10 REQUIRED) # nlohmann-json3-dev: JSON output and world files
+# libpagmo-dev (2.18): the optimizer core's CMA-ES, xNES and SaDE (src/optim/algorithms/Pagmo.cpp).
+# Required, not optional: the registry, the planners, the docs and the tests name the same
+# optimizers in every build.
+find_package(pagmo REQUIRED)
 
 # OMPL 1.5 to 2.x (Debian's 1.5.2 by default; another with -DCMAKE_PREFIX_PATH=<its prefix>),
 # wrapped in the INTERFACE target ompl_mcoa_ompl. Version differences in the code:

@@ -24,6 +24,10 @@ ompl_mcoa_layer(ompl_mcoa_optim
   algorithms/BKA.cpp
   algorithms/PSO.cpp
   algorithms/DE.cpp
+  algorithms/Pagmo.cpp
+  algorithms/STOMP.cpp
   algorithms/RandomSearch.cpp
 )
-target_link_libraries(ompl_mcoa_optim PUBLIC Threads::Threads)
+# pagmo2 (libpagmo-dev): CMA-ES, xNES and SaDE behind algorithms/Pagmo.h, whose header does not
+# include pagmo's (hence PRIVATE; a static library still passes the link on to its users).
+target_link_libraries(ompl_mcoa_optim PUBLIC Threads::Threads PRIVATE Pagmo::pagmo)

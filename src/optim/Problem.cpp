@@ -22,6 +22,8 @@ namespace ompl_mcoa::optim
         { throw std::invalid_argument("invalid problem '" + name() + "': " + what); };
         if (d == 0)
             fail("dimension is 0");
+        if (const std::size_t p = pointDimension(); p != 0 && d % p != 0)
+            fail("point dimension " + std::to_string(p) + " does not divide the dimension " + std::to_string(d));
         if (lo.size() != d || hi.size() != d)
         {
             std::ostringstream s;

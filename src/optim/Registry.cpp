@@ -19,6 +19,8 @@
 #include "ompl_mcoa/optim/algorithms/BKA.h"
 #include "ompl_mcoa/optim/algorithms/PSO.h"
 #include "ompl_mcoa/optim/algorithms/DE.h"
+#include "ompl_mcoa/optim/algorithms/Pagmo.h"
+#include "ompl_mcoa/optim/algorithms/STOMP.h"
 #include "ompl_mcoa/optim/algorithms/RandomSearch.h"
 
 namespace ompl_mcoa::optim
@@ -44,9 +46,10 @@ namespace ompl_mcoa::optim
         const std::vector<Entry> &table()
         {
             static const std::vector<Entry> t = {
-                entry<MCOA>(), entry<COA>(),  entry<DBO>(),  entry<WOA>(),   entry<NRBO>(),
-                entry<LEA>(),  entry<HLOA>(), entry<HEOA>(), entry<GOOSE>(), entry<CPO>(),
-                entry<GWO>(),  entry<BKA>(),  entry<PSO>(),  entry<DE>(),    entry<RandomSearch>(),
+                entry<MCOA>(), entry<COA>(),  entry<DBO>(),   entry<WOA>(),          entry<NRBO>(),
+                entry<LEA>(),  entry<HLOA>(), entry<HEOA>(),  entry<GOOSE>(),        entry<CPO>(),
+                entry<GWO>(),  entry<BKA>(),  entry<PSO>(),   entry<DE>(),           entry<CMAES>(),
+                entry<XNES>(), entry<SADE>(), entry<STOMP>(), entry<RandomSearch>(),
             };
             return t;
         }

@@ -88,8 +88,9 @@ TEST(BenchmarkInput, PaperUavRefusesBadValues)
             {"--budget evals=x", "--budget evals: 'x' is not an integer in [1, 1000000000000]"},
             {"--algorithms MCOA/opposition=sometimes",
              "MCOA: parameter 'opposition': 'sometimes' is not one of every, init, off"},
-            {"--algorithms RRTstar", "unknown optimizer 'RRTstar'; valid optimizers: MCOA, COA, DBO, WOA, NRBO, "
-                                     "LEA, HLOA, HEOA, GOOSE, CPO, GWO, BKA, PSO, DE, Random"},
+            {"--algorithms RRTstar",
+             "unknown optimizer 'RRTstar'; valid optimizers: MCOA, COA, DBO, WOA, NRBO, "
+             "LEA, HLOA, HEOA, GOOSE, CPO, GWO, BKA, PSO, DE, CMAES, xNES, SaDE, STOMP, Random"},
         });
 }
 

@@ -115,6 +115,12 @@ namespace
         {"BKA", 1.1, ""},    // 1.43, 1.95
         {"PSO", 4.1, ""},    // 6.80, 6.84
         {"DE", 5.0, ""},     // 5.19, 8.40
+        // pagmo's algorithms through the adapter, and STOMP on an unstructured problem
+        // (independent coordinates): measured by helper peers, same procedure.
+        {"CMAES", 6.4, ""},  // 10.63, 10.69
+        {"xNES", 1.8, ""},   // 2.81, 3.11
+        {"SaDE", 4.7, ""},   // 7.84, 7.89
+        {"STOMP", 2.1, ""},  // 3.51, 3.55
         // The null optimizer improves 6,000 uniform draws only by luck; 0.6 x 0.157 rounded
         // down to 0.05 (0.1 would be above 0.6 x the second-worst seed).
         {"Random", 0.05, ""},  // 0.149, 0.157

@@ -48,6 +48,15 @@ namespace ompl_mcoa::optim
         /// The default calls fitness() on each row.
         virtual void batchFitness(const double *X, std::size_t n, double *out) const;
 
+        /// The decision vector's structure, for algorithms that use it (STOMP): 0 (the default)
+        /// means unstructured; p > 0 means x is a sequence of dimension() / p points of p
+        /// coordinates each, point i at x[i p .. (i+1) p) (the OMPL planner's waypoints, each
+        /// a state). validate() refuses a p that does not divide dimension().
+        virtual std::size_t pointDimension() const
+        {
+            return 0;
+        }
+
         /// A short name for messages.
         virtual std::string name() const
         {
@@ -55,7 +64,8 @@ namespace ompl_mcoa::optim
         }
 
         /// Throws std::invalid_argument naming the defect: dimension 0, bounds of the wrong
-        /// size, a non-finite bound, or lower > upper in some dimension.
+        /// size, a non-finite bound, lower > upper in some dimension, or a pointDimension()
+        /// that does not divide the dimension.
         void validate() const;
     };
 
