@@ -251,12 +251,14 @@ TEST(PagmoAdapter, ParametersArePagmosWithTheirRangesAndBadValuesAreRefused)
     EXPECT_EQ(cma->params().get("sigma0"), "0.5");
     EXPECT_EQ(message(*cma, "cc", "0.3"), "");
     EXPECT_EQ(message(*cma, "cc", "-1"), "");
-    EXPECT_NE(message(*cma, "cc", "1.5").find("accepted range [0, 1] or -1 (automatic)"), std::string::npos);
+    EXPECT_NE(message(*cma, "cc", "1.5").find("accepted range [-1, 1]: -1 (automatic) or a value in [0, 1]"),
+              std::string::npos);
     EXPECT_NE(message(*cma, "cmu", "-0.5").find("parameter 'cmu'"), std::string::npos);
     EXPECT_NE(message(*cma, "sigma0", "0").find("accepted range"), std::string::npos);
     auto xnes = createAlgorithm("xNES");
     EXPECT_EQ(xnes->params().get("sigma0"), "-1");
-    EXPECT_NE(message(*xnes, "eta_mu", "0").find("accepted range (0, 1] or -1 (automatic)"), std::string::npos);
+    EXPECT_NE(message(*xnes, "eta_mu", "0").find("accepted range [-1, 1]: -1 (automatic) or a value in (0, 1]"),
+              std::string::npos);
     EXPECT_EQ(message(*xnes, "eta_b", "1"), "");
     auto sade = createAlgorithm("SaDE");
     EXPECT_EQ(sade->params().get("variant"), "2");

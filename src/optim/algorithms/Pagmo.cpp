@@ -76,8 +76,8 @@ namespace ompl_mcoa::optim
         Param autoOrRange(const std::string &name, const std::string &description, double lo, bool openLow, double hi,
                           double &ref)
         {
-            const std::string accepted = std::string("accepted range ") + (openLow ? "(" : "[") + formatReal(lo) +
-                                         ", " + formatReal(hi) + "] or -1 (automatic)";
+            const std::string accepted = "accepted range [-1, " + formatReal(hi) + "]: -1 (automatic) or a value in " +
+                                         (openLow ? "(" : "[") + formatReal(lo) + ", " + formatReal(hi) + "]";
             double *r = &ref;
             auto set = [name, accepted, lo, openLow, hi, r](const std::string &text)
             {
@@ -264,7 +264,12 @@ namespace ompl_mcoa::optim
         const auto &x = state_->pop.get_x();
         const auto &f = state_->pop.get_f();
         for (std::size_t i = 0; i < pop_.size(); ++i)
+        {
+            // pagmo keeps what it proposed; the value is the clamped point's (Bridge), which is
+            // what the population shows (they differ only for a NaN coordinate).
             pop_.setRow(i, x[i].data(), f[i][0]);
+            clamp(pop_.row(i), *state_->bridge.lower, *state_->bridge.upper);
+        }
     }
 
     bool PagmoAlgorithm::stalled(std::size_t evaluationsInGeneration) const
