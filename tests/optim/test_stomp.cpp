@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ompl_mcoa/optim/Registry.h"
+#include "ompl_mcoa/optim/SubBox.h"
 #include "ompl_mcoa/optim/TestFunctions.h"
 #include "ompl_mcoa/optim/algorithms/STOMP.h"
 
@@ -273,4 +274,6 @@ TEST(StompSettings, BadValuesAndStructuresAreRefusedWithTheAcceptedRange)
             << e.what();
     }
     EXPECT_TRUE(odd.points.empty());
+    // The structure survives a moved frame (the meta-algorithm Restarts searches a SubBox).
+    EXPECT_EQ(SubBox(odd).pointDimension(), 2u);
 }

@@ -80,6 +80,11 @@ namespace ompl_mcoa::optim
             return base_.hasBatchFitness();
         }
         void batchFitness(const double *Y, std::size_t n, double *out) const override;
+        /// The base's structure (a translation keeps it).
+        std::size_t pointDimension() const override
+        {
+            return base_.pointDimension();
+        }
         std::string name() const override
         {
             return base_.name();
