@@ -58,10 +58,10 @@ TEST(SubBox, RefusesABadBoxAndChangesNothing)
     SubBox view(*p);
     view.set({1.0, 1.0}, {0.0, 0.0}, {2.0, 2.0});
     const auto lower = view.lowerBounds();
-    EXPECT_THROW(view.set({1.0}, {0.0}, {2.0}), std::invalid_argument);                     // size
-    EXPECT_THROW(view.set({1.0, 1.0}, {11.0, 0.0}, {12.0, 2.0}), std::invalid_argument);    // outside
-    EXPECT_THROW(view.set({NAN, 1.0}, {0.0, 0.0}, {2.0, 2.0}), std::invalid_argument);      // origin
-    EXPECT_THROW(view.set({1.0, 1.0}, {3.0, 0.0}, {2.0, 2.0}), std::invalid_argument);      // empty
+    EXPECT_THROW(view.set({1.0}, {0.0}, {2.0}), std::invalid_argument);                   // size
+    EXPECT_THROW(view.set({1.0, 1.0}, {11.0, 0.0}, {12.0, 2.0}), std::invalid_argument);  // outside
+    EXPECT_THROW(view.set({NAN, 1.0}, {0.0, 0.0}, {2.0, 2.0}), std::invalid_argument);    // origin
+    EXPECT_THROW(view.set({1.0, 1.0}, {3.0, 0.0}, {2.0, 2.0}), std::invalid_argument);    // empty
     EXPECT_EQ(view.lowerBounds(), lower);
     EXPECT_EQ(view.origin(), (std::vector<double>{1.0, 1.0}));
 }

@@ -33,8 +33,7 @@ namespace ompl_mcoa::optim
         /// Moves the frame's zero to \p origin and narrows the box to [lower, upper], all in base
         /// coordinates; the box is intersected with the base's. Throws std::invalid_argument, and
         /// changes nothing, on a size mismatch, an empty intersection or a non-finite origin.
-        void set(const std::vector<double> &origin, const std::vector<double> &lower,
-                 const std::vector<double> &upper);
+        void set(const std::vector<double> &origin, const std::vector<double> &lower, const std::vector<double> &upper);
         /// The frame's zero at \p origin, the base's whole box.
         void setOrigin(const std::vector<double> &origin);
 
