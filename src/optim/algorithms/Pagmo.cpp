@@ -153,8 +153,6 @@ namespace ompl_mcoa::optim
 
     void PagmoAlgorithm::declareParameters()
     {
-        const std::string tolerances =
-            kind_ == Kind::SADE ? "pagmo's test on the population's best and worst" : "pagmo's own test";
         switch (kind_)
         {
             case Kind::CMAES:
@@ -179,10 +177,13 @@ namespace ompl_mcoa::optim
                 declare().add("variant_adptv", "F and CR adaptation: 1 jDE, 2 iDE", variantAdptv_, 1, 2);
                 break;
         }
-        declare().add("ftol", "restart when the population's fitness spread is below this (" + tolerances + ")", ftol_,
+        const char *xtest = kind_ == Kind::CMAES ? "pagmo's test: a sampled step shorter than this" :
+                            kind_ == Kind::XNES  ? "every member within this distance of the best" :
+                                                   "pagmo's test: sum over coordinates of |x_worst - x_best| below this";
+        declare().add("ftol", "restart when the population's |f_worst - f_best| is below this (pagmo's test)", ftol_,
                       0.0, kMaxTolerance);
-        declare().add("xtol", "restart when the population's spread in x is below this (" + tolerances + ")", xtol_,
-                      0.0, kMaxTolerance);
+        declare().add("xtol", std::string("restart when the population has contracted: ") + xtest, xtol_, 0.0,
+                      kMaxTolerance);
     }
 
     std::size_t PagmoAlgorithm::minPopulationSize() const
