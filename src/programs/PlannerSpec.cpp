@@ -25,21 +25,48 @@ namespace ompl_mcoa::programs
     {
         using optim::toLower;
 
-        /// Splits "NAME/p=v/..." into a spec whose name is still as written.
+        /// The '/'-separated parts of \p text, empty ones kept (splitList drops them).
+        std::vector<std::string> specParts(const std::string &text)
+        {
+            std::vector<std::string> parts(1);
+            for (const char c : text)
+                if (c == '/')
+                    parts.emplace_back();
+                else
+                    parts.back() += c;
+            return parts;
+        }
+
+        /// Splits "NAME/p=v/..." into a spec whose name is still as written. Every part counts:
+        /// an empty part, name or value, or a parameter given twice is refused, not skipped.
         PlannerSpec splitSpec(const std::string &text, const std::string &what)
         {
-            const auto parts = splitList(text, '/');
-            if (parts.empty())
+            const auto parts = specParts(text);
+            if (std::all_of(parts.begin(), parts.end(), [](const std::string &p) { return p.empty(); }))
                 throw BadInput("empty " + what + " spec");
+            const std::string where = what + " spec '" + text + "': ";
+            if (parts[0].empty())
+                throw BadInput(where + "the " + what + " name before the first '/' is empty");
             PlannerSpec s;
             s.text = text;
             s.name = parts[0];
             for (std::size_t i = 1; i < parts.size(); ++i)
             {
-                const auto eq = parts[i].find('=');
-                if (eq == std::string::npos || eq == 0)
-                    throw BadInput(what + " spec '" + text + "': '" + parts[i] + "' is not param=value");
-                s.params.emplace_back(parts[i].substr(0, eq), parts[i].substr(eq + 1));
+                const std::string &part = parts[i];
+                if (part.empty())
+                    throw BadInput(where + "parameter " + std::to_string(i) +
+                                   " is empty (a '/' at the end or two in a row); write NAME/param=value/...");
+                const auto eq = part.find('=');
+                if (eq == std::string::npos)
+                    throw BadInput(where + "'" + part + "' is not param=value");
+                if (eq == 0)
+                    throw BadInput(where + "'" + part + "' has an empty parameter name (expected param=value)");
+                const std::string name = part.substr(0, eq), value = part.substr(eq + 1);
+                if (value.empty())
+                    throw BadInput(where + "parameter '" + name + "' has an empty value (expected " + name + "=value)");
+                if (s.find(name))
+                    throw BadInput(where + "parameter '" + name + "' is given twice");
+                s.params.emplace_back(name, value);
             }
             return s;
         }
@@ -106,11 +133,15 @@ namespace ompl_mcoa::programs
 
     const std::string *PlannerSpec::find(const std::string &param) const
     {
-        const std::string *found = nullptr;
         for (const auto &kv : params)
             if (kv.first == param)
-                found = &kv.second;  // the last one wins, as when they are applied in order
-        return found;
+                return &kv.second;
+        return nullptr;
+    }
+
+    PlannerSpec splitPlannerSpec(const std::string &text)
+    {
+        return splitSpec(text, "planner");
     }
 
     PlannerSpec parsePlannerSpec(const std::string &text)

@@ -69,6 +69,8 @@ TEST(BenchmarkInput, McoaBenchmarkRefusesBadValues)
             {"--planners MCOA/population_size=-5",
              "MCOA: parameter 'population_size': -5 is outside {population_size}"},
             {"--planners MCOA,MCOA", "planner 'MCOA' is listed twice"},
+            {"--planners MCOA,RRTstar/range=1/range=2",
+             "planner spec 'RRTstar/range=1/range=2': parameter 'range' is given twice"},
             {"--planners ,", "--planners names no planner"},
         });
     EXPECT_FALSE(fs::exists(out)) << "nothing is written for bad input";
@@ -88,6 +90,8 @@ TEST(BenchmarkInput, PaperUavRefusesBadValues)
             {"--budget evals=x", "--budget evals: 'x' is not an integer in [1, 1000000000000]"},
             {"--algorithms MCOA/opposition=sometimes",
              "MCOA: parameter 'opposition': 'sometimes' is not one of every, init, off"},
+            {"--algorithms MCOA/", "optimizer spec 'MCOA/': parameter 1 is empty (a '/' at the end or two in a row); "
+                                   "write NAME/param=value/..."},
             {"--algorithms RRTstar", "unknown optimizer 'RRTstar'; valid optimizers: MCOA, COA, DBO, WOA, NRBO, "
                                      "LEA, HLOA, HEOA, GOOSE, CPO, GWO, BKA, PSO, DE, Random"},
         });

@@ -59,6 +59,15 @@ namespace
         {"--planner MCOA/warm_start=maybe",
          "MCOA: parameter 'warm_start': 'maybe' is not one of off, line, auto, planner"},
         {"--planner MCOA/opposition", "planner spec 'MCOA/opposition': 'opposition' is not param=value"},
+        {"--planner MCOA//", "planner spec 'MCOA//': parameter 1 is empty (a '/' at the end or two in a row); "
+                             "write NAME/param=value/..."},
+        {"--planner MCOA/", "planner spec 'MCOA/': parameter 1 is empty (a '/' at the end or two in a row); "
+                            "write NAME/param=value/..."},
+        {"--planner MCOA/=3", "planner spec 'MCOA/=3': '=3' has an empty parameter name (expected param=value)"},
+        {"--planner MCOA/iterations=",
+         "planner spec 'MCOA/iterations=': parameter 'iterations' has an empty value (expected iterations=value)"},
+        {"--planner MCOA/iterations=1/iterations=2",
+         "planner spec 'MCOA/iterations=1/iterations=2': parameter 'iterations' is given twice"},
         {"--param warm_start=off", "--param is replaced by the planner spec: write --planner NAME/warm_start=off "
                                    "(docs/planner.md)"},
         {"--start 1,nan", "--start: 'nan' is not a finite number (expected x,y[,z])"},

@@ -136,6 +136,37 @@ TEST(ProgramsSpec, OneSyntaxForPlannersAndOptimizers)
     EXPECT_TRUE(contains(refusal([] { parseOptimizerSpec("RRTstar"); }), "unknown optimizer 'RRTstar'"));
 }
 
+TEST(ProgramsSpec, EmptyPartsAndRepeatedParametersAreRefused)
+{
+    // Each refusal names the problem; none of these specs is accepted (they were, silently,
+    // before: empty parts were skipped and the last of two values won).
+    const std::pair<const char *, const char *> cases[] = {
+        {"MCOA//", "planner spec 'MCOA//': parameter 1 is empty (a '/' at the end or two in a row)"},
+        {"MCOA/", "planner spec 'MCOA/': parameter 1 is empty"},
+        {"MCOA/waypoints=4//", "planner spec 'MCOA/waypoints=4//': parameter 2 is empty"},
+        {"/MCOA", "planner spec '/MCOA': the planner name before the first '/' is empty"},
+        {"MCOA/=3", "planner spec 'MCOA/=3': '=3' has an empty parameter name (expected param=value)"},
+        {"MCOA/iterations=", "planner spec 'MCOA/iterations=': parameter 'iterations' has an empty value"},
+        {"MCOA/iterations=1/iterations=2",
+         "planner spec 'MCOA/iterations=1/iterations=2': parameter 'iterations' is given twice"},
+        {"RRTstar/range=1/goal_bias=0.1/range=1", "parameter 'range' is given twice"},
+        {"/", "empty planner spec"},
+    };
+    for (const auto &[spec, message] : cases)
+        EXPECT_TRUE(contains(refusal([&] { parsePlannerSpec(spec); }), message))
+            << spec << ": " << refusal([&] { parsePlannerSpec(spec); });
+    // The optimizers' specs share the syntax.
+    EXPECT_TRUE(
+        contains(refusal([] { parseOptimizerSpec("MCOA//"); }), "optimizer spec 'MCOA//': parameter 1 is empty"));
+    EXPECT_TRUE(contains(refusal([] { parseOptimizerSpec("GWO/seed=1/seed=1"); }), "parameter 'seed' is given twice"));
+    // Names are case-sensitive (as the planners' ParamSets are): a case variant is another name,
+    // which the planner refuses as unknown when the spec is applied.
+    EXPECT_EQ(parsePlannerSpec("MCOA/iterations=1/Iterations=2").params.size(), 2u);
+    // What stays accepted: a value with '=' in it, and splitPlannerSpec keeps the name as written.
+    EXPECT_EQ(*parsePlannerSpec("MCOA/warm_start_planner=a=b").find("warm_start_planner"), "a=b");
+    EXPECT_EQ(splitPlannerSpec("lazyprm/range=2").name, "lazyprm");
+}
+
 class ProgramsPlanner : public ::testing::Test
 {
 protected:

@@ -11,7 +11,11 @@
 /// A parameter is refused, with a BadInput naming the planner, the parameter and the accepted
 /// range, when its name is unknown, its value is not of the parameter's form, lies outside the
 /// declared numeric range ("lo:step:hi"), is not one of a declared choice list ("a,b,c"), or
-/// when the planner's setter refuses it (setParam returns false or throws).
+/// when the planner's setter refuses it (setParam returns false or throws). A spec itself is
+/// refused when a part is empty (`MCOA//`, `MCOA/`, `/MCOA`), a parameter has no name
+/// (`MCOA/=3`) or no value (`MCOA/iterations=`), or a parameter is given twice
+/// (`MCOA/iterations=1/iterations=2`; names are case-sensitive, as the planners' ParamSets are, so
+/// `Iterations` is another name, which the planner then refuses as unknown).
 
 #include <string>
 #include <utility>
@@ -33,13 +37,17 @@ namespace ompl_mcoa::programs
 
         /// NAME, or NAME(p=v,q=w): a name without '/' for OMPL's benchmark logs.
         std::string label() const;
-        /// The value the spec gives parameter \p param, or nullptr.
+        /// The value the spec gives parameter \p param (given at most once), or nullptr.
         const std::string *find(const std::string &param) const;
     };
 
+    /// Splits a planner spec into its name, as written, and its parameters, checking the syntax
+    /// only (see above); for a program whose planners are not all PlannerFactory's
+    /// (mcoa_hypercube). Throws BadInput "planner spec 'TEXT': ...".
+    PlannerSpec splitPlannerSpec(const std::string &text);
+
     /// Parses a planner spec; the name is any planner of PlannerFactory (listPlanners()).
-    /// Throws BadInput for an unknown name (listing the valid ones) or a part that is not
-    /// param=value.
+    /// Throws BadInput for an unknown name (listing the valid ones) or a bad part (see above).
     PlannerSpec parsePlannerSpec(const std::string &text);
 
     /// Parses an optimizer spec (paper_uav, mcoa_cec2014): the name is any optimizer of the
