@@ -26,19 +26,16 @@
 #include <boost/program_options.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
-#include <tuple>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -47,8 +44,6 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "ompl_mcoa/planners/MetaheuristicPlanner.h"
-#include "ompl_mcoa/planners/OmplCompat.h"
 #include "ompl_mcoa/planners/PlannerFactory.h"
 #include "ompl_mcoa/programs/BenchmarkLog.h"
 #include "ompl_mcoa/programs/Cli.h"
@@ -58,6 +53,7 @@
 #include "ompl_mcoa/programs/PathMetrics.h"
 #include "ompl_mcoa/programs/PlannerBuilder.h"
 #include "ompl_mcoa/programs/PlannerSpec.h"
+#include "ompl_mcoa/programs/RunRecord.h"
 #include "ompl_mcoa/worlds/Scenario.h"
 
 namespace po = boost::program_options;
@@ -69,7 +65,8 @@ using pr::PathQuality;
 
 namespace
 {
-    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    using Benchmark = ompl::tools::Benchmark;
+    using pr::logNumber;
 
     /// Thrown from the pre-run event on SIGINT. Not a std::runtime_error, which
     /// ompl::tools::Benchmark would catch and log, so it ends Benchmark::benchmark().
@@ -77,292 +74,313 @@ namespace
     {
     };
 
-    std::string num(double v)
+    void addQuality(Benchmark::RunProperties &run, const std::string &prefix, const PathQuality &q, bool knowsOptimum)
     {
-        if (std::isnan(v))
-            return "nan";
-        if (std::isinf(v))
-            return v > 0 ? "inf" : "-inf";
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%.10g", v);
-        return buf;
-    }
-
-    void addQuality(ompl::tools::Benchmark::RunProperties &run, const std::string &prefix, const PathQuality &q,
-                    bool knowsOptimum)
-    {
-        run[prefix + " cost REAL"] = num(q.cost);
-        run[prefix + " additive cost REAL"] = num(q.additiveCost);
-        run[prefix + " length REAL"] = num(q.length);
-        run[prefix + " min clearance REAL"] = num(q.clearance);
-        run[prefix + " turning angle REAL"] = num(q.turning);
+        run[prefix + " cost REAL"] = logNumber(q.cost);
+        run[prefix + " additive cost REAL"] = logNumber(q.additiveCost);
+        run[prefix + " length REAL"] = logNumber(q.length);
+        run[prefix + " min clearance REAL"] = logNumber(q.clearance);
+        run[prefix + " turning angle REAL"] = logNumber(q.turning);
         run[prefix + " waypoints INTEGER"] = std::to_string(q.states);
         run[prefix + " correct BOOLEAN"] = q.correct ? "1" : "0";
         if (knowsOptimum)
-            run[prefix + " optimum ratio REAL"] = num(q.ratio);
+            run[prefix + " optimum ratio REAL"] = logNumber(q.ratio);
     }
 
-}  // namespace
-
-int main(int argc, char **argv)
-{
-    std::string scenarioSpec = "uav", plannersText = "MCOA,COA,RRTstar,PRMstar", budgetText = "paper", out = ".", name,
-                range, warmStart, runsText, timeText, optimumTimeText, populationText, iterationsText, waypointsText,
-                seedText, memoryText, updatesText;
-    bool quiet = false, noDb = false, plot = true, worldRefiner = false;
-
-    po::options_description desc("mcoa_benchmark: metaheuristic planners against OMPL's, through "
-                                 "ompl::tools::Benchmark\nOptions");
-    desc.add_options()("help,h", "this help")("list", "list the planners")(
-        "scenario", po::value(&scenarioSpec)->default_value("uav"), "uav | grid20 | grid40 | grid60 | FILE")(
-        "planners", po::value(&plannersText)->default_value("MCOA,COA,RRTstar,PRMstar"),
-        "comma-separated planner specs NAME[/param=value...] (docs/planner.md)")(
-        "runs", po::value(&runsText)->default_value("30"), "runs per planner, 1..100000")(
-        "run-range", po::value(&range), "a:b: only runs a..b-1 (a shard; merge with benchmark/analysis/merge_logs.py)")(
-        "time", po::value(&timeText)->default_value("5"), "time limit per run, seconds, (0, 86400] (every planner)")(
-        "optimum-time", po::value(&optimumTimeText),
-        "grids: seconds, [0, 86400], the world's exact optimum may take (computed once, before the runs, for the "
-        "optimum ratio; not part of --time); 0: do not compute it. Default 1")(
-        "budget", po::value(&budgetText)->default_value("paper"),
-        "metaheuristics: paper (population x iterations), evals=N (N evaluations each), or time "
-        "(the time limit alone)")("population", po::value(&populationText)->default_value("50"),
-                                  "metaheuristics: population size")(
-        "iterations", po::value(&iterationsText)->default_value("1000"),
-        "metaheuristics: iterations of the paper budget")("waypoints", po::value(&waypointsText)->default_value("0"),
-                                                          "metaheuristics: waypoints (0: the planner's default)")(
-        "warm-start", po::value(&warmStart), "metaheuristics: off | line | auto | planner (default: the planner's)")(
-        "world-refiner", po::bool_switch(&worldRefiner),
-        "metaheuristics: install the world's path refiner, as mcoa_plan does (default: the planner alone)")(
-        "seed", po::value(&seedText)->default_value("1"),
-        "base seed: run r uses seed + r; seed + runs - 1 must not exceed 4294967295")(
-        "memory", po::value(&memoryText)->default_value("4096"), "memory limit per run, MB, (0, 1048576]")(
-        "progress-interval", po::value(&updatesText)->default_value("0.05"),
-        "seconds between progress samples, [0.001, 3600]")("name", po::value(&name),
-                                                           "experiment name (default: SCENARIO-BUDGET)")(
-        "out", po::value(&out)->default_value("."), "output directory")("no-db", po::bool_switch(&noDb),
-                                                                        "do not call ompl_benchmark_statistics")(
-        "no-plot", "do not ask ompl_benchmark_statistics for its PDF plots")("quiet,q", po::bool_switch(&quiet),
-                                                                             "no progress display");
-
-    // --- parse -------------------------------------------------------------------------------
-    unsigned runs = 0, first = 0, last = 0;
-    double maxTime = 0, memory = 0, updates = 0, optimumSeconds = pr::kDefaultOptimumSeconds;
-    std::uint64_t seed = 1;
-    std::size_t evalBudget = 0;
-    std::vector<pr::PlannerSpec> specs;
-    pr::PlannerSettings settings;
-    bool shard = false;
-    try
+    /// The options as written (converted by readRequest()).
+    struct OptionText
     {
-        po::variables_map vm;
-        if (!pr::readCommandLine(argc, argv, desc, vm,
-                                 "Exit codes: 0 done, 1 failure, 2 bad input, 130 interrupted (SIGINT)."))
-            return pr::kExitOk;
-        plot = vm.count("no-plot") == 0;
-        if (vm.count("list"))
-        {
-            for (const auto &p : ompl_mcoa::listPlanners())
-                std::cout << p.name << (p.metaheuristic ? " [metaheuristic]" : "") << ": " << p.description << "\n";
-            return pr::kExitOk;
-        }
-        runs = static_cast<unsigned>(pr::parseInteger("--runs", runsText, 1, 100000));
-        maxTime = pr::parseReal("--time", timeText, 0.0, pr::kMaxSeconds, true);
-        if (!optimumTimeText.empty())
-            optimumSeconds = pr::parseReal("--optimum-time", optimumTimeText, 0.0, pr::kMaxSeconds, false);
-        memory = pr::parseReal("--memory", memoryText, 0.0, 1048576.0, true);
-        updates = pr::parseReal("--progress-interval", updatesText, 0.001, 3600.0, false);
-        seed = pr::parseInteger("--seed", seedText, pr::kMinSeed, pr::kMaxSeed - (runs - 1));
+        std::string scenarioSpec = "uav", plannersText = "MCOA,COA,RRTstar,PRMstar", budgetText = "paper", out = ".",
+                    name, range, warmStart, runsText, timeText, optimumTimeText, populationText, iterationsText,
+                    waypointsText, seedText, memoryText, updatesText;
+        bool quiet = false, noDb = false, worldRefiner = false;
+    };
+
+    /// The command line, checked.
+    struct Request
+    {
+        std::string scenarioSpec, budgetText, out, name;
+        unsigned runs = 0, first = 0, last = 0;
+        double maxTime = 0, memory = 0, updates = 0, optimumSeconds = pr::kDefaultOptimumSeconds;
+        std::uint64_t seed = 1;
+        std::size_t evalBudget = 0;
+        std::vector<pr::PlannerSpec> specs;
+        pr::PlannerSettings settings;
+        bool shard = false, quiet = false, noDb = false, plot = true;
+    };
+
+    po::options_description describeOptions(OptionText &o)
+    {
+        po::options_description desc("mcoa_benchmark: metaheuristic planners against OMPL's, through "
+                                     "ompl::tools::Benchmark\nOptions");
+        desc.add_options()("help,h", "this help")("list", "list the planners")(
+            "scenario", po::value(&o.scenarioSpec)->default_value("uav"), "uav | grid20 | grid40 | grid60 | FILE")(
+            "planners", po::value(&o.plannersText)->default_value("MCOA,COA,RRTstar,PRMstar"),
+            "comma-separated planner specs NAME[/param=value...] (docs/planner.md)")(
+            "runs", po::value(&o.runsText)->default_value("30"), "runs per planner, 1..100000")(
+            "run-range", po::value(&o.range),
+            "a:b: only runs a..b-1 (a shard; merge with benchmark/analysis/merge_logs.py)")(
+            "time", po::value(&o.timeText)->default_value("5"),
+            "time limit per run, seconds, (0, 86400] (every planner)")(
+            "optimum-time", po::value(&o.optimumTimeText),
+            "grids: seconds, [0, 86400], the world's exact optimum may take (computed once, before the runs, for the "
+            "optimum ratio; not part of --time); 0: do not compute it. Default 1")(
+            "budget", po::value(&o.budgetText)->default_value("paper"),
+            "metaheuristics: paper (population x iterations), evals=N (N evaluations each), or time "
+            "(the time limit alone)")("population", po::value(&o.populationText)->default_value("50"),
+                                      "metaheuristics: population size")(
+            "iterations", po::value(&o.iterationsText)->default_value("1000"),
+            "metaheuristics: iterations of the paper budget")("waypoints",
+                                                              po::value(&o.waypointsText)->default_value("0"),
+                                                              "metaheuristics: waypoints (0: the planner's default)")(
+            "warm-start", po::value(&o.warmStart),
+            "metaheuristics: off | line | auto | planner (default: the planner's)")(
+            "world-refiner", po::bool_switch(&o.worldRefiner),
+            "metaheuristics: install the world's path refiner, as mcoa_plan does (default: the planner alone)")(
+            "seed", po::value(&o.seedText)->default_value("1"),
+            "base seed: run r uses seed + r; seed + runs - 1 must not exceed 4294967295")(
+            "memory", po::value(&o.memoryText)->default_value("4096"), "memory limit per run, MB, (0, 1048576]")(
+            "progress-interval", po::value(&o.updatesText)->default_value("0.05"),
+            "seconds between progress samples, [0.001, 3600]")("name", po::value(&o.name),
+                                                               "experiment name (default: SCENARIO-BUDGET)")(
+            "out", po::value(&o.out)->default_value("."), "output directory")("no-db", po::bool_switch(&o.noDb),
+                                                                              "do not call ompl_benchmark_statistics")(
+            "no-plot", "do not ask ompl_benchmark_statistics for its PDF plots")("quiet,q", po::bool_switch(&o.quiet),
+                                                                                 "no progress display");
+        return desc;
+    }
+
+    /// The metaheuristics' settings: population, waypoints, warm start, the budget.
+    void readSettings(const OptionText &o, Request &rq)
+    {
+        pr::PlannerSettings &settings = rq.settings;
         settings.population =
-            static_cast<unsigned>(pr::parsePlannerCount("--population", populationText, "population_size"));
-        const auto paperIterations = pr::parsePlannerCount("--iterations", iterationsText, "iterations");
-        if (waypointsText != "0")
+            static_cast<unsigned>(pr::parsePlannerCount("--population", o.populationText, "population_size"));
+        const auto paperIterations = pr::parsePlannerCount("--iterations", o.iterationsText, "iterations");
+        if (o.waypointsText != "0")
             settings.waypoints =
-                static_cast<unsigned>(pr::parsePlannerCount("--waypoints", waypointsText, "waypoints"));
-        settings.warmStart = warmStart;
-        settings.worldRefiner = worldRefiner;
+                static_cast<unsigned>(pr::parsePlannerCount("--waypoints", o.waypointsText, "waypoints"));
+        settings.warmStart = o.warmStart;
+        settings.worldRefiner = o.worldRefiner;
         settings.paperIterations = paperIterations;
-        const auto [a, b] = pr::parseRunRange(range, runs);
-        first = static_cast<unsigned>(a);
-        last = static_cast<unsigned>(b);
-        shard = !range.empty();  // an explicit range is always a shard (merge_logs.py)
+        const auto [a, b] = pr::parseRunRange(o.range, rq.runs);
+        rq.first = static_cast<unsigned>(a);
+        rq.last = static_cast<unsigned>(b);
+        rq.shard = !o.range.empty();  // an explicit range is always a shard (merge_logs.py)
 
-        if (budgetText.rfind("evals=", 0) == 0)
-            evalBudget = pr::parseInteger("--budget evals", budgetText.substr(6), 1, 1000000000000ULL);
-        else if (budgetText != "paper" && budgetText != "time")
-            throw pr::BadInput("--budget '" + budgetText + "': expected paper, evals=N or time");
-        if (budgetText == "paper")
+        if (o.budgetText.rfind("evals=", 0) == 0)
+            rq.evalBudget = pr::parseInteger("--budget evals", o.budgetText.substr(6), 1, 1000000000000ULL);
+        else if (o.budgetText != "paper" && o.budgetText != "time")
+            throw pr::BadInput("--budget '" + o.budgetText + "': expected paper, evals=N or time");
+        if (o.budgetText == "paper")
             settings.iterations = static_cast<unsigned>(paperIterations);
-        settings.evaluationBudget = evalBudget;
-        specs = pr::parsePlannerSpecs(plannersText, "--planners");
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "mcoa_benchmark: " << e.what() << "\n";
-        return pr::kExitBadInput;
+        settings.evaluationBudget = rq.evalBudget;
     }
 
-    // --- build -------------------------------------------------------------------------------
-    // The global seed first, before any OMPL random generator exists: the log's "random
-    // seed" line then shows it, and everything created from here on is reproducible.
-    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
-    ompl_mcoa::worlds::ScenarioPtr scenario;
-    og::SimpleSetupPtr ss;
-    std::unique_ptr<ompl::tools::Benchmark> bench;
-    std::string stem;
-    try
+    /// Converts the options' text (Cli.h's strict parsers). Throws BadInput.
+    Request readRequest(const OptionText &o)
     {
-        scenario = ompl_mcoa::worlds::makeScenario(scenarioSpec);
-        scenario->setOptimumTimeLimit(optimumSeconds);
-        if (!std::isfinite(scenario->optimum()) && !scenario->optimumNote().empty())
-            std::cerr << "mcoa_benchmark: " << scenario->optimumNote()
-                      << " (--optimum-time); the runs have no optimum ratio\n";
-        ss = scenario->makeSetup();
-        ss->getSpaceInformation()->setup();  // Benchmark runs ss->setup() itself
-        if (name.empty())
+        Request rq;
+        rq.scenarioSpec = o.scenarioSpec;
+        rq.budgetText = o.budgetText;
+        rq.out = o.out;
+        rq.name = o.name;
+        rq.quiet = o.quiet;
+        rq.noDb = o.noDb;
+        rq.runs = static_cast<unsigned>(pr::parseInteger("--runs", o.runsText, 1, 100000));
+        rq.maxTime = pr::parseReal("--time", o.timeText, 0.0, pr::kMaxSeconds, true);
+        if (!o.optimumTimeText.empty())
+            rq.optimumSeconds = pr::parseReal("--optimum-time", o.optimumTimeText, 0.0, pr::kMaxSeconds, false);
+        rq.memory = pr::parseReal("--memory", o.memoryText, 0.0, 1048576.0, true);
+        rq.updates = pr::parseReal("--progress-interval", o.updatesText, 0.001, 3600.0, false);
+        rq.seed = pr::parseInteger("--seed", o.seedText, pr::kMinSeed, pr::kMaxSeed - (rq.runs - 1));
+        readSettings(o, rq);
+        rq.specs = pr::parsePlannerSpecs(o.plannersText, "--planners");
+        return rq;
+    }
+
+    /// Reads the command line into \p rq; an exit code when the program is done (--help,
+    /// --version, --list, bad input).
+    std::optional<int> parseCommandLine(int argc, char **argv, Request &rq)
+    {
+        OptionText o;
+        const po::options_description desc = describeOptions(o);
+        try
         {
-            name = fs::path(scenario->name()).stem().string() + "-" + budgetText;
-            name.erase(std::remove(name.begin(), name.end(), '='), name.end());
+            po::variables_map vm;
+            if (!pr::readCommandLine(argc, argv, desc, vm,
+                                     "Exit codes: 0 done, 1 failure, 2 bad input, 130 interrupted (SIGINT)."))
+                return pr::kExitOk;
+            if (vm.count("list"))
+            {
+                for (const auto &p : ompl_mcoa::listPlanners())
+                    std::cout << p.name << (p.metaheuristic ? " [metaheuristic]" : "") << ": " << p.description << "\n";
+                return pr::kExitOk;
+            }
+            rq = readRequest(o);
+            rq.plot = vm.count("no-plot") == 0;
         }
-        bench = std::make_unique<ompl::tools::Benchmark>(*ss, name);
-        ompl::tools::Benchmark &b = *bench;
-        b.addExperimentParameter("scenario", "VARCHAR(256)", scenario->name());
-        b.addExperimentParameter("scenario_kind", "VARCHAR(16)", scenario->kind());
-        b.addExperimentParameter("budget", "VARCHAR(64)", budgetText);
-        b.addExperimentParameter("base_seed", "INTEGER", std::to_string(seed));
-        b.addExperimentParameter("run_range", "VARCHAR(32)", std::to_string(first) + ":" + std::to_string(last));
-        b.addExperimentParameter("runs_total", "INTEGER", std::to_string(runs));
-        b.addExperimentParameter("population", "INTEGER", std::to_string(*settings.population));
-        b.addExperimentParameter("iterations", "INTEGER", std::to_string(settings.paperIterations));
-        b.addExperimentParameter("evaluation_budget", "INTEGER", std::to_string(evalBudget));
-        b.addExperimentParameter("optimum", "REAL", num(scenario->optimum()));
-        b.addExperimentParameter("cost_shown", "VARCHAR(64)", "raw and simplified (see run properties)");
-
-        std::vector<std::string> labels;
-        for (const auto &spec : specs)
+        catch (const std::exception &e)
         {
-            auto planner = pr::buildPlanner(spec, *scenario, ss->getSpaceInformation(), settings);
+            std::cerr << "mcoa_benchmark: " << e.what() << "\n";
+            return pr::kExitBadInput;
+        }
+        return std::nullopt;
+    }
+
+    /// The world, its setup and the Benchmark with its planners; stem: the output files' path
+    /// without extension.
+    struct Experiment
+    {
+        ompl_mcoa::worlds::ScenarioPtr scenario;
+        og::SimpleSetupPtr ss;
+        std::unique_ptr<Benchmark> bench;
+        std::string name, stem;
+    };
+
+    void addExperimentParameters(Benchmark &b, const Request &rq, const ompl_mcoa::worlds::Scenario &scenario)
+    {
+        b.addExperimentParameter("scenario", "VARCHAR(256)", scenario.name());
+        b.addExperimentParameter("scenario_kind", "VARCHAR(16)", scenario.kind());
+        b.addExperimentParameter("budget", "VARCHAR(64)", rq.budgetText);
+        b.addExperimentParameter("base_seed", "INTEGER", std::to_string(rq.seed));
+        b.addExperimentParameter("run_range", "VARCHAR(32)", std::to_string(rq.first) + ":" + std::to_string(rq.last));
+        b.addExperimentParameter("runs_total", "INTEGER", std::to_string(rq.runs));
+        b.addExperimentParameter("population", "INTEGER", std::to_string(*rq.settings.population));
+        b.addExperimentParameter("iterations", "INTEGER", std::to_string(rq.settings.paperIterations));
+        b.addExperimentParameter("evaluation_budget", "INTEGER", std::to_string(rq.evalBudget));
+        b.addExperimentParameter("optimum", "REAL", logNumber(scenario.optimum()));
+        b.addExperimentParameter("cost_shown", "VARCHAR(64)", "raw and simplified (see run properties)");
+    }
+
+    /// Builds the experiment. Throws (bad input: a world, a planner or an output folder).
+    Experiment buildExperiment(const Request &rq)
+    {
+        Experiment ex;
+        ex.scenario = ompl_mcoa::worlds::makeScenario(rq.scenarioSpec);
+        ex.scenario->setOptimumTimeLimit(rq.optimumSeconds);
+        if (!std::isfinite(ex.scenario->optimum()) && !ex.scenario->optimumNote().empty())
+            std::cerr << "mcoa_benchmark: " << ex.scenario->optimumNote()
+                      << " (--optimum-time); the runs have no optimum ratio\n";
+        ex.ss = ex.scenario->makeSetup();
+        ex.ss->getSpaceInformation()->setup();  // Benchmark runs ss->setup() itself
+        ex.name = rq.name;
+        if (ex.name.empty())
+        {
+            ex.name = fs::path(ex.scenario->name()).stem().string() + "-" + rq.budgetText;
+            ex.name.erase(std::remove(ex.name.begin(), ex.name.end(), '='), ex.name.end());
+        }
+        ex.bench = std::make_unique<Benchmark>(*ex.ss, ex.name);
+        addExperimentParameters(*ex.bench, rq, *ex.scenario);
+        std::vector<std::string> labels;
+        for (const auto &spec : rq.specs)
+        {
+            auto planner = pr::buildPlanner(spec, *ex.scenario, ex.ss->getSpaceInformation(), rq.settings);
             planner->setName(spec.label());
             if (std::find(labels.begin(), labels.end(), spec.label()) != labels.end())
                 throw pr::BadInput("planner '" + spec.label() + "' is listed twice");
             labels.push_back(spec.label());
-            b.addPlanner(planner);
+            ex.bench->addPlanner(planner);
         }
-        fs::create_directories(out);
-        stem = (fs::path(out) / name).string() +
-               (shard ? ".runs" + std::to_string(first) + "-" + std::to_string(last) : "");
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "mcoa_benchmark: " << e.what() << "\n";
-        return pr::kExitBadInput;
+        fs::create_directories(rq.out);
+        ex.stem = (fs::path(rq.out) / ex.name).string() +
+                  (rq.shard ? ".runs" + std::to_string(rq.first) + "-" + std::to_string(rq.last) : "");
+        return ex;
     }
 
-    // --- solve -------------------------------------------------------------------------------
-    try
+    /// The Benchmark's events: seed each run, time its first solution, and record per run the
+    /// planner's counters, the raw and simplified path's quality and the path itself (paths).
+    class RunRecorder
     {
-        ompl::tools::Benchmark &b = *bench;
-        const auto si = ss->getSpaceInformation();
-        const bool knowsOptimum = std::isfinite(scenario->optimum());
-        // Per-run state shared by the events.
-        const pr::PathMeter meter(scenario, ss);
-        unsigned runIndex = first;
-        auto t0 = std::chrono::steady_clock::now();
-        std::atomic<double> firstSolution{kNaN};
-        std::atomic<bool> reported{false};
-        std::vector<nlohmann::json> paths;
+    public:
+        RunRecorder(const Request &rq, const Experiment &ex)
+          : rq_(rq), ss_(ex.ss), meter_(ex.scenario, ex.ss), knowsOptimum_(std::isfinite(ex.scenario->optimum()))
+        {
+            ss_->getProblemDefinition()->setIntermediateSolutionCallback(
+                [this](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost)
+                { firstSolution_.report(); });
+            Benchmark &b = *ex.bench;
+            b.setPlannerSwitchEvent([this](const ob::PlannerPtr &) { runIndex_ = rq_.first; });
+            b.setPreRunEvent([this](const ob::PlannerPtr &p) { preRun(*p); });
+            b.setPostRunEvent([this](const ob::PlannerPtr &p, Benchmark::RunProperties &run) { postRun(*p, run); });
+        }
 
-        ss->getProblemDefinition()->setIntermediateSolutionCallback(
-            [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost)
-            {
-                const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                if (!reported.exchange(true))  // only the first report of a run counts
-                    firstSolution.store(now);
-            });
+        /// One record per finished run: planner, run, exact, and the raw and simplified paths.
+        const std::vector<nlohmann::json> &paths() const
+        {
+            return paths_;
+        }
 
-        b.setPlannerSwitchEvent([&](const ob::PlannerPtr &) { runIndex = first; });
-        b.setPreRunEvent(
-            [&](const ob::PlannerPtr &p)
-            {
-                if (pr::interrupted())
-                    throw Interrupted{};
-                const auto s = seed + runIndex;
-                const auto level = ompl::msg::getLogLevel();
-                ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // "Random number generation already started..."
-                ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(s));
-                ompl::msg::setLogLevel(level);
-                if (auto *mp = dynamic_cast<ompl_mcoa::MetaheuristicPlanner *>(p.get()))
-                    mp->setSeed(s);
-                firstSolution.store(kNaN);
-                reported.store(false);
-                t0 = std::chrono::steady_clock::now();
-            });
-        b.setPostRunEvent(
-            [&](const ob::PlannerPtr &p, ompl::tools::Benchmark::RunProperties &run)
-            {
-                run["run index INTEGER"] = std::to_string(runIndex);
-                run["seed INTEGER"] = std::to_string(seed + runIndex);
-                const auto &progress = p->getPlannerProgressProperties();
-                if (auto *mp = dynamic_cast<ompl_mcoa::MetaheuristicPlanner *>(p.get()))
-                {
-                    run["evaluations INTEGER"] = std::to_string(mp->evaluationCount());
-                    run["iterations INTEGER"] = std::to_string(mp->optimizer().result().iterations);
-                    run["optimizer seed INTEGER"] = std::to_string(mp->usedSeed());
-                    run["co_planner rounds INTEGER"] = std::to_string(mp->coPlannerRounds());
-                    run["co_planner time REAL"] = num(mp->coPlannerSeconds());
-                    // Who made the best path better after the first one (the ablation's parts).
-                    for (std::size_t i = 0; i < ompl_mcoa::MetaheuristicPlanner::kSources; ++i)
-                    {
-                        const auto src = static_cast<ompl_mcoa::MetaheuristicPlanner::Source>(i);
-                        run[std::string("gain ") + ompl_mcoa::MetaheuristicPlanner::sourceName(src) + " REAL"] =
-                            num(mp->improvementBy(src));
-                    }
-                }
-                else if (run.find("iterations INTEGER") == run.end())
-                {
-                    const auto it = progress.find("iterations INTEGER");
-                    if (it != progress.end())
-                        run["iterations INTEGER"] = it->second();
-                }
-                const auto pdef = ss->getProblemDefinition();
-                const bool exact = pdef->hasExactSolution();
-                nlohmann::json rec{{"planner", p->getName()}, {"run", runIndex}, {"exact", exact}};
-                if (pdef->hasSolution())
-                {
-                    const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
-                    if (path)
-                    {
-                        const auto raw = meter.measure(*path);
-                        addQuality(run, "raw", raw, knowsOptimum);
-                        og::PathGeometric copy(*path);
-                        og::PathSimplifier simplifier(si, pdef->getGoal(), pdef->getOptimizationObjective());
-                        const auto s0 = std::chrono::steady_clock::now();
-                        if (exact)
-                            simplifier.simplifyMax(copy);
-                        run["simplify time REAL"] =
-                            num(std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count());
-                        const auto simp = meter.measure(copy);
-                        addQuality(run, "simplified", simp, knowsOptimum);
-                        rec["raw_cost"] = raw.cost;
-                        rec["raw_length"] = raw.length;
-                        rec["simplified_cost"] = simp.cost;
-                        rec["raw"] = raw.world;
-                        rec["simplified"] = simp.world;
-                    }
-                }
-                const double tf = firstSolution.load();
-                double timeToFirst = tf;
-                if (std::isnan(tf) && exact)
-                    // Planners that report no intermediate solutions (PRM*, RRTConnect, ...): the
-                    // run's time is an upper bound (RRTConnect stops at its first solution).
-                    timeToFirst = std::stod(run["time REAL"]);
-                run["first solution time REAL"] = exact ? num(timeToFirst) : "nan";
-                run["first solution reported BOOLEAN"] = std::isnan(tf) ? "0" : "1";
-                paths.push_back(std::move(rec));
-                ++runIndex;
-            });
+    private:
+        void preRun(ob::Planner &p)
+        {
+            if (pr::interrupted())
+                throw Interrupted{};
+            pr::seedRun(p, rq_.seed + runIndex_);
+            firstSolution_.start();
+        }
 
+        void postRun(const ob::Planner &p, Benchmark::RunProperties &run)
+        {
+            run["run index INTEGER"] = std::to_string(runIndex_);
+            run["seed INTEGER"] = std::to_string(rq_.seed + runIndex_);
+            pr::recordPlannerRun(p, run);
+            const auto pdef = ss_->getProblemDefinition();
+            const bool exact = pdef->hasExactSolution();
+            nlohmann::json rec{{"planner", p.getName()}, {"run", runIndex_}, {"exact", exact}};
+            if (pdef->hasSolution())
+                if (const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath()))
+                    recordPath(*path, exact, run, rec);
+            const double tf = firstSolution_.seconds();
+            double timeToFirst = tf;
+            if (std::isnan(tf) && exact)
+                // Planners that report no intermediate solutions (PRM*, RRTConnect, ...): the
+                // run's time is an upper bound (RRTConnect stops at its first solution).
+                timeToFirst = std::stod(run["time REAL"]);
+            run["first solution time REAL"] = exact ? logNumber(timeToFirst) : "nan";
+            run["first solution reported BOOLEAN"] = std::isnan(tf) ? "0" : "1";
+            paths_.push_back(std::move(rec));
+            ++runIndex_;
+        }
+
+        /// The raw path's quality, and that of a simplified copy (the path is left alone).
+        void recordPath(const og::PathGeometric &path, bool exact, Benchmark::RunProperties &run,
+                        nlohmann::json &rec) const
+        {
+            const auto pdef = ss_->getProblemDefinition();
+            const auto raw = meter_.measure(path);
+            addQuality(run, "raw", raw, knowsOptimum_);
+            og::PathGeometric copy(path);
+            og::PathSimplifier simplifier(ss_->getSpaceInformation(), pdef->getGoal(),
+                                          pdef->getOptimizationObjective());
+            const auto s0 = std::chrono::steady_clock::now();
+            if (exact)
+                simplifier.simplifyMax(copy);
+            run["simplify time REAL"] =
+                logNumber(std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count());
+            const auto simp = meter_.measure(copy);
+            addQuality(run, "simplified", simp, knowsOptimum_);
+            rec["raw_cost"] = raw.cost;
+            rec["raw_length"] = raw.length;
+            rec["simplified_cost"] = simp.cost;
+            rec["raw"] = raw.world;
+            rec["simplified"] = simp.world;
+        }
+
+        const Request &rq_;
+        og::SimpleSetupPtr ss_;
+        const pr::PathMeter meter_;
+        const bool knowsOptimum_;
+        unsigned runIndex_{0};
+        pr::FirstSolutionClock firstSolution_;
+        std::vector<nlohmann::json> paths_;
+    };
+
+    /// Runs the benchmark; true when SIGINT ended it.
+    bool runBenchmark(Benchmark &b, const Request &rq)
+    {
         pr::installInterruptHandler();
-        ompl::tools::Benchmark::Request req(maxTime, memory, last - first, updates, !quiet, false, false);
+        Benchmark::Request req(rq.maxTime, rq.memory, rq.last - rq.first, rq.updates, !rq.quiet, false, false);
         bool interrupted = false;
         try
         {
@@ -373,39 +391,40 @@ int main(int argc, char **argv)
             interrupted = true;
             ompl::msg::restorePreviousOutputHandler();  // Benchmark silenced OMPL's output for the runs
         }
-        interrupted = interrupted || pr::interrupted();
+        return interrupted || pr::interrupted();
+    }
 
-        // --- report ------------------------------------------------------------------------
-        const std::string logFile = stem + ".log";
-        pr::saveBenchmarkLog(b, logFile);
-        {
-            const std::string pathsFile = stem + ".paths.jsonl";
-            std::ofstream pj = pr::openOutput(pathsFile);
-            for (const auto &rec : paths)
-                pj << rec.dump() << "\n";
-            pr::checkWritten(pj, pathsFile);
-            const std::string worldFile = (fs::path(out) / (name + ".world.json")).string();
-            std::ofstream wj = pr::openOutput(worldFile);
-            wj << scenario->describe().dump() << "\n";
-            pr::checkWritten(wj, worldFile);
-        }
+    /// Writes the log, the paths (.paths.jsonl) and the world (.world.json); returns the log's name.
+    std::string writeRuns(const Request &rq, const Experiment &ex, const std::vector<nlohmann::json> &paths)
+    {
+        const std::string logFile = ex.stem + ".log";
+        pr::saveBenchmarkLog(*ex.bench, logFile);
+        const std::string pathsFile = ex.stem + ".paths.jsonl";
+        std::ofstream pj = pr::openOutput(pathsFile);
+        for (const auto &rec : paths)
+            pj << rec.dump() << "\n";
+        pr::checkWritten(pj, pathsFile);
+        const std::string worldFile = (fs::path(rq.out) / (ex.name + ".world.json")).string();
+        std::ofstream wj = pr::openOutput(worldFile);
+        wj << ex.scenario->describe().dump() << "\n";
+        pr::checkWritten(wj, worldFile);
         std::cout << "log: " << logFile << "\n";
-        if (interrupted)
-        {
-            std::cerr << "mcoa_benchmark: interrupted: the log holds the " << paths.size()
-                      << " runs finished; no database was built\n";
-            return pr::kExitInterrupted;
-        }
+        return logFile;
+    }
 
-        if (shard || noDb)
+    /// The Planner Arena database of a whole experiment (not of a shard): exit code 0 either way.
+    int buildArenaDatabase(const Request &rq, const Experiment &ex, const std::string &logFile)
+    {
+        if (rq.shard || rq.noDb)
         {
-            if (shard)
-                std::cout << "shard " << first << ":" << last
+            if (rq.shard)
+                std::cout << "shard " << rq.first << ":" << rq.last
                           << " written; merge the shards with benchmark/analysis/merge_logs.py to build the database\n";
             return pr::kExitOk;
         }
+        const std::string &stem = ex.stem;
         const std::string db = stem + ".db";
-        switch (pr::buildDatabase(logFile, db, stem + ".statistics.txt", plot))
+        switch (pr::buildDatabase(logFile, db, stem + ".statistics.txt", rq.plot))
         {
             case pr::DatabaseResult::kNoTool:
                 std::cout << "ompl_benchmark_statistics is not on PATH (Debian package ompl-demos): the database was "
@@ -417,10 +436,48 @@ int main(int argc, char **argv)
                           << ".statistics.txt); the log is kept\n";
                 break;
             case pr::DatabaseResult::kBuilt:
-                std::cout << "database: " << db << (plot ? " (plots: " + stem + ".pdf)" : "") << "\n";
+                std::cout << "database: " << db << (rq.plot ? " (plots: " + stem + ".pdf)" : "") << "\n";
                 break;
         }
         return pr::kExitOk;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    // --- parse -------------------------------------------------------------------------------
+    Request rq;
+    if (const auto done = parseCommandLine(argc, argv, rq))
+        return *done;
+
+    // --- build -------------------------------------------------------------------------------
+    // The global seed first, before any OMPL random generator exists: the log's "random
+    // seed" line then shows it, and everything created from here on is reproducible.
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(rq.seed));
+    Experiment ex;
+    try
+    {
+        ex = buildExperiment(rq);
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "mcoa_benchmark: " << e.what() << "\n";
+        return pr::kExitBadInput;
+    }
+
+    // --- solve, report -----------------------------------------------------------------------
+    try
+    {
+        RunRecorder recorder(rq, ex);
+        const bool interrupted = runBenchmark(*ex.bench, rq);
+        const std::string logFile = writeRuns(rq, ex, recorder.paths());
+        if (interrupted)
+        {
+            std::cerr << "mcoa_benchmark: interrupted: the log holds the " << recorder.paths().size()
+                      << " runs finished; no database was built\n";
+            return pr::kExitInterrupted;
+        }
+        return buildArenaDatabase(rq, ex, logFile);
     }
     catch (const std::exception &e)
     {

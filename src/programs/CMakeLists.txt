@@ -11,6 +11,7 @@ add_library(ompl_mcoa_programs STATIC
   PlannerSpec.cpp
   Plot.cpp
   Revision.cpp
+  RunRecord.cpp
   Scen.cpp
   Schedule.cpp
 )
