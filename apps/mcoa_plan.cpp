@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -21,7 +22,6 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "ompl_mcoa/planners/MetaheuristicPlanner.h"
 #include "ompl_mcoa/planners/PlannerFactory.h"
 #include "ompl_mcoa/programs/Cli.h"
 #include "ompl_mcoa/programs/Interrupt.h"
@@ -30,6 +30,7 @@
 #include "ompl_mcoa/programs/PlannerSpec.h"
 #include "ompl_mcoa/programs/Plot.h"
 #include "ompl_mcoa/programs/Revision.h"
+#include "ompl_mcoa/programs/RunRecord.h"
 #include "ompl_mcoa/programs/Scen.h"
 #include "ompl_mcoa/worlds/Scenario.h"
 
@@ -81,23 +82,7 @@ namespace
         bool json{false};
     };
 
-    /// Evaluations and iterations a planner spent: the metaheuristics count them; for OMPL
-    /// planners the motion checks stand for evaluations, and the iterations come from the
-    /// planner's progress property when it has one.
-    std::pair<std::size_t, std::size_t> effort(const ob::Planner &planner, const ob::SpaceInformation &si)
-    {
-        if (const auto *mh = dynamic_cast<const ompl_mcoa::MetaheuristicPlanner *>(&planner))
-            return {mh->evaluationCount(), mh->iterationCount()};
-        const auto mv = si.getMotionValidator();
-        std::size_t iterations = 0;
-        const auto &props = planner.getPlannerProgressProperties();
-        const auto it = props.find("iterations INTEGER");
-        if (it != props.end())
-            iterations = std::strtoull(it->second().c_str(), nullptr, 10);
-        return {mv->getValidMotionCount() + mv->getInvalidMotionCount(), iterations};
-    }
-
-    int runScen(const Request &rq)
+    int runScenQueries(const Request &rq)
     {
         const pr::ScenFile scen = pr::readScen(rq.scenFile);
         auto make = [&](const ompl_mcoa::worlds::Scenario &sc, const ob::SpaceInformationPtr &si)
@@ -135,213 +120,277 @@ namespace
             return pr::kExitInterrupted;
         return report["solved"].get<std::size_t>() == results.size() ? pr::kExitOk : pr::kExitNoSolution;
     }
-}  // namespace
 
-int main(int argc, char **argv)
-{
-    std::string optimumTimeText = "1";
-    std::string plannerText, seedText, timeText, iterationsText, populationText, waypointsText, startText, goalText,
-        scenCountText;
-    std::vector<std::string> removedParam;
-    bool noRefiner = false;
-    Request rq;
-
-    po::options_description opts("mcoa_plan: plan a path with MCOA or another planner.\nOptions");
-    opts.add_options()("help,h", "this help")("version", pr::kVersionOptionHelp)(
-        "scenario", po::value(&rq.scenario)->default_value("uav"),
-        "uav (the paper's world, default), a UAV world file (.yaml/.yml/.json) or another built-in scenario")(
-        "planner", po::value(&plannerText)->default_value("MCOA"),
-        "NAME[/param=value...]: an optimizer of the core (MCOA, COA, GWO, ...) or an OMPL planner (RRTstar, "
-        "PRMstar, InformedRRTstar, BITstar, RRTConnect, ...), with planner parameters by their OMPL names, e.g. "
-        "MCOA/opposition=init/warm_start=off or RRTstar/range=5; see --list-planners and docs/planner.md")(
-        "seed", po::value(&seedText)->default_value("1"), "random seed (optimizer and OMPL), 1..4294967295")(
-        "time", po::value(&timeText)->default_value("10"),
-        "time limit in seconds, (0, 86400] (the budget of OMPL planners; a cap for the optimizers)")(
-        "optimum-time", po::value(&optimumTimeText),
-        "grids: seconds, [0, 86400], the exact optimum may take (computed after planning, reported beside the "
-        "path; not part of --time); 0: do not compute it. Default 1")(
-        "iterations", po::value(&iterationsText)->default_value("1000"), "optimizer iterations T")(
-        "population", po::value(&populationText)->default_value("50"), "optimizer population N")(
-        "waypoints", po::value(&waypointsText)->default_value("8"), "free waypoints of the optimizers' paths")(
-        "start", po::value(&startText), "start x,y[,z] (UAV: z above the terrain; grid: cell c,r)")(
-        "goal", po::value(&goalText), "goal x,y[,z]")("json", po::bool_switch(&rq.json),
-                                                      "print exactly one JSON object on stdout")(
-        "plot", po::value(&rq.plotFile), "write a picture (PNG) of the world, the path and the convergence")(
-        "no-world-refiner", po::bool_switch(&noRefiner),
-        "do not give the optimizers the world's path refiner (grids: refinement through wall corners)")(
-        "list-planners", "list the planners and exit")(
-        "scen", po::value(&rq.scenFile),
-        "grid: run the planner on every query of a MovingAI .scen file and report per query the length and "
-        "its ratio to the file's stored optimum (an 8-connected, no-corner-cutting length) and to the exact "
-        "any-angle optimum")("scen-count", po::value(&scenCountText)->default_value("0"),
-                             "with --scen: at most this many queries (0: all)");
-    po::options_description hidden;
-    hidden.add_options()("param", po::value(&removedParam)->composing());
-    po::options_description all;
-    all.add(opts).add(hidden);
-
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // OMPL's info messages would go to stdout
-    ompl_mcoa::worlds::ScenarioPtr scenario;
-    try
+    /// --scen: every query of a MovingAI .scen file; a file that cannot be read (or another
+    /// failure) is bad input, exit code 2.
+    int runScen(const Request &rq)
     {
-        po::variables_map vm;
-        po::store(po::parse_command_line(argc, argv, all), vm);
-        po::notify(vm);
-        if (vm.count("version"))
+        try
         {
-            std::cout << pr::versionLine("mcoa_plan") << "\n";
-            return pr::kExitOk;
+            return runScenQueries(rq);
         }
-        if (vm.count("help"))
+        catch (const std::exception &e)
         {
-            std::cout << opts << "\nExit codes: 0 solved, 1 no solution, 2 bad input, 130 interrupted (SIGINT).\n";
-            return pr::kExitOk;
+            std::cerr << "mcoa_plan: " << e.what() << "\n";
+            return pr::kExitBadInput;
         }
-        if (vm.count("list-planners"))
-        {
-            std::cout << plannerList();
-            return pr::kExitOk;
-        }
-        if (!removedParam.empty())
-            throw pr::BadInput("--param is replaced by the planner spec: write --planner NAME/" + removedParam.front() +
-                               " (docs/planner.md)");
-        rq.seed = pr::parseSeed("--seed", seedText);
-        rq.seconds = pr::parseReal("--time", timeText, 0.0, pr::kMaxSeconds, true);
+    }
+
+    /// The options as written (converted by readRequest()).
+    struct OptionText
+    {
+        std::string optimumTimeText = "1";
+        std::string plannerText, seedText, timeText, iterationsText, populationText, waypointsText, startText, goalText,
+            scenCountText;
+        std::vector<std::string> removedParam;
+        bool noRefiner = false;
+    };
+
+    po::options_description describeOptions(OptionText &o, Request &rq)
+    {
+        po::options_description opts("mcoa_plan: plan a path with MCOA or another planner.\nOptions");
+        opts.add_options()("help,h", "this help")("version", pr::kVersionOptionHelp)(
+            "scenario", po::value(&rq.scenario)->default_value("uav"),
+            "uav (the paper's world, default), a UAV world file (.yaml/.yml/.json) or another built-in scenario")(
+            "planner", po::value(&o.plannerText)->default_value("MCOA"),
+            "NAME[/param=value...]: an optimizer of the core (MCOA, COA, GWO, ...) or an OMPL planner (RRTstar, "
+            "PRMstar, InformedRRTstar, BITstar, RRTConnect, ...), with planner parameters by their OMPL names, e.g. "
+            "MCOA/opposition=init/warm_start=off or RRTstar/range=5; see --list-planners and docs/planner.md")(
+            "seed", po::value(&o.seedText)->default_value("1"), "random seed (optimizer and OMPL), 1..4294967295")(
+            "time", po::value(&o.timeText)->default_value("10"),
+            "time limit in seconds, (0, 86400] (the budget of OMPL planners; a cap for the optimizers)")(
+            "optimum-time", po::value(&o.optimumTimeText),
+            "grids: seconds, [0, 86400], the exact optimum may take (computed after planning, reported beside the "
+            "path; not part of --time); 0: do not compute it. Default 1")(
+            "iterations", po::value(&o.iterationsText)->default_value("1000"), "optimizer iterations T")(
+            "population", po::value(&o.populationText)->default_value("50"), "optimizer population N")(
+            "waypoints", po::value(&o.waypointsText)->default_value("8"), "free waypoints of the optimizers' paths")(
+            "start", po::value(&o.startText), "start x,y[,z] (UAV: z above the terrain; grid: cell c,r)")(
+            "goal", po::value(&o.goalText), "goal x,y[,z]")("json", po::bool_switch(&rq.json),
+                                                            "print exactly one JSON object on stdout")(
+            "plot", po::value(&rq.plotFile), "write a picture (PNG) of the world, the path and the convergence")(
+            "no-world-refiner", po::bool_switch(&o.noRefiner),
+            "do not give the optimizers the world's path refiner (grids: refinement through wall corners)")(
+            "list-planners", "list the planners and exit")(
+            "scen", po::value(&rq.scenFile),
+            "grid: run the planner on every query of a MovingAI .scen file and report per query the length and "
+            "its ratio to the file's stored optimum (an 8-connected, no-corner-cutting length) and to the exact "
+            "any-angle optimum")("scen-count", po::value(&o.scenCountText)->default_value("0"),
+                                 "with --scen: at most this many queries (0: all)");
+        return opts;
+    }
+
+    /// Converts the options' text (Cli.h's strict parsers) into \p rq. Throws BadInput.
+    void readRequest(const OptionText &o, const po::variables_map &vm, Request &rq)
+    {
+        if (!o.removedParam.empty())
+            throw pr::BadInput("--param is replaced by the planner spec: write --planner NAME/" +
+                               o.removedParam.front() + " (docs/planner.md)");
+        rq.seed = pr::parseSeed("--seed", o.seedText);
+        rq.seconds = pr::parseReal("--time", o.timeText, 0.0, pr::kMaxSeconds, true);
         if (vm.count("optimum-time"))
-            rq.optimumSeconds = pr::parseReal("--optimum-time", optimumTimeText, 0.0, pr::kMaxSeconds, false);
+            rq.optimumSeconds = pr::parseReal("--optimum-time", o.optimumTimeText, 0.0, pr::kMaxSeconds, false);
         rq.settings.iterations =
-            static_cast<unsigned>(pr::parsePlannerCount("--iterations", iterationsText, "iterations"));
+            static_cast<unsigned>(pr::parsePlannerCount("--iterations", o.iterationsText, "iterations"));
         rq.settings.population =
-            static_cast<unsigned>(pr::parsePlannerCount("--population", populationText, "population_size"));
-        rq.settings.waypoints = static_cast<unsigned>(pr::parsePlannerCount("--waypoints", waypointsText, "waypoints"));
+            static_cast<unsigned>(pr::parsePlannerCount("--population", o.populationText, "population_size"));
+        rq.settings.waypoints =
+            static_cast<unsigned>(pr::parsePlannerCount("--waypoints", o.waypointsText, "waypoints"));
         rq.settings.seed = rq.seed;
-        rq.settings.worldRefiner = !noRefiner;
-        rq.scenCount = pr::parseInteger("--scen-count", scenCountText, 0, 10000000);
-        rq.spec = pr::parsePlannerSpec(plannerText);
+        rq.settings.worldRefiner = !o.noRefiner;
+        rq.scenCount = pr::parseInteger("--scen-count", o.scenCountText, 0, 10000000);
+        rq.spec = pr::parsePlannerSpec(o.plannerText);
         if (vm.count("start"))
-            rq.options.start = parseCoordinates("start", startText);
+            rq.options.start = parseCoordinates("start", o.startText);
         if (vm.count("goal"))
-            rq.options.goal = parseCoordinates("goal", goalText);
+            rq.options.goal = parseCoordinates("goal", o.goalText);
         if (!rq.plotFile.empty())
         {
             std::ofstream probe(rq.plotFile, std::ios::app);
             if (!probe)
                 throw pr::BadInput("--plot: cannot write '" + rq.plotFile + "'");
         }
-        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(rq.seed));
-        pr::installInterruptHandler();
-        if (!rq.scenFile.empty())
-            return runScen(rq);
-        scenario = ompl_mcoa::worlds::makeScenario(rq.scenario, rq.options);
-    }
-    catch (const po::error &e)
-    {
-        std::cerr << "mcoa_plan: " << e.what() << "\n" << opts;
-        return pr::kExitBadInput;
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "mcoa_plan: " << e.what() << "\n";
-        return pr::kExitBadInput;
     }
 
-    // Build.
-    og::SimpleSetupPtr ss;
-    ob::PlannerPtr planner;
-    try
+    /// Reads the command line into \p rq; an exit code when the program is done (--help,
+    /// --version, --list-planners, bad input).
+    std::optional<int> parseCommandLine(int argc, char **argv, Request &rq)
     {
-        ss = scenario->makeSetup();
-        planner = pr::buildPlanner(rq.spec, *scenario, ss->getSpaceInformation(), rq.settings);
-        ss->setPlanner(planner);
-        ss->setup();
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "mcoa_plan: " << e.what() << "\n";
-        return pr::kExitBadInput;
-    }
-
-    // Solve, recording every improved solution the planner reports (time, cost, evaluations).
-    json curve = json::array();
-    std::mutex curveMutex;
-    const auto t0 = std::chrono::steady_clock::now();
-    auto *mh = dynamic_cast<ompl_mcoa::MetaheuristicPlanner *>(planner.get());
-    ss->getProblemDefinition()->setIntermediateSolutionCallback(
-        [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost cost)
+        OptionText o;
+        const po::options_description opts = describeOptions(o, rq);
+        po::options_description hidden;
+        hidden.add_options()("param", po::value(&o.removedParam)->composing());
+        po::options_description all;
+        all.add(opts).add(hidden);
+        try
         {
-            const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            std::lock_guard<std::mutex> lk(curveMutex);
-            json e = {{"time_s", t}, {"cost", cost.value()}};
-            if (mh)
-                e["evaluations"] = mh->evaluationCount();
-            curve.push_back(e);
-        });
-    ob::PlannerStatus status;
-    try
-    {
-        status = ss->solve(ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(rq.seconds),
-                                                             pr::interruptCondition()));
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "mcoa_plan: planner failed: " << e.what() << "\n";
-        return pr::kExitNoSolution;
-    }
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const bool interrupted = pr::interrupted();
-
-    // Report.
-    const bool solved =
-        status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
-    const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
-    json out;
-    out["planner"] = rq.spec.name;
-    out["scenario"] = scenario->name();
-    out["seed"] = rq.seed;
-    out["solved"] = solved;
-    out["exact"] = exact;
-    if (interrupted)
-        out["interrupted"] = true;
-    json wps = json::array();
-    double cost = std::numeric_limits<double>::quiet_NaN(), length = cost;
-    if (solved && ss->haveSolutionPath())
-    {
-        const og::PathGeometric &path = ss->getSolutionPath();
-        for (std::size_t i = 0; i < path.getStateCount(); ++i)
-            wps.push_back(scenario->toWorld(path.getState(static_cast<unsigned>(i))));
-        cost = pr::pathCost(ss->getOptimizationObjective(), path);
-        length = scenario->pathLength(path);
-    }
-    out["cost"] = std::isfinite(cost) ? json(cost) : json(nullptr);
-    out["length"] = std::isfinite(length) ? json(length) : json(nullptr);
-    out["time_s"] = elapsed;
-    const auto [evaluations, iterations] = effort(*planner, *ss->getSpaceInformation());
-    out["evaluations"] = evaluations;
-    out["iterations"] = iterations;
-    out["waypoints"] = wps;
-    // The optimum is computed now, after planning, within its own limit (--optimum-time).
-    scenario->setOptimumTimeLimit(rq.optimumSeconds);
-    const double opt = scenario->optimum();
-    const std::string optimumNote = scenario->optimumNote();
-    if (!std::isnan(opt))
-    {
-        out["optimum"] = opt;
-        out["ratio"] = std::isfinite(length) ? json(length / opt) : json(nullptr);
-    }
-    else if (!optimumNote.empty())
-    {
-        out["optimum"] = nullptr;
-        out["ratio"] = nullptr;
-        out["optimum_note"] = optimumNote;
-        std::cerr << "mcoa_plan: " << optimumNote << " (--optimum-time)\n";
+            po::variables_map vm;
+            po::store(po::parse_command_line(argc, argv, all), vm);
+            po::notify(vm);
+            if (vm.count("version"))
+            {
+                std::cout << pr::versionLine("mcoa_plan") << "\n";
+                return pr::kExitOk;
+            }
+            if (vm.count("help"))
+            {
+                std::cout << opts << "\nExit codes: 0 solved, 1 no solution, 2 bad input, 130 interrupted (SIGINT).\n";
+                return pr::kExitOk;
+            }
+            if (vm.count("list-planners"))
+            {
+                std::cout << plannerList();
+                return pr::kExitOk;
+            }
+            readRequest(o, vm, rq);
+        }
+        catch (const po::error &e)
+        {
+            std::cerr << "mcoa_plan: " << e.what() << "\n" << opts;
+            return pr::kExitBadInput;
+        }
+        catch (const std::exception &e)
+        {
+            std::cerr << "mcoa_plan: " << e.what() << "\n";
+            return pr::kExitBadInput;
+        }
+        return std::nullopt;
     }
 
-    int rc = interrupted ? pr::kExitInterrupted : solved ? pr::kExitOk : pr::kExitNoSolution;
-    if (!rq.plotFile.empty())
+    /// One planning run: the world, its setup, the planner, and what the run gave.
+    struct Planning
     {
-        json plot = out;
-        plot["convergence"] = curve;
-        const std::string failure = pr::plotResult(*scenario, plot, rq.plotFile);
+        ompl_mcoa::worlds::ScenarioPtr scenario;
+        og::SimpleSetupPtr ss;
+        ob::PlannerPtr planner;
+        ob::PlannerStatus status;
+        double elapsed{0};
+        bool interrupted{false};
+        json curve = json::array();  ///< every improved solution: time, cost, evaluations
+    };
+
+    /// Builds the world and the planner; exit code 2 (bad input) when either is refused.
+    std::optional<int> build(const Request &rq, Planning &run)
+    {
+        try
+        {
+            run.scenario = ompl_mcoa::worlds::makeScenario(rq.scenario, rq.options);
+            run.ss = run.scenario->makeSetup();
+            run.planner = pr::buildPlanner(rq.spec, *run.scenario, run.ss->getSpaceInformation(), rq.settings);
+            run.ss->setPlanner(run.planner);
+            run.ss->setup();
+        }
+        catch (const std::exception &e)
+        {
+            std::cerr << "mcoa_plan: " << e.what() << "\n";
+            return pr::kExitBadInput;
+        }
+        return std::nullopt;
+    }
+
+    /// Solves, recording every improved solution the planner reports (time, cost, evaluations);
+    /// exit code 1 when the planner throws.
+    std::optional<int> solve(const Request &rq, Planning &run)
+    {
+        std::mutex curveMutex;
+        const auto t0 = std::chrono::steady_clock::now();
+        const ob::Planner &planner = *run.planner;
+        run.ss->getProblemDefinition()->setIntermediateSolutionCallback(
+            [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost cost)
+            {
+                const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                std::lock_guard<std::mutex> lk(curveMutex);
+                json e = {{"time_s", t}, {"cost", cost.value()}};
+                if (const auto evaluations = pr::evaluationsSoFar(planner))
+                    e["evaluations"] = *evaluations;
+                run.curve.push_back(e);
+            });
+        try
+        {
+            run.status = run.ss->solve(ob::plannerOrTerminationCondition(
+                ob::timedPlannerTerminationCondition(rq.seconds), pr::interruptCondition()));
+        }
+        catch (const std::exception &e)
+        {
+            std::cerr << "mcoa_plan: planner failed: " << e.what() << "\n";
+            return pr::kExitNoSolution;
+        }
+        run.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        run.interrupted = pr::interrupted();
+        return std::nullopt;
+    }
+
+    /// What the report shows of a run: the JSON object, and the figures the text shows.
+    struct Result
+    {
+        bool solved{false}, exact{false};
+        double cost{std::numeric_limits<double>::quiet_NaN()}, length{cost}, optimum{cost};
+        std::size_t states{0};
+        pr::PlannerEffort effort;
+        json out;
+    };
+
+    Result describe(const Request &rq, const Planning &run)
+    {
+        Result r;
+        r.solved =
+            run.status == ob::PlannerStatus::EXACT_SOLUTION || run.status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
+        r.exact = run.status == ob::PlannerStatus::EXACT_SOLUTION;
+        json &out = r.out;
+        out["planner"] = rq.spec.name;
+        out["scenario"] = run.scenario->name();
+        out["seed"] = rq.seed;
+        out["solved"] = r.solved;
+        out["exact"] = r.exact;
+        if (run.interrupted)
+            out["interrupted"] = true;
+        json wps = json::array();
+        if (r.solved && run.ss->haveSolutionPath())
+        {
+            const og::PathGeometric &path = run.ss->getSolutionPath();
+            for (std::size_t i = 0; i < path.getStateCount(); ++i)
+                wps.push_back(run.scenario->toWorld(path.getState(static_cast<unsigned>(i))));
+            r.cost = pr::pathCost(run.ss->getOptimizationObjective(), path);
+            r.length = run.scenario->pathLength(path);
+        }
+        r.states = wps.size();
+        out["cost"] = std::isfinite(r.cost) ? json(r.cost) : json(nullptr);
+        out["length"] = std::isfinite(r.length) ? json(r.length) : json(nullptr);
+        out["time_s"] = run.elapsed;
+        r.effort = pr::plannerEffort(*run.planner, *run.ss->getSpaceInformation());
+        out["evaluations"] = r.effort.evaluations;
+        out["iterations"] = r.effort.iterations;
+        out["waypoints"] = wps;
+        return r;
+    }
+
+    /// The world's optimum, computed now, after planning, within its own limit (--optimum-time).
+    void addOptimum(const Request &rq, ompl_mcoa::worlds::Scenario &scenario, Result &r)
+    {
+        scenario.setOptimumTimeLimit(rq.optimumSeconds);
+        r.optimum = scenario.optimum();
+        const std::string optimumNote = scenario.optimumNote();
+        if (!std::isnan(r.optimum))
+        {
+            r.out["optimum"] = r.optimum;
+            r.out["ratio"] = std::isfinite(r.length) ? json(r.length / r.optimum) : json(nullptr);
+        }
+        else if (!optimumNote.empty())
+        {
+            r.out["optimum"] = nullptr;
+            r.out["ratio"] = nullptr;
+            r.out["optimum_note"] = optimumNote;
+            std::cerr << "mcoa_plan: " << optimumNote << " (--optimum-time)\n";
+        }
+    }
+
+    /// --plot: the picture of the world, the path and the convergence; a failure turns exit
+    /// code 0 into 1.
+    int plot(const Request &rq, const Planning &run, const Result &r, int rc)
+    {
+        json picture = r.out;
+        picture["convergence"] = run.curve;
+        const std::string failure = pr::plotResult(*run.scenario, picture, rq.plotFile);
         if (!failure.empty())
         {
             std::cerr << "mcoa_plan: plotting failed (" << failure << ")\n";
@@ -350,23 +399,55 @@ int main(int argc, char **argv)
         }
         else if (!rq.json)
             std::cerr << "mcoa_plan: wrote " << rq.plotFile << "\n";
+        return rc;
     }
 
-    if (rq.json)
-        std::cout << out.dump() << std::endl;
-    else
+    void printText(const Request &rq, const Planning &run, const Result &r)
     {
-        std::cout << rq.spec.name << " on " << scenario->name() << " (seed " << rq.seed << "): "
-                  << (exact  ? "exact solution" :
-                      solved ? "approximate solution" :
-                               "no solution")
-                  << (interrupted ? " (interrupted: the best path found so far)" : "") << "\n";
-        if (solved)
-            std::cout << "  cost " << cost << ", length " << length << ", " << wps.size() << " states\n";
-        std::cout << "  time " << elapsed << " s, evaluations " << evaluations << ", iterations " << iterations << "\n";
-        if (!std::isnan(opt))
-            std::cout << "  optimum " << opt << (std::isfinite(length) ? ", ratio " + std::to_string(length / opt) : "")
-                      << "\n";
+        std::cout << rq.spec.name << " on " << run.scenario->name() << " (seed " << rq.seed << "): "
+                  << (r.exact  ? "exact solution" :
+                      r.solved ? "approximate solution" :
+                                 "no solution")
+                  << (run.interrupted ? " (interrupted: the best path found so far)" : "") << "\n";
+        if (r.solved)
+            std::cout << "  cost " << r.cost << ", length " << r.length << ", " << r.states << " states\n";
+        std::cout << "  time " << run.elapsed << " s, evaluations " << r.effort.evaluations << ", iterations "
+                  << r.effort.iterations << "\n";
+        if (!std::isnan(r.optimum))
+            std::cout << "  optimum " << r.optimum
+                      << (std::isfinite(r.length) ? ", ratio " + std::to_string(r.length / r.optimum) : "") << "\n";
     }
-    return rc;
+
+    /// Reports the run (JSON or text, and the picture); returns the exit code.
+    int report(const Request &rq, const Planning &run)
+    {
+        Result r = describe(rq, run);
+        addOptimum(rq, *run.scenario, r);
+        int rc = run.interrupted ? pr::kExitInterrupted : r.solved ? pr::kExitOk : pr::kExitNoSolution;
+        if (!rq.plotFile.empty())
+            rc = plot(rq, run, r, rc);
+        if (rq.json)
+            std::cout << r.out.dump() << std::endl;
+        else
+            printText(rq, run, r);
+        return rc;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // OMPL's info messages would go to stdout
+    Request rq;
+    if (const auto done = parseCommandLine(argc, argv, rq))
+        return *done;
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(rq.seed));
+    pr::installInterruptHandler();
+    if (!rq.scenFile.empty())
+        return runScen(rq);
+    Planning run;
+    if (const auto refused = build(rq, run))
+        return *refused;
+    if (const auto failed = solve(rq, run))
+        return *failed;
+    return report(rq, run);
 }
