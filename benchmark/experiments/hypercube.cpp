@@ -42,6 +42,8 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -61,13 +63,13 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "ompl_mcoa/optim/Strings.h"
-#include "ompl_mcoa/planners/MetaheuristicPlanner.h"
 #include "ompl_mcoa/planners/OmplPlanners.h"
 #include "ompl_mcoa/planners/PlannerFactory.h"
 #include "ompl_mcoa/programs/BenchmarkLog.h"
 #include "ompl_mcoa/programs/Cli.h"
 #include "ompl_mcoa/programs/CommandLine.h"
 #include "ompl_mcoa/programs/PlannerSpec.h"
+#include "ompl_mcoa/programs/RunRecord.h"
 
 namespace po = boost::program_options;
 namespace ob = ompl::base;
@@ -124,13 +126,10 @@ namespace
 
     using pr::splitList;
 
+    /// A REAL of the log (and the figures printed): "%.10g", nan, inf.
     std::string num(double v)
     {
-        if (std::isnan(v))
-            return "nan";
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%.10g", v);
-        return buf;
+        return pr::logNumber(v);
     }
 
     // Options through the programs library's strict conversions (programs/Cli.h).
@@ -183,38 +182,30 @@ namespace
         return valid;
     }
 
-    /// A planner of the command line: NAME or NAME/param=value/... .
-    struct PlannerSpec
+    /// A planner of the command line, NAME or NAME/param=value/... (programs/PlannerSpec.h's
+    /// syntax), whose name is the factory's or one of extraPlanners().
+    pr::PlannerSpec parseSpec(const std::string &text)
     {
-        std::string name, label;
-        std::vector<std::pair<std::string, std::string>> params;
-    };
-
-    PlannerSpec parseSpec(const std::string &text)
-    {
-        const auto parts = splitList(text, '/');
-        PlannerSpec s;
-        s.name = ompl_mcoa::canonicalPlannerName(parts.at(0));
+        pr::PlannerSpec s;
+        try
+        {
+            s = pr::splitPlannerSpec(text);
+        }
+        catch (const BadInput &e)
+        {
+            throw BadInput(std::string("--planners: ") + e.what());
+        }
+        const std::string written = s.name;
+        s.name = ompl_mcoa::canonicalPlannerName(written);
         for (const auto &e : extraPlanners())
-            if (s.name.empty() && ompl_mcoa::optim::toLower(e.name) == ompl_mcoa::optim::toLower(parts[0]))
+            if (s.name.empty() && ompl_mcoa::optim::toLower(e.name) == ompl_mcoa::optim::toLower(written))
                 s.name = e.name;
         if (s.name.empty())
-            throw BadInput("--planners: unknown planner '" + parts[0] + "'; valid names: " + validPlannerNames());
-        s.label = s.name;
-        for (std::size_t i = 1; i < parts.size(); ++i)
-        {
-            const auto eq = parts[i].find('=');
-            if (eq == std::string::npos || eq == 0)
-                throw BadInput("--planners: in '" + text + "', '" + parts[i] + "' is not param=value");
-            s.params.emplace_back(parts[i].substr(0, eq), parts[i].substr(eq + 1));
-            s.label += (i == 1 ? "(" : ",") + parts[i];
-        }
-        if (parts.size() > 1)
-            s.label += ")";
+            throw BadInput("--planners: unknown planner '" + written + "'; valid names: " + validPlannerNames());
         return s;
     }
 
-    ob::PlannerPtr makeAnyPlanner(const PlannerSpec &spec, const ob::SpaceInformationPtr &si)
+    ob::PlannerPtr makeAnyPlanner(const pr::PlannerSpec &spec, const ob::SpaceInformationPtr &si)
     {
         if (!ompl_mcoa::canonicalPlannerName(spec.name).empty())
             return ompl_mcoa::makePlanner(spec.name, si);
@@ -272,184 +263,226 @@ namespace
             os << pad(label) << line;
         }
     }
-}  // namespace
 
-int main(int argc, char **argv)
-{
-    std::string dimensionText = "6", runsText = "3", timeText = "10", seedText = "1", widthText = "0.1", rangeText,
-                memoryText = "4096", plannersText = "MCOA,PRM,KPIECE1,RRT,RRTConnect", out;
-    bool quiet = false, noDb = false, verbose = false;
-
-    po::options_description desc("mcoa_hypercube: OMPL's narrow-passage hypercube (HypercubeBenchmark demo) "
-                                 "through ompl::tools::Benchmark\nOptions");
-    desc.add_options()("help,h", "this help")("list", "list the planners")(
-        "dimension", po::value(&dimensionText)->default_value("6"), "dimension n of the hypercube, 2..32")(
-        "width", po::value(&widthText)->default_value("0.1"), "corridor width w, in (0, 0.5)")(
-        "planners", po::value(&plannersText)->default_value(plannersText),
-        "comma-separated planners NAME[/param=value...] (see --list)")("runs", po::value(&runsText)->default_value("3"),
-                                                                       "runs per planner, 1..100000")(
-        "time", po::value(&timeText)->default_value("10"), "time limit per run, seconds, (0, 86400]")(
-        "seed", po::value(&seedText)->default_value("1"), "base seed, 1..4294967295: run r uses seed + r")(
-        "range", po::value(&rangeText), "\"range\" of the planners that have one (default w / 2, as the demo)")(
-        "memory", po::value(&memoryText)->default_value("4096"), "memory limit per run, MB")(
-        "out", po::value(&out), "log file (default hypercube_N.log); the database is written beside it (.db)")(
-        "no-db", po::bool_switch(&noDb), "do not call ompl_benchmark_statistics")(
-        "verbose,v", po::bool_switch(&verbose),
-        "OMPL's informational messages (default: warnings only); during the runs Benchmark writes them to "
-        "ompl_HOST_DATE.console in the working directory")("quiet,q", po::bool_switch(&quiet), "no progress display");
-    try
+    /// The options as written (converted by readRequest()).
+    struct OptionText
     {
+        std::string dimensionText = "6", runsText = "3", timeText = "10", seedText = "1", widthText = "0.1", rangeText,
+                    memoryText = "4096", plannersText = "MCOA,PRM,KPIECE1,RRT,RRTConnect", out;
+        bool quiet = false, noDb = false, verbose = false;
+    };
+
+    /// The command line, checked.
+    struct Request
+    {
+        unsigned n = 0, runs = 0;
+        double maxTime = 0, width = 0, range = 0, memory = 0;
+        std::uint64_t seed = 1;
+        std::string out;
+        std::vector<pr::PlannerSpec> specs;
+        std::vector<std::string> labels;
+        bool quiet = false, noDb = false, verbose = false;
+    };
+
+    po::options_description describeOptions(OptionText &o)
+    {
+        po::options_description desc("mcoa_hypercube: OMPL's narrow-passage hypercube (HypercubeBenchmark demo) "
+                                     "through ompl::tools::Benchmark\nOptions");
+        desc.add_options()("help,h", "this help")("list", "list the planners")(
+            "dimension", po::value(&o.dimensionText)->default_value("6"), "dimension n of the hypercube, 2..32")(
+            "width", po::value(&o.widthText)->default_value("0.1"),
+            "corridor width w, in (0, 0.5)")("planners", po::value(&o.plannersText)->default_value(o.plannersText),
+                                             "comma-separated planners NAME[/param=value...] (see --list)")(
+            "runs", po::value(&o.runsText)->default_value("3"), "runs per planner, 1..100000")(
+            "time", po::value(&o.timeText)->default_value("10"), "time limit per run, seconds, (0, 86400]")(
+            "seed", po::value(&o.seedText)->default_value("1"), "base seed, 1..4294967295: run r uses seed + r")(
+            "range", po::value(&o.rangeText), "\"range\" of the planners that have one (default w / 2, as the demo)")(
+            "memory", po::value(&o.memoryText)->default_value("4096"), "memory limit per run, MB")(
+            "out", po::value(&o.out), "log file (default hypercube_N.log); the database is written beside it (.db)")(
+            "no-db", po::bool_switch(&o.noDb), "do not call ompl_benchmark_statistics")(
+            "verbose,v", po::bool_switch(&o.verbose),
+            "OMPL's informational messages (default: warnings only); during the runs Benchmark writes them to "
+            "ompl_HOST_DATE.console in the working directory")("quiet,q", po::bool_switch(&o.quiet),
+                                                               "no progress display");
+        return desc;
+    }
+
+    void printPlannerList()
+    {
+        for (const auto &p : ompl_mcoa::listPlanners())
+            std::cout << p.name << (p.metaheuristic ? " [metaheuristic]" : "") << ": " << p.description << "\n";
+        for (const auto &e : extraPlanners())
+            if (ompl_mcoa::canonicalPlannerName(e.name).empty())
+                std::cout << e.name << ": OMPL " << e.name << " (feasibility planner of the demo's family)\n";
+    }
+
+    /// --planners: the specs and their labels, each label once.
+    void readPlanners(const std::string &plannersText, Request &rq)
+    {
+        for (const auto &text : splitList(plannersText, ','))
+        {
+            rq.specs.push_back(parseSpec(text));
+            if (std::find(rq.labels.begin(), rq.labels.end(), rq.specs.back().label()) != rq.labels.end())
+                throw BadInput("--planners: '" + rq.specs.back().label() + "' is listed twice");
+            rq.labels.push_back(rq.specs.back().label());
+        }
+        if (rq.specs.empty())
+            throw BadInput("--planners: names no planner; valid names: " + validPlannerNames());
+    }
+
+    /// Converts the options' text (Cli.h's strict parsers). Throws BadInput.
+    Request readRequest(const OptionText &o)
+    {
+        Request rq;
+        rq.n = static_cast<unsigned>(parseInteger("--dimension", o.dimensionText, kMinDimension, kMaxDimension));
+        rq.runs = static_cast<unsigned>(parseInteger("--runs", o.runsText, 1, kMaxRuns));
+        rq.maxTime = parseReal("--time", o.timeText, 0.0, kMaxSeconds);
+        rq.seed = parseInteger("--seed", o.seedText, 1, kMaxSeed);
+        if (rq.seed + rq.runs - 1 > kMaxSeed)
+            throw BadInput("--seed: run r uses seed + r, so --seed + --runs - 1 must be at most " +
+                           std::to_string(kMaxSeed));
+        rq.width = parseReal("--width", o.widthText, 0.0, 0.5);
+        if (rq.width >= 0.5)
+            throw BadInput("--width: " + o.widthText + " is outside (0, 0.5) (the corridors of the edges would meet)");
+        const double extent = std::sqrt(static_cast<double>(rq.n));
+        rq.range = o.rangeText.empty() ? rq.width / 2 : parseReal("--range", o.rangeText, 0.0, extent);
+        rq.memory = parseReal("--memory", o.memoryText, 0.0, 1048576.0);
+        rq.out = o.out.empty() ? "hypercube_" + std::to_string(rq.n) + ".log" : o.out;
+        if (fs::is_directory(rq.out))
+            throw BadInput("--out: '" + rq.out + "' is a directory; give the log file's name");
+        readPlanners(o.plannersText, rq);
+        rq.quiet = o.quiet;
+        rq.noDb = o.noDb;
+        rq.verbose = o.verbose;
+        return rq;
+    }
+
+    /// Reads the command line into \p rq; an exit code when the program is done (--help,
+    /// --version, --list). Throws BadInput.
+    std::optional<int> parseCommandLine(int argc, char **argv, Request &rq)
+    {
+        OptionText o;
+        const po::options_description desc = describeOptions(o);
         po::variables_map vm;
         if (!ompl_mcoa::programs::readCommandLine(argc, argv, desc, vm))
             return kExitOk;
         if (vm.count("list"))
         {
-            for (const auto &p : ompl_mcoa::listPlanners())
-                std::cout << p.name << (p.metaheuristic ? " [metaheuristic]" : "") << ": " << p.description << "\n";
-            for (const auto &e : extraPlanners())
-                if (ompl_mcoa::canonicalPlannerName(e.name).empty())
-                    std::cout << e.name << ": OMPL " << e.name << " (feasibility planner of the demo's family)\n";
+            printPlannerList();
             return kExitOk;
         }
-        const auto n = static_cast<unsigned>(parseInteger("--dimension", dimensionText, kMinDimension, kMaxDimension));
-        const auto runs = static_cast<unsigned>(parseInteger("--runs", runsText, 1, kMaxRuns));
-        const double maxTime = parseReal("--time", timeText, 0.0, kMaxSeconds);
-        const std::uint64_t seed = parseInteger("--seed", seedText, 1, kMaxSeed);
-        if (seed + runs - 1 > kMaxSeed)
-            throw BadInput("--seed: run r uses seed + r, so --seed + --runs - 1 must be at most " +
-                           std::to_string(kMaxSeed));
-        const double width = parseReal("--width", widthText, 0.0, 0.5);
-        if (width >= 0.5)
-            throw BadInput("--width: " + widthText + " is outside (0, 0.5) (the corridors of the edges would meet)");
-        const double extent = std::sqrt(static_cast<double>(n));
-        const double range = rangeText.empty() ? width / 2 : parseReal("--range", rangeText, 0.0, extent);
-        const double memory = parseReal("--memory", memoryText, 0.0, 1048576.0);
-        if (out.empty())
-            out = "hypercube_" + std::to_string(n) + ".log";
-        if (fs::is_directory(out))
-            throw BadInput("--out: '" + out + "' is a directory; give the log file's name");
+        rq = readRequest(o);
+        return std::nullopt;
+    }
 
-        std::vector<PlannerSpec> specs;
-        std::vector<std::string> labels;
-        for (const auto &text : splitList(plannersText, ','))
-        {
-            specs.push_back(parseSpec(text));
-            if (std::find(labels.begin(), labels.end(), specs.back().label) != labels.end())
-                throw BadInput("--planners: '" + specs.back().label + "' is listed twice");
-            labels.push_back(specs.back().label);
-        }
-        if (specs.empty())
-            throw BadInput("--planners: names no planner; valid names: " + validPlannerNames());
-
-        ompl::msg::setLogLevel(verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
-        // The global seed before any OMPL generator exists, so the log's "random seed" is it.
-        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
-
-        auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+    /// The demo's problem: the corridor, the two corners, the resolution, and the explicit
+    /// feasibility objective (see the file's comment).
+    og::SimpleSetupPtr makeCorridorSetup(const Request &rq)
+    {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(rq.n);
         space->setBounds(0.0, 1.0);
-        og::SimpleSetup ss(space);
-        const auto si = ss.getSpaceInformation();
-        ss.setStateValidityChecker(std::make_shared<CorridorValidityChecker>(si, n, width));
+        auto ss = std::make_shared<og::SimpleSetup>(space);
+        const auto si = ss->getSpaceInformation();
+        ss->setStateValidityChecker(std::make_shared<CorridorValidityChecker>(si, rq.n, rq.width));
         si->setStateValidityCheckingResolution(kResolution);
         ob::ScopedState<> start(space), goal(space);
-        for (unsigned i = 0; i < n; ++i)
+        for (unsigned i = 0; i < rq.n; ++i)
         {
             start[i] = 0.0;
             goal[i] = 1.0;
         }
-        ss.setStartAndGoalStates(start, goal);
+        ss->setStartAndGoalStates(start, goal);
         auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
         objective->setCostThreshold(objective->infiniteCost());  // feasibility: any exact path will do
-        ss.setOptimizationObjective(objective);
+        ss->setOptimizationObjective(objective);
         si->setup();
+        return ss;
+    }
 
-        ompl::tools::Benchmark b(ss, "Hypercube");
-        b.addExperimentParameter("num_dims", "INTEGER", std::to_string(n));
-        b.addExperimentParameter("corridor_width", "REAL", num(width));
-        b.addExperimentParameter("range", "REAL", num(range));
-        b.addExperimentParameter("base_seed", "INTEGER", std::to_string(seed));
+    /// The experiment's parameters and its planners ("range" w / 2 unless given, then the spec's).
+    void addPlanners(ompl::tools::Benchmark &b, const Request &rq, const ob::SpaceInformationPtr &si)
+    {
+        b.addExperimentParameter("num_dims", "INTEGER", std::to_string(rq.n));
+        b.addExperimentParameter("corridor_width", "REAL", num(rq.width));
+        b.addExperimentParameter("range", "REAL", num(rq.range));
+        b.addExperimentParameter("base_seed", "INTEGER", std::to_string(rq.seed));
         b.addExperimentParameter("objective", "VARCHAR(64)", "path length, any exact path satisfies it");
-
-        for (const auto &spec : specs)
+        for (const auto &spec : rq.specs)
         {
             auto planner = makeAnyPlanner(spec, si);
             if (planner->params().hasParam("range"))
-                planner->params().setParam("range", num(range));
+                planner->params().setParam("range", num(rq.range));
             for (const auto &[k, v] : spec.params)
                 pr::applyParam(*planner, k, v, "--planners: " + spec.name + ": parameter '" + k + "'");
-            planner->setName(spec.label);
+            planner->setName(spec.label());
             b.addPlanner(planner);
         }
+    }
 
-        // Per-run state shared by the events.
-        unsigned runIndex = 0;
-        auto t0 = std::chrono::steady_clock::now();
-        std::atomic<double> firstExact{kNaN};
-        std::map<std::string, std::vector<RunRecord>> records;
-        ss.getProblemDefinition()->setIntermediateSolutionCallback(
-            [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost)
-            {
-                // Intermediate solutions are exact paths (RRT*, the metaheuristic planners).
-                const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                double expected = kNaN;
-                if (std::isnan(firstExact.load()))
-                    firstExact.compare_exchange_strong(expected, now);
-            });
-        b.setPlannerSwitchEvent([&](const ob::PlannerPtr &) { runIndex = 0; });
-        b.setPreRunEvent(
-            [&](const ob::PlannerPtr &p)
-            {
-                const auto s = seed + runIndex;
-                const auto level = ompl::msg::getLogLevel();
-                ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // "Random number generation already started"
-                ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(s));
-                ompl::msg::setLogLevel(level);
-                if (auto *mp = dynamic_cast<ompl_mcoa::MetaheuristicPlanner *>(p.get()))
-                    mp->setSeed(s);
-                firstExact.store(kNaN);
-                t0 = std::chrono::steady_clock::now();
-            });
-        b.setPostRunEvent(
-            [&](const ob::PlannerPtr &p, ompl::tools::Benchmark::RunProperties &run)
-            {
-                const auto pdef = ss.getProblemDefinition();
-                RunRecord r;
-                r.exact = pdef->hasExactSolution();
-                r.approximate = pdef->hasSolution() && !r.exact;
-                const auto t = run.find("time REAL");
-                r.time = t != run.end() ? std::stod(t->second) : kNaN;
-                r.firstExact = r.exact ? (std::isnan(firstExact.load()) ? r.time : firstExact.load()) : kNaN;
-                // Benchmark stops a run at the limit or a little after; a run that ended before it
-                // was ended by the planner itself.
-                r.early = !r.exact && r.time < 0.99 * maxTime;
-                run["run index INTEGER"] = std::to_string(runIndex);
-                run["seed INTEGER"] = std::to_string(seed + runIndex);
-                run["first exact solution time REAL"] = num(r.firstExact);
-                run["gave up early BOOLEAN"] = r.early ? "1" : "0";
-                records[p->getName()].push_back(r);
-                ++runIndex;
-            });
+    /// The Benchmark's events: seed each run, time its first exact solution, and record per run
+    /// what the table needs (records(), by planner label) and the log's extra properties.
+    class RunRecorder
+    {
+    public:
+        RunRecorder(const Request &rq, og::SimpleSetup &ss, ompl::tools::Benchmark &b) : rq_(rq), ss_(ss)
+        {
+            // Intermediate solutions are exact paths (RRT*, the metaheuristic planners).
+            ss.getProblemDefinition()->setIntermediateSolutionCallback(
+                [this](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost)
+                { firstExact_.report(); });
+            b.setPlannerSwitchEvent([this](const ob::PlannerPtr &) { runIndex_ = 0; });
+            b.setPreRunEvent(
+                [this](const ob::PlannerPtr &p)
+                {
+                    pr::seedRun(*p, rq_.seed + runIndex_);
+                    firstExact_.start();
+                });
+            b.setPostRunEvent([this](const ob::PlannerPtr &p, ompl::tools::Benchmark::RunProperties &run)
+                              { postRun(*p, run); });
+        }
 
-        std::cout << "Hypercube " << n << "-D, corridor width " << num(width) << ", range " << num(range) << ", "
-                  << runs << " run(s) per planner, " << num(maxTime) << " s limit, seed " << seed << "\n";
-        ompl::tools::Benchmark::Request req(maxTime, memory, runs, 0.05, !quiet, verbose, true);
-        b.benchmark(req);
+        const std::map<std::string, std::vector<RunRecord>> &records() const
+        {
+            return records_;
+        }
 
-        if (fs::path(out).has_parent_path())
-            fs::create_directories(fs::path(out).parent_path());
-        saveBenchmarkLog(b, out);
+    private:
+        void postRun(const ob::Planner &p, ompl::tools::Benchmark::RunProperties &run)
+        {
+            const auto pdef = ss_.getProblemDefinition();
+            RunRecord r;
+            r.exact = pdef->hasExactSolution();
+            r.approximate = pdef->hasSolution() && !r.exact;
+            const auto t = run.find("time REAL");
+            r.time = t != run.end() ? std::stod(t->second) : kNaN;
+            const double first = firstExact_.seconds();
+            r.firstExact = r.exact ? (std::isnan(first) ? r.time : first) : kNaN;
+            // Benchmark stops a run at the limit or a little after; a run that ended before it
+            // was ended by the planner itself.
+            r.early = !r.exact && r.time < 0.99 * rq_.maxTime;
+            run["run index INTEGER"] = std::to_string(runIndex_);
+            run["seed INTEGER"] = std::to_string(rq_.seed + runIndex_);
+            run["first exact solution time REAL"] = num(r.firstExact);
+            run["gave up early BOOLEAN"] = r.early ? "1" : "0";
+            records_[p.getName()].push_back(r);
+            ++runIndex_;
+        }
 
-        std::cout << "\n";
-        printTable(std::cout, labels, records);
-        std::cout << "(exact: solved exactly; approx: returned an approximate path; early: returned before the "
-                     "limit without an exact path)\nlog: "
-                  << out << "\n";
+        const Request &rq_;
+        og::SimpleSetup &ss_;
+        unsigned runIndex_{0};
+        pr::FirstSolutionClock firstExact_;
+        std::map<std::string, std::vector<RunRecord>> records_;
+    };
 
-        if (noDb)
+    /// The Planner Arena database beside the log (unless --no-db); exit code 1 when the tool failed.
+    int writeDatabase(const Request &rq)
+    {
+        if (rq.noDb)
             return kExitOk;
-        const fs::path stem = fs::path(out).replace_extension();
+        const fs::path stem = fs::path(rq.out).replace_extension();
         const std::string db = stem.string() + ".db";
-        const DatabaseResult built = buildDatabase(out, db, stem.string() + ".statistics.txt");
+        const DatabaseResult built = buildDatabase(rq.out, db, stem.string() + ".statistics.txt");
         if (built == DatabaseResult::kNoTool)
         {
             std::cout << "ompl_benchmark_statistics is not on PATH (Debian package ompl-demos): no database; the "
@@ -464,6 +497,46 @@ int main(int argc, char **argv)
         }
         std::cout << "database: " << db << "\n";
         return kExitOk;
+    }
+
+    /// Runs the benchmark, writes its log and prints the table.
+    void run(const Request &rq)
+    {
+        ompl::msg::setLogLevel(rq.verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+        // The global seed before any OMPL generator exists, so the log's "random seed" is it.
+        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(rq.seed));
+        const og::SimpleSetupPtr ss = makeCorridorSetup(rq);
+        ompl::tools::Benchmark b(*ss, "Hypercube");
+        addPlanners(b, rq, ss->getSpaceInformation());
+        RunRecorder recorder(rq, *ss, b);
+
+        std::cout << "Hypercube " << rq.n << "-D, corridor width " << num(rq.width) << ", range " << num(rq.range)
+                  << ", " << rq.runs << " run(s) per planner, " << num(rq.maxTime) << " s limit, seed " << rq.seed
+                  << "\n";
+        ompl::tools::Benchmark::Request req(rq.maxTime, rq.memory, rq.runs, 0.05, !rq.quiet, rq.verbose, true);
+        b.benchmark(req);
+
+        if (fs::path(rq.out).has_parent_path())
+            fs::create_directories(fs::path(rq.out).parent_path());
+        saveBenchmarkLog(b, rq.out);
+
+        std::cout << "\n";
+        printTable(std::cout, rq.labels, recorder.records());
+        std::cout << "(exact: solved exactly; approx: returned an approximate path; early: returned before the "
+                     "limit without an exact path)\nlog: "
+                  << rq.out << "\n";
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    try
+    {
+        Request rq;
+        if (const auto done = parseCommandLine(argc, argv, rq))
+            return *done;
+        run(rq);
+        return writeDatabase(rq);
     }
     catch (const BadInput &e)
     {

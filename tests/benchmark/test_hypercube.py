@@ -126,6 +126,8 @@ bad = [(["--dimension", "1"], "--dimension: 1 is outside [2, 32]"),
        (["--planners", "NoSuchPlanner"], "--planners: unknown planner 'NoSuchPlanner'; valid names: MCOA"),
        (["--planners", "MCOA,MCOA"], "--planners: 'MCOA' is listed twice"),
        (["--planners", "PRM/range"], "'range' is not param=value"),
+       (["--planners", "EST//"], "planner spec 'EST//': parameter 1 is empty"),
+       (["--planners", "PRM/range=0.1/range=0.2"], "planner spec 'PRM/range=0.1/range=0.2': parameter 'range' is given twice"),
        (["--planners", "MCOA/population_size=0"], "population_size"),
        (["--out", work], "--out: '%s' is a directory" % work),
        (["--no-such-option"], "no-such-option")]
