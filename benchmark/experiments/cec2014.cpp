@@ -13,6 +13,7 @@
 #include <boost/program_options.hpp>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <pagmo/problems/cec2014.hpp>
 #include <sstream>
 
@@ -62,88 +63,109 @@ namespace
         unsigned id_;
         mutable std::vector<double> x_;  // single-threaded use only (threads = 1)
     };
+
+    /// The command line, checked.
+    struct Request
+    {
+        unsigned dim = 0, runs = 0, first = 0, last = 0;
+        std::size_t pop = 0;
+        std::vector<pr::PlannerSpec> specs;
+        std::string out;
+    };
+
+    /// Reads the command line into \p rq; an exit code when the program is done (--help,
+    /// --version, bad input).
+    std::optional<int> parseCommandLine(int argc, char **argv, Request &rq)
+    {
+        std::string algorithms = "MCOA,COA", dimText, runsText, firstText, lastText, popText;
+        po::options_description desc("mcoa_cec2014 options");
+        desc.add_options()("help,h", "this help")("dim", po::value(&dimText)->default_value("10"),
+                                                  "dimension (2, 10, 20, 30, 50, 100)")(
+            "runs", po::value(&runsText)->default_value("51"),
+            "runs per function, 1..1000")("first", po::value(&firstText)->default_value("1"), "first function, 1..30")(
+            "last", po::value(&lastText)->default_value("30"),
+            "last function, first..30")("population", po::value(&popText)->default_value("50"), "population size")(
+            "algorithms", po::value(&algorithms)->default_value("MCOA,COA"),
+            "comma-separated optimizer specs NAME[/param=value...]")("out", po::value(&rq.out),
+                                                                     "CSV file (default: stdout)");
+        try
+        {
+            po::variables_map vm;
+            if (!pr::readCommandLine(argc, argv, desc, vm))
+                return pr::kExitOk;
+            rq.dim = static_cast<unsigned>(pr::parseInteger("--dim", dimText, 2, 100));
+            if (rq.dim != 2 && rq.dim != 10 && rq.dim != 20 && rq.dim != 30 && rq.dim != 50 && rq.dim != 100)
+                throw pr::BadInput("--dim: " + dimText +
+                                   " is not one of 2, 10, 20, 30, 50, 100 (the dimensions of "
+                                   "CEC2014's data)");
+            rq.runs = static_cast<unsigned>(pr::parseInteger("--runs", runsText, 1, 1000));
+            rq.first = static_cast<unsigned>(pr::parseInteger("--first", firstText, 1, 30));
+            rq.last = static_cast<unsigned>(pr::parseInteger("--last", lastText, rq.first, 30));
+            rq.pop = pr::parseOptimizerCount("--population", popText, "population_size");
+            pr::checkPopulationMemory(rq.pop, rq.dim);
+            if (rq.pop >= 10000u * rq.dim)
+                throw pr::BadInput("--population: " + popText + " is not below the budget of 10000 x " + dimText +
+                                   " evaluations");
+            rq.specs = pr::parseOptimizerSpecs(algorithms, "--algorithms");
+            for (const auto &spec : rq.specs)
+            {
+                auto a = createAlgorithm(spec.name);
+                pr::applyParams(*a, spec);  // refuses a bad parameter before anything runs
+            }
+        }
+        catch (const std::exception &e)
+        {
+            std::cerr << "mcoa_cec2014: " << e.what() << "\n";
+            return pr::kExitBadInput;
+        }
+        return std::nullopt;
+    }
+
+    /// The runs of one optimizer on function f, one CSV row each.
+    void runFunction(const Request &rq, unsigned f, const Cec2014Problem &p, const pr::PlannerSpec &spec,
+                     std::ostream &os)
+    {
+        const std::size_t budget = 10000u * rq.dim;
+        // The row's label: the canonical name, with the parameters as written.
+        const std::string label = spec.params.empty() ? spec.name : spec.name + spec.text.substr(spec.text.find('/'));
+        const double perIter = spec.name == "MCOA" ? 108.3 / 50.0 * double(rq.pop) :
+                               spec.name == "COA"  ? 83.3 / 50.0 * double(rq.pop) :
+                                                     double(rq.pop);
+        for (unsigned r = 0; r < rq.runs; ++r)
+        {
+            auto a = createAlgorithm(spec.name);
+            a->setPopulationSize(rq.pop);
+            pr::applyParams(*a, spec);
+            const std::uint64_t seed = 100000u * f + r + 1;
+            a->setSeed(seed);
+            Budget b;
+            b.evaluations = budget;
+            b.iterations = static_cast<std::size_t>(double(budget - rq.pop) / perIter) + 1;
+            const Result res = a->run(p, b);
+            char line[256];
+            std::snprintf(line, sizeof line, "%s,%u,%u,%llu,%.10e,%zu\n", label.c_str(), f, r,
+                          static_cast<unsigned long long>(seed), res.bestValue, res.evaluations);
+            os << line;
+        }
+        std::fprintf(stderr, "F%u %s done\n", f, label.c_str());
+    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    std::string algorithms = "MCOA,COA", out, dimText, runsText, firstText, lastText, popText;
-    po::options_description desc("mcoa_cec2014 options");
-    desc.add_options()("help,h", "this help")("dim", po::value(&dimText)->default_value("10"),
-                                              "dimension (2, 10, 20, 30, 50, 100)")(
-        "runs", po::value(&runsText)->default_value("51"),
-        "runs per function, 1..1000")("first", po::value(&firstText)->default_value("1"), "first function, 1..30")(
-        "last", po::value(&lastText)->default_value("30"),
-        "last function, first..30")("population", po::value(&popText)->default_value("50"), "population size")(
-        "algorithms", po::value(&algorithms)->default_value("MCOA,COA"),
-        "comma-separated optimizer specs NAME[/param=value...]")("out", po::value(&out), "CSV file (default: stdout)");
-    unsigned dim = 0, runs = 0, first = 0, last = 0;
-    std::size_t pop = 0;
-    std::vector<pr::PlannerSpec> specs;
+    Request rq;
+    if (const auto done = parseCommandLine(argc, argv, rq))
+        return *done;
     try
     {
-        po::variables_map vm;
-        if (!pr::readCommandLine(argc, argv, desc, vm))
-            return pr::kExitOk;
-        dim = static_cast<unsigned>(pr::parseInteger("--dim", dimText, 2, 100));
-        if (dim != 2 && dim != 10 && dim != 20 && dim != 30 && dim != 50 && dim != 100)
-            throw pr::BadInput("--dim: " + dimText +
-                               " is not one of 2, 10, 20, 30, 50, 100 (the dimensions of "
-                               "CEC2014's data)");
-        runs = static_cast<unsigned>(pr::parseInteger("--runs", runsText, 1, 1000));
-        first = static_cast<unsigned>(pr::parseInteger("--first", firstText, 1, 30));
-        last = static_cast<unsigned>(pr::parseInteger("--last", lastText, first, 30));
-        pop = pr::parseOptimizerCount("--population", popText, "population_size");
-        pr::checkPopulationMemory(pop, dim);
-        if (pop >= 10000u * dim)
-            throw pr::BadInput("--population: " + popText + " is not below the budget of 10000 x " + dimText +
-                               " evaluations");
-        specs = pr::parseOptimizerSpecs(algorithms, "--algorithms");
-        for (const auto &spec : specs)
-        {
-            auto a = createAlgorithm(spec.name);
-            pr::applyParams(*a, spec);  // refuses a bad parameter before anything runs
-        }
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "mcoa_cec2014: " << e.what() << "\n";
-        return pr::kExitBadInput;
-    }
-    try
-    {
-        pr::TableOutput table(out);
+        pr::TableOutput table(rq.out);
         std::ostream &os = table.stream();
         os << "algorithm,function,run,seed,error,evaluations\n";
-        const std::size_t budget = 10000u * dim;
-        for (unsigned f = first; f <= last; ++f)
+        for (unsigned f = rq.first; f <= rq.last; ++f)
         {
-            Cec2014Problem p(f, dim);
-            for (const auto &spec : specs)
-            {
-                // The row's label: the canonical name, with the parameters as written.
-                const std::string label =
-                    spec.params.empty() ? spec.name : spec.name + spec.text.substr(spec.text.find('/'));
-                const double perIter = spec.name == "MCOA" ? 108.3 / 50.0 * double(pop) :
-                                       spec.name == "COA"  ? 83.3 / 50.0 * double(pop) :
-                                                             double(pop);
-                for (unsigned r = 0; r < runs; ++r)
-                {
-                    auto a = createAlgorithm(spec.name);
-                    a->setPopulationSize(pop);
-                    pr::applyParams(*a, spec);
-                    const std::uint64_t seed = 100000u * f + r + 1;
-                    a->setSeed(seed);
-                    Budget b;
-                    b.evaluations = budget;
-                    b.iterations = static_cast<std::size_t>(double(budget - pop) / perIter) + 1;
-                    const Result res = a->run(p, b);
-                    char line[256];
-                    std::snprintf(line, sizeof line, "%s,%u,%u,%llu,%.10e,%zu\n", label.c_str(), f, r,
-                                  static_cast<unsigned long long>(seed), res.bestValue, res.evaluations);
-                    os << line;
-                }
-                std::fprintf(stderr, "F%u %s done\n", f, label.c_str());
-            }
+            Cec2014Problem p(f, rq.dim);
+            for (const auto &spec : rq.specs)
+                runFunction(rq, f, p, spec, os);
         }
         table.finish();
     }

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "ompl_mcoa/optim/Registry.h"
 #include "ompl_mcoa/optim/TestFunctions.h"
@@ -41,36 +42,21 @@ namespace
         {"griewank", TestFunction::Griewank, 600.0, 0.0},
         {"schwefel", TestFunction::Schwefel226, 500.0, -418.9828872724338},
     };
-}  // namespace
 
-int main(int argc, char **argv)
-{
-    std::string functions = "all", algorithms = "MCOA,COA", out, dimText, popText, iterationsText, runsText;
-    po::options_description desc("mcoa_classic options");
-    desc.add_options()("help,h", "this help")(
-        "functions", po::value(&functions)->default_value("all"),
-        "comma-separated: sphere, rosenbrock, rastrigin, ackley, griewank, schwefel (2.26, negative form), or all")(
-        "dim", po::value(&dimText)->default_value("30"),
-        "dimension D, 1..1000")("population", po::value(&popText)->default_value("30"), "population size N")(
-        "iterations", po::value(&iterationsText)->default_value("500"),
-        "iterations T, 1..100000")("runs", po::value(&runsText)->default_value("25"),
-                                   "runs per function and optimizer, 1..100000; run r has seed r + 1")(
-        "algorithms", po::value(&algorithms)->default_value("MCOA,COA"),
-        "comma-separated optimizer specs NAME[/param=value...]")("out", po::value(&out), "CSV file (default: stdout)");
-    std::size_t dim = 0, pop = 0, iterations = 0;
-    unsigned runs = 0;
-    std::vector<std::size_t> chosen;
-    std::vector<pr::PlannerSpec> specs;
-    try
+    /// The command line, checked.
+    struct Request
     {
-        po::variables_map vm;
-        if (!pr::readCommandLine(argc, argv, desc, vm))
-            return pr::kExitOk;
-        dim = pr::parseInteger("--dim", dimText, 1, 1000);
-        pop = pr::parseOptimizerCount("--population", popText, "population_size");
-        pr::checkPopulationMemory(pop, dim);
-        iterations = pr::parseInteger("--iterations", iterationsText, 1, 100000);
-        runs = static_cast<unsigned>(pr::parseInteger("--runs", runsText, 1, 100000));
+        std::size_t dim = 0, pop = 0, iterations = 0;
+        unsigned runs = 0;
+        std::vector<std::size_t> chosen;  ///< indices into kFunctions
+        std::vector<pr::PlannerSpec> specs;
+        std::string out;
+    };
+
+    /// --functions: indices into kFunctions. Throws BadInput.
+    std::vector<std::size_t> chooseFunctions(const std::string &functions)
+    {
+        std::vector<std::size_t> chosen;
         for (const auto &name : pr::splitList(functions, ','))
         {
             bool found = false;
@@ -86,51 +72,97 @@ int main(int argc, char **argv)
         }
         if (chosen.empty())
             throw pr::BadInput("--functions names no function");
-        specs = pr::parseOptimizerSpecs(algorithms, "--algorithms");
-        for (const auto &spec : specs)
+        return chosen;
+    }
+
+    /// Reads the command line into \p rq; an exit code when the program is done (--help,
+    /// --version, bad input).
+    std::optional<int> parseCommandLine(int argc, char **argv, Request &rq)
+    {
+        std::string functions = "all", algorithms = "MCOA,COA", dimText, popText, iterationsText, runsText;
+        po::options_description desc("mcoa_classic options");
+        desc.add_options()("help,h", "this help")(
+            "functions", po::value(&functions)->default_value("all"),
+            "comma-separated: sphere, rosenbrock, rastrigin, ackley, griewank, schwefel (2.26, negative form), or all")(
+            "dim", po::value(&dimText)->default_value("30"),
+            "dimension D, 1..1000")("population", po::value(&popText)->default_value("30"), "population size N")(
+            "iterations", po::value(&iterationsText)->default_value("500"),
+            "iterations T, 1..100000")("runs", po::value(&runsText)->default_value("25"),
+                                       "runs per function and optimizer, 1..100000; run r has seed r + 1")(
+            "algorithms", po::value(&algorithms)->default_value("MCOA,COA"),
+            "comma-separated optimizer specs NAME[/param=value...]")("out", po::value(&rq.out),
+                                                                     "CSV file (default: stdout)");
+        try
         {
-            // A bad parameter or a population below the optimizer's minimum is refused before
-            // anything is written.
+            po::variables_map vm;
+            if (!pr::readCommandLine(argc, argv, desc, vm))
+                return pr::kExitOk;
+            rq.dim = pr::parseInteger("--dim", dimText, 1, 1000);
+            rq.pop = pr::parseOptimizerCount("--population", popText, "population_size");
+            pr::checkPopulationMemory(rq.pop, rq.dim);
+            rq.iterations = pr::parseInteger("--iterations", iterationsText, 1, 100000);
+            rq.runs = static_cast<unsigned>(pr::parseInteger("--runs", runsText, 1, 100000));
+            rq.chosen = chooseFunctions(functions);
+            rq.specs = pr::parseOptimizerSpecs(algorithms, "--algorithms");
+            for (const auto &spec : rq.specs)
+            {
+                // A bad parameter or a population below the optimizer's minimum is refused before
+                // anything is written.
+                auto a = createAlgorithm(spec.name);
+                pr::applyParams(*a, spec);
+                if (rq.pop < a->minPopulationSize())
+                    throw pr::BadInput(spec.text + ": --population " + popText + " is below its minimum " +
+                                       std::to_string(a->minPopulationSize()));
+            }
+        }
+        catch (const std::exception &e)
+        {
+            std::cerr << "mcoa_classic: " << e.what() << "\n";
+            return pr::kExitBadInput;
+        }
+        return std::nullopt;
+    }
+
+    /// The runs of one optimizer on function k, one CSV row each.
+    void runFunction(const Request &rq, std::size_t k, const Problem &problem, const pr::PlannerSpec &spec,
+                     std::ostream &os)
+    {
+        const Function &f = kFunctions[k];
+        const double fstar = f.fstarPerDim * static_cast<double>(rq.dim);
+        for (unsigned r = 0; r < rq.runs; ++r)
+        {
             auto a = createAlgorithm(spec.name);
             pr::applyParams(*a, spec);
-            if (pop < a->minPopulationSize())
-                throw pr::BadInput(spec.text + ": --population " + popText + " is below its minimum " +
-                                   std::to_string(a->minPopulationSize()));
+            a->setPopulationSize(rq.pop);
+            a->setSeed(r + 1);
+            Budget b;
+            b.iterations = rq.iterations;
+            const Result res = a->run(problem, b);
+            char line[512];
+            std::snprintf(line, sizeof line, "%s,%zu,%u,%u,%.10e,%zu\n", spec.text.c_str(), k + 1, r, r + 1,
+                          res.bestValue - fstar, res.evaluations);
+            os << line;
         }
+        std::fprintf(stderr, "%s %s done\n", f.name, spec.text.c_str());
     }
-    catch (const std::exception &e)
-    {
-        std::cerr << "mcoa_classic: " << e.what() << "\n";
-        return pr::kExitBadInput;
-    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    Request rq;
+    if (const auto done = parseCommandLine(argc, argv, rq))
+        return *done;
     try
     {
-        pr::TableOutput table(out);
+        pr::TableOutput table(rq.out);
         std::ostream &os = table.stream();
         os << "algorithm,function,run,seed,error,evaluations\n";
-        for (const std::size_t k : chosen)
+        for (const std::size_t k : rq.chosen)
         {
             const Function &f = kFunctions[k];
-            const auto problem = makeTestProblem(f.fn, dim, -f.bound, f.bound);
-            const double fstar = f.fstarPerDim * static_cast<double>(dim);
-            for (const auto &spec : specs)
-            {
-                for (unsigned r = 0; r < runs; ++r)
-                {
-                    auto a = createAlgorithm(spec.name);
-                    pr::applyParams(*a, spec);
-                    a->setPopulationSize(pop);
-                    a->setSeed(r + 1);
-                    Budget b;
-                    b.iterations = iterations;
-                    const Result res = a->run(*problem, b);
-                    char line[512];
-                    std::snprintf(line, sizeof line, "%s,%zu,%u,%u,%.10e,%zu\n", spec.text.c_str(), k + 1, r, r + 1,
-                                  res.bestValue - fstar, res.evaluations);
-                    os << line;
-                }
-                std::fprintf(stderr, "%s %s done\n", f.name, spec.text.c_str());
-            }
+            const auto problem = makeTestProblem(f.fn, rq.dim, -f.bound, f.bound);
+            for (const auto &spec : rq.specs)
+                runFunction(rq, k, *problem, spec, os);
         }
         table.finish();
     }
