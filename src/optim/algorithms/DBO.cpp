@@ -54,17 +54,10 @@ namespace ompl_mcoa::optim
         }
     }
 
-    void DBO::iterate(Context &ctx)
+    void DBO::rollBalls(Context &ctx, std::size_t n1)
     {
         constexpr double kPi = 3.14159265358979323846;
-        const std::size_t n = pop_.size(), d = ctx.dim;
-        const double N = static_cast<double>(n);
-        auto cut = [&](double fraction) { return std::min(n, static_cast<std::size_t>(std::round(fraction * N))); };
-        const std::size_t n1 = cut(producerFraction_);
-        const std::size_t n2 = std::max(n1, cut(producerFraction_ + broodFraction_));
-        const std::size_t n3 = std::max(n2, cut(producerFraction_ + broodFraction_ + smallFraction_));
-
-        // Rollers.
+        const std::size_t d = ctx.dim;
         const double *worse = cand_.row(worstIndex(cand_));
         std::vector<double> worst(worse, worse + d);
         const bool dance = ctx.rng.uniform() >= 1.0 - dance_;
@@ -87,6 +80,52 @@ namespace ompl_mcoa::optim
             }
             clamp(x, ctx.lower, ctx.upper);
         }
+    }
+
+    void DBO::moveOther(Context &ctx, std::size_t i, std::size_t n2, std::size_t n3)
+    {
+        const std::size_t d = ctx.dim;
+        const double *p = pop_.row(i);
+        double *x = cand_.row(i);
+        if (i < n2)  // brood balls
+        {
+            for (std::size_t j = 0; j < d; ++j)
+            {
+                const double b1 = ctx.rng.uniform();
+                x[j] = star_[j] + b1 * (p[j] - lo1_[j]);
+            }
+            for (std::size_t j = 0; j < d; ++j)
+                x[j] += ctx.rng.uniform() * (p[j] - hi1_[j]);
+            // Into [Lb*, Ub*] as the reference's Bounds(): first up to Lb*, then down to Ub*
+            // (when Lb* > Ub*, i.e. a negative coordinate of X*, this yields Ub*).
+            for (std::size_t j = 0; j < d; ++j)
+                x[j] = std::min(hi1_[j], std::max(lo1_[j], x[j]));
+        }
+        else if (i < n3)  // small beetles
+        {
+            const double c1 = ctx.rng.normal();
+            for (std::size_t j = 0; j < d; ++j)
+                x[j] = p[j] + c1 * (p[j] - lob_[j]) + ctx.rng.uniform() * (p[j] - hib_[j]);
+            clamp(x, ctx.lower, ctx.upper);
+        }
+        else  // thieves
+        {
+            for (std::size_t j = 0; j < d; ++j)
+                x[j] = best_[j] + s_ * ctx.rng.normal() * (std::fabs(p[j] - star_[j]) + std::fabs(p[j] - best_[j]));
+            clamp(x, ctx.lower, ctx.upper);
+        }
+    }
+
+    void DBO::iterate(Context &ctx)
+    {
+        const std::size_t n = pop_.size(), d = ctx.dim;
+        const double N = static_cast<double>(n);
+        auto cut = [&](double fraction) { return std::min(n, static_cast<std::size_t>(std::round(fraction * N))); };
+        const std::size_t n1 = cut(producerFraction_);
+        const std::size_t n2 = std::max(n1, cut(producerFraction_ + broodFraction_));
+        const std::size_t n3 = std::max(n2, cut(producerFraction_ + broodFraction_ + smallFraction_));
+
+        rollBalls(ctx, n1);
         ctx.eval.evaluate(cand_.row(0), n1, cand_.f.data());
 
         // X*: best latest position now; the regions around X* and Xb.
@@ -97,37 +136,7 @@ namespace ompl_mcoa::optim
         shrinkRegion(ctx, best_.data(), R, ordered_, lob_, hib_);
 
         for (std::size_t i = n1; i < n; ++i)
-        {
-            const double *p = pop_.row(i);
-            double *x = cand_.row(i);
-            if (i < n2)  // brood balls
-            {
-                for (std::size_t j = 0; j < d; ++j)
-                {
-                    const double b1 = ctx.rng.uniform();
-                    x[j] = star_[j] + b1 * (p[j] - lo1_[j]);
-                }
-                for (std::size_t j = 0; j < d; ++j)
-                    x[j] += ctx.rng.uniform() * (p[j] - hi1_[j]);
-                // Into [Lb*, Ub*] as the reference's Bounds(): first up to Lb*, then down to Ub*
-                // (when Lb* > Ub*, i.e. a negative coordinate of X*, this yields Ub*).
-                for (std::size_t j = 0; j < d; ++j)
-                    x[j] = std::min(hi1_[j], std::max(lo1_[j], x[j]));
-            }
-            else if (i < n3)  // small beetles
-            {
-                const double c1 = ctx.rng.normal();
-                for (std::size_t j = 0; j < d; ++j)
-                    x[j] = p[j] + c1 * (p[j] - lob_[j]) + ctx.rng.uniform() * (p[j] - hib_[j]);
-                clamp(x, ctx.lower, ctx.upper);
-            }
-            else  // thieves
-            {
-                for (std::size_t j = 0; j < d; ++j)
-                    x[j] = best_[j] + s_ * ctx.rng.normal() * (std::fabs(p[j] - star_[j]) + std::fabs(p[j] - best_[j]));
-                clamp(x, ctx.lower, ctx.upper);
-            }
-        }
+            moveOther(ctx, i, n2, n3);
         ctx.eval.evaluate(cand_.row(n1), n - n1, cand_.f.data() + n1);
 
         prev_ = pop_.x;

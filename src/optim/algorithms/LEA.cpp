@@ -103,6 +103,77 @@ namespace ompl_mcoa::optim
         }
     }
 
+    void LEA::stimulusGaps(Context &ctx, const std::vector<std::size_t> &perm, std::size_t m)
+    {
+        c_.resize(m);
+        double cmax = -HUGE_VAL, cmin = HUGE_VAL;
+        for (std::size_t i = 0; i < m; ++i)
+        {
+            const double diff = pop_.f[perm[i]] - pop_.f[perm[m + i]];
+            c_[i] = (0.5 + ctx.rng.uniform()) * diff * diff;
+            cmax = std::max(cmax, c_[i]);
+            cmin = std::min(cmin, c_[i]);
+        }
+        for (auto &c : c_)
+            c /= cmax + cmin + kEps;
+    }
+
+    double LEA::meanDistanceToG(const Context &ctx) const
+    {
+        const std::size_t n = pop_.size(), d = ctx.dim;
+        double mu = 0.0;
+        for (std::size_t j = 0; j < d; ++j)
+        {
+            double s = 0.0;
+            for (std::size_t i = 0; i < n; ++i)
+                s += (pop_.row(i)[j] - g_[j]) * (pop_.row(i)[j] - g_[j]);
+            mu += std::sqrt(s / static_cast<double>(n));
+        }
+        return mu / static_cast<double>(d) + kEps;
+    }
+
+    bool LEA::valueAndRolePhase(Context &ctx, std::size_t i, std::size_t ra, std::size_t rb, double mu, double h)
+    {
+        const std::size_t d = ctx.dim;
+        // Value phase (Eqs. 11-14), then the modulo-wrapped evaluation (Eq. 19).
+        for (std::size_t j = 0; j < d; ++j)
+        {
+            const double phi1 = g_[j] * a_[j], phi2 = g_[j] * g_[j] + a_[j] * b_[j], phi3 = g_[j] * b_[j];
+            const double rhoA = std::fabs(phi2 - phi1), rhoB = std::fabs(phi2 - phi3);
+            const double ua = ctx.rng.uniform(), na = ctx.rng.normal();
+            a_[j] = ua * a_[j] + na * rhoA;
+            const double ub = ctx.rng.uniform(), nb = ctx.rng.normal();
+            b_[j] = ub * b_[j] + nb * rhoB;
+        }
+        wrapIntoBounds(a_.data(), ctx.lower, ctx.upper);
+        wrapIntoBounds(b_.data(), ctx.lower, ctx.upper);
+        if (!evaluateCouple(ctx, ra, rb))
+            return false;
+
+        double gap = 0.0;
+        for (std::size_t j = 0; j < d; ++j)
+            gap += std::fabs(a_[j] - b_[j]);
+        const double p = (ctx.rng.uniform() + 0.5) * c_[i] * gap / (static_cast<double>(d) * mu);
+        if (p < lambdaP_)
+        {
+            // Role phase (Eqs. 16-18).
+            for (std::size_t j = 0; j < d; ++j)
+                xi_[j] = a_[j] * b_[j];
+            const auto [lo, hi] = std::minmax_element(xi_.begin(), xi_.end());
+            const double xmin = *lo, span = *hi - *lo + kEps;
+            for (auto &v : xi_)
+                v = (v - xmin) / span + h;
+            for (std::size_t j = 0; j < d; ++j)
+            {
+                a_[j] = g_[j] + ctx.rng.normal() * mu * xi_[j];
+                b_[j] = g_[j] + ctx.rng.normal() * mu * xi_[j];
+            }
+        }
+        else
+            reflect(ctx, a_.data(), b_.data(), mu);
+        return true;
+    }
+
     void LEA::iterate(Context &ctx)
     {
         const std::size_t n = pop_.size(), d = ctx.dim, m = n / 2;
@@ -122,28 +193,8 @@ namespace ompl_mcoa::optim
         const double h = (1.0 - progress) * (hMax_ - hMin_) + hMin_;
 
         const auto perm = ctx.rng.subset(n, n);
-        // Stimulus gap c (Eq. 6).
-        c_.resize(m);
-        double cmax = -HUGE_VAL, cmin = HUGE_VAL;
-        for (std::size_t i = 0; i < m; ++i)
-        {
-            const double diff = pop_.f[perm[i]] - pop_.f[perm[m + i]];
-            c_[i] = (0.5 + ctx.rng.uniform()) * diff * diff;
-            cmax = std::max(cmax, c_[i]);
-            cmin = std::min(cmin, c_[i]);
-        }
-        for (auto &c : c_)
-            c /= cmax + cmin + kEps;
-        // mu (Eq. 10): mean over coordinates of the RMS distance to G.
-        double mu = 0.0;
-        for (std::size_t j = 0; j < d; ++j)
-        {
-            double s = 0.0;
-            for (std::size_t i = 0; i < n; ++i)
-                s += (pop_.row(i)[j] - g_[j]) * (pop_.row(i)[j] - g_[j]);
-            mu += std::sqrt(s / static_cast<double>(n));
-        }
-        mu = mu / static_cast<double>(d) + kEps;
+        stimulusGaps(ctx, perm, m);
+        const double mu = meanDistanceToG(ctx);
 
         a_.resize(d);
         b_.resize(d);
@@ -155,42 +206,8 @@ namespace ompl_mcoa::optim
             pop_.copyRow(rb, b_.data());
             if (c_[i] < lambdaC_)
             {
-                // Value phase (Eqs. 11-14), then the modulo-wrapped evaluation (Eq. 19).
-                for (std::size_t j = 0; j < d; ++j)
-                {
-                    const double phi1 = g_[j] * a_[j], phi2 = g_[j] * g_[j] + a_[j] * b_[j], phi3 = g_[j] * b_[j];
-                    const double rhoA = std::fabs(phi2 - phi1), rhoB = std::fabs(phi2 - phi3);
-                    const double ua = ctx.rng.uniform(), na = ctx.rng.normal();
-                    a_[j] = ua * a_[j] + na * rhoA;
-                    const double ub = ctx.rng.uniform(), nb = ctx.rng.normal();
-                    b_[j] = ub * b_[j] + nb * rhoB;
-                }
-                wrapIntoBounds(a_.data(), ctx.lower, ctx.upper);
-                wrapIntoBounds(b_.data(), ctx.lower, ctx.upper);
-                if (!evaluateCouple(ctx, ra, rb))
+                if (!valueAndRolePhase(ctx, i, ra, rb, mu, h))
                     return;
-
-                double gap = 0.0;
-                for (std::size_t j = 0; j < d; ++j)
-                    gap += std::fabs(a_[j] - b_[j]);
-                const double p = (ctx.rng.uniform() + 0.5) * c_[i] * gap / (static_cast<double>(d) * mu);
-                if (p < lambdaP_)
-                {
-                    // Role phase (Eqs. 16-18).
-                    for (std::size_t j = 0; j < d; ++j)
-                        xi_[j] = a_[j] * b_[j];
-                    const auto [lo, hi] = std::minmax_element(xi_.begin(), xi_.end());
-                    const double xmin = *lo, span = *hi - *lo + kEps;
-                    for (auto &v : xi_)
-                        v = (v - xmin) / span + h;
-                    for (std::size_t j = 0; j < d; ++j)
-                    {
-                        a_[j] = g_[j] + ctx.rng.normal() * mu * xi_[j];
-                        b_[j] = g_[j] + ctx.rng.normal() * mu * xi_[j];
-                    }
-                }
-                else
-                    reflect(ctx, a_.data(), b_.data(), mu);
             }
             else
                 reflect(ctx, a_.data(), b_.data(), mu);

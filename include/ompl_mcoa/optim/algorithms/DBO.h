@@ -64,6 +64,10 @@ namespace ompl_mcoa::optim
         /// ends are swapped where c (1 + R) < c (1 - R) (a negative coordinate).
         static void shrinkRegion(const Context &ctx, const double *c, double R, bool ordered, std::vector<double> &lo,
                                  std::vector<double> &hi);
+        /// The rollers (the first n1): each ball rolls (or, when the dance is drawn, turns).
+        void rollBalls(Context &ctx, std::size_t n1);
+        /// Beetle i >= n1: a brood ball (i < n2), a small beetle (i < n3) or a thief.
+        void moveOther(Context &ctx, std::size_t i, std::size_t n2, std::size_t n3);
 
         double producerFraction_{0.2}, broodFraction_{0.2}, smallFraction_{7.0 / 30.0};
         double k_{0.1}, b_{0.3}, s_{0.5}, deviation_{0.1}, dance_{0.1};

@@ -85,6 +85,14 @@ namespace ompl_mcoa::optim
         bool evaluateCouple(Context &ctx, std::size_t ra, std::size_t rb);
         /// The reflection move of the couple (a, b) in place.
         void reflect(Context &ctx, double *a, double *b, double mu) const;
+        /// The stimulus gaps c of the m couples (perm[i], perm[m + i]) (Eq. 6), into c_.
+        void stimulusGaps(Context &ctx, const std::vector<std::size_t> &perm, std::size_t m);
+        /// mu (Eq. 10): the mean over coordinates of the RMS distance to G.
+        double meanDistanceToG(const Context &ctx) const;
+        /// Couple i (rows ra, rb, in a_ and b_) with a small stimulus gap: the value phase and
+        /// its evaluation, then the role phase or the reflection; false when the schedule's
+        /// evaluations are spent.
+        bool valueAndRolePhase(Context &ctx, std::size_t i, std::size_t ra, std::size_t rb, double mu, double h);
 
         double hMax_{0.7}, hMin_{0.0}, lambdaC_{0.5}, lambdaP_{0.5};
         BudgetMode mode_{BudgetMode::Reference};
