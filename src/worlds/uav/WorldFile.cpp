@@ -185,63 +185,63 @@ namespace ompl_mcoa::worlds::uav
                     fail(n, field, "needs min < max");
             }
 
-            World parse(const YAML::Node &root)
+            void parseBounds(const YAML::Node &root, World &w)
             {
-                if (!root.IsMap())
-                    fail(root, "(top level)", "expected a mapping of fields");
-                onlyKnown(root, "",
-                          {"name", "bounds", "terrain", "threats", "start", "goal", "altitude", "drone_radius",
-                           "danger_margin", "terrain_clearance", "j_inf", "weights", "paper_cost"});
-                World w = World::paper();  // defaults for the optional fields
-                w.threats.clear();
-                w.name = root["name"] ? text(root["name"], "name") : origin;
-
                 const YAML::Node bounds = need(root, "bounds", "bounds");
                 if (!bounds.IsMap())
                     fail(bounds, "bounds", "expected {x: [min, max], y: [min, max]}");
                 onlyKnown(bounds, "bounds", {"x", "y"});
                 range(need(bounds, "x", "bounds.x"), "bounds.x", w.xmin, w.xmax);
                 range(need(bounds, "y", "bounds.y"), "bounds.y", w.ymin, w.ymax);
+            }
 
+            void peaksTerrain(const YAML::Node &terrain, World &w)
+            {
+                onlyKnown(terrain, "terrain", {"type", "scale"});
+                const double scale = optNumber(terrain, "scale", "terrain.scale", 30, 0, kCoord);
+                w.terrainSource = TerrainSource{"peaks", "", scale, 0};
+                auto peaks = Terrain::paperPeaks();
+                if (scale == 30)
+                    w.terrain = peaks;
+                else
+                {
+                    std::vector<double> h = peaks->data();
+                    for (double &v : h)
+                        v *= scale / 30.0;
+                    w.terrain = std::make_shared<const Terrain>(peaks->rows(), peaks->cols(), std::move(h), peaks->x0(),
+                                                                peaks->y0(), peaks->dx(), peaks->dy());
+                }
+            }
+
+            void imageTerrain(const YAML::Node &terrain, World &w)
+            {
+                onlyKnown(terrain, "terrain", {"type", "file", "scale"});
+                const YAML::Node file = need(terrain, "file", "terrain.file");
+                std::string path = text(file, "terrain.file");
+                if (!path.empty() && path[0] != '/')
+                    path = dir + "/" + path;
+                const double scale = number(need(terrain, "scale", "terrain.scale"), "terrain.scale", 0, kCoord);
+                w.terrainSource = TerrainSource{"image", path, scale, 0};
+                try
+                {
+                    w.terrain = Terrain::fromImage(path, scale, w.xmin, w.xmax, w.ymin, w.ymax);
+                }
+                catch (const std::exception &e)
+                {
+                    fail(file, "terrain.file", e.what());
+                }
+            }
+
+            void parseTerrain(const YAML::Node &root, World &w)
+            {
                 const YAML::Node terrain = need(root, "terrain", "terrain");
                 if (!terrain.IsMap())
                     fail(terrain, "terrain", "expected a mapping with 'type'");
                 const std::string kind = text(need(terrain, "type", "terrain.type"), "terrain.type");
                 if (kind == "peaks")
-                {
-                    onlyKnown(terrain, "terrain", {"type", "scale"});
-                    const double scale = optNumber(terrain, "scale", "terrain.scale", 30, 0, kCoord);
-                    w.terrainSource = TerrainSource{"peaks", "", scale, 0};
-                    auto peaks = Terrain::paperPeaks();
-                    if (scale == 30)
-                        w.terrain = peaks;
-                    else
-                    {
-                        std::vector<double> h = peaks->data();
-                        for (double &v : h)
-                            v *= scale / 30.0;
-                        w.terrain = std::make_shared<const Terrain>(peaks->rows(), peaks->cols(), std::move(h),
-                                                                    peaks->x0(), peaks->y0(), peaks->dx(), peaks->dy());
-                    }
-                }
+                    peaksTerrain(terrain, w);
                 else if (kind == "image")
-                {
-                    onlyKnown(terrain, "terrain", {"type", "file", "scale"});
-                    const YAML::Node file = need(terrain, "file", "terrain.file");
-                    std::string path = text(file, "terrain.file");
-                    if (!path.empty() && path[0] != '/')
-                        path = dir + "/" + path;
-                    const double scale = number(need(terrain, "scale", "terrain.scale"), "terrain.scale", 0, kCoord);
-                    w.terrainSource = TerrainSource{"image", path, scale, 0};
-                    try
-                    {
-                        w.terrain = Terrain::fromImage(path, scale, w.xmin, w.xmax, w.ymin, w.ymax);
-                    }
-                    catch (const std::exception &e)
-                    {
-                        fail(file, "terrain.file", e.what());
-                    }
-                }
+                    imageTerrain(terrain, w);
                 else if (kind == "flat")
                 {
                     onlyKnown(terrain, "terrain", {"type", "height"});
@@ -252,7 +252,31 @@ namespace ompl_mcoa::worlds::uav
                 else
                     fail(terrain["type"], "terrain.type",
                          "unknown terrain type '" + kind.substr(0, 64) + "' (accepted: peaks, image, flat)");
+            }
 
+            Cylinder threat(const YAML::Node &t, const std::string &f)
+            {
+                if (!t.IsMap())
+                    fail(t, f, "expected {x, y, radius[, z: [min, max]]}");
+                onlyKnown(t, f, {"x", "y", "radius", "z"});
+                lines[f] = lineOf(t);
+                Cylinder c;
+                c.x = number(need(t, "x", f + ".x"), f + ".x", -kCoord, kCoord);
+                c.y = number(need(t, "y", f + ".y"), f + ".y", -kCoord, kCoord);
+                c.radius = number(need(t, "radius", f + ".radius"), f + ".radius", 0, kCoord);
+                if (t["z"])
+                {
+                    const auto z = list(t["z"], f + ".z", 2);
+                    c.zmin = z[0];
+                    c.zmax = z[1];
+                    if (!(c.zmax >= c.zmin))
+                        fail(t["z"], f + ".z", "needs min <= max");
+                }
+                return c;
+            }
+
+            void parseThreats(const YAML::Node &root, World &w)
+            {
                 const YAML::Node threats = need(root, "threats", "threats");
                 if (!threats.IsSequence())
                     fail(threats, "threats", "expected a list of {x, y, radius[, z: [min, max]]}");
@@ -261,28 +285,12 @@ namespace ompl_mcoa::worlds::uav
                          std::to_string(threats.size()) + " threats exceed the limit of " +
                              std::to_string(kMaxThreats));
                 for (std::size_t i = 0; i < threats.size(); ++i)
-                {
-                    const YAML::Node t = threats[i];
-                    const std::string f = "threats[" + std::to_string(i) + "]";
-                    if (!t.IsMap())
-                        fail(t, f, "expected {x, y, radius[, z: [min, max]]}");
-                    onlyKnown(t, f, {"x", "y", "radius", "z"});
-                    lines[f] = lineOf(t);
-                    Cylinder c;
-                    c.x = number(need(t, "x", f + ".x"), f + ".x", -kCoord, kCoord);
-                    c.y = number(need(t, "y", f + ".y"), f + ".y", -kCoord, kCoord);
-                    c.radius = number(need(t, "radius", f + ".radius"), f + ".radius", 0, kCoord);
-                    if (t["z"])
-                    {
-                        const auto z = list(t["z"], f + ".z", 2);
-                        c.zmin = z[0];
-                        c.zmax = z[1];
-                        if (!(c.zmax >= c.zmin))
-                            fail(t["z"], f + ".z", "needs min <= max");
-                    }
-                    w.threats.push_back(c);
-                }
+                    w.threats.push_back(threat(threats[i], "threats[" + std::to_string(i) + "]"));
+            }
 
+            /// start, goal, altitude, the drone's sizes and j_inf.
+            void parseFlight(const YAML::Node &root, World &w)
+            {
                 auto s = list(need(root, "start", "start"), "start", 3);
                 auto g = list(need(root, "goal", "goal"), "goal", 3);
                 w.start = {s[0], s[1], s[2]};
@@ -302,7 +310,11 @@ namespace ompl_mcoa::worlds::uav
                 w.terrainClearance =
                     optNumber(root, "terrain_clearance", "terrain_clearance", w.droneRadius, 0, kCoord);
                 w.jInf = optNumber(root, "j_inf", "j_inf", 1e7, 1, kMaxWorldJInf);
+            }
 
+            /// The optional weights and paper_cost mappings.
+            void parseCostSettings(const YAML::Node &root, World &w)
+            {
                 if (const YAML::Node wt = root["weights"])
                 {
                     lines["weights"] = lineOf(wt);
@@ -323,9 +335,12 @@ namespace ompl_mcoa::worlds::uav
                     w.waypoints = p["waypoints"] ? integer(p["waypoints"], "paper_cost.waypoints", 1, 64) : 8;
                     w.uavs = p["uavs"] ? integer(p["uavs"], "paper_cost.uavs", 1, 1000) : 5;
                 }
+            }
 
-                // Semantic checks (start inside a threat, under the terrain, ...): name the field
-                // and the line where it was written.
+            /// Semantic checks (start inside a threat, under the terrain, ...): name the field
+            /// and the line where it was written.
+            void validate(const World &w) const
+            {
                 try
                 {
                     w.validate();
@@ -350,6 +365,24 @@ namespace ompl_mcoa::worlds::uav
                     }
                     throw WorldFileError(origin, line, field, msg.substr(std::min(msg.size(), field.size() + 2)));
                 }
+            }
+
+            World parse(const YAML::Node &root)
+            {
+                if (!root.IsMap())
+                    fail(root, "(top level)", "expected a mapping of fields");
+                onlyKnown(root, "",
+                          {"name", "bounds", "terrain", "threats", "start", "goal", "altitude", "drone_radius",
+                           "danger_margin", "terrain_clearance", "j_inf", "weights", "paper_cost"});
+                World w = World::paper();  // defaults for the optional fields
+                w.threats.clear();
+                w.name = root["name"] ? text(root["name"], "name") : origin;
+                parseBounds(root, w);
+                parseTerrain(root, w);
+                parseThreats(root, w);
+                parseFlight(root, w);
+                parseCostSettings(root, w);
+                validate(w);
                 return w;
             }
         };
