@@ -190,6 +190,74 @@ def section2(a, lines):
     return summary
 
 
+def section3_time(a, t, lines, cells, planners, runs_by_time):
+    """One time limit of section 3: its tables and plots; fills cells, planners and runs_by_time."""
+    name = f"uav-{t.replace('.', '_')}s"
+    e = bt.from_log(os.path.join(a.out, name, name + ".log"))
+    lines += [f"### {t} s", "", f"- {exp_command(a, name)}"]
+    # MCOA with a schedule that fills the time limit (run-all.sh's "-long" experiment).
+    long_log = os.path.join(a.out, name + "-long", name + "-long.log")
+    both = e
+    if os.path.exists(long_log):
+        both = combine([e, bt.from_log(long_log)], name)
+        lines.append(f"- {exp_command(a, name + '-long')}")
+    lines.append("")
+    runs_by_time[t] = both
+    lines += bt.cost_table(both, "MCOA", "raw", False)
+    lines += [""]
+    lines += bt.quality_table(both, "raw")
+    lines.append("")
+    pngs = []
+    for kind, fn in (("time", lambda p: bt.convergence_plot(e, "time", p, f"{e.name}: best cost vs time")),
+                     ("paths", lambda p: bt.best_paths_plot(e, "raw", p, f"{e.name}: best path (x-y)"))):
+        p = os.path.join(a.out, "plots", f"{name}-{kind}.png")
+        os.makedirs(os.path.dirname(p), exist_ok=True)
+        if fn(p):
+            pngs.append(os.path.relpath(p, a.root))
+    if pngs:
+        lines += ["Plots (under results/): " + ", ".join(f"`{x}`" for x in pngs), ""]
+    for label, sr, m, p in bt.summary_rows(both, "MCOA", "raw"):
+        if label not in planners:
+            planners.append(label)
+        cells[(label, t)] = (sr, m, p, bt.mean_of([r for r in both.runs[label] if r.get("solved", 0) == 1],
+                                                  "first_solution_time"))
+
+
+def section3_verdicts(t, cells, planners, runs_by_time):
+    """The summary lines of section 3 for one time limit: MCOA against each planner, and MCOA with
+    a schedule filling the time limit against the OMPL planners."""
+    summary = []
+    ref = cells.get(("MCOA", t))
+    if not ref:
+        return summary
+    w, ti, l_ = [], [], []
+    for label in planners:
+        if label == "MCOA" or (label, t) not in cells:
+            continue
+        sr, m, p, _ = cells[(label, t)]
+        v = verdict(p, ref[1], m if sr > 0 else math.inf)
+        entry = f"{label} ({rel(ref[1], m):+.1f}%)" if math.isfinite(m) else f"{label} (no success)"
+        (w if v == "win" else l_ if v == "loss" else ti).append(entry)
+    summary.append(f"- OMPL-native UAV at {t} s: MCOA cost {ref[1]:.1f} (success {100 * ref[0]:.0f}%). Better than: "
+                   f"{', '.join(w) or 'none'}; tie: {', '.join(ti) or 'none'}; worse than: {', '.join(l_) or 'none'}.")
+    # MCOA with a schedule that fills the time limit, against the OMPL planners.
+    for label in planners:
+        if not label.startswith("MCOA(") or (label, t) not in cells:
+            continue
+        e2 = runs_by_time[t]
+        mine = bt.per_run_cost(e2.runs[label], "raw")
+        parts = []
+        for other in planners:
+            if other.startswith("MCOA") or (other, t) not in cells:
+                continue
+            p = bt.pvalue(mine, bt.per_run_cost(e2.runs[other], "raw"))
+            m_l, m_o = cells[(label, t)][1], cells[(other, t)][1]
+            parts.append(f"{other} {rel(m_l, m_o):+.1f}% ({verdict(p, m_l, m_o)}, p={p:.2g})")
+        summary.append(f"- OMPL-native UAV at {t} s, {label} (schedule filling the time limit): cost "
+                       f"{cells[(label, t)][1]:.1f}; against " + "; ".join(parts) + ".")
+    return summary
+
+
 def section3(a, lines):
     times = [t for t in a.uav_times.split()
              if os.path.exists(os.path.join(a.out, f"uav-{t.replace('.', '_')}s", f"uav-{t.replace('.', '_')}s.log"))]
@@ -204,40 +272,11 @@ def section3(a, lines):
               "the planner reported; for planners that report none (PRM*, RRTConnect) the run's time when "
               "solved (an upper bound). Under a time limit the results depend on this machine's speed; the "
               "runs are seeded, but not reproducible bit for bit.", ""]
-    summary = []
     cells = {}
     planners = []
     runs_by_time = {}
     for t in times:
-        name = f"uav-{t.replace('.', '_')}s"
-        e = bt.from_log(os.path.join(a.out, name, name + ".log"))
-        lines += [f"### {t} s", "", f"- {exp_command(a, name)}"]
-        # MCOA with a schedule that fills the time limit (run-all.sh's "-long" experiment).
-        long_log = os.path.join(a.out, name + "-long", name + "-long.log")
-        both = e
-        if os.path.exists(long_log):
-            both = combine([e, bt.from_log(long_log)], name)
-            lines.append(f"- {exp_command(a, name + '-long')}")
-        lines.append("")
-        runs_by_time[t] = both
-        lines += bt.cost_table(both, "MCOA", "raw", False)
-        lines += [""]
-        lines += bt.quality_table(both, "raw")
-        lines.append("")
-        pngs = []
-        for kind, fn in (("time", lambda p: bt.convergence_plot(e, "time", p, f"{e.name}: best cost vs time")),
-                         ("paths", lambda p: bt.best_paths_plot(e, "raw", p, f"{e.name}: best path (x-y)"))):
-            p = os.path.join(a.out, "plots", f"{name}-{kind}.png")
-            os.makedirs(os.path.dirname(p), exist_ok=True)
-            if fn(p):
-                pngs.append(os.path.relpath(p, a.root))
-        if pngs:
-            lines += ["Plots (under results/): " + ", ".join(f"`{x}`" for x in pngs), ""]
-        for label, sr, m, p in bt.summary_rows(both, "MCOA", "raw"):
-            if label not in planners:
-                planners.append(label)
-            cells[(label, t)] = (sr, m, p, bt.mean_of([r for r in both.runs[label] if r.get("solved", 0) == 1],
-                                                      "first_solution_time"))
+        section3_time(a, t, lines, cells, planners, runs_by_time)
     head = ["Planner"] + [f"{t} s: cost / success / first s / p" for t in times]
     lines += ["### Summary over the time limits", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for label in planners:
@@ -250,35 +289,9 @@ def section3(a, lines):
             row.append(f"{bt.fmt(m)} / {100 * sr:.0f}% / {bt.fmt(f)} / {bt.fmt(p, 3)}")
         lines.append("| " + " | ".join(row) + " |")
     lines.append("")
+    summary = []
     for t in times:
-        ref = cells.get(("MCOA", t))
-        if not ref:
-            continue
-        w, ti, l_ = [], [], []
-        for label in planners:
-            if label == "MCOA" or (label, t) not in cells:
-                continue
-            sr, m, p, _ = cells[(label, t)]
-            v = verdict(p, ref[1], m if sr > 0 else math.inf)
-            entry = f"{label} ({rel(ref[1], m):+.1f}%)" if math.isfinite(m) else f"{label} (no success)"
-            (w if v == "win" else l_ if v == "loss" else ti).append(entry)
-        summary.append(f"- OMPL-native UAV at {t} s: MCOA cost {ref[1]:.1f} (success {100 * ref[0]:.0f}%). Better than: "
-                       f"{', '.join(w) or 'none'}; tie: {', '.join(ti) or 'none'}; worse than: {', '.join(l_) or 'none'}.")
-        # MCOA with a schedule that fills the time limit, against the OMPL planners.
-        for label in planners:
-            if not label.startswith("MCOA(") or (label, t) not in cells:
-                continue
-            e2 = runs_by_time[t]
-            mine = bt.per_run_cost(e2.runs[label], "raw")
-            parts = []
-            for other in planners:
-                if other.startswith("MCOA") or (other, t) not in cells:
-                    continue
-                p = bt.pvalue(mine, bt.per_run_cost(e2.runs[other], "raw"))
-                m_l, m_o = cells[(label, t)][1], cells[(other, t)][1]
-                parts.append(f"{other} {rel(m_l, m_o):+.1f}% ({verdict(p, m_l, m_o)}, p={p:.2g})")
-            summary.append(f"- OMPL-native UAV at {t} s, {label} (schedule filling the time limit): cost "
-                           f"{cells[(label, t)][1]:.1f}; against " + "; ".join(parts) + ".")
+        summary += section3_verdicts(t, cells, planners, runs_by_time)
     return summary
 
 
