@@ -1,11 +1,16 @@
 #!/usr/bin/env bash
-# The merge step after the array: every shard log of OUT/NAME -> one log OUT/NAME.log in run
-# order, then the Planner Arena database OUT/NAME.db (and its PDF plots with PLOT=1) with
-# ompl_benchmark_statistics, and the Markdown tables OUT/NAME.md. Queued by submit.sh with
-# --dependency=afterok:<array job>, so it only runs when every shard succeeded.
+# The merge step of a cluster study (benchmark/cluster/study.py merge): checks every log of the
+# plan's rounds against the plan (planners, runs per planner, run ranges, seeds) and refuses a
+# partial merge, naming the missing runs and the shards they belong to; then merges them into
+# OUT/NAME.log in run order, builds the Planner Arena database OUT/NAME.db (and its PDF plots
+# with the plan's --plot) with ompl_benchmark_statistics, and the Markdown tables OUT/NAME.md.
+# Queued by submit.sh with --dependency=afterany:<array job>: it runs when every task has
+# ended, and fails with that message when one did not finish its runs.
 #
-#   SRC   the source tree (for benchmark/analysis/merge_logs.py and bench_tables.py)
-#   OUT, NAME as for mcoa_benchmark.sbatch; PLOT=1 for the PDF; PYTHON (default /usr/bin/python3)
+#   SRC      the source tree (benchmark/cluster/study.py, benchmark/analysis/*.py)
+#   PLAN     the study's plan, OUT/NAME.plan.json
+#   PARTIAL  1: merge what is there; the database records partial = 1 and missing_runs
+#   PYTHON   default /usr/bin/python3
 #
 #SBATCH --job-name=mcoa-merge
 #SBATCH --cpus-per-task=1
@@ -13,10 +18,8 @@
 #SBATCH --time=00:30:00
 #SBATCH --output=slurm-%x-%j.out
 set -euo pipefail
-: "${SRC:?}" "${OUT:?}" "${NAME:?}"
+: "${SRC:?}" "${PLAN:?}"
 PYTHON="${PYTHON:-/usr/bin/python3}"
-plot=()
-[[ "${PLOT:-0}" == 1 ]] && plot=(--plot)
-"$PYTHON" "$SRC/benchmark/analysis/merge_logs.py" -o "$OUT/$NAME.log" "$OUT/$NAME".runs*-*.log --db "${plot[@]}"
-"$PYTHON" "$SRC/benchmark/analysis/bench_tables.py" "$OUT/$NAME.log" --plots "$OUT/plots" > "$OUT/$NAME.md"
-echo "merged: $OUT/$NAME.log, tables: $OUT/$NAME.md"
+opts=()
+[[ "${PARTIAL:-0}" == 1 ]] && opts+=(--partial)
+exec "$PYTHON" "$SRC/benchmark/cluster/study.py" merge "$PLAN" "${opts[@]}"

@@ -21,8 +21,10 @@
 // --run-range shards merge into exactly the single-process result for metaheuristics under an
 // iteration or evaluation budget. OMPL planners are seeded too, but under a time limit their
 // result depends on the machine's speed.
-// SIGINT: the run in progress finishes, no further run starts, the log (and paths) of the runs
-// finished are written, no database is built, exit code 130.
+// SIGINT or SIGTERM (Slurm's scancel and time limit): at once, the log (and paths) of the runs
+// finished are written, the run in progress is abandoned and not recorded, no database is built,
+// exit code 130 (SIGINT) or 143 (SIGTERM); a shard resumed from the log runs only the rest
+// (benchmark/cluster/study.py).
 #include <boost/program_options.hpp>
 
 #include <algorithm>
@@ -156,7 +158,7 @@ int main(int argc, char **argv)
     {
         po::variables_map vm;
         if (!pr::readCommandLine(argc, argv, desc, vm,
-                                 "Exit codes: 0 done, 1 failure, 2 bad input, 130 interrupted (SIGINT)."))
+                                 "Exit codes: 0 done, 1 failure, 2 bad input, 130 interrupted (SIGINT), 143 terminated (SIGTERM)."))
             return pr::kExitOk;
         plot = vm.count("no-plot") == 0;
         if (vm.count("list"))
@@ -280,6 +282,32 @@ int main(int argc, char **argv)
             });
 
         b.setPlannerSwitchEvent([&](const ob::PlannerPtr &) { runIndex = first; });
+        // A stop request saves the runs finished, at once (a run cannot be stopped from here:
+        // Benchmark gives the planner its own termination condition).
+        const std::string logFile = stem + ".log";
+        const auto saveRuns = [&]
+        {
+            pr::saveBenchmarkLog(b, logFile + ".tmp");
+            fs::rename(logFile + ".tmp", logFile);  // a log is whole or absent, also on SIGKILL
+            const std::string pathsFile = stem + ".paths.jsonl";
+            std::ofstream pj = pr::openOutput(pathsFile);
+            for (const auto &rec : paths)
+                pj << rec.dump() << "\n";
+            pr::checkWritten(pj, pathsFile);
+            std::cout << "log: " << logFile << std::endl;
+        };
+        const auto reportStop = [&]
+        {
+            std::cerr << "mcoa_benchmark: interrupted (" << pr::interruptSignalName() << "): the log holds the "
+                      << paths.size() << " runs finished; a run in progress is not recorded; no database was built"
+                      << std::endl;
+        };
+        pr::SaveOnInterrupt stopSaver(
+            [&]
+            {
+                saveRuns();
+                reportStop();
+            });
         b.setPreRunEvent(
             [&](const ob::PlannerPtr &p)
             {
@@ -295,10 +323,12 @@ int main(int argc, char **argv)
                 firstSolution.store(kNaN);
                 reported.store(false);
                 t0 = std::chrono::steady_clock::now();
+                stopSaver.beginUnit();
             });
         b.setPostRunEvent(
             [&](const ob::PlannerPtr &p, ompl::tools::Benchmark::RunProperties &run)
             {
+                stopSaver.endUnit();
                 run["run index INTEGER"] = std::to_string(runIndex);
                 run["seed INTEGER"] = std::to_string(seed + runIndex);
                 const auto &progress = p->getPlannerProgressProperties();
@@ -361,7 +391,12 @@ int main(int argc, char **argv)
                 ++runIndex;
             });
 
-        pr::installInterruptHandler();
+        {
+            const std::string worldFile = (fs::path(out) / (name + ".world.json")).string();
+            std::ofstream wj = pr::openOutput(worldFile);
+            wj << scenario->describe().dump() << "\n";
+            pr::checkWritten(wj, worldFile);
+        }
         ompl::tools::Benchmark::Request req(maxTime, memory, last - first, updates, !quiet, false, false);
         bool interrupted = false;
         try
@@ -373,28 +408,15 @@ int main(int argc, char **argv)
             interrupted = true;
             ompl::msg::restorePreviousOutputHandler();  // Benchmark silenced OMPL's output for the runs
         }
+        stopSaver.finish();
         interrupted = interrupted || pr::interrupted();
 
         // --- report ------------------------------------------------------------------------
-        const std::string logFile = stem + ".log";
-        pr::saveBenchmarkLog(b, logFile);
-        {
-            const std::string pathsFile = stem + ".paths.jsonl";
-            std::ofstream pj = pr::openOutput(pathsFile);
-            for (const auto &rec : paths)
-                pj << rec.dump() << "\n";
-            pr::checkWritten(pj, pathsFile);
-            const std::string worldFile = (fs::path(out) / (name + ".world.json")).string();
-            std::ofstream wj = pr::openOutput(worldFile);
-            wj << scenario->describe().dump() << "\n";
-            pr::checkWritten(wj, worldFile);
-        }
-        std::cout << "log: " << logFile << "\n";
+        saveRuns();
         if (interrupted)
         {
-            std::cerr << "mcoa_benchmark: interrupted: the log holds the " << paths.size()
-                      << " runs finished; no database was built\n";
-            return pr::kExitInterrupted;
+            reportStop();
+            return pr::interruptExitCode();
         }
 
         if (shard || noDb)

@@ -19,13 +19,15 @@
 namespace ompl_mcoa::programs
 {
     /// Exit codes of every program: 0 done (a path found), 1 no solution or a failure after the
-    /// input was accepted, 2 bad input, 130 interrupted by SIGINT (128 + 2, the shell's rule).
+    /// input was accepted, 2 bad input, 130 interrupted by SIGINT, 143 by SIGTERM (128 + the
+    /// signal, the shell's rule; Interrupt.h).
     enum ExitCode : int
     {
         kExitOk = 0,
         kExitNoSolution = 1,
         kExitBadInput = 2,
         kExitInterrupted = 130,
+        kExitTerminated = 143,
     };
 
     /// Bad input: a program prints "program: what()" and exits with kExitBadInput.
