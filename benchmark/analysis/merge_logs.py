@@ -85,11 +85,13 @@ class Coverage:
         for label in self.order:
             self.runs.setdefault(label, {})
         for path, log in logs:
-            self._collect(path, log)
+            if path not in self.foreign:
+                self._collect(path, log)
         total = self.runs_total or 0
         self.missing = {p: [i for i in range(total) if i not in self.runs.get(p, {})] for p in self.order}
 
     def _reference(self, name, runs_total, base_seed):
+        self.foreign = set()
         if not self.logs:
             return runs_total, base_seed
         path0, base = self.logs[0]
@@ -97,11 +99,14 @@ class Coverage:
         for path, log in self.logs:
             if name is not None and log.experiment != name:
                 self.problems.append(f"{path}: experiment '{log.experiment}', expected '{name}'")
+                self.foreign.add(path)
             elif log.experiment != base.experiment:
                 self.problems.append(f"{path}: experiment '{log.experiment}', but {path0} has '{base.experiment}'")
+                self.foreign.add(path)
             elif strip(log) != strip(base):
                 diff = sorted(set(strip(log)) ^ set(strip(base)))
                 self.problems.append(f"{path}: experiment properties differ from {path0}'s: {diff}")
+                self.foreign.add(path)
         total, seed = _int(base.param("runs_total")), _int(base.param("base_seed"))
         if total is None or seed is None:
             self.problems.append(f"{path0}: no runs_total or base_seed property: was it written by mcoa_benchmark?")

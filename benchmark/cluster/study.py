@@ -289,6 +289,11 @@ def cmd_merge(a):
         merge_logs.write_merged(s.cov, out, note)
     except SystemExit as e:
         fail(str(e), 1)
+    world = os.path.join(plan["out"], plan["name"] + ".world.json")
+    for rnd in plan["rounds"]:  # the tables' map plots want it beside the log
+        there = os.path.join(rnd["out"], plan["name"] + ".world.json")
+        if not os.path.exists(world) and os.path.exists(there):
+            shutil.copyfile(there, world)
     merge_logs.build_db(out, a.plot or plan["plot"])
     md = os.path.join(plan["out"], plan["name"] + ".md")
     tables = os.path.join(plan["src"], "benchmark", "analysis", "bench_tables.py")

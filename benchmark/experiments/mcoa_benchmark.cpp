@@ -157,8 +157,9 @@ int main(int argc, char **argv)
     try
     {
         po::variables_map vm;
-        if (!pr::readCommandLine(argc, argv, desc, vm,
-                                 "Exit codes: 0 done, 1 failure, 2 bad input, 130 interrupted (SIGINT), 143 terminated (SIGTERM)."))
+        if (!pr::readCommandLine(
+                argc, argv, desc, vm,
+                "Exit codes: 0 done, 1 failure, 2 bad input, 130 interrupted (SIGINT), 143 terminated (SIGTERM)."))
             return pr::kExitOk;
         plot = vm.count("no-plot") == 0;
         if (vm.count("list"))

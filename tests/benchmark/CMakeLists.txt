@@ -24,9 +24,25 @@ if(OMPL_MCOA_BUILD_BENCHMARKS)
                    ${CMAKE_CURRENT_BINARY_DIR}/route-quick)
   set_tests_properties(benchmark.route_study_quick PROPERTIES TIMEOUT 300)
   # benchmark/cluster/ on a private one-node Slurm cluster the test starts and stops itself
-  # (about 40 s; skipped when not root). Select it with `ctest -L slurm`.
+  # (slurm_cluster.py; skipped when not root). Select them with `ctest -L slurm`. An array =
+  # a single process (about 16 s); a task killed by scancel and one failed at start, then
+  # submit.sh --resume = a single process (about 25 s). One cluster at a time (RESOURCE_LOCK).
   add_test(NAME benchmark.slurm_array_equals_single
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm.py
                    $<TARGET_FILE:mcoa_benchmark> ${CMAKE_CURRENT_BINARY_DIR}/slurm)
-  set_tests_properties(benchmark.slurm_array_equals_single PROPERTIES TIMEOUT 300 LABELS slurm SKIP_RETURN_CODE 77)
+  add_test(NAME benchmark.slurm_faults_resume
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_faults.py
+                   $<TARGET_FILE:mcoa_benchmark> ${CMAKE_CURRENT_BINARY_DIR}/slurm-faults)
+  set_tests_properties(benchmark.slurm_array_equals_single benchmark.slurm_faults_resume PROPERTIES
+                       TIMEOUT 300 LABELS slurm SKIP_RETURN_CODE 77 RESOURCE_LOCK slurm_cluster)
+  # Issue 28 without Slurm: SIGTERM/SIGINT keep the finished runs and a shard resumed from its
+  # log runs only the rest (about 20 s); merge_logs.py refuses a partial merge unless asked,
+  # and the cluster scripts' bad input (about 4 s).
+  add_test(NAME benchmark.interrupt_resume
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_interrupt.py
+                   $<TARGET_FILE:mcoa_benchmark> ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
+  add_test(NAME benchmark.merge_refuses_partial
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_merge_checks.py
+                   $<TARGET_FILE:mcoa_benchmark> ${CMAKE_CURRENT_BINARY_DIR}/merge-checks)
+  set_tests_properties(benchmark.interrupt_resume benchmark.merge_refuses_partial PROPERTIES TIMEOUT 120)
 endif()

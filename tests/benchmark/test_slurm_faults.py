@@ -6,16 +6,18 @@
 On the private one-node cluster of slurm_cluster.py (this folder), benchmark/cluster/submit.sh
 submits a study of 2 metaheuristics under an iteration budget (deterministic runs), 8 runs per
 planner in chunks of 3: a 3-task array. Two faults are injected:
-- task 1 is killed mid-run (`scancel ARRAY_1`, which sends SIGTERM): mcoa_benchmark leaves a
-  valid log of the runs it finished (fewer than its 6) and exits 143;
+- task 1 is killed mid-run (`scancel ARRAY_1`, which sends SIGTERM, once its progress display
+  shows a third of its 6 runs started): mcoa_benchmark leaves a valid log of the runs it
+  finished (2, or a few more) and exits 143;
 - task 2 fails at start (its --bench is a wrapper that exits 1 the first time task 2 runs).
-The merge job (afterany) then refuses to merge, naming the incomplete shard and the shard
+`submit.sh --resume` is refused while the jobs are queued. The merge job (afterany) then refuses to merge, naming the incomplete shard and the shard
 without a log, and so does `study.py merge` run by hand. `submit.sh --resume` submits only the
 runs missing (the killed task's rest, task 2's shard) and the merge; the merged log and
 database then equal a single-process run of the same study run for run (compare_db.py, clock
 and machine fields ignored), every run of every planner exactly once: no run lost or run twice.
-About 30 s on the 2-core machine."""
+About 25 s on the 2-core machine (ctest -R slurm_faults)."""
 import os
+import subprocess
 import sys
 import time
 
@@ -33,14 +35,21 @@ STUDY = os.path.join(sc.root, "benchmark", "cluster", "study.py")
 
 
 def wrapper(tmp):
-    """A --bench that fails at start the first time array task 2 runs, then is mcoa_benchmark."""
-    path, mark = os.path.join(tmp, "bench-wrapper.sh"), os.path.join(tmp, "task2-failed-once")
+    """A --bench that is mcoa_benchmark, except the first time array task 2 runs: it fails at
+    start; and the first time task 1 runs it drops -q, so that OMPL's progress display (a '*'
+    per 2 % of the runs) tells the test when to kill it."""
+    path = os.path.join(tmp, "bench-wrapper.sh")
+    mark1, mark2 = os.path.join(tmp, "task1-seen"), os.path.join(tmp, "task2-failed-once")
     with open(path, "w") as f:
         f.write(f"""#!/bin/sh
-if [ "${{SLURM_ARRAY_TASK_ID:-}}" = 2 ] && [ ! -e '{mark}' ]; then
-  : > '{mark}'
+if [ "${{SLURM_ARRAY_TASK_ID:-}}" = 2 ] && [ ! -e '{mark2}' ]; then
+  : > '{mark2}'
   echo "test_slurm_faults.py: task 2 fails at start (injected)" >&2
   exit 1
+fi
+if [ "${{SLURM_ARRAY_TASK_ID:-}}" = 1 ] && [ ! -e '{mark1}' ]; then
+  : > '{mark1}'
+  for a do shift; [ "$a" = -q ] || set -- "$@" "$a"; done
 fi
 exec '{BENCH}' "$@"
 """)
@@ -52,15 +61,20 @@ def task_state(states, task):
     return next((v for k, v in states.items() if k.endswith(f"_{task}")), None)
 
 
-def kill_mid_run(array, env, delay):
-    """Waits for task 1 to run, lets it work `delay` seconds, then scancels it."""
-    def running():
-        return task_state(sc.job_states(array, env), 1) == "RUNNING"
-    if not check(sc.wait_for("task 1 to run", running, 60) is not None, "task 1 runs"):
+def kill_mid_run(array, out, env):
+    """scancels task 1 once its progress display shows a third of its 6 runs started (17 stars,
+    33 %): mid-run on any machine, 2 runs finished."""
+    path = os.path.join(out, f"slurm-mcoa-bench-{array}_1.out")
+
+    def a_third():
+        return os.path.exists(path) and open(path, errors="replace").read().count("*") >= 17
+    end = time.monotonic() + min(60, sc.left())
+    while not a_third() and time.monotonic() < end:
+        time.sleep(0.05)
+    if not check(a_third(), "task 1 started a third of its runs"):
         return
-    time.sleep(delay)
     r = run(["scancel", f"{array}_1"], env, timeout=10)
-    check(r.returncode == 0, f"scancel {array}_1 after {delay:.1f} s of work")
+    check(r.returncode == 0, f"scancel {array}_1")
 
 
 def run_counts(path):
@@ -68,13 +82,10 @@ def run_counts(path):
 
 
 def experiments(tmp, env):
+    # The single-process reference, meanwhile (the kill below waits for progress, not time).
     single = os.path.join(tmp, "single")
-    t0 = time.monotonic()
-    r = run([BENCH] + ARGS + ["--runs", str(RUNS), "--name", "t", "--out", single, "-q", "--no-plot"], env, 120)
-    took = time.monotonic() - t0
-    check(r.returncode == 0, f"single-process run ({took:.1f} s)")
-    # Half of a task's share of the work: the killed task is then mid-run, past its start-up.
-    delay = max(0.6, 0.5 * took * CHUNK / RUNS)
+    ref = subprocess.Popen([BENCH] + ARGS + ["--runs", str(RUNS), "--name", "t", "--out", single, "-q", "--no-plot"],
+                           env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 
     out = os.path.join(tmp, "study")
     array, merge = sc.submit(["--bench", wrapper(tmp), "--out", out, "--name", "t", "--runs", str(RUNS), "--chunk",
@@ -82,7 +93,10 @@ def experiments(tmp, env):
                              tasks=3, cwd=tmp)
     if not merge:
         return
-    kill_mid_run(array, env, delay)
+    r = run([sc.SUBMIT, "--resume", out], env)
+    check(r.returncode == 2 and "still queued or running" in r.stderr and array in r.stderr,
+          f"--resume while the study's jobs are queued is refused: {r.stderr.strip()}")
+    kill_mid_run(array, out, env)
     s = sc.wait_final(merge, env, 120)
     a = sc.job_states(array, env)
     check([task_state(a, i) for i in range(3)] == ["COMPLETED", "CANCELLED", "FAILED"],
@@ -94,7 +108,7 @@ def experiments(tmp, env):
     if check(os.path.exists(killed), "the killed task left its log"):
         counts = run_counts(killed)
         held = sum(counts)
-        check(0 < held < 2 * CHUNK, f"the killed task's log holds some of its runs: {counts} of {CHUNK} each")
+        check(2 <= held < 2 * CHUNK, f"the killed task's log holds the runs it finished: {counts} of {CHUNK} each")
     outs = [f for f in os.listdir(out) if f.startswith(f"slurm-mcoa-bench-{array}_1")]
     text = open(os.path.join(out, outs[0])).read() if outs else ""
     check("interrupted (SIGTERM)" in text, "the killed task said it was interrupted by SIGTERM: " + text[-300:])
@@ -110,6 +124,7 @@ def experiments(tmp, env):
     check(r.returncode == 1 and "shard 2 (runs 6:8, t.runs6-8.log): no log" in r.stderr,
           "study.py merge by hand refuses with the same message")
 
+    check(ref.wait(timeout=max(1.0, sc.left())) == 0, "single-process run")
     # --resume: only what is missing, then the merge.
     array2, merge2 = sc.submit(["--resume", out], env, "resume", cwd=tmp)
     if not merge2:
