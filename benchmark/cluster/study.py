@@ -168,11 +168,12 @@ class Study:
                     continue
                 found, why = merge_logs.read_logs([path])
                 if why:
-                    self.bad.append(why[0])
+                    self.bad.append((path, "unreadable: " + why[0][1]))
                     continue
                 log = found[0][1]
                 if len(log.planners) != len(task["planners"]):
-                    self.bad.append((path, f"{len(log.planners)} planners, its task ran {len(task['planners'])}"))
+                    self.bad.append((path, f"not its task's log: {len(log.planners)} planners, the task ran "
+                                           f"{len(task['planners'])}"))
                     continue
                 for i, p in zip(task["planners"], log.planners):
                     labels.setdefault(i, set()).add(p.label)
@@ -191,7 +192,7 @@ class Study:
     def report(self):
         lines = []
         for path, why in self.bad:
-            lines.append(f"{path}: unreadable or not its task's: {why}")
+            lines.append(f"{path}: {why}")
         for k, task in enumerate(self.plan["rounds"][0]["tasks"]):
             lo, hi = task["range"]
             gone = [(self.plan["planners"][i], self.missing(i, lo, hi)) for i in range(len(self.labels))]
@@ -252,6 +253,8 @@ def cmd_resume(a):
     n = len(plan["rounds"])
     rnd = {"out": os.path.join(plan["out"], f"{plan['name']}.resume{n}"), "sbatch": a.sbatch or plan["sbatch"],
            "jobs": [], "tasks": s.next_tasks()}
+    if not rnd["tasks"]:
+        print("every run of every planner is present: only the merge is needed")
     if a.dry_run:
         for task in rnd["tasks"]:
             print("task:", shlex.join(task_args(plan, rnd, task)))
@@ -262,7 +265,6 @@ def cmd_resume(a):
                 os.replace(f, f + ".bad")
                 print(f"moved aside: {f}.bad")
     if not rnd["tasks"]:
-        print("every run of every planner is present: only the merge is needed")
         rnd["out"] = plan["out"]
     plan["rounds"].append(rnd)
     save(plan, a.plan)

@@ -13,7 +13,9 @@ rest (run by ctest; no Slurm needed):
    started (OMPL's progress display tells): `study.py status`
    names the shard incomplete and exits 1, `study.py merge` refuses; `study.py resume` writes
    tasks for exactly the runs missing; run here, they complete the study, and the merged log
-   and database equal a single-process run's (compare_db.py), every run once.
+   and database equal a single-process run's (compare_db.py), every run once. Then one of the
+   resumed logs is cut in half: `status` names it unreadable, `resume` moves it aside (.bad)
+   and runs its runs again, and the merge equals the single-process run again.
 About 15 s on the 2-core machine."""
 import os
 import shutil
@@ -163,6 +165,35 @@ def resume(bench, work, single):
     if shutil.which("ompl_benchmark_statistics"):
         r = run([PY, os.path.join(here, "compare_db.py"), os.path.join(single, "s.db"), os.path.join(out, "s.db")])
         check(r.returncode == 0, f"merged database = single-process database: {r.stdout.strip()}")
+    unreadable(bench, out, plan, single)
+
+
+def unreadable(bench, out, plan, single):
+    """A log cut short (a disk that filled up): set aside, its runs run again."""
+    victim = sorted(f for f in os.listdir(os.path.join(out, "s.resume1")) if f.endswith(".log"))[0]
+    victim = os.path.join(out, "s.resume1", victim)
+    lost = sum(len(p.runs) for p in ompl_log.read(victim).planners)
+    with open(victim) as f:
+        text = f.read()
+    with open(victim, "w") as f:
+        f.write(text[:len(text) // 2])
+    r = run([PY, STUDY, "status", plan])
+    check(r.returncode == 1 and f"{victim}: unreadable" in r.stdout, f"status names the unreadable log: {r.stdout}")
+    r = run([PY, STUDY, "resume", plan])
+    tasks = study_output(r.stdout, "tasks")
+    check(r.returncode == 0 and os.path.exists(victim + ".bad") and not os.path.exists(victim),
+          f"resume moves the unreadable log aside: {r.stdout}")
+    if not tasks or tasks[0] == "-":
+        check(False, "resume wrote tasks for the unreadable log's runs")
+        return
+    check(run_tasks(bench, tasks[0]) == [0] * int(tasks[1]), "the tasks of round 2 succeed")
+    ran = sum(len(p.runs) for f in os.listdir(os.path.join(out, "s.resume2")) if f.endswith(".log")
+              for p in ompl_log.read(os.path.join(out, "s.resume2", f)).planners)
+    check(ran == lost, f"round 2 ran the {lost} runs of the unreadable log: {ran}")
+    r = run([PY, STUDY, "merge", plan])
+    if check(r.returncode == 0, f"study.py merge after round 2: {r.stderr}") and shutil.which("ompl_benchmark_statistics"):
+        r = run([PY, os.path.join(here, "compare_db.py"), os.path.join(single, "s.db"), os.path.join(out, "s.db")])
+        check(r.returncode == 0, f"merged database = single-process database again: {r.stdout.strip()}")
 
 
 def main():
