@@ -96,7 +96,8 @@ extra="$(sed -n 's/^submit: sbatch //p' <<< "$text")"
 command -v sbatch > /dev/null || { echo "submit.sh: sbatch not found (is this a Slurm login node?)" >&2; exit 1; }
 # shellcheck disable=SC2206
 extra_args=($extra)
-export BENCH="$(sed -n 's/^submit: bench //p' <<< "$text")" TASKS="$tasks" SRC="$src" PLAN="$plan" PYTHON="$py"
+BENCH="$(sed -n 's/^submit: bench //p' <<< "$text")"
+export BENCH TASKS="$tasks" SRC="$src" PLAN="$plan" PYTHON="$py"
 dep=() array_id=""
 if (( count > 0 )); then
   array_id=$(sbatch --parsable --array="0-$(( count - 1 ))" --export=ALL --output="$out/slurm-%x-%A_%a.out" \
