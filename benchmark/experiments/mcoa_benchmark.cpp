@@ -21,8 +21,10 @@
 // --run-range shards merge into exactly the single-process result for metaheuristics under an
 // iteration or evaluation budget. OMPL planners are seeded too, but under a time limit their
 // result depends on the machine's speed.
-// SIGINT: the run in progress finishes, no further run starts, the log (and paths) of the runs
-// finished are written, no database is built, exit code 130.
+// SIGINT or SIGTERM (Slurm's scancel and time limit): at once, the log (and paths) of the runs
+// finished are written, the run in progress is abandoned and not recorded, no database is built,
+// exit code 130 (SIGINT) or 143 (SIGTERM); a shard resumed from the log runs only the rest
+// (benchmark/cluster/study.py).
 #include <boost/program_options.hpp>
 
 #include <algorithm>
@@ -211,8 +213,9 @@ namespace
         try
         {
             po::variables_map vm;
-            if (!pr::readCommandLine(argc, argv, desc, vm,
-                                     "Exit codes: 0 done, 1 failure, 2 bad input, 130 interrupted (SIGINT)."))
+            if (!pr::readCommandLine(
+                    argc, argv, desc, vm,
+                    "Exit codes: 0 done, 1 failure, 2 bad input, 130 interrupted (SIGINT), 143 terminated (SIGTERM)."))
                 return pr::kExitOk;
             if (vm.count("list"))
             {
@@ -313,6 +316,11 @@ namespace
         {
             return paths_;
         }
+        /// Each run is a unit of \p saver: a stop request during it saves the runs finished.
+        void setSaver(pr::SaveOnInterrupt *saver)
+        {
+            saver_ = saver;
+        }
 
     private:
         void preRun(ob::Planner &p)
@@ -321,10 +329,14 @@ namespace
                 throw Interrupted{};
             pr::seedRun(p, rq_.seed + runIndex_);
             firstSolution_.start();
+            if (saver_)
+                saver_->beginUnit();
         }
 
         void postRun(const ob::Planner &p, Benchmark::RunProperties &run)
         {
+            if (saver_)
+                saver_->endUnit();
             run["run index INTEGER"] = std::to_string(runIndex_);
             run["seed INTEGER"] = std::to_string(rq_.seed + runIndex_);
             pr::recordPlannerRun(p, run);
@@ -377,12 +389,12 @@ namespace
         unsigned runIndex_{0};
         pr::FirstSolutionClock firstSolution_;
         std::vector<nlohmann::json> paths_;
+        pr::SaveOnInterrupt *saver_{nullptr};
     };
 
-    /// Runs the benchmark; true when SIGINT ended it.
+    /// Runs the benchmark; true when a stop request (SIGINT, SIGTERM) ended it.
     bool runBenchmark(Benchmark &b, const Request &rq)
     {
-        pr::installInterruptHandler();
         Benchmark::Request req(rq.maxTime, rq.memory, rq.last - rq.first, rq.updates, !rq.quiet, false, false);
         bool interrupted = false;
         try
@@ -397,22 +409,35 @@ namespace
         return interrupted || pr::interrupted();
     }
 
-    /// Writes the log, the paths (.paths.jsonl) and the world (.world.json); returns the log's name.
-    std::string writeRuns(const Request &rq, const Experiment &ex, const std::vector<nlohmann::json> &paths)
+    /// Writes the world (.world.json), before the runs.
+    void writeWorld(const Request &rq, const Experiment &ex)
+    {
+        const std::string worldFile = (fs::path(rq.out) / (ex.name + ".world.json")).string();
+        std::ofstream wj = pr::openOutput(worldFile);
+        wj << ex.scenario->describe().dump() << "\n";
+        pr::checkWritten(wj, worldFile);
+    }
+
+    /// Writes the log (whole or absent, also on SIGKILL: written aside, then renamed) and the
+    /// paths (.paths.jsonl); returns the log's name.
+    std::string writeRuns(const Experiment &ex, const std::vector<nlohmann::json> &paths)
     {
         const std::string logFile = ex.stem + ".log";
-        pr::saveBenchmarkLog(*ex.bench, logFile);
+        pr::saveBenchmarkLog(*ex.bench, logFile + ".tmp");
+        fs::rename(logFile + ".tmp", logFile);
         const std::string pathsFile = ex.stem + ".paths.jsonl";
         std::ofstream pj = pr::openOutput(pathsFile);
         for (const auto &rec : paths)
             pj << rec.dump() << "\n";
         pr::checkWritten(pj, pathsFile);
-        const std::string worldFile = (fs::path(rq.out) / (ex.name + ".world.json")).string();
-        std::ofstream wj = pr::openOutput(worldFile);
-        wj << ex.scenario->describe().dump() << "\n";
-        pr::checkWritten(wj, worldFile);
-        std::cout << "log: " << logFile << "\n";
+        std::cout << "log: " << logFile << std::endl;
         return logFile;
+    }
+
+    void reportStop(std::size_t runs)
+    {
+        std::cerr << "mcoa_benchmark: interrupted (" << pr::interruptSignalName() << "): the log holds the " << runs
+                  << " runs finished; a run in progress is not recorded; no database was built" << std::endl;
     }
 
     /// The Planner Arena database of a whole experiment (not of a shard): exit code 0 either way.
@@ -472,13 +497,23 @@ int main(int argc, char **argv)
     try
     {
         RunRecorder recorder(rq, ex);
+        writeWorld(rq, ex);
+        // A stop request saves the runs finished, at once (a run cannot be stopped from here:
+        // Benchmark gives the planner its own termination condition).
+        pr::SaveOnInterrupt saver(
+            [&]
+            {
+                writeRuns(ex, recorder.paths());
+                reportStop(recorder.paths().size());
+            });
+        recorder.setSaver(&saver);
         const bool interrupted = runBenchmark(*ex.bench, rq);
-        const std::string logFile = writeRuns(rq, ex, recorder.paths());
+        saver.finish();
+        const std::string logFile = writeRuns(ex, recorder.paths());
         if (interrupted)
         {
-            std::cerr << "mcoa_benchmark: interrupted: the log holds the " << recorder.paths().size()
-                      << " runs finished; no database was built\n";
-            return pr::kExitInterrupted;
+            reportStop(recorder.paths().size());
+            return pr::interruptExitCode();
         }
         return buildArenaDatabase(rq, ex, logFile);
     }

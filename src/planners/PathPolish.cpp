@@ -83,6 +83,68 @@ namespace ompl_mcoa
         return shortcutPath(path, &ptc);
     }
 
+    namespace
+    {
+        /// The deepest cut of the corner a -> v -> b that keeps the cut's chord and both remaining
+        /// pieces valid (bisection); false when none does. Into \p pa and \p pb.
+        bool cutCorner(const ob::SpaceInformation &si, const ob::State *a, const ob::State *v, const ob::State *b,
+                       ob::State *pa, ob::State *pb)
+        {
+            ob::State *ta = si.allocState(), *tb = si.allocState();
+            double lo = 0.0, hi = 1.0;
+            for (int it = 0; it < 30; ++it)
+            {
+                const double mid = 0.5 * (lo + hi);
+                si.getStateSpace()->interpolate(v, a, mid, ta);
+                si.getStateSpace()->interpolate(v, b, mid, tb);
+                // The cut's own chord and, since interpolated states may be rounded and leave a
+                // segment that grazes an obstacle, the two remaining pieces too.
+                if (si.checkMotion(ta, tb) && si.checkMotion(a, ta) && si.checkMotion(tb, b))
+                {
+                    lo = mid;
+                    si.copyState(pa, ta);
+                    si.copyState(pb, tb);
+                }
+                else
+                    hi = mid;
+            }
+            si.freeState(ta);
+            si.freeState(tb);
+            return lo > 0.0;
+        }
+
+        /// One round of cuts: every interior corner dropped or cut as deep as it goes.
+        std::vector<ob::State *> cutCorners(const ob::SpaceInformation &si, const std::vector<ob::State *> &states,
+                                            std::vector<ob::State *> &drop)
+        {
+            std::vector<ob::State *> next{states.front()};
+            for (std::size_t k = 1; k + 1 < states.size(); ++k)
+            {
+                ob::State *a = next.back(), *v = states[k], *b = states[k + 1];
+                if (si.checkMotion(a, b))
+                {
+                    drop.push_back(v);
+                    continue;  // the corner is not needed at all
+                }
+                ob::State *pa = si.allocState(), *pb = si.allocState();
+                if (cutCorner(si, a, v, b, pa, pb))
+                {
+                    drop.push_back(v);
+                    next.push_back(pa);
+                    next.push_back(pb);
+                }
+                else
+                {
+                    si.freeState(pa);
+                    si.freeState(pb);
+                    next.push_back(v);
+                }
+            }
+            next.push_back(states.back());
+            return next;
+        }
+    }  // namespace
+
     bool tautenPath(const ob::SpaceInformationPtr &si, og::PathGeometric &path, unsigned int rounds, double tolerance)
     {
         if (path.getStateCount() < 2 || !path.check())
@@ -97,51 +159,7 @@ namespace ompl_mcoa
         double current = length(*si, states);
         for (unsigned int round = 0; round < rounds && states.size() > 2; ++round)
         {
-            std::vector<ob::State *> next{states.front()};
-            for (std::size_t k = 1; k + 1 < states.size(); ++k)
-            {
-                ob::State *a = next.back(), *v = states[k], *b = states[k + 1];
-                if (si->checkMotion(a, b))
-                {
-                    drop.push_back(v);
-                    continue;  // the corner is not needed at all
-                }
-                ob::State *pa = si->allocState(), *pb = si->allocState();
-                ob::State *ta = si->allocState(), *tb = si->allocState();
-                double lo = 0.0, hi = 1.0;
-                for (int it = 0; it < 30; ++it)
-                {
-                    const double mid = 0.5 * (lo + hi);
-                    si->getStateSpace()->interpolate(v, a, mid, ta);
-                    si->getStateSpace()->interpolate(v, b, mid, tb);
-                    // The cut's own chord and, since interpolated states may be rounded and leave
-                    // a segment that grazes an obstacle, the two remaining pieces too.
-                    if (si->checkMotion(ta, tb) && si->checkMotion(a, ta) && si->checkMotion(tb, b))
-                    {
-                        lo = mid;
-                        si->copyState(pa, ta);
-                        si->copyState(pb, tb);
-                    }
-                    else
-                        hi = mid;
-                }
-                si->freeState(ta);
-                si->freeState(tb);
-                if (lo > 0.0)
-                {
-                    drop.push_back(v);
-                    next.push_back(pa);
-                    next.push_back(pb);
-                }
-                else
-                {
-                    si->freeState(pa);
-                    si->freeState(pb);
-                    next.push_back(v);
-                }
-            }
-            next.push_back(states.back());
-            states = shortcut(*si, next, drop);
+            states = shortcut(*si, cutCorners(*si, states, drop), drop);
             const double now = length(*si, states);
             const bool small = current - now <= tolerance * current;
             current = now;

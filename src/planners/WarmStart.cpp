@@ -87,26 +87,30 @@ namespace ompl_mcoa
         return e;
     }
 
+    bool WarmStart::anyFound(const std::vector<Entrant *> &entrants)
+    {
+        return std::any_of(entrants.begin(), entrants.end(), [](const Entrant *e) { return e->found; });
+    }
+
+    bool WarmStart::othersSpent(const std::vector<Entrant *> &entrants, const Entrant *self) const
+    {
+        return std::all_of(entrants.begin(), entrants.end(),
+                           [this, self](const Entrant *e) {
+                               return e == self || e->untilFirstPath || e->done ||
+                                      e->seconds >= kExplorerWait * runTime_;
+                           });
+    }
+
     void WarmStart::race(const std::vector<Entrant *> &entrants, std::size_t reduceAbove,
                          const ob::PlannerTerminationCondition &ptc, const PathImprover &improve,
                          std::vector<og::PathGeometric> &out)
     {
         for (std::uint64_t turn = kFirstTurn; !ptc(); turn = std::min<std::uint64_t>(2 * turn, UINT64_MAX / 2))
         {
-            const auto anyFound = [&entrants]
-            { return std::any_of(entrants.begin(), entrants.end(), [](const Entrant *e) { return e->found; }); };
-            const auto othersSpent = [this, &entrants](const Entrant *self)
-            {
-                return std::all_of(entrants.begin(), entrants.end(),
-                                   [this, self](const Entrant *e) {
-                                       return e == self || e->untilFirstPath || e->done ||
-                                              e->seconds >= kExplorerWait * runTime_;
-                                   });
-            };
             std::vector<Entrant *> left;
             for (auto *e : entrants)
             {
-                if (e->untilFirstPath && anyFound())
+                if (e->untilFirstPath && anyFound(entrants))
                     e->done = true;
                 if (!e->done)
                     left.push_back(e);
@@ -117,71 +121,76 @@ namespace ompl_mcoa
             {
                 if (ptc())
                     return;
-                if (e->untilFirstPath && anyFound())
+                if (e->untilFirstPath && anyFound(entrants))
                 {
                     e->done = true;
                     continue;
                 }
                 // The explorer waits until the others have spent kExplorerWait of the run time
                 // without a path.
-                if (e->untilFirstPath && !othersSpent(e))
+                if (e->untilFirstPath && !othersSpent(entrants, e))
                     continue;
-                if (!e->planner && e->create)
-                {
-                    Entrant made = e->create();
-                    e->planner = std::move(made.planner);
-                    e->pdef = std::move(made.pdef);
-                    e->create = nullptr;
-                    if (!e->planner)
-                    {
-                        e->done = true;
-                        continue;
-                    }
-                }
-                // The rival's patience applies while no entrant has a path (setRivalPatience).
-                const double budget = e->patient && !anyFound() ? std::max(runTime_, rivalPatience_) : runTime_;
-                if (e->seconds >= budget)
-                {
-                    e->done = true;
-                    continue;
-                }
-                auto limit =
-                    ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(budget - e->seconds));
-                if (left.size() > 1 && counter_)
-                {
-                    const std::uint64_t until = counter_->load() + turn;
-                    limit = ob::plannerOrTerminationCondition(
-                        limit, ob::PlannerTerminationCondition([this, until] { return counter_->load() >= until; }));
-                }
-                const auto t0 = std::chrono::steady_clock::now();
-                const auto status = e->planner->solve(limit);
-                e->seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                if (status == ob::PlannerStatus::EXACT_SOLUTION && e->pdef->hasExactSolution())
-                {
-                    e->done = e->found = true;
-                    og::PathGeometric path(*std::static_pointer_cast<og::PathGeometric>(e->pdef->getSolutionPath()));
-                    if (onFound_)
-                        onFound_(path);
-                    reduceSeedPath(path, e->pdef->getGoal(), opt_, reduceAbove);
-                    // Each seed is polished (and refined) like a final solution, so that the
-                    // optimizer compares the routes at their best rather than at the planner's
-                    // first try.
-                    if (improve)
-                        improve(path);
-                    OMPL_INFORM("warm start: a %zu-state path from %s after %.3f s of its own", path.getStateCount(),
-                                e->name.c_str(), e->seconds);
-                    out.push_back(std::move(path));
-                }
-                // A turn that ended without a path goes on next round, unless the run time is
-                // spent, a turn was unbounded, or the planner failed rather than ran out of turn.
-                else if (left.size() == 1 || e->seconds >= budget ||
-                         (status != ob::PlannerStatus::TIMEOUT && status != ob::PlannerStatus::APPROXIMATE_SOLUTION))
-                {
-                    e->done = true;
-                    if (!ptc())
-                        OMPL_INFORM("warm start: %s found no path within %g s", e->name.c_str(), budget);
-                }
+                takeTurn(*e, entrants, left.size(), turn, reduceAbove, ptc, improve, out);
             }
+        }
+    }
+
+    void WarmStart::takeTurn(Entrant &e, const std::vector<Entrant *> &entrants, std::size_t racing, std::uint64_t turn,
+                             std::size_t reduceAbove, const ob::PlannerTerminationCondition &ptc,
+                             const PathImprover &improve, std::vector<og::PathGeometric> &out)
+    {
+        if (!e.planner && e.create)
+        {
+            Entrant made = e.create();
+            e.planner = std::move(made.planner);
+            e.pdef = std::move(made.pdef);
+            e.create = nullptr;
+            if (!e.planner)
+            {
+                e.done = true;
+                return;
+            }
+        }
+        // The rival's patience applies while no entrant has a path (setRivalPatience).
+        const double budget = e.patient && !anyFound(entrants) ? std::max(runTime_, rivalPatience_) : runTime_;
+        if (e.seconds >= budget)
+        {
+            e.done = true;
+            return;
+        }
+        auto limit = ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(budget - e.seconds));
+        if (racing > 1 && counter_)
+        {
+            const std::uint64_t until = counter_->load() + turn;
+            limit = ob::plannerOrTerminationCondition(
+                limit, ob::PlannerTerminationCondition([this, until] { return counter_->load() >= until; }));
+        }
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto status = e.planner->solve(limit);
+        e.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (status == ob::PlannerStatus::EXACT_SOLUTION && e.pdef->hasExactSolution())
+        {
+            e.done = e.found = true;
+            og::PathGeometric path(*std::static_pointer_cast<og::PathGeometric>(e.pdef->getSolutionPath()));
+            if (onFound_)
+                onFound_(path);
+            reduceSeedPath(path, e.pdef->getGoal(), opt_, reduceAbove);
+            // Each seed is polished (and refined) like a final solution, so that the optimizer
+            // compares the routes at their best rather than at the planner's first try.
+            if (improve)
+                improve(path);
+            OMPL_INFORM("warm start: a %zu-state path from %s after %.3f s of its own", path.getStateCount(),
+                        e.name.c_str(), e.seconds);
+            out.push_back(std::move(path));
+        }
+        // A turn that ended without a path goes on next round, unless the run time is spent, a
+        // turn was unbounded, or the planner failed rather than ran out of turn.
+        else if (racing == 1 || e.seconds >= budget ||
+                 (status != ob::PlannerStatus::TIMEOUT && status != ob::PlannerStatus::APPROXIMATE_SOLUTION))
+        {
+            e.done = true;
+            if (!ptc())
+                OMPL_INFORM("warm start: %s found no path within %g s", e.name.c_str(), budget);
         }
     }
 

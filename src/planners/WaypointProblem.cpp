@@ -244,65 +244,72 @@ namespace ompl_mcoa
 
     std::vector<double> WaypointProblem::encodeAbsolute(const og::PathGeometric &input) const
     {
-        const std::size_t d = encoder_->dimension();
-        std::vector<double> x(waypoints_ * d);
         og::PathGeometric path(input);
         if (path.getStateCount() == 0)
             path.append(start_);
         if (path.getStateCount() == 1)
             path.append(goal_);
-        const auto space = si_->getStateSpace();
-        std::vector<ob::State *> interior;
-        if (path.getStateCount() <= waypoints_ + 2)
+        return path.getStateCount() <= waypoints_ + 2 ? encodeBySplitting(path) : encodeByArcLength(path);
+    }
+
+    std::vector<double> WaypointProblem::encodeBySplitting(og::PathGeometric &path) const
+    {
+        // Split the longest segment until the count is right: same geometry, same validity. The
+        // first longest in path order is split, as a scan would choose it; a heap keeps this
+        // O(k log k) for k waypoints (a scan per split costs O(k^2): milliseconds at 1000
+        // waypoints, paid for every seed). A piece is ordered by (its original segment, where it
+        // starts in it): dyadic fractions, exact in a double.
+        struct Piece
         {
-            // Split the longest segment until the count is right: same geometry, same validity.
-            // The first longest in path order is split, as a scan would choose it; a heap keeps
-            // this O(k log k) for k waypoints (a scan per split costs O(k^2): milliseconds at
-            // 1000 waypoints, paid for every seed). A piece is ordered by (its original segment,
-            // where it starts in it): dyadic fractions, exact in a double.
-            struct Piece
-            {
-                ob::State *from;  // owned by `owned`
-                ob::State *to;
-                std::size_t segment;
-                double at;  // start of the piece in [0, 1) of its original segment
-                double span;
-                double length;
-            };
-            auto before = [](const Piece &a, const Piece &b)
-            { return a.segment != b.segment ? a.segment < b.segment : a.at < b.at; };
-            auto lower = [&before](const Piece &a, const Piece &b)  // heap order: longest, then first
-            { return a.length != b.length ? a.length < b.length : before(b, a); };
-            std::vector<ob::State *> owned;
-            for (auto *s : path.getStates())
-                owned.push_back(si_->cloneState(s));
-            std::vector<Piece> heap;
-            for (std::size_t i = 0; i + 1 < owned.size(); ++i)
-                heap.push_back({owned[i], owned[i + 1], i, 0.0, 1.0, si_->distance(owned[i], owned[i + 1])});
-            std::make_heap(heap.begin(), heap.end(), lower);
-            const std::size_t pieces = waypoints_ + 1;
-            while (heap.size() < pieces)
-            {
-                std::pop_heap(heap.begin(), heap.end(), lower);
-                const Piece p = heap.back();
-                heap.pop_back();
-                ob::State *mid = si_->allocState();
-                owned.push_back(mid);
-                space->interpolate(p.from, p.to, 0.5, mid);
-                const double half = 0.5 * p.span;
-                heap.push_back({p.from, mid, p.segment, p.at, half, si_->distance(p.from, mid)});
-                std::push_heap(heap.begin(), heap.end(), lower);
-                heap.push_back({mid, p.to, p.segment, p.at + half, half, si_->distance(mid, p.to)});
-                std::push_heap(heap.begin(), heap.end(), lower);
-            }
-            std::sort(heap.begin(), heap.end(), before);
-            for (std::size_t i = 0; i < waypoints_; ++i)
-                encoder_->encode(heap[i + 1].from, x.data() + i * d);
-            for (auto *s : owned)
-                si_->freeState(s);
-            return x;
+            ob::State *from;  // owned by `owned`
+            ob::State *to;
+            std::size_t segment;
+            double at;  // start of the piece in [0, 1) of its original segment
+            double span;
+            double length;
+        };
+        auto before = [](const Piece &a, const Piece &b)
+        { return a.segment != b.segment ? a.segment < b.segment : a.at < b.at; };
+        auto lower = [&before](const Piece &a, const Piece &b)  // heap order: longest, then first
+        { return a.length != b.length ? a.length < b.length : before(b, a); };
+        const auto space = si_->getStateSpace();
+        std::vector<ob::State *> owned;
+        for (auto *s : path.getStates())
+            owned.push_back(si_->cloneState(s));
+        std::vector<Piece> heap;
+        for (std::size_t i = 0; i + 1 < owned.size(); ++i)
+            heap.push_back({owned[i], owned[i + 1], i, 0.0, 1.0, si_->distance(owned[i], owned[i + 1])});
+        std::make_heap(heap.begin(), heap.end(), lower);
+        const std::size_t pieces = waypoints_ + 1;
+        while (heap.size() < pieces)
+        {
+            std::pop_heap(heap.begin(), heap.end(), lower);
+            const Piece p = heap.back();
+            heap.pop_back();
+            ob::State *mid = si_->allocState();
+            owned.push_back(mid);
+            space->interpolate(p.from, p.to, 0.5, mid);
+            const double half = 0.5 * p.span;
+            heap.push_back({p.from, mid, p.segment, p.at, half, si_->distance(p.from, mid)});
+            std::push_heap(heap.begin(), heap.end(), lower);
+            heap.push_back({mid, p.to, p.segment, p.at + half, half, si_->distance(mid, p.to)});
+            std::push_heap(heap.begin(), heap.end(), lower);
         }
+        std::sort(heap.begin(), heap.end(), before);
+        const std::size_t d = encoder_->dimension();
+        std::vector<double> x(waypoints_ * d);
+        for (std::size_t i = 0; i < waypoints_; ++i)
+            encoder_->encode(heap[i + 1].from, x.data() + i * d);
+        for (auto *s : owned)
+            si_->freeState(s);
+        return x;
+    }
+
+    std::vector<double> WaypointProblem::encodeByArcLength(og::PathGeometric &path) const
+    {
         // More states than slots: place waypoints at equal arc-length fractions.
+        const std::size_t d = encoder_->dimension();
+        std::vector<double> x(waypoints_ * d);
         const auto &st = path.getStates();
         std::vector<double> cum(st.size(), 0.0);
         for (std::size_t i = 1; i < st.size(); ++i)
@@ -317,7 +324,7 @@ namespace ompl_mcoa
                 ++seg;
             const double len = cum[seg + 1] - cum[seg];
             const double t = len > 0.0 ? std::min(1.0, std::max(0.0, (target - cum[seg]) / len)) : 0.0;
-            space->interpolate(st[seg], st[seg + 1], t, tmp);
+            si_->getStateSpace()->interpolate(st[seg], st[seg + 1], t, tmp);
             encoder_->encode(tmp, x.data() + i * d);
         }
         si_->freeState(tmp);

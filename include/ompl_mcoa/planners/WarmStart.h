@@ -189,6 +189,13 @@ namespace ompl_mcoa
         void race(const std::vector<Entrant *> &entrants, std::size_t reduceAbove,
                   const ompl::base::PlannerTerminationCondition &ptc, const PathImprover &improve,
                   std::vector<ompl::geometric::PathGeometric> &out);
+        /// One turn of \p e (bounded by \p turn calls when \p racing entrants are left).
+        void takeTurn(Entrant &e, const std::vector<Entrant *> &entrants, std::size_t racing, std::uint64_t turn,
+                      std::size_t reduceAbove, const ompl::base::PlannerTerminationCondition &ptc,
+                      const PathImprover &improve, std::vector<ompl::geometric::PathGeometric> &out);
+        static bool anyFound(const std::vector<Entrant *> &entrants);
+        /// Whether every entrant but \p self has spent kExplorerWait of the run time (or is done).
+        bool othersSpent(const std::vector<Entrant *> &entrants, const Entrant *self) const;
 
         ompl::base::SpaceInformationPtr si_;
         ompl::base::OptimizationObjectivePtr opt_;

@@ -180,6 +180,10 @@ namespace ompl_mcoa
         Evaluation evaluate(const double *x, const std::function<bool()> &interrupt) const;
         void fill(const double *x, std::vector<ompl::base::State *> &wps) const;
         std::vector<double> encodeAbsolute(const ompl::geometric::PathGeometric &path) const;
+        /// encodeAbsolute() of a path of at most waypoints + 2 states: its longest segments split.
+        std::vector<double> encodeBySplitting(ompl::geometric::PathGeometric &path) const;
+        /// encodeAbsolute() of a longer path: states at equal arc-length fractions.
+        std::vector<double> encodeByArcLength(ompl::geometric::PathGeometric &path) const;
 
         ompl::base::SpaceInformationPtr si_;
         ompl::base::OptimizationObjectivePtr opt_;

@@ -28,8 +28,8 @@ namespace ompl_mcoa
 
     void CoPlannerStage::prepare(SearchContext &ctx, const PlannerRunner::Runs &race, double range)
     {
-        planners(ctx, range).prepare(race.roadmap, race.roadmapPdef,
-                                     [&ctx](const og::PathGeometric &p) { return ctx.pathCost(p); });
+        planners(ctx, range)
+            .prepare(race.roadmap, race.roadmapPdef, [&ctx](const og::PathGeometric &p) { return ctx.pathCost(p); });
     }
 
     std::size_t CoPlannerStage::slice() const
@@ -133,8 +133,9 @@ namespace ompl_mcoa
     {
         Settings &s = settings_;
         params.add(makeFieldParam("co_planner", s.planner, omplPlannerChoices({"auto", "off"}),
-                                  [&planner](const std::string &v)
-                                  { return omplPlannerChoice(planner, "co_planner", v, {"auto", "off"}); }));
+                                  [&planner](const std::string &v) {
+                                      return omplPlannerChoice(planner, "co_planner", v, {"auto", "off"});
+                                  }));
         params.add(makeFieldParam("co_planner_share", s.share, CoPlanners::kMinWeight, CoPlanners::kMaxWeight));
         params.add(makeFieldParam("co_planner_slice", s.slice, 1, 100000000));
         params.add(makeFieldParam("co_planner_costs", s.costs));

@@ -53,20 +53,20 @@ namespace ompl_mcoa
     void FirstPathStage::declareParams(ompl::base::ParamSet &params, const std::string &planner)
     {
         Settings &s = settings_;
-        params.add(std::make_shared<ValidatedParam>(optim::Param{
-            "warm_start", "", "off,line,auto,planner",
-            [&s, &planner](const std::string &v)
-            {
-                try
-                {
-                    s.mode = warmStartModeFromString(v);
-                }
-                catch (const std::invalid_argument &e)
-                {
-                    throw std::invalid_argument(planner + ": parameter 'warm_start': " + e.what());
-                }
-            },
-            [&s] { return std::string(toString(s.mode)); }}));
+        params.add(std::make_shared<ValidatedParam>(
+            optim::Param{"warm_start", "", "off,line,auto,planner",
+                         [&s, &planner](const std::string &v)
+                         {
+                             try
+                             {
+                                 s.mode = warmStartModeFromString(v);
+                             }
+                             catch (const std::invalid_argument &e)
+                             {
+                                 throw std::invalid_argument(planner + ": parameter 'warm_start': " + e.what());
+                             }
+                         },
+                         [&s] { return std::string(toString(s.mode)); }}));
         params.add(makeFieldParam("warm_start_planner", s.planner, omplPlannerChoices(),
                                   [&planner](const std::string &v)
                                   { return omplPlannerChoice(planner, "warm_start_planner", v, {}); }));

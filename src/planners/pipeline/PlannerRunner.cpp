@@ -11,8 +11,8 @@ namespace og = ompl::geometric;
 namespace ompl_mcoa
 {
     PlannerRunner::Runs PlannerRunner::run(SearchContext &ctx, const std::string &name, unsigned int runs,
-                                           double runTime, bool giveUpAtOnce, const ob::PlannerTerminationCondition &ptc,
-                                           bool race) const
+                                           double runTime, bool giveUpAtOnce,
+                                           const ob::PlannerTerminationCondition &ptc, bool race) const
     {
         const Settings &s = settings_;
         const bool roadmapRival = race && s.roadmap && name != s.roadmapPlanner;

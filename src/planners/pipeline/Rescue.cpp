@@ -41,8 +41,8 @@ namespace ompl_mcoa
         {
             if (ptc())
                 break;
-            OMPL_INFORM("%s: no exact solution yet; fallback planner %s for up to %g s", ctx.name.c_str(),
-                        name.c_str(), runTime);
+            OMPL_INFORM("%s: no exact solution yet; fallback planner %s for up to %g s", ctx.name.c_str(), name.c_str(),
+                        runTime);
             auto paths = runner.run(ctx, name, 1, runTime, false, ptc).paths;
             if (!paths.empty())
                 return paths;

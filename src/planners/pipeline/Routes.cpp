@@ -128,8 +128,9 @@ namespace ompl_mcoa
         params.add(makeFieldParam("route_growth", settings_.growth, 1.0, 100.0));
     }
 
-    void RouteStage::run(SearchContext &ctx, const PlannerRunner::Runs &race, const std::vector<og::PathGeometric> &paths,
-                         RouteSet &routes, const ob::PlannerTerminationCondition &ptc, double seconds) const
+    void RouteStage::run(SearchContext &ctx, const PlannerRunner::Runs &race,
+                         const std::vector<og::PathGeometric> &paths, RouteSet &routes,
+                         const ob::PlannerTerminationCondition &ptc, double seconds) const
     {
         routes.clear();
         for (const auto &p : paths)
@@ -140,8 +141,7 @@ namespace ompl_mcoa
             return;
         if (settings_.growth > 1.0)
         {
-            const auto target =
-                static_cast<std::size_t>(settings_.growth * static_cast<double>(prm->milestoneCount()));
+            const auto target = static_cast<std::size_t>(settings_.growth * static_cast<double>(prm->milestoneCount()));
             prm->setFirstSolution(false);
             prm->solve(ob::plannerOrTerminationCondition(
                 ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(seconds)),

@@ -232,8 +232,7 @@ namespace ompl_mcoa
     {
         const std::size_t most = settings_.maxEvaluations;
         const std::size_t calls = ctx.search->evaluations();
-        const std::size_t evaluations =
-            most > 0 ? (most > calls ? most - calls : 0) : optim::Budget::unlimited;
+        const std::size_t evaluations = most > 0 ? (most > calls ? most - calls : 0) : optim::Budget::unlimited;
         const auto stop = [&ctx, &stages, &ask, sliceEnd]
         {
             stages.evaluations.store(ctx.search->evaluations());
@@ -256,8 +255,8 @@ namespace ompl_mcoa
         return true;
     }
 
-    bool SearchStage::nextSchedule(SearchContext &ctx, const Stages &stages,
-                                   const ob::PlannerTerminationCondition &ptc, const Fits &fits) const
+    bool SearchStage::nextSchedule(SearchContext &ctx, const Stages &stages, const ob::PlannerTerminationCondition &ptc,
+                                   const Fits &fits) const
     {
         auto &restarts = ctx.search->restarts();
         if (settings_.schedules > 0 && ctx.schedules >= settings_.schedules)
@@ -299,7 +298,7 @@ namespace ompl_mcoa
         if (!fp.persist || fp.mode == WarmStartMode::Off || stages.rescue.exhausted())
         {
             ctx.stopReason = !fp.persist || fp.mode == WarmStartMode::Off ? "no valid path (persist off)" :
-                                                                               "no valid path (rescue rounds done)";
+                                                                            "no valid path (rescue rounds done)";
             return false;
         }
         // No exact solution and time left: never give up before the deadline.
@@ -310,8 +309,8 @@ namespace ompl_mcoa
         return true;
     }
 
-    ob::PlannerStatus SearchStage::run(SearchContext &ctx, const Stages &stages, const ob::PlannerTerminationCondition &ptc,
-                                       const Fits &fits) const
+    ob::PlannerStatus SearchStage::run(SearchContext &ctx, const Stages &stages,
+                                       const ob::PlannerTerminationCondition &ptc, const Fits &fits) const
     {
         ctx.search->restarts().beginSchedule(settings_.iterations);
         ctx.schedules = 1;

@@ -4,8 +4,7 @@ namespace og = ompl::geometric;
 
 namespace ompl_mcoa
 {
-    WaypointSearch::WaypointSearch(optim::Algorithm &algorithm, const optim::Restarts::Settings &restarts,
-                                   Frame frame)
+    WaypointSearch::WaypointSearch(optim::Algorithm &algorithm, const optim::Restarts::Settings &restarts, Frame frame)
       : restarts_(algorithm, restarts), frame_(frame)
     {
     }

@@ -32,7 +32,8 @@ namespace ompl_mcoa
         /// Every valid start and the goal samples available now (a goal that cannot sample yet
         /// but could later is waited for under \p ptc). The status to return when there is none
         /// of either (logged under \p name), else UNKNOWN.
-        ompl::base::PlannerStatus collect(ompl::base::PlannerInputStates &pis, const ompl::base::SpaceInformationPtr &si,
+        ompl::base::PlannerStatus collect(ompl::base::PlannerInputStates &pis,
+                                          const ompl::base::SpaceInformationPtr &si,
                                           const ompl::base::GoalSampleableRegion &goal,
                                           const ompl::base::PlannerTerminationCondition &ptc, const std::string &name);
 

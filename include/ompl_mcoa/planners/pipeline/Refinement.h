@@ -27,8 +27,8 @@ namespace ompl_mcoa
     public:
         struct Settings
         {
-            bool polish{false};           ///< greedy deterministic shortcut (parameter polish)
-            bool localRefinement{true};   ///< slideVertices + greedyShortcut (local_refinement)
+            bool polish{false};             ///< greedy deterministic shortcut (parameter polish)
+            bool localRefinement{true};     ///< slideVertices + greedyShortcut (local_refinement)
             unsigned int maxWaypoints{32};  ///< the seeds' bound (max_waypoints)
             /// OMPL's B-spline smoothing of the best path before it is reported (simplify).
             bool simplify{true};

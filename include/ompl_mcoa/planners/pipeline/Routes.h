@@ -45,8 +45,9 @@ namespace ompl_mcoa
 
         /// Fills \p routes from the first paths and, when the race had a roadmap, from it
         /// (growing for at most \p seconds).
-        void run(SearchContext &ctx, const PlannerRunner::Runs &race, const std::vector<ompl::geometric::PathGeometric> &paths,
-                 RouteSet &routes, const ompl::base::PlannerTerminationCondition &ptc, double seconds) const;
+        void run(SearchContext &ctx, const PlannerRunner::Runs &race,
+                 const std::vector<ompl::geometric::PathGeometric> &paths, RouteSet &routes,
+                 const ompl::base::PlannerTerminationCondition &ptc, double seconds) const;
 
     private:
         Settings settings_;

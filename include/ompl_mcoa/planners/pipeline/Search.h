@@ -105,8 +105,8 @@ namespace ompl_mcoa
                        const Fits &fits, bool coTurn, std::size_t sliceEnd) const;
         /// The stagnation restart on the routes: the run's best into its route, the route refined,
         /// a new route, the next run on the route RouteSet::next() chooses.
-        bool restartOnRoutes(SearchContext &ctx, const Stages &stages, const ompl::base::PlannerTerminationCondition &ptc,
-                             const Fits &fits) const;
+        bool restartOnRoutes(SearchContext &ctx, const Stages &stages,
+                             const ompl::base::PlannerTerminationCondition &ptc, const Fits &fits) const;
         /// The seeds of a run on route \p r (carrying the population when it stays on it).
         optim::Restarts::Seeds routeSeeds(const SearchContext &ctx, const RouteSet &routes, std::size_t r,
                                           bool carry) const;
