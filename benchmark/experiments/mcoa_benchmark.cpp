@@ -9,7 +9,9 @@
 // program); the log names them NAME(param=value,...).
 // Per run, after OMPL's own properties, the post-run event adds (raw = the planner's path as
 // returned; simplified = a copy simplified by a fresh ompl::geometric::PathSimplifier, the path
-// itself is left alone because Request::simplify is off), measured by programs::PathMeter:
+// itself is left alone because Request::simplify is off; kept = the simplified copy when
+// simplifyMax() calls it valid and it is correct, else the raw path: what a user keeps who checks
+// simplify()'s answer), measured by programs::PathMeter:
 //   run index, seed, raw/simplified cost (programs::pathCost: the whole-path cost the planners
 //   minimise; on the UAV world J1..J4), raw/simplified additive cost (OMPL's sum of motion
 //   costs, PathGeometric::cost: what RRT* minimises; on the UAV world J1..J3), length, min clearance (the validity
@@ -369,12 +371,17 @@ namespace
             og::PathSimplifier simplifier(ss_->getSpaceInformation(), pdef->getGoal(),
                                           pdef->getOptimizationObjective());
             const auto s0 = std::chrono::steady_clock::now();
-            if (exact)
-                simplifier.simplifyMax(copy);
+            // simplifyMax says whether the result is valid; OMPL's B-spline smoothing and repair
+            // can break a taut path that touches an obstacle's corner, whatever planner made it.
+            const bool valid = !exact || simplifier.simplifyMax(copy);
             run["simplify time REAL"] =
                 logNumber(std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count());
             const auto simp = meter_.measure(copy);
             addQuality(run, "simplified", simp, knowsOptimum_);
+            // What a user keeps who simplifies and checks simplify()'s answer: the simplified path
+            // when it is valid and correct, else the path as the planner returned it.
+            run["simplified valid BOOLEAN"] = valid ? "1" : "0";
+            addQuality(run, "kept", valid && simp.correct ? simp : raw, knowsOptimum_);
             rec["raw_cost"] = raw.cost;
             rec["raw_length"] = raw.length;
             rec["simplified_cost"] = simp.cost;

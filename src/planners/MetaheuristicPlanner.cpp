@@ -212,7 +212,12 @@ namespace ompl_mcoa
 
     SearchStage::Stages MetaheuristicPlanner::stages()
     {
-        return SearchStage::Stages{firstPath_,  runner_, rescue_, co_.get(), useRoutes_ ? &ctx_->routes : nullptr,
+        return SearchStage::Stages{firstPath_,
+                                   runner_,
+                                   rescue_,
+                                   co_.get(),
+                                   useRoutes_ ? &ctx_->routes : nullptr,
+                                   useRoutes_ ? &routes_ : nullptr,
                                    evaluations_};
     }
 
@@ -356,12 +361,7 @@ namespace ompl_mcoa
         ctx_->search->setBudget(search_.settings().maxEvaluations);
         const auto paths = firstPath_.run(*ctx_, runner_, rescue_, ptc);
         if (useRoutes_)
-        {
-            PlannerRunner::Runs race;
-            race.roadmap = ctx_->raceRoadmap;
-            race.roadmapPdef = ctx_->raceRoadmapPdef;
-            routes_.run(*ctx_, race, paths, ctx_->routes, ptc, firstPath_.settings().time);
-        }
+            routes_.run(*ctx_, paths, ctx_->routes, ptc, firstPath_.settings().time);
         try
         {
             search_.begin(*ctx_, stages(), paths, [this](std::size_t k) { return fitsMemoryLimit(k, false); });

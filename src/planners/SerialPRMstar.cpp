@@ -163,4 +163,82 @@ namespace ompl_mcoa
         }
         return out;
     }
+
+    og::PathGeometric SerialPRM::anyAngleRoute() const
+    {
+        // Lazy Theta* over the roadmap (Nash, Koenig, Tovey, AAAI 2010): a vertex's parent may be
+        // any earlier vertex of the search, so a path bends only where it must; the line of sight
+        // to the parent is checked when the vertex is expanded, once. Costs are distances.
+        og::PathGeometric path(si_);
+        if (startM_.empty() || goalM_.empty())
+            return path;
+        const std::size_t n = boost::num_vertices(g_);
+        const Vertex none = std::numeric_limits<Vertex>::max();
+        std::vector<double> g(n, std::numeric_limits<double>::infinity());
+        std::vector<Vertex> parent(n, none);
+        std::vector<char> closed(n, 0);
+        using Item = std::pair<double, Vertex>;
+        std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+        for (Vertex s : startM_)
+        {
+            g[s] = 0.0;
+            parent[s] = s;
+            open.emplace(0.0, s);
+        }
+        const std::set<Vertex> goals(goalM_.begin(), goalM_.end());
+        const auto d = [this](Vertex a, Vertex b) { return si_->distance(stateProperty_[a], stateProperty_[b]); };
+        Vertex reached = none;
+        while (!open.empty())
+        {
+            const auto [key, v] = open.top();
+            open.pop();
+            if (closed[v] || key > g[v])
+                continue;
+            if (parent[v] != v && !si_->checkMotion(stateProperty_[parent[v]], stateProperty_[v]))
+            {
+                // No line of sight: the best closed neighbour is the parent.
+                g[v] = std::numeric_limits<double>::infinity();
+                for (const auto &e : boost::make_iterator_range(boost::out_edges(v, g_)))
+                {
+                    const Vertex u = boost::target(e, g_);
+                    if (closed[u] && g[u] + d(u, v) < g[v])
+                    {
+                        g[v] = g[u] + d(u, v);
+                        parent[v] = u;
+                    }
+                }
+            }
+            closed[v] = 1;
+            if (goals.count(v))
+            {
+                reached = v;
+                break;
+            }
+            for (const auto &e : boost::make_iterator_range(boost::out_edges(v, g_)))
+            {
+                const Vertex u = boost::target(e, g_);
+                const Vertex p = parent[v];
+                const double c = g[p] + d(p, u);
+                if (!closed[u] && c < g[u])
+                {
+                    g[u] = c;
+                    parent[u] = p;
+                    open.emplace(c, u);
+                }
+            }
+        }
+        if (reached == none)
+            return path;
+        std::vector<Vertex> chain;
+        for (Vertex v = reached;; v = parent[v])
+        {
+            chain.push_back(v);
+            if (parent[v] == v)
+                break;
+        }
+        std::reverse(chain.begin(), chain.end());
+        for (Vertex v : chain)
+            path.append(stateProperty_[v]);
+        return path;
+    }
 }  // namespace ompl_mcoa

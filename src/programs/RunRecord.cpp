@@ -40,10 +40,17 @@ namespace ompl_mcoa::programs
         if (const auto *mp = dynamic_cast<const MetaheuristicPlanner *>(&planner))
         {
             run["evaluations INTEGER"] = std::to_string(mp->evaluationCount());
-            run["iterations INTEGER"] = std::to_string(mp->optimizer().result().iterations);
+            run["path evaluations INTEGER"] = std::to_string(mp->pathEvaluations());
+            run["iterations INTEGER"] = std::to_string(mp->iterationCount());
             run["optimizer seed INTEGER"] = std::to_string(mp->usedSeed());
+            // The inner OMPL planners' share of the run: the first-path planners (race, rescue,
+            // restarts' new routes) and the portfolio's co-planners; their checks (counted).
+            run["first_path time REAL"] = logNumber(mp->firstPathSeconds());
             run["co_planner rounds INTEGER"] = std::to_string(mp->coPlannerRounds());
             run["co_planner time REAL"] = logNumber(mp->coPlannerSeconds());
+            run["inner planner checks INTEGER"] = std::to_string(mp->innerPlannerChecks());
+            run["routes INTEGER"] = std::to_string(mp->routeCount());
+            run["stop reason VARCHAR(64)"] = mp->stopReason();
             // Who made the best path better after the first one (the ablation's parts).
             for (std::size_t i = 0; i < MetaheuristicPlanner::kSources; ++i)
             {

@@ -69,6 +69,14 @@ namespace ompl_mcoa
         /// the paths by its own cost.
         std::vector<ompl::geometric::PathGeometric> routes(std::size_t count, double penalty = 1.0) const;
 
+        /// The shortest start-goal path through the roadmap when a path may go straight from any
+        /// milestone of the search to a later one it sees (Lazy Theta*, Nash, Koenig and Tovey,
+        /// AAAI 2010, over the roadmap's milestones, distances as costs, each line of sight
+        /// checked with the motion validator): nearly taut, so the route class it takes is
+        /// chosen by nearly taut lengths, where the roadmap's own edges zigzag. Empty before a
+        /// path exists.
+        ompl::geometric::PathGeometric anyAngleRoute() const;
+
     private:
         bool firstSolution_{false};
     };

@@ -28,10 +28,12 @@ namespace ompl_mcoa::programs
     void seedRun(ompl::base::Planner &planner, std::uint64_t seed);
 
     /// Fills a Benchmark run's properties with what the planner counts. A MetaheuristicPlanner:
-    /// "evaluations", "iterations" (its optimizer's), "optimizer seed", "co_planner rounds",
-    /// "co_planner time" and one "gain SOURCE" per improvement source (who made the best path
-    /// better after the first one). Another planner: "iterations" from its progress property,
-    /// unless OMPL's Benchmark already recorded one.
+    /// "evaluations" (the optimizer's and the pipeline's own "path evaluations"), "iterations"
+    /// (all its optimizer's runs), "optimizer seed", the inner OMPL planners' share ("first_path
+    /// time", "co_planner rounds", "co_planner time", "inner planner checks"), "routes", "stop
+    /// reason" (why solve() returned), and one "gain SOURCE" per improvement source (who made the
+    /// best path better after the first one). Another planner: "iterations" from its progress
+    /// property, unless OMPL's Benchmark already recorded one.
     void recordPlannerRun(const ompl::base::Planner &planner, ompl::tools::Benchmark::RunProperties &run);
 
     /// Evaluations and iterations a planner spent: the metaheuristics count them; for OMPL

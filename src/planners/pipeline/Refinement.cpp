@@ -67,6 +67,8 @@ namespace ompl_mcoa
             candidate = greedyShortcut(candidate, ptc);
             if (ptc())
                 break;  // interrupted: the rest (encoding, checking) is not worth the overshoot
+            if (settings_.tauten)
+                tautenIfBetter(search, opt, candidate, most);
             // Represented on the search's waypoints (longest segments split: same geometry), so
             // that a refined path can be written back exactly and a reported path keeps the
             // waypoint count a user asked for. A seed with more states keeps them: the search's
@@ -90,6 +92,19 @@ namespace ompl_mcoa
 
 namespace ompl_mcoa
 {
+    void Refinement::tautenIfBetter(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
+                                    og::PathGeometric &candidate, std::size_t most) const
+    {
+        og::PathGeometric taut(candidate);
+        if (!tautenPath(candidate.getSpaceInformation(), taut, kTautenRounds) || taut.getStateCount() > most ||
+            !search.takePath())
+            return;
+        // Shorter, but the objective decides (a cost that is not the length may prefer the bend).
+        if (candidate.check() &&
+            opt->isCostBetterThan(search.problem().pathCost(taut), search.problem().pathCost(candidate)))
+            candidate = taut;
+    }
+
     bool Refinement::simplify(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
                               og::PathGeometric &path, ob::Cost &cost, const ob::PlannerTerminationCondition &ptc) const
     {
@@ -119,5 +134,6 @@ namespace ompl_mcoa
         params.add(makeFieldParam("local_refinement", s.localRefinement));
         params.add(makeFieldParam("max_waypoints", s.maxWaypoints, 0, 1000));
         params.add(makeFieldParam("simplify", s.simplify));
+        params.add(makeFieldParam("tauten", s.tauten));
     }
 }  // namespace ompl_mcoa

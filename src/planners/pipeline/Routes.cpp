@@ -1,11 +1,15 @@
 #include "ompl_mcoa/planners/pipeline/Routes.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/util/Console.h>
 
 #include "ompl_mcoa/planners/CountedChecks.h"
+#include "ompl_mcoa/planners/PathPolish.h"
 #include "ompl_mcoa/planners/SerialPRMstar.h"
 #include "ompl_mcoa/planners/ValidatedParam.h"
 
@@ -125,35 +129,62 @@ namespace ompl_mcoa
     void RouteStage::declareParams(ob::ParamSet &params, const std::string &)
     {
         params.add(makeFieldParam("routes", settings_.routes, 1, 16));
-        params.add(makeFieldParam("route_growth", settings_.growth, 1.0, 100.0));
+        params.add(makeFieldParam("route_gain", settings_.gain, 0.0, 1.0));
+        params.add(makeFieldParam("route_share", settings_.share, 0.0, 1.0));
     }
 
-    void RouteStage::run(SearchContext &ctx, const PlannerRunner::Runs &race,
-                         const std::vector<og::PathGeometric> &paths, RouteSet &routes,
-                         const ob::PlannerTerminationCondition &ptc, double seconds) const
+    double RouteStage::shortestShortcut(SearchContext &ctx, const SerialPRM &prm,
+                                        const ob::PlannerTerminationCondition &ptc) const
     {
-        routes.clear();
-        for (const auto &p : paths)
-            if (p.check())
-                routes.add(ctx.si, *ctx.opt, p, ctx.pathCost(p));
-        const auto prm = std::dynamic_pointer_cast<SerialPRM>(race.roadmap);
-        if (!prm || !race.roadmapPdef || ptc() || paths.empty())
+        const auto best = prm.routes(1);
+        if (best.empty())
+            return std::numeric_limits<double>::infinity();
+        const og::PathGeometric p = greedyShortcut(onSpaceInformation(best.front(), ctx.si), ptc);
+        return ctx.search->problem().scalarise(ctx.pathCost(p));
+    }
+
+    void RouteStage::grow(SearchContext &ctx, SerialPRM &prm, const ob::PlannerTerminationCondition &ptc,
+                          double seconds) const
+    {
+        if (settings_.gain <= 0.0)
             return;
-        if (settings_.growth > 1.0)
+        const auto cap = ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(seconds));
+        double best = shortestShortcut(ctx, prm, cap);
+        const std::size_t before = prm.milestoneCount();
+        unsigned stale = 0;
+        while (!cap() && stale < kPatience)
         {
-            const auto target = static_cast<std::size_t>(settings_.growth * static_cast<double>(prm->milestoneCount()));
-            prm->setFirstSolution(false);
-            prm->solve(ob::plannerOrTerminationCondition(
-                ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(seconds)),
-                ob::PlannerTerminationCondition([&prm, target] { return prm->milestoneCount() >= target; })));
+            const std::size_t target = 2 * prm.milestoneCount();
+            prm.growRoadmap(ob::plannerOrTerminationCondition(
+                cap, ob::PlannerTerminationCondition([&prm, target] { return prm.milestoneCount() >= target; })));
+            const double c = shortestShortcut(ctx, prm, cap);
+            if (c < best - settings_.gain * std::abs(best))
+            {
+                best = c;
+                stale = 0;
+            }
+            else
+                ++stale;
         }
+        OMPL_DEBUG("%s: the roadmap grew from %zu to %zu milestones", ctx.name.c_str(), before, prm.milestoneCount());
+    }
+
+    void RouteStage::harvest(SearchContext &ctx, const SerialPRM &prm, RouteSet &routes,
+                             const ob::PlannerTerminationCondition &ptc, bool alternatives) const
+    {
         const std::size_t reduceAbove = ctx.search->waypoints() + 2;
-        for (const auto &q : prm->routes(settings_.routes))
+        std::vector<og::PathGeometric> candidates;
+        if (auto taut = prm.anyAngleRoute(); taut.getStateCount() >= 2)
+            candidates.push_back(std::move(taut));
+        if (alternatives)
+            for (auto &q : prm.routes(settings_.routes))
+                candidates.push_back(std::move(q));
+        for (const auto &q : candidates)
         {
             if (ptc())
                 break;
             og::PathGeometric p = onSpaceInformation(q, ctx.si);
-            reduceSeedPath(p, race.roadmapPdef->getGoal(), ctx.opt, reduceAbove);
+            reduceSeedPath(p, ctx.raceRoadmapPdef->getGoal(), ctx.opt, reduceAbove);
             ob::Cost cost = ctx.opt->infiniteCost();
             if (!ctx.refinement->improve(*ctx.search, ctx.opt, p, cost, ptc, true))
             {
@@ -164,7 +195,44 @@ namespace ompl_mcoa
             ctx.offer(p, cost, BestPath::Source::Planner);
             routes.add(ctx.si, *ctx.opt, std::move(p), cost);
         }
-        OMPL_INFORM("%s: %zu routes from %zu first paths and a roadmap of %zu milestones", ctx.name.c_str(),
-                    routes.size(), paths.size(), prm->milestoneCount());
+    }
+
+    void RouteStage::run(SearchContext &ctx, const std::vector<og::PathGeometric> &paths, RouteSet &routes,
+                         const ob::PlannerTerminationCondition &ptc, double seconds) const
+    {
+        routes.clear();
+        for (const auto &p : paths)
+            if (p.check())
+                routes.add(ctx.si, *ctx.opt, p, ctx.pathCost(p));
+        const auto prm = std::dynamic_pointer_cast<SerialPRM>(ctx.raceRoadmap);
+        if (!prm || !ctx.raceRoadmapPdef || ptc() || paths.empty())
+            return;
+        const auto t0 = std::chrono::steady_clock::now();
+        grow(ctx, *prm, ptc, seconds);
+        harvest(ctx, *prm, routes, ptc, true);
+        ctx.routeSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        OMPL_INFORM("%s: %zu routes from %zu first paths and a roadmap of %zu milestones (%.4f s)", ctx.name.c_str(),
+                    routes.size(), paths.size(), prm->milestoneCount(), ctx.routeSeconds);
+    }
+
+    void RouteStage::extend(SearchContext &ctx, RouteSet &routes, const ob::PlannerTerminationCondition &ptc) const
+    {
+        const auto prm = std::dynamic_pointer_cast<SerialPRM>(ctx.raceRoadmap);
+        if (settings_.share <= 0.0 || !prm || !ctx.raceRoadmapPdef || routes.empty() || ptc())
+            return;
+        const auto t0 = std::chrono::steady_clock::now();
+        const double elapsed = std::chrono::duration<double>(t0 - ctx.searchStart).count();
+        const double allowed = settings_.share * elapsed - ctx.routeSeconds;
+        if (allowed <= 0.0)
+            return;
+        // One doubling at most, within the share: the route classes a denser roadmap sees.
+        const std::size_t target = 2 * prm->milestoneCount();
+        prm->growRoadmap(ob::plannerOrTerminationCondition(
+            ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(allowed)),
+            ob::PlannerTerminationCondition([&prm, target] { return prm->milestoneCount() >= target; })));
+        harvest(ctx, *prm, routes, ptc, false);
+        ctx.routeSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        OMPL_DEBUG("%s: the roadmap has %zu milestones, %zu routes (%.3f s of %.3f)", ctx.name.c_str(),
+                   prm->milestoneCount(), routes.size(), ctx.routeSeconds, elapsed);
     }
 }  // namespace ompl_mcoa

@@ -144,7 +144,10 @@ namespace ompl_mcoa
             ctx.offer(refined, cost, BestPath::Source::Refinement);
             routes.improve(r, *ctx.opt, refined, cost);
         }
-        // A new route from the first-path planner: its own niche, searched at its turn.
+        // New routes: the roadmap's (within its share of the time), the first-path planner's;
+        // each its own niche, searched at its turn.
+        if (stages.routeStage)
+            stages.routeStage->extend(ctx, routes, ptc);
         if (settings_.restartPlanner && ctx.runsPlanners() && !ptc())
         {
             const auto &fp = stages.firstPath.settings();

@@ -32,6 +32,9 @@ namespace ompl_mcoa
             unsigned int maxWaypoints{32};  ///< the seeds' bound (max_waypoints)
             /// OMPL's B-spline smoothing of the best path before it is reported (simplify).
             bool simplify{true};
+            /// The local refinement also cuts every corner as deep as the motion validator allows
+            /// (PathPolish.h's tautenPath), kept when better under the objective (tauten).
+            bool tauten{true};
         };
         /// A world's refiner: may change the path in place, returns whether it did; should stop
         /// soon once the condition is true.
@@ -81,6 +84,12 @@ namespace ompl_mcoa
                       const ompl::base::PlannerTerminationCondition &ptc) const;
 
     private:
+        /// The candidate cut taut (tautenPath) when that is better under the objective and fits
+        /// \p most states.
+        void tautenIfBetter(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
+                            ompl::geometric::PathGeometric &candidate, std::size_t most) const;
+        /// Rounds of tautenPath's corner cuts per refinement.
+        static constexpr unsigned kTautenRounds = 5;
         /// Sweeps of slideVertices per refinement.
         static constexpr unsigned kSlideSweeps = 30;
         /// B-spline steps of the final smoothing (PathSimplifier::simplify uses 3).

@@ -13,12 +13,13 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include "ompl_mcoa/planners/pipeline/PlannerRunner.h"
+#include "ompl_mcoa/planners/SerialPRMstar.h"
 #include "ompl_mcoa/planners/pipeline/RouteSet.h"
 
 namespace ompl_mcoa
 {
     /// The pipeline's route stage (MetaheuristicPlanner; the portfolio has none): after the first
-    /// paths, the race's roadmap grows on to `route_growth` times its milestones (within the
+    /// paths, the race's roadmap grows on while its shortest path keeps getting shorter (within the
     /// first-path time) and gives up to `routes` distinct paths; each is reduced, refined and
     /// reported like a first path, and held as a route with the first paths.
     class RouteStage
@@ -28,9 +29,14 @@ namespace ompl_mcoa
         {
             /// Routes taken from the roadmap (routes; 1: its shortest path only).
             unsigned int routes{4};
-            /// The roadmap's milestones after the first path, as a multiple of those it had then
-            /// (route_growth; 1: no growth).
-            double growth{4.0};
+            /// After the first path the roadmap doubles its milestones while its shortest path,
+            /// shortcut, gets shorter by more than this fraction within kPatience doublings
+            /// (route_gain; 0: no growth), within the first-path time.
+            double gain{0.005};
+            /// The roadmap's share of the search's time from then on (route_share): at a restart,
+            /// while it has had less, it doubles once more within what is left of its share and
+            /// gives its routes again; 0: it grows only after the first path.
+            double share{0.2};
         };
 
         Settings &settings()
@@ -43,13 +49,30 @@ namespace ompl_mcoa
         }
         void declareParams(ompl::base::ParamSet &params, const std::string &planner);
 
-        /// Fills \p routes from the first paths and, when the race had a roadmap, from it
-        /// (growing for at most \p seconds).
-        void run(SearchContext &ctx, const PlannerRunner::Runs &race,
-                 const std::vector<ompl::geometric::PathGeometric> &paths, RouteSet &routes,
+        /// Fills \p routes from the first paths and, when the race had a roadmap (ctx.raceRoadmap),
+        /// from it (growing for at most \p seconds).
+        void run(SearchContext &ctx, const std::vector<ompl::geometric::PathGeometric> &paths, RouteSet &routes,
                  const ompl::base::PlannerTerminationCondition &ptc, double seconds) const;
+        /// At a restart: the roadmap grows within its share (Settings::share) and its new routes
+        /// join \p routes.
+        void extend(SearchContext &ctx, RouteSet &routes, const ompl::base::PlannerTerminationCondition &ptc) const;
 
     private:
+        /// Doublings without a gain after which the roadmap stops growing.
+        static constexpr unsigned kPatience = 2;
+
+        /// The scalarised cost of the roadmap's shortest path after a greedy shortcut (infinity
+        /// when there is none).
+        double shortestShortcut(SearchContext &ctx, const SerialPRM &prm,
+                                const ompl::base::PlannerTerminationCondition &ptc) const;
+        /// The roadmap's routes (its any-angle route and, with \p alternatives, its distinct
+        /// shortest paths), each reduced, refined and reported like a first path, into \p routes.
+        void harvest(SearchContext &ctx, const SerialPRM &prm, RouteSet &routes,
+                     const ompl::base::PlannerTerminationCondition &ptc, bool alternatives) const;
+        /// Grows the roadmap (see Settings::gain) for at most \p seconds.
+        void grow(SearchContext &ctx, SerialPRM &prm, const ompl::base::PlannerTerminationCondition &ptc,
+                  double seconds) const;
+
         Settings settings_;
     };
 }  // namespace ompl_mcoa

@@ -24,7 +24,7 @@
 #include "ompl_mcoa/planners/pipeline/FirstPath.h"
 #include "ompl_mcoa/planners/pipeline/PlannerRunner.h"
 #include "ompl_mcoa/planners/pipeline/Rescue.h"
-#include "ompl_mcoa/planners/pipeline/RouteSet.h"
+#include "ompl_mcoa/planners/pipeline/Routes.h"
 
 namespace ompl_mcoa
 {
@@ -60,8 +60,9 @@ namespace ompl_mcoa
             const FirstPathStage &firstPath;
             const PlannerRunner &runner;
             RescueStage &rescue;
-            CoPlannerStage *co;  ///< the portfolio's co-planners (null: none)
-            RouteSet *routes;    ///< the routes the search chooses among (null: the best path only)
+            CoPlannerStage *co;            ///< the portfolio's co-planners (null: none)
+            RouteSet *routes;              ///< the routes the search chooses among (null: the best path only)
+            const RouteStage *routeStage;  ///< gives more routes at restarts (null: none)
             std::atomic<std::size_t> &evaluations;
         };
         /// Whether a search of this many waypoints fits the planner's memory limit (quietly).
