@@ -174,23 +174,50 @@ namespace ompl_mcoa::optim
     void Evaluator::evaluate(const double *X, std::size_t n, double *out)
     {
         const std::size_t d = problem_.dimension();
-        const bool batched = problem_.hasBatchFitness() || pool_;
-        if (!batched)
+        if (problem_.hasBatchFitness())
+            return evaluateBatch(X, n, out);
+        if (!pool_)
         {
             for (std::size_t i = 0; i < n; ++i)
                 out[i] = evaluate(X + i * d);
             return;
         }
-        // Chunks of one evaluation per thread: the stop predicate is checked between chunks,
-        // so a deadline is overshot by at most one evaluation time.
-        const std::size_t chunk = pool_ ? threads_ : n;
+        // A point-wise problem on threads: chunks of one evaluation per thread, the stop
+        // predicate checked between chunks, so a deadline is overshot by at most one
+        // evaluation time.
         std::size_t i = 0;
         while (i < n)
         {
             const std::size_t allowed = allowance();
             if (allowed == 0)
                 throw BudgetExhausted{pending_};
-            const std::size_t k = std::min({chunk, n - i, allowed});
+            const std::size_t k = std::min<std::size_t>({threads_, n - i, allowed});
+            if (!pool_->run(problem_, X + i * d, k, out + i))
+            {
+                pending_ = StopReason::Predicate;
+                throw BudgetExhausted{pending_};
+            }
+            for (std::size_t r = 0; r < k; ++r)
+                record(X + (i + r) * d, out[i + r]);
+            i += k;
+        }
+    }
+
+    void Evaluator::evaluateBatch(const double *X, std::size_t n, double *out)
+    {
+        // As many rows as the budget allows in one batchFitness() call (split over the threads),
+        // then recorded in row order with the stop predicate asked before each row but the
+        // first (allowance() asked it): the same calls of the predicate, the same evaluations
+        // counted and the same best point as the point-by-point path. Rows after the one where
+        // the predicate fires were computed but are dropped.
+        const std::size_t d = problem_.dimension();
+        std::size_t i = 0;
+        while (i < n)
+        {
+            const std::size_t allowed = allowance();
+            if (allowed == 0)
+                throw BudgetExhausted{pending_};
+            const std::size_t k = std::min(n - i, allowed);
             bool complete = true;
             if (pool_)
                 complete = pool_->run(problem_, X + i * d, k, out + i);
@@ -209,7 +236,14 @@ namespace ompl_mcoa::optim
                 throw BudgetExhausted{pending_};
             }
             for (std::size_t r = 0; r < k; ++r)
+            {
+                if (r > 0 && stop_ && stop_())
+                {
+                    pending_ = StopReason::Predicate;
+                    throw BudgetExhausted{pending_};
+                }
                 record(X + (i + r) * d, out[i + r]);
+            }
             i += k;
         }
     }

@@ -7,3 +7,4 @@ ompl_mcoa_test(test_optim_restarts test_restarts.cpp LIBS ompl_mcoa_optim)
 # The pagmo adapter against pagmo itself (links pagmo for the "pagmo alone" runs).
 ompl_mcoa_test(test_optim_pagmo test_pagmo.cpp LIBS ompl_mcoa_optim Pagmo::pagmo)
 ompl_mcoa_test(test_optim_stomp test_stomp.cpp LIBS ompl_mcoa_optim)
+ompl_mcoa_test(test_optim_batch test_batch.cpp LIBS ompl_mcoa_optim)

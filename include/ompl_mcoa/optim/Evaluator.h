@@ -57,8 +57,13 @@ namespace ompl_mcoa::optim
         /// Evaluates n points stored row by row; uses the problem's batch fitness and the
         /// evaluation threads. When the budget allows only k < n evaluations, or stop() fires,
         /// the rows evaluated so far are recorded (out[] filled, best updated) and
-        /// BudgetExhausted is thrown. A fitness that throws EvaluationInterrupted ends the call
-        /// the same way; the chunk it was part of (at most threads() rows) is not recorded.
+        /// BudgetExhausted is thrown. stop() is asked before every row, as evaluate(x) does, so
+        /// a batch problem gives the same run as a point-wise one, with two differences in time
+        /// only: a point-wise problem on threads asks it once per chunk of threads() rows, and
+        /// a batch problem computes as many rows as the budget allows (over the threads) before
+        /// the predicate sees them, so a time limit may be overshot by one batch. A fitness that
+        /// throws EvaluationInterrupted ends the call the same way; the chunk it was part of
+        /// (at most threads() rows, or the batch) is not recorded.
         void evaluate(const double *X, std::size_t n, double *out);
 
         /// Evaluates every row of pop into pop.f.
@@ -97,7 +102,7 @@ namespace ompl_mcoa::optim
     private:
         std::size_t allowance();  // how many more evaluations this call may make (0 if stopped)
         void record(const double *x, double &value);
-        void parallelFitness(const double *X, std::size_t n, double *out);
+        void evaluateBatch(const double *X, std::size_t n, double *out);  // for hasBatchFitness()
 
         const Problem &problem_;
         unsigned threads_;

@@ -38,14 +38,18 @@ namespace ompl_mcoa::optim
         virtual double fitness(const double *x) const = 0;
 
         /// True when batchFitness() is worth calling instead of fitness() point by point
-        /// (for example a problem that vectorises or parallelises internally).
+        /// (for example a problem that vectorises or parallelises internally). The Evaluator
+        /// then hands it whole populations (as many rows as the budget allows, split over the
+        /// evaluation threads); batchFitness() and fitness() must give the same value per point.
         virtual bool hasBatchFitness() const
         {
             return false;
         }
 
         /// Fitness of n points stored row by row in X (n * dimension() doubles) into out[0..n).
-        /// The default calls fitness() on each row.
+        /// The default calls fitness() on each row. Row layout is the only batch layout: a
+        /// problem that computes across points transposes internally (benchmark/RESULTS.md,
+        /// "Batch evaluation and the vectorised paper cost": the transpose costs a few percent).
         virtual void batchFitness(const double *X, std::size_t n, double *out) const;
 
         /// The decision vector's structure, for algorithms that use it (STOMP): 0 (the default)
