@@ -9,7 +9,7 @@ BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
 # Everything comes from Debian bookworm's archive.
 PACKAGES=(
   build-essential cmake pkg-config clang-format
-  libompl-dev ompl-demos libfcl-dev libeigen3-dev
+  libompl-dev ompl-demos libfcl-dev libeigen3-dev libxsimd-dev
   libboost-dev libboost-program-options-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libgtest-dev libbenchmark-dev

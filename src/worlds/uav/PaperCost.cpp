@@ -6,6 +6,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#ifdef OMPL_MCOA_HAVE_XSIMD_KERNELS
+#include <xsimd/config/xsimd_cpuid.hpp>
+#endif
+
+#include "PaperCostKernel.h"
+
 namespace ompl_mcoa::worlds::uav
 {
     namespace
@@ -21,6 +27,22 @@ namespace ompl_mcoa::worlds::uav
                 v = lo;
             return v;
         }
+
+        /// One (threat, segment) pair that passed the box test: the reference's distance and band.
+        void addPairTerm(double cx, double cy, double collide, double band, double jInf, double ax, double ay,
+                         double bx, double by, double &J2, unsigned &collisions)
+        {
+            const double dist = geometry::pointSegmentDistance(cx, cy, ax, ay, bx, by);
+            if (dist > band)
+                return;
+            if (dist < collide)
+            {
+                J2 += jInf;
+                ++collisions;
+            }
+            else
+                J2 += band - dist;
+        }
     }  // namespace
 
     PaperCost::PaperCost(const World &world, unsigned uavs)
@@ -35,8 +57,11 @@ namespace ompl_mcoa::worlds::uav
         for (const auto &c : world.threats)
             threats_.push_back(
                 {c.x, c.y, c.radius + world.droneRadius, c.radius + world.droneRadius + world.dangerMargin});
+        for (const Threat &c : threats_)
+            cx_.push_back(c.x), cy_.push_back(c.y), collide_.push_back(c.collide), band_.push_back(c.band);
         if (threats_.size() > bucketThreshold)
             buildBuckets();
+        kernel_ = bestKernel();
         const auto &S = world.start, &G = world.goal;
         const double dx = G[0] - S[0], dy = G[1] - S[1], dz = G[2] - S[2];
         const double rmax = 2 * std::sqrt(dx * dx + dy * dy + dz * dz) / n_;
@@ -122,29 +147,21 @@ namespace ompl_mcoa::worlds::uav
 
     std::vector<PaperPathPoint> PaperCost::decode(const double *block) const
     {
-        double px[maxWaypoints + 2], py[maxWaypoints + 2], pz[maxWaypoints + 2], pa[maxWaypoints + 2];
-        const std::size_t N = decodeInto(block, px, py, pz, pa);
+        // Through the selected kernel, so that the points are the ones its cost saw.
+        const std::size_t N = n_ + 2;
+        double p[4 * (maxWaypoints + 2)];
+        kernel::Terms t;
+        evaluatePaths(block, 1, &t, p);
         std::vector<PaperPathPoint> out(N);
         for (std::size_t k = 0; k < N; ++k)
-            out[k] = {px[k], py[k], pz[k], pa[k]};
+            out[k] = {p[k], p[N + k], p[2 * N + k], p[3 * N + k]};
         return out;
     }
 
-    PaperCostTerms PaperCost::evaluateUav(const double *block) const
+    void PaperCost::threatTerm(const double *px, const double *py, std::size_t N, double &J2,
+                               unsigned &collisions) const
     {
-        double px[maxWaypoints + 2], py[maxWaypoints + 2], pz[maxWaypoints + 2], pa[maxWaypoints + 2];
-        const std::size_t N = decodeInto(block, px, py, pz, pa);
-        const World &w = world_;
-        PaperCostTerms t;
-
-        // J1: 3-D length with absolute altitudes.
-        for (std::size_t i = 0; i + 1 < N; ++i)
-        {
-            const double dx = px[i + 1] - px[i], dy = py[i + 1] - py[i], dz = pa[i + 1] - pa[i];
-            t.J1 += std::sqrt(dx * dx + dy * dy + dz * dz);
-        }
-
-        // J2. One (threat, segment) pair: a cheap exact reject first (a centre outside the
+        // One (threat, segment) pair: a cheap exact reject first (a centre outside the
         // segment's box grown by the band lies farther than the band: the term is 0), then the
         // reference's distance and band.
         auto pair = [&](const Threat &c, std::size_t j)
@@ -153,16 +170,7 @@ namespace ompl_mcoa::worlds::uav
             if (c.x < std::min(ax, bx) - c.band || c.x > std::max(ax, bx) + c.band || c.y < std::min(ay, by) - c.band ||
                 c.y > std::max(ay, by) + c.band)
                 return;
-            const double dist = geometry::pointSegmentDistance(c.x, c.y, ax, ay, bx, by);
-            if (dist > c.band)
-                return;
-            if (dist < c.collide)
-            {
-                t.J2 += w.jInf;
-                ++t.collisions;
-            }
-            else
-                t.J2 += c.band - dist;
+            addPairTerm(c.x, c.y, c.collide, c.band, world_.jInf, ax, ay, bx, by, J2, collisions);
         };
         if (bucketCols_ == 0)
         {
@@ -170,33 +178,50 @@ namespace ompl_mcoa::worlds::uav
             for (const Threat &c : threats_)
                 for (std::size_t j = 0; j + 1 < N; ++j)
                     pair(c, j);
+            return;
         }
-        else
+        // Many threats: per segment, only the buckets its box grown by the largest band meets
+        // (same terms; summed segment by segment, so the last bits may differ).
+        for (std::size_t j = 0; j + 1 < N; ++j)
         {
-            // Many threats: per segment, only the buckets its box grown by the largest band
-            // meets (same terms; summed segment by segment, so the last bits may differ).
-            for (std::size_t j = 0; j + 1 < N; ++j)
+            const auto range = [&](double lo, double hi, double o, std::size_t n, std::size_t &i0, std::size_t &i1)
             {
-                const auto range = [&](double lo, double hi, double o, std::size_t n, std::size_t &i0, std::size_t &i1)
+                const double top = static_cast<double>(n - 1);
+                i0 = static_cast<std::size_t>(std::clamp(std::floor((lo - o) / bucketSize_), 0.0, top));
+                i1 = static_cast<std::size_t>(std::clamp(std::floor((hi - o) / bucketSize_), 0.0, top));
+            };
+            std::size_t c0, c1, r0, r1;
+            range(std::min(px[j], px[j + 1]) - maxBand_, std::max(px[j], px[j + 1]) + maxBand_, bucketX0_, bucketCols_,
+                  c0, c1);
+            range(std::min(py[j], py[j + 1]) - maxBand_, std::max(py[j], py[j + 1]) + maxBand_, bucketY0_, bucketRows_,
+                  r0, r1);
+            for (std::size_t r = r0; r <= r1; ++r)
+                for (std::size_t c = c0; c <= c1; ++c)
                 {
-                    const double top = static_cast<double>(n - 1);
-                    i0 = static_cast<std::size_t>(std::clamp(std::floor((lo - o) / bucketSize_), 0.0, top));
-                    i1 = static_cast<std::size_t>(std::clamp(std::floor((hi - o) / bucketSize_), 0.0, top));
-                };
-                std::size_t c0, c1, r0, r1;
-                range(std::min(px[j], px[j + 1]) - maxBand_, std::max(px[j], px[j + 1]) + maxBand_, bucketX0_,
-                      bucketCols_, c0, c1);
-                range(std::min(py[j], py[j + 1]) - maxBand_, std::max(py[j], py[j + 1]) + maxBand_, bucketY0_,
-                      bucketRows_, r0, r1);
-                for (std::size_t r = r0; r <= r1; ++r)
-                    for (std::size_t c = c0; c <= c1; ++c)
-                    {
-                        const std::size_t b = r * bucketCols_ + c;
-                        for (std::size_t k = bucketStart_[b]; k < bucketStart_[b + 1]; ++k)
-                            pair(threats_[bucketThreat_[k]], j);
-                    }
-            }
+                    const std::size_t b = r * bucketCols_ + c;
+                    for (std::size_t k = bucketStart_[b]; k < bucketStart_[b + 1]; ++k)
+                        pair(threats_[bucketThreat_[k]], j);
+                }
         }
+    }
+
+    kernel::Terms PaperCost::scalarUav(const double *block, double *pts) const
+    {
+        double px[maxWaypoints + 2], py[maxWaypoints + 2], pz[maxWaypoints + 2], pa[maxWaypoints + 2];
+        const std::size_t N = decodeInto(block, px, py, pz, pa);
+        const World &w = world_;
+        kernel::Terms t{0, 0, 0, 0, 0, 0};
+        if (pts)
+            for (std::size_t k = 0; k < N; ++k)
+                pts[k] = px[k], pts[N + k] = py[k], pts[2 * N + k] = pz[k], pts[3 * N + k] = pa[k];
+
+        // J1: 3-D length with absolute altitudes.
+        for (std::size_t i = 0; i + 1 < N; ++i)
+        {
+            const double dx = px[i + 1] - px[i], dy = py[i + 1] - py[i], dz = pa[i + 1] - pa[i];
+            t.J1 += std::sqrt(dx * dx + dy * dy + dz * dz);
+        }
+        threatTerm(px, py, N, t.J2, t.collisions);
 
         // J3: waypoints only.
         const double mid = (w.altitudeMax + w.altitudeMin) / 2;
@@ -211,20 +236,157 @@ namespace ompl_mcoa::worlds::uav
         return t;
     }
 
+    const char *toString(PaperCostKernel k)
+    {
+        switch (k)
+        {
+            case PaperCostKernel::Scalar:
+                return "scalar";
+            case PaperCostKernel::Avx2:
+                return "avx2";
+            case PaperCostKernel::Avx512:
+                return "avx512";
+        }
+        return "?";
+    }
+
+    bool PaperCost::kernelAvailable(PaperCostKernel k)
+    {
+        if (k == PaperCostKernel::Scalar)
+            return true;
+#ifdef OMPL_MCOA_HAVE_XSIMD_KERNELS
+        const auto cpu = xsimd::available_architectures();  // CPUID and the OS's saved registers
+        if (k == PaperCostKernel::Avx2)
+            return kernel::avx2Kernel() && cpu.avx2 && cpu.fma3_avx2;
+        if (k == PaperCostKernel::Avx512)
+            return kernel::avx512Kernel() && cpu.avx512f && cpu.avx512cd && cpu.avx512dq && cpu.avx512bw;
+#endif
+        return false;
+    }
+
+    PaperCostKernel PaperCost::bestKernel()
+    {
+        static const PaperCostKernel best = kernelAvailable(PaperCostKernel::Avx512) ? PaperCostKernel::Avx512 :
+                                            kernelAvailable(PaperCostKernel::Avx2)   ? PaperCostKernel::Avx2 :
+                                                                                       PaperCostKernel::Scalar;
+        return best;
+    }
+
+    void PaperCost::setKernel(PaperCostKernel k)
+    {
+        if (!kernelAvailable(k))
+            throw std::invalid_argument(
+                std::string("PaperCost: the ") + toString(k) +
+                " kernel is not available on this CPU or build (best: " + toString(bestKernel()) + ")");
+        kernel_ = k;
+    }
+
+    void PaperCost::evaluatePaths(const double *paths, std::size_t count, kernel::Terms *out, double *pts) const
+    {
+        const std::size_t b = blockSize(), N = n_ + 2;
+        if (kernel_ == PaperCostKernel::Scalar)
+        {
+            for (std::size_t k = 0; k < count; ++k)
+                out[k] = scalarUav(paths + k * b, pts ? pts + k * 4 * N : nullptr);
+            return;
+        }
+        const World &w = world_;
+        const Terrain &T = *terrain_;
+        kernel::Setup s{n_,
+                        w.start[0],
+                        w.start[1],
+                        w.start[2],
+                        w.goal[0],
+                        w.goal[1],
+                        w.goal[2],
+                        w.xmin,
+                        w.xmax,
+                        w.ymin,
+                        w.ymax,
+                        w.altitudeMin,
+                        w.altitudeMax,
+                        w.jInf,
+                        w.turnMax,
+                        w.climbMax,
+                        w.weights.length,
+                        w.weights.threat,
+                        w.weights.altitude,
+                        w.weights.smoothness,
+                        T.data().data(),
+                        T.rows(),
+                        T.cols(),
+                        T.x0(),
+                        T.y0(),
+                        T.dx(),
+                        T.dy(),
+                        threats_.size(),
+                        cx_.data(),
+                        cy_.data(),
+                        collide_.data(),
+                        band_.data(),
+                        nullptr,
+                        this};
+        if (bucketCols_ != 0)
+            s.bucketedJ2 = [](const void *self, const double *px, const double *py, std::size_t n, double &J2,
+                              unsigned &c) { static_cast<const PaperCost *>(self)->threatTerm(px, py, n, J2, c); };
+        const kernel::Function f = kernel_ == PaperCostKernel::Avx512 ? kernel::avx512Kernel() : kernel::avx2Kernel();
+        f(s, paths, count, out, pts);
+    }
+
+    PaperCostTerms PaperCost::evaluateUav(const double *block) const
+    {
+        kernel::Terms t;
+        evaluatePaths(block, 1, &t, nullptr);
+        return {t.J1, t.J2, t.J3, t.J4, t.cost, t.collisions};
+    }
+
+    void PaperCost::batchFitness(const double *X, std::size_t n, double *out) const
+    {
+        // Chunks of whole points, at most 256 paths (5 UAVs: 51 points) on the stack.
+        constexpr std::size_t maxPaths = 256;
+        kernel::Terms t[maxPaths];
+        const std::size_t per = std::max<std::size_t>(1, maxPaths / uavs_);
+        if (uavs_ > maxPaths)
+        {
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                out[i] = 0;
+                for (unsigned u = 0; u < uavs_; ++u)
+                {
+                    evaluatePaths(X + i * dimension() + u * blockSize(), 1, t, nullptr);
+                    out[i] += t[0].cost;
+                }
+            }
+            return;
+        }
+        for (std::size_t i = 0; i < n; i += per)
+        {
+            const std::size_t m = std::min(per, n - i);
+            evaluatePaths(X + i * dimension(), m * uavs_, t, nullptr);
+            for (std::size_t p = 0; p < m; ++p)
+            {
+                double sum = 0;
+                for (unsigned u = 0; u < uavs_; ++u)
+                    sum += t[p * uavs_ + u].cost;
+                out[i + p] = sum;
+            }
+        }
+    }
+
     double PaperCost::fitness(const double *x) const
     {
-        double sum = 0;
-        const std::size_t b = blockSize();
-        for (unsigned u = 0; u < uavs_; ++u)
-            sum += evaluateUav(x + u * b).cost;
-        return sum;
+        double v;
+        batchFitness(x, 1, &v);
+        return v;
     }
 
     std::vector<PaperCostTerms> PaperCost::evaluateAll(const double *x) const
     {
+        std::vector<kernel::Terms> t(uavs_);
+        evaluatePaths(x, uavs_, t.data(), nullptr);
         std::vector<PaperCostTerms> out;
-        for (unsigned u = 0; u < uavs_; ++u)
-            out.push_back(evaluateUav(x + u * blockSize()));
+        for (const kernel::Terms &u : t)
+            out.push_back({u.J1, u.J2, u.J3, u.J4, u.cost, u.collisions});
         return out;
     }
 

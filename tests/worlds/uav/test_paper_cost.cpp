@@ -236,78 +236,108 @@ namespace
     }
 }  // namespace
 
+namespace
+{
+    void goldenOneUav(PaperCostKernel kernel)
+    {
+        CsvTable t(dataDir + "/cases-1uav.csv");
+        ASSERT_EQ(t.rows.size(), 21u);
+        PaperCost cost(World::paper(), 1);
+        cost.setKernel(kernel);
+        std::vector<std::vector<double>> vectors;
+        const char *groups[3] = {"r", "psi", "phi"};
+        for (std::size_t i = 0; i < t.rows.size(); ++i)
+        {
+            ASSERT_EQ(static_cast<std::size_t>(t.num(i, "case")), i + 1);
+            std::vector<double> x;
+            for (const char *g : groups)
+                for (int k = 1; k <= 8; ++k)
+                    x.push_back(t.num(i, g + std::to_string(k)));
+            vectors.push_back(x);
+            const PaperCostTerms r = cost.evaluateUav(x.data());
+            const std::string where = "case " + t.str(i, "case") + " (" + t.str(i, "label") + ")";
+            EXPECT_TRUE(close(r.J1, t.num(i, "J1"), where + " J1"));
+            EXPECT_TRUE(close(r.J2, t.num(i, "J2"), where + " J2"));
+            EXPECT_TRUE(close(r.J3, t.num(i, "J3"), where + " J3"));
+            EXPECT_TRUE(close(r.J4, t.num(i, "J4"), where + " J4"));
+            EXPECT_TRUE(close(r.cost, t.num(i, "cost"), where + " cost"));
+            EXPECT_TRUE(close(cost.fitness(x.data()), t.num(i, "cost"), where + " fitness"));
+            EXPECT_EQ(r.collisions, static_cast<unsigned>(t.num(i, "n_collisions"))) << where;
+        }
+        checkWaypoints(cost, CsvTable(dataDir + "/waypoints-1uav.csv"), false, vectors);
+    }
+}  // namespace
+
+// Every kernel this CPU offers (the scalar one always) against the reference's values.
 TEST(UavPaperCostGolden, OneUav)
 {
-    CsvTable t(dataDir + "/cases-1uav.csv");
-    ASSERT_EQ(t.rows.size(), 21u);
-    PaperCost cost(World::paper(), 1);
-    std::vector<std::vector<double>> vectors;
-    const char *groups[3] = {"r", "psi", "phi"};
-    for (std::size_t i = 0; i < t.rows.size(); ++i)
-    {
-        ASSERT_EQ(static_cast<std::size_t>(t.num(i, "case")), i + 1);
-        std::vector<double> x;
-        for (const char *g : groups)
-            for (int k = 1; k <= 8; ++k)
-                x.push_back(t.num(i, g + std::to_string(k)));
-        vectors.push_back(x);
-        const PaperCostTerms r = cost.evaluateUav(x.data());
-        const std::string where = "case " + t.str(i, "case") + " (" + t.str(i, "label") + ")";
-        EXPECT_TRUE(close(r.J1, t.num(i, "J1"), where + " J1"));
-        EXPECT_TRUE(close(r.J2, t.num(i, "J2"), where + " J2"));
-        EXPECT_TRUE(close(r.J3, t.num(i, "J3"), where + " J3"));
-        EXPECT_TRUE(close(r.J4, t.num(i, "J4"), where + " J4"));
-        EXPECT_TRUE(close(r.cost, t.num(i, "cost"), where + " cost"));
-        EXPECT_TRUE(close(cost.fitness(x.data()), t.num(i, "cost"), where + " fitness"));
-        EXPECT_EQ(r.collisions, static_cast<unsigned>(t.num(i, "n_collisions"))) << where;
-    }
-    checkWaypoints(cost, CsvTable(dataDir + "/waypoints-1uav.csv"), false, vectors);
+    for (PaperCostKernel k : {PaperCostKernel::Scalar, PaperCostKernel::Avx2, PaperCostKernel::Avx512})
+        if (PaperCost::kernelAvailable(k))
+        {
+            SCOPED_TRACE(toString(k));
+            goldenOneUav(k);
+        }
 }
 
+namespace
+{
+    void goldenFiveUavs(PaperCostKernel kernel)
+    {
+        CsvTable t(dataDir + "/cases-5uav.csv");
+        ASSERT_EQ(t.rows.size(), 40u);
+        PaperCost cost(World::paper());
+        cost.setKernel(kernel);
+        std::vector<std::vector<double>> vectors;
+        for (std::size_t i = 0; i < t.rows.size(); ++i)
+        {
+            const int c = static_cast<int>(t.num(i, "case"));
+            ASSERT_EQ(static_cast<std::size_t>(c), i + 1);
+            std::vector<double> x;
+            for (int k = 1; k <= 120; ++k)
+                x.push_back(t.num(i, "v" + std::to_string(k)));
+            vectors.push_back(x);
+            const std::string where = "case " + t.str(i, "case") + " (" + t.str(i, "label") + ")";
+            const auto per = cost.evaluateAll(x.data());
+            ASSERT_EQ(per.size(), 5u);
+            // Case 32, UAV 1 (repo_BestPosition_reconstructed) sits on the J4 threshold: one climb
+            // change is 45 + 1e-12 degrees in the reference (margin_J4 ~ 1e-12). A port may get
+            // J4 = 0 there; then J4, the UAV's cost and the total differ by exactly that one term
+            // (45.000000000000966), which is what we accept for that row and nowhere else.
+            double knifeEdge = 0;
+            for (int u = 0; u < 5; ++u)
+            {
+                const std::string pre = "u" + std::to_string(u + 1) + "_";
+                const std::string wu = where + " uav " + std::to_string(u + 1);
+                double wantJ4 = t.num(i, pre + "J4"), wantCost = t.num(i, pre + "cost");
+                if (c == 32 && u == 0 && std::fabs(per[u].J4 - wantJ4) > 1e-9)
+                {
+                    EXPECT_NEAR(wantJ4 - per[u].J4, 45.000000000000966, 1e-9) << wu << ": only the knife-edge term";
+                    knifeEdge = wantJ4 - per[u].J4;
+                    wantJ4 -= knifeEdge;
+                    wantCost -= knifeEdge;  // weight of J4 is 1
+                }
+                EXPECT_TRUE(close(per[u].J1, t.num(i, pre + "J1"), wu + " J1"));
+                EXPECT_TRUE(close(per[u].J2, t.num(i, pre + "J2"), wu + " J2"));
+                EXPECT_TRUE(close(per[u].J3, t.num(i, pre + "J3"), wu + " J3"));
+                EXPECT_TRUE(close(per[u].J4, wantJ4, wu + " J4"));
+                EXPECT_TRUE(close(per[u].cost, wantCost, wu + " cost"));
+            }
+            EXPECT_TRUE(close(cost.fitness(x.data()), t.num(i, "total") - knifeEdge, where + " total"));
+            EXPECT_EQ(cost.evaluate(x.data()).collisions, static_cast<unsigned>(t.num(i, "n_collisions"))) << where;
+        }
+        checkWaypoints(cost, CsvTable(dataDir + "/waypoints-5uav.csv"), true, vectors);
+    }
+}  // namespace
+
+// Every kernel this CPU offers (the scalar one always) against the reference's values.
 TEST(UavPaperCostGolden, FiveUavs)
 {
-    CsvTable t(dataDir + "/cases-5uav.csv");
-    ASSERT_EQ(t.rows.size(), 40u);
-    PaperCost cost(World::paper());
-    std::vector<std::vector<double>> vectors;
-    for (std::size_t i = 0; i < t.rows.size(); ++i)
-    {
-        const int c = static_cast<int>(t.num(i, "case"));
-        ASSERT_EQ(static_cast<std::size_t>(c), i + 1);
-        std::vector<double> x;
-        for (int k = 1; k <= 120; ++k)
-            x.push_back(t.num(i, "v" + std::to_string(k)));
-        vectors.push_back(x);
-        const std::string where = "case " + t.str(i, "case") + " (" + t.str(i, "label") + ")";
-        const auto per = cost.evaluateAll(x.data());
-        ASSERT_EQ(per.size(), 5u);
-        // Case 32, UAV 1 (repo_BestPosition_reconstructed) sits on the J4 threshold: one climb
-        // change is 45 + 1e-12 degrees in the reference (margin_J4 ~ 1e-12). A port may get
-        // J4 = 0 there; then J4, the UAV's cost and the total differ by exactly that one term
-        // (45.000000000000966), which is what we accept for that row and nowhere else.
-        double knifeEdge = 0;
-        for (int u = 0; u < 5; ++u)
+    for (PaperCostKernel k : {PaperCostKernel::Scalar, PaperCostKernel::Avx2, PaperCostKernel::Avx512})
+        if (PaperCost::kernelAvailable(k))
         {
-            const std::string pre = "u" + std::to_string(u + 1) + "_";
-            const std::string wu = where + " uav " + std::to_string(u + 1);
-            double wantJ4 = t.num(i, pre + "J4"), wantCost = t.num(i, pre + "cost");
-            if (c == 32 && u == 0 && std::fabs(per[u].J4 - wantJ4) > 1e-9)
-            {
-                EXPECT_NEAR(wantJ4 - per[u].J4, 45.000000000000966, 1e-9) << wu << ": only the knife-edge term";
-                knifeEdge = wantJ4 - per[u].J4;
-                wantJ4 -= knifeEdge;
-                wantCost -= knifeEdge;  // weight of J4 is 1
-            }
-            EXPECT_TRUE(close(per[u].J1, t.num(i, pre + "J1"), wu + " J1"));
-            EXPECT_TRUE(close(per[u].J2, t.num(i, pre + "J2"), wu + " J2"));
-            EXPECT_TRUE(close(per[u].J3, t.num(i, pre + "J3"), wu + " J3"));
-            EXPECT_TRUE(close(per[u].J4, wantJ4, wu + " J4"));
-            EXPECT_TRUE(close(per[u].cost, wantCost, wu + " cost"));
+            SCOPED_TRACE(toString(k));
+            goldenFiveUavs(k);
         }
-        EXPECT_TRUE(close(cost.fitness(x.data()), t.num(i, "total") - knifeEdge, where + " total"));
-        EXPECT_EQ(cost.evaluate(x.data()).collisions, static_cast<unsigned>(t.num(i, "n_collisions"))) << where;
-    }
-    checkWaypoints(cost, CsvTable(dataDir + "/waypoints-5uav.csv"), true, vectors);
 }
 
 TEST(UavTerrain, BlockMaximumBoundsTheSurface)

@@ -27,6 +27,13 @@
 /// fitness() allocates nothing and is thread-safe: the terrain table is shared and immutable.
 /// With more than 64 threats, J2 visits only the threats bucketed near each segment (same
 /// terms, summed in another order).
+///
+/// Vectorised: on a CPU with AVX2 and FMA (or AVX-512) the cost of many UAV paths is computed
+/// at once, one path per SIMD lane (xsimd; a 5-UAV point is 5 lanes, a population of 50 is 250),
+/// and batchFitness() takes whole populations. Every term is the scalar formula in the scalar
+/// order; only sin, cos and atan2 come from xsimd instead of glibc, which moves the last bits
+/// (at most 1, 1 and 3 ulp on these arguments). The AVX2 and AVX-512 kernels give the same bits;
+/// a CPU without AVX2 runs the scalar code (glibc's functions). setKernel() chooses explicitly.
 
 #include <array>
 #include <cstddef>
@@ -38,6 +45,11 @@
 
 namespace ompl_mcoa::worlds::uav
 {
+    namespace kernel
+    {
+        struct Terms;  // src/worlds/uav/PaperCostKernel.h
+    }
+
     /// J1..J4 and the weighted cost of one UAV (or their sums over UAVs).
     struct PaperCostTerms
     {
@@ -50,6 +62,17 @@ namespace ompl_mcoa::worlds::uav
     {
         double x, y, zrel, zabs;
     };
+
+    /// The implementation that evaluates PaperCost (see the file comment).
+    enum class PaperCostKernel
+    {
+        Scalar,  ///< one path at a time, glibc's sin, cos and atan2
+        Avx2,    ///< 4 paths at a time (AVX2 and FMA)
+        Avx512   ///< 8 paths at a time (AVX-512 F, CD, DQ, BW)
+    };
+
+    /// "scalar", "avx2" or "avx512".
+    const char *toString(PaperCostKernel k);
 
     class PaperCost : public optim::Problem
     {
@@ -72,7 +95,24 @@ namespace ompl_mcoa::worlds::uav
             return upper_;
         }
         double fitness(const double *x) const override;
+        /// True with a vector kernel: then whole populations are one call.
+        bool hasBatchFitness() const override
+        {
+            return kernel_ != PaperCostKernel::Scalar;
+        }
+        void batchFitness(const double *X, std::size_t n, double *out) const override;
         std::string name() const override;
+
+        /// The widest kernel this CPU and build offer, and whether a given one is offered.
+        static PaperCostKernel bestKernel();
+        static bool kernelAvailable(PaperCostKernel k);
+        /// Selects the kernel (default bestKernel()); throws std::invalid_argument naming the
+        /// kernel when this CPU or build lacks it.
+        void setKernel(PaperCostKernel k);
+        PaperCostKernel kernel() const
+        {
+            return kernel_;
+        }
 
         unsigned uavs() const
         {
@@ -104,6 +144,13 @@ namespace ompl_mcoa::worlds::uav
     private:
         /// Decodes into px..pa (n + 2 entries each); returns the number of points.
         std::size_t decodeInto(const double *block, double *px, double *py, double *pz, double *pa) const;
+        /// The scalar kernel: the terms of one UAV (and its decoded points, when pts is given:
+        /// x, y, relative z, absolute z in blocks of n + 2).
+        kernel::Terms scalarUav(const double *block, double *pts) const;
+        /// Terms of `count` consecutive UAV blocks by the selected kernel into out[0..count).
+        void evaluatePaths(const double *paths, std::size_t count, kernel::Terms *out, double *pts) const;
+        /// J2 of one decoded path over every pair or the buckets (the scalar code).
+        void threatTerm(const double *px, const double *py, std::size_t N, double &J2, unsigned &collisions) const;
 
         World world_;
         const Terrain *terrain_;
@@ -113,7 +160,9 @@ namespace ompl_mcoa::worlds::uav
             double x, y, collide, band;  // R + drone, R + drone + danger
         };
         std::vector<Threat> threats_;
+        std::vector<double> cx_, cy_, collide_, band_;  // the same threats, one array per field
         std::vector<double> lower_, upper_;
+        PaperCostKernel kernel_{PaperCostKernel::Scalar};
 
         // Above bucketThreshold threats, J2 looks only at threats in the buckets near each
         // segment (a uniform grid of threat centres); at or below it, every pair in the

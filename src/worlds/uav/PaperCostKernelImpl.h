@@ -1,0 +1,292 @@
+#pragma once
+/// \file PaperCostKernelImpl.h
+/// \brief The body of the vector kernels of PaperCostKernel.h, a template over the xsimd
+/// architecture; included only by the per-instruction-set sources, each compiled with its own
+/// flags (every instantiation's name carries its architecture, so none is shared).
+
+#include <cstdint>
+#include <cstring>
+
+#include <xsimd/xsimd.hpp>
+
+#include "PaperCostKernel.h"
+
+namespace ompl_mcoa::worlds::uav::kernel::detail
+{
+    constexpr std::size_t kMaxPoints = 66;  // PaperCost::maxWaypoints + 2
+    constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
+
+    template <class A>
+    using Vec = xsimd::batch<double, A>;
+
+    /// The reference's clamp: if v > hi, v = hi; if v < lo, v = lo (NaN passes through).
+    template <class A>
+    inline Vec<A> clampRef(Vec<A> v, Vec<A> lo, Vec<A> hi)
+    {
+        v = xsimd::select(v > hi, hi, v);
+        return xsimd::select(v < lo, lo, v);
+    }
+
+    /// Terrain::nearestIndex as a double: clamp(|round(u)|, 1, n) - 1, round half away from
+    /// zero, NaN reading index 0. c - a is exact for a >= 1/2 (Sterbenz); below, the clamp to 1
+    /// gives index 0 whatever the rounding.
+    template <class A>
+    inline Vec<A> nearestIndex(Vec<A> u, double n)
+    {
+        const Vec<A> a = xsimd::abs(u), c = xsimd::ceil(a);
+        Vec<A> r = xsimd::select(c - a > Vec<A>(0.5), c - Vec<A>(1.0), c);
+        r = xsimd::select(r < Vec<A>(1.0), Vec<A>(1.0), r);
+        r = xsimd::select(r > Vec<A>(n), Vec<A>(n), r);
+        r = xsimd::select(u != u, Vec<A>(1.0), r);
+        return r - Vec<A>(1.0);
+    }
+
+    template <class A>
+    struct Lanes
+    {
+        static constexpr std::size_t W = Vec<A>::size;
+        alignas(64) double px[kMaxPoints * W], py[kMaxPoints * W], pz[kMaxPoints * W], pa[kMaxPoints * W];
+    };
+
+    /// Decodes W paths (lane l reads paths + off[l]) into L: start, n spherical steps, goal, and
+    /// the absolute altitude over the nearest terrain grid point.
+    template <class A>
+    void decode(const Setup &s, const double *paths, const std::int64_t *off, Lanes<A> &L)
+    {
+        using V = Vec<A>;
+        using I = xsimd::batch<std::int64_t, A>;
+        constexpr std::size_t W = V::size;
+        const std::size_t n = s.n, N = n + 2;
+        const I offs = I::load_aligned(off);
+        V x(s.sx), y(s.sy), z(s.sz);
+        x.store_aligned(L.px), y.store_aligned(L.py), z.store_aligned(L.pz);
+        const V xmin(s.xmin), xmax(s.xmax), ymin(s.ymin), ymax(s.ymax), zmin(s.altMin), zmax(s.altMax);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const V r = V::gather(paths + i, offs), psi = V::gather(paths + n + i, offs);
+            const V phi = V::gather(paths + 2 * n + i, offs);
+            const auto p = xsimd::sincos(psi), f = xsimd::sincos(phi);  // (sin, cos)
+            x = clampRef(x + r * p.second * f.first, xmin, xmax);
+            y = clampRef(y + r * p.second * f.second, ymin, ymax);
+            z = clampRef(z + r * p.first, zmin, zmax);
+            x.store_aligned(L.px + (i + 1) * W), y.store_aligned(L.py + (i + 1) * W), z.store_aligned(L.pz + (i + 1) * W);
+        }
+        V(s.gx).store_aligned(L.px + (N - 1) * W), V(s.gy).store_aligned(L.py + (N - 1) * W);
+        V(s.gz).store_aligned(L.pz + (N - 1) * W);
+        const V magic(0x1p52);
+        for (std::size_t k = 0; k < N; ++k)
+        {
+            const V row = nearestIndex<A>((V::load_aligned(L.py + k * W) - V(s.ty0)) / V(s.tdy) + V(1.0),
+                                          static_cast<double>(s.rows));
+            const V col = nearestIndex<A>((V::load_aligned(L.px + k * W) - V(s.tx0)) / V(s.tdx) + V(1.0),
+                                          static_cast<double>(s.cols));
+            // Both below 2^31, the flat index below 2^52: exact in a double, read as an integer.
+            const V flat = row * V(static_cast<double>(s.cols)) + col + magic;
+            const I idx = xsimd::bitwise_cast<I>(flat) - xsimd::bitwise_cast<I>(magic);
+            (V::load_aligned(L.pz + k * W) + V::gather(s.height, idx)).store_aligned(L.pa + k * W);
+        }
+    }
+
+    /// hypot(dx, dy) as sqrt(a^2 + b^2) with one fma correction step (|a| >= |b|): within an
+    /// ulp of glibc's hypot, equal to it in 99.4 % of the cost's arguments.
+    template <class A>
+    inline Vec<A> hypotRef(Vec<A> dx, Vec<A> dy)
+    {
+        using V = Vec<A>;
+        const V u = xsimd::abs(dx), v = xsimd::abs(dy);
+        const V a = xsimd::max(u, v), b = xsimd::min(u, v);
+        const V h = xsimd::sqrt(xsimd::fma(a, a, b * b));
+        const V hh = h * h, aa = a * a;
+        const V e = (xsimd::fma(-b, b, hh - aa) + xsimd::fma(h, h, -hh)) - xsimd::fma(a, a, -aa);
+        return xsimd::select(h == V(0.0), h, h - e / (V(2.0) * h));
+    }
+
+    /// geometry::pointSegmentDistance in every lane (the same operations; hypot by hypotRef).
+    template <class A>
+    inline Vec<A> pointSegmentDistance(Vec<A> px, Vec<A> py, Vec<A> ax, Vec<A> ay, Vec<A> bx, Vec<A> by)
+    {
+        using V = Vec<A>;
+        const V abx = bx - ax, aby = by - ay;
+        const V dab = xsimd::sqrt(abx * abx + aby * aby);
+        const V toA = hypotRef<A>(ax - px, ay - py);
+        const V dotB = (ax - bx) * (px - bx) + (ay - by) * (py - by);
+        const V dotA = abx * (px - ax) + aby * (py - ay);
+        const V perpendicular = xsimd::abs(abx * (py - ay) - aby * (px - ax)) / dab;
+        const V ends = xsimd::min(toA, hypotRef<A>(bx - px, by - py));
+        return xsimd::select(dab == V(0.0), toA, xsimd::select(dotB * dotA >= V(0.0), perpendicular, ends));
+    }
+
+    /// J2 by every (threat, segment) pair, threats outer and segments inner as the reference
+    /// sums them: a box test first (every lane outside: next pair), then the distance and band.
+    template <class A>
+    void threatTerm(const Setup &s, const Lanes<A> &L, double *J2out, unsigned *collOut)
+    {
+        using V = Vec<A>;
+        constexpr std::size_t W = V::size;
+        const std::size_t S = s.n + 1;  // segments
+        V lox[kMaxPoints], hix[kMaxPoints], loy[kMaxPoints], hiy[kMaxPoints];
+        for (std::size_t j = 0; j < S; ++j)
+        {
+            const V ax = V::load_aligned(L.px + j * W), bx = V::load_aligned(L.px + (j + 1) * W);
+            const V ay = V::load_aligned(L.py + j * W), by = V::load_aligned(L.py + (j + 1) * W);
+            lox[j] = xsimd::min(ax, bx), hix[j] = xsimd::max(ax, bx);
+            loy[j] = xsimd::min(ay, by), hiy[j] = xsimd::max(ay, by);
+        }
+        const V zero(0.0), one(1.0), jInf(s.jInf);
+        V J2 = zero, coll = zero;
+        for (std::size_t t = 0; t < s.threats; ++t)
+        {
+            const V cx(s.cx[t]), cy(s.cy[t]), band(s.band[t]), collide(s.collide[t]);
+            for (std::size_t j = 0; j < S; ++j)
+            {
+                const auto out = (cx < lox[j] - band) | (cx > hix[j] + band) | (cy < loy[j] - band) |
+                                 (cy > hiy[j] + band);
+                if (xsimd::all(out))
+                    continue;
+                const V dist = pointSegmentDistance<A>(cx, cy, V::load_aligned(L.px + j * W),
+                                                       V::load_aligned(L.py + j * W), V::load_aligned(L.px + (j + 1) * W),
+                                                       V::load_aligned(L.py + (j + 1) * W));
+                const auto inside = !out;
+                const auto counts = inside & (dist <= band);
+                const auto hit = counts & (dist < collide);
+                J2 = J2 + xsimd::select(counts, xsimd::select(hit, jInf, band - dist), zero);
+                coll = coll + xsimd::select(hit, one, zero);
+            }
+        }
+        alignas(64) double c[W];
+        J2.store_aligned(J2out), coll.store_aligned(c);
+        for (std::size_t l = 0; l < W; ++l)
+            collOut[l] = static_cast<unsigned>(c[l]);
+    }
+
+    /// atan2 with IEEE's zeros (xsimd's gives NaN for atan2(+-0, +-0); glibc and the reference
+    /// give +-0 for x = +0 and +-pi for x = -0: a zero segment's turn can be 180 degrees).
+    template <class A>
+    inline Vec<A> atan2Ref(Vec<A> y, Vec<A> x)
+    {
+        using V = Vec<A>;
+        const auto zeros = (y == V(0.0)) & (x == V(0.0));
+        const V r = xsimd::atan2(y, x);
+        if (!xsimd::any(zeros))
+            return r;
+        const V atZero = xsimd::select(xsimd::copysign(V(1.0), x) < V(0.0),
+                                       xsimd::copysign(V(3.14159265358979323846), y), y);
+        return xsimd::select(zeros, atZero, r);
+    }
+
+    /// J4 as geometry::smoothness: per interior node the turn and the climb-angle change, a
+    /// zero x-y segment replaced by the nearest non-zero one before (incoming) or after
+    /// (outgoing; the last segment when none).
+    template <class A>
+    Vec<A> smoothness(const Setup &s, const Lanes<A> &L)
+    {
+        using V = Vec<A>;
+        constexpr std::size_t W = V::size;
+        const std::size_t N = s.n + 2, S = N - 1;
+        const V zero(0.0), deg(kDegPerRad);
+        // Segment k = point k to k + 1; s1[k] (incoming at node k + 1) and s2[k] (outgoing).
+        V sx[kMaxPoints], sy[kMaxPoints], s2x[kMaxPoints], s2y[kMaxPoints];
+        xsimd::batch_bool<double, A> nz[kMaxPoints];
+        for (std::size_t k = 0; k < S; ++k)
+        {
+            sx[k] = V::load_aligned(L.px + (k + 1) * W) - V::load_aligned(L.px + k * W);
+            sy[k] = V::load_aligned(L.py + (k + 1) * W) - V::load_aligned(L.py + k * W);
+            nz[k] = (sx[k] != zero) | (sy[k] != zero);
+        }
+        // Outgoing at node i: the first non-zero of segments i + 1 .. S - 1, else segment S - 1.
+        s2x[S - 2] = sx[S - 1], s2y[S - 2] = sy[S - 1];
+        for (std::size_t i = S - 2; i-- > 0;)
+        {
+            s2x[i] = xsimd::select(nz[i + 1], sx[i + 1], s2x[i + 1]);
+            s2y[i] = xsimd::select(nz[i + 1], sy[i + 1], s2y[i + 1]);
+        }
+        const bool skipSmallTurns = s.turnMax >= 45.0;
+        const V turnMax(s.turnMax), climbMax(s.climbMax), tangent(0.999);
+        V J4 = zero, s1x = sx[0], s1y = sy[0], prevClimb2 = zero;
+        for (std::size_t i = 0; i + 2 < N; ++i)
+        {
+            // Incoming at node i: the last non-zero of segments 0 .. i, else segment 0.
+            if (i > 0)
+                s1x = xsimd::select(nz[i], sx[i], s1x), s1y = xsimd::select(nz[i], sy[i], s1y);
+            const V za = V::load_aligned(L.pa + i * W), zb = V::load_aligned(L.pa + (i + 1) * W);
+            const V zc = V::load_aligned(L.pa + (i + 2) * W);
+            V climb1 = prevClimb2;
+            if (i == 0 || !xsimd::all(nz[i]))
+            {
+                const V c = deg * atan2Ref<A>(zb - za, xsimd::sqrt(s1x * s1x + s1y * s1y));
+                climb1 = i == 0 ? c : xsimd::select(nz[i], prevClimb2, c);
+            }
+            const V climb2 = deg * atan2Ref<A>(zc - zb, xsimd::sqrt(s2x[i] * s2x[i] + s2y[i] * s2y[i]));
+            prevClimb2 = climb2;
+            const V cr = xsimd::abs(s1x * s2y[i] - s1y * s2x[i]), dt = s1x * s2x[i] + s1y * s2y[i];
+            const V turn = xsimd::abs(deg * atan2Ref<A>(cr, dt));
+            auto counts = turn > turnMax;
+            if (skipSmallTurns)
+                counts = counts & !((dt > zero) & (cr <= tangent * dt));
+            J4 = J4 + xsimd::select(counts, turn, zero);
+            const V dc = xsimd::abs(climb2 - climb1);
+            J4 = J4 + xsimd::select(dc > climbMax, dc, zero);
+        }
+        return J4;
+    }
+
+    /// The kernel: W paths at a time, the last group padded with copies of the last path.
+    template <class A>
+    void evaluatePaths(const Setup &s, const double *paths, std::size_t count, Terms *out, double *points)
+    {
+        using V = Vec<A>;
+        constexpr std::size_t W = V::size;
+        const std::size_t n = s.n, N = n + 2, stride = 3 * n;
+        Lanes<A> L;
+        const V zero(0.0), jInf(s.jInf), mid((s.altMax + s.altMin) / 2);
+        for (std::size_t base = 0; base < count; base += W)
+        {
+            alignas(64) std::int64_t off[W];
+            for (std::size_t l = 0; l < W; ++l)
+                off[l] = static_cast<std::int64_t>((base + l < count ? base + l : count - 1) * stride);
+            decode<A>(s, paths, off, L);
+            V J1 = zero, J3 = zero;
+            for (std::size_t k = 0; k + 1 < N; ++k)
+            {
+                const V dx = V::load_aligned(L.px + (k + 1) * W) - V::load_aligned(L.px + k * W);
+                const V dy = V::load_aligned(L.py + (k + 1) * W) - V::load_aligned(L.py + k * W);
+                const V dz = V::load_aligned(L.pa + (k + 1) * W) - V::load_aligned(L.pa + k * W);
+                J1 = J1 + xsimd::sqrt(dx * dx + dy * dy + dz * dz);
+            }
+            for (std::size_t i = 1; i + 1 < N; ++i)
+            {
+                const V z = V::load_aligned(L.pz + i * W);
+                J3 = J3 + xsimd::select(z < zero, jInf, xsimd::abs(z - mid));
+            }
+            alignas(64) double j1[W], j3[W], j4[W], J2[W];
+            unsigned coll[W];
+            J1.store_aligned(j1), J3.store_aligned(j3), smoothness<A>(s, L).store_aligned(j4);
+            const std::size_t lanes = count - base < W ? count - base : W;
+            if (s.bucketedJ2)
+            {
+                double px[kMaxPoints], py[kMaxPoints];
+                for (std::size_t l = 0; l < lanes; ++l)
+                {
+                    J2[l] = 0, coll[l] = 0;
+                    for (std::size_t k = 0; k < N; ++k)
+                        px[k] = L.px[k * W + l], py[k] = L.py[k * W + l];
+                    s.bucketedJ2(s.cost, px, py, N, J2[l], coll[l]);
+                }
+            }
+            else
+                threatTerm<A>(s, L, J2, coll);
+            for (std::size_t l = 0; l < lanes; ++l)
+            {
+                Terms &t = out[base + l];
+                t.J1 = j1[l], t.J2 = J2[l], t.J3 = j3[l], t.J4 = j4[l], t.collisions = coll[l];
+                t.cost = s.wLength * t.J1 + s.wThreat * t.J2 + s.wAltitude * t.J3 + s.wSmoothness * t.J4;
+                if (!points)
+                    continue;
+                double *p = points + (base + l) * 4 * N;
+                for (std::size_t k = 0; k < N; ++k)
+                    p[k] = L.px[k * W + l], p[N + k] = L.py[k * W + l], p[2 * N + k] = L.pz[k * W + l],
+                    p[3 * N + k] = L.pa[k * W + l];
+            }
+        }
+    }
+}  // namespace ompl_mcoa::worlds::uav::kernel::detail
