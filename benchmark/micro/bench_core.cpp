@@ -1,10 +1,13 @@
 // Overhead of the optimizer core per function evaluation on a trivial fitness (so that the
 // time measured is the algorithm's own bookkeeping and update rules), D = 24 and 120, N = 50,
-// beside pagmo2's PSO on the same fitness and the same evaluation count.
+// beside pagmo2's PSO on the same fitness and the same evaluation count. Two trivial fitnesses,
+// because MCOA and COA take other branches (the reference's) on negative values: "signed" is
+// x_0 over [-100, 100] (negative half the time), "positive" is x_0 + 200 (always positive).
 //
 //   ./build/benchmark/bench_core --benchmark_counters_tabular=true
 //
-// Counter s/eval = CPU time of the runs / their evaluations (e.g. 185n = 185 ns).
+// Arguments: D, then 1 = positive, 0 = signed. Counter s/eval = CPU time of the runs / their
+// evaluations (e.g. 185n = 185 ns).
 #include <benchmark/benchmark.h>
 
 #include "ompl_mcoa/optim/Registry.h"
@@ -23,15 +26,22 @@ namespace
     constexpr std::size_t kPop = 50;
     constexpr std::size_t kIters = 200;
 
-    double trivial(const double *x, std::size_t)
+    double trivialSigned(const double *x, std::size_t)
     {
         return x[0];
+    }
+
+    double trivialPositive(const double *x, std::size_t)
+    {
+        return x[0] + 200.0;
     }
 
     void coreOverhead(benchmark::State &state, const std::string &name)
     {
         const auto d = static_cast<std::size_t>(state.range(0));
-        FunctionProblem p(d, -100.0, 100.0, trivial, "trivial");
+        const bool positive = state.range(1) != 0;
+        FunctionProblem p(d, -100.0, 100.0, positive ? trivialPositive : trivialSigned,
+                          positive ? "trivial-positive" : "trivial-signed");
         std::size_t evals = 0;
         for (auto _ : state)
         {
@@ -58,21 +68,30 @@ static void BM_Core_COA(benchmark::State &s)
 {
     coreOverhead(s, "COA");
 }
-BENCHMARK(BM_Core_MCOA)->Arg(24)->Arg(120)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Core_COA)->Arg(24)->Arg(120)->Unit(benchmark::kMillisecond);
+static void dimsAndSigns(benchmark::internal::Benchmark *b)
+{
+    b->ArgNames({"D", "positive"});
+    for (int positive : {1, 0})
+        for (int d : {24, 120})
+            b->Args({d, positive});
+}
+BENCHMARK(BM_Core_MCOA)->Apply(dimsAndSigns)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Core_COA)->Apply(dimsAndSigns)->Unit(benchmark::kMillisecond);
 
 // Every registered optimizer, for the record (the lead's table in RESULTS.md).
 static void BM_Core_All(benchmark::State &s)
 {
     const auto list = listAlgorithms();
-    coreOverhead(s, list.at(static_cast<std::size_t>(s.range(1))).name);
-    s.SetLabel(list.at(static_cast<std::size_t>(s.range(1))).name);
+    coreOverhead(s, list.at(static_cast<std::size_t>(s.range(2))).name);
+    s.SetLabel(list.at(static_cast<std::size_t>(s.range(2))).name);
 }
 static void allArgs(benchmark::internal::Benchmark *b)
 {
+    b->ArgNames({"D", "positive", "algorithm"});
     for (std::size_t i = 0; i < listAlgorithms().size(); ++i)
-        for (int d : {24, 120})
-            b->Args({d, static_cast<int64_t>(i)});
+        for (int positive : {1, 0})
+            for (int d : {24, 120})
+                b->Args({d, positive, static_cast<int64_t>(i)});
 }
 BENCHMARK(BM_Core_All)->Apply(allArgs)->Unit(benchmark::kMillisecond);
 
@@ -82,9 +101,10 @@ namespace
     struct TrivialUDP
     {
         unsigned dim{24};
+        double offset{0};
         pagmo::vector_double fitness(const pagmo::vector_double &x) const
         {
-            return {x[0]};
+            return {x[0] + offset};
         }
         std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const
         {
@@ -99,7 +119,7 @@ static void BM_Pagmo_PSO(benchmark::State &state)
     std::size_t evals = 0;
     for (auto _ : state)
     {
-        pagmo::problem prob{TrivialUDP{d}};
+        pagmo::problem prob{TrivialUDP{d, state.range(1) != 0 ? 200.0 : 0.0}};
         pagmo::population pop{prob, kPop, 1u};
         pagmo::algorithm algo{pagmo::pso(static_cast<unsigned>(kIters))};
         algo.set_seed(1u);
@@ -111,7 +131,7 @@ static void BM_Pagmo_PSO(benchmark::State &state)
     state.counters["s/eval"] =
         benchmark::Counter(static_cast<double>(evals), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_Pagmo_PSO)->Arg(24)->Arg(120)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Pagmo_PSO)->Apply(dimsAndSigns)->Unit(benchmark::kMillisecond);
 #endif
 
 BENCHMARK_MAIN();

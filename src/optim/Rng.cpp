@@ -7,6 +7,59 @@
 
 namespace ompl_mcoa::optim
 {
+    namespace
+    {
+        // MT19937-64 (Matsumoto and Nishimura 2000; the constants of std::mt19937_64).
+        constexpr std::size_t kN = 312, kM = 156;
+        constexpr std::uint64_t kMatrix = 0xB5026F5AA96619E9ULL, kUpper = 0xFFFFFFFF80000000ULL, kLower = 0x7FFFFFFFULL;
+
+        inline std::uint64_t twist(std::uint64_t a, std::uint64_t b, std::uint64_t c)
+        {
+            const std::uint64_t y = (a & kUpper) | (b & kLower);
+            return c ^ (y >> 1) ^ ((0 - (y & 1)) & kMatrix);
+        }
+
+        /// One twist of the state and the tempered block, in three loops with no dependence
+        /// between iterations closer than kM words (vectorisable); cloned per instruction set.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__) &&               \
+    !defined(__SANITIZE_THREAD__)
+        __attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+        void
+        twistAndTemper(std::uint64_t *mt, std::uint64_t *out)
+        {
+            for (std::size_t i = 0; i < kN - kM; ++i)
+                mt[i] = twist(mt[i], mt[i + 1], mt[i + kM]);
+            for (std::size_t i = kN - kM; i < kN - 1; ++i)
+                mt[i] = twist(mt[i], mt[i + 1], mt[i + kM - kN]);
+            mt[kN - 1] = twist(mt[kN - 1], mt[0], mt[kM - 1]);
+            for (std::size_t i = 0; i < kN; ++i)
+            {
+                std::uint64_t z = mt[i];
+                z ^= (z >> 29) & 0x5555555555555555ULL;
+                z ^= (z << 17) & 0x71D67FFFEDA60000ULL;
+                z ^= (z << 37) & 0xFFF7EEE000000000ULL;
+                z ^= z >> 43;
+                out[i] = z;
+            }
+        }
+    }  // namespace
+
+    void Rng::seed(std::uint64_t s)
+    {
+        state_[0] = s;
+        for (std::size_t i = 1; i < kN; ++i)
+            state_[i] = 6364136223846793005ULL * (state_[i - 1] ^ (state_[i - 1] >> 62)) + i;
+        pos_ = kWords;
+        hasSpare_ = false;
+    }
+
+    void Rng::refill()
+    {
+        twistAndTemper(state_, block_);
+        pos_ = 0;
+    }
+
     double Rng::normal()
     {
         if (hasSpare_)
@@ -33,14 +86,14 @@ namespace ompl_mcoa::optim
             throw std::invalid_argument("Rng::integer: empty range");
         const std::uint64_t span = static_cast<std::uint64_t>(hi - lo);
         if (span == std::numeric_limits<std::uint64_t>::max())
-            return lo + static_cast<std::size_t>(engine_());
+            return lo + static_cast<std::size_t>(next());
         const std::uint64_t n = span + 1;
         // Rejection sampling on the largest multiple of n: unbiased and deterministic.
         const std::uint64_t limit =
             std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % n;
         std::uint64_t r;
         do
-            r = engine_();
+            r = next();
         while (r >= limit);
         return lo + static_cast<std::size_t>(r % n);
     }

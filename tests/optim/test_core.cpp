@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <random>
 #include <set>
 
 #include "ompl_mcoa/optim/Registry.h"
@@ -399,6 +400,23 @@ TEST(Registry, CreatesByNameCaseInsensitivelyAndListsValidNamesOnError)
     const std::string msg = thrownMessage([] { createAlgorithm("RRTstar"); });
     EXPECT_NE(msg.find("unknown optimizer 'RRTstar'"), std::string::npos);
     EXPECT_NE(msg.find("MCOA, COA"), std::string::npos);
+}
+
+TEST(Rng, IsTheStreamOfStdMt19937_64)
+{
+    // The block generator must reproduce std::mt19937_64 word for word (seeded runs of earlier
+    // revisions stay reproducible), across several refills and after a reseed.
+    for (std::uint64_t seed : {0ull, 1ull, 5489ull, 0xFFFFFFFFFFFFFFFFull})
+    {
+        Rng r(seed);
+        std::mt19937_64 ref(seed);
+        for (int i = 0; i < 2000; ++i)
+            ASSERT_EQ(r.next(), ref()) << "seed " << seed << ", word " << i;
+        r.seed(seed + 1);
+        ref.seed(seed + 1);
+        for (int i = 0; i < 700; ++i)
+            ASSERT_EQ(r.next(), ref()) << "reseeded " << seed + 1 << ", word " << i;
+    }
 }
 
 TEST(Rng, DistributionsAndSubsets)

@@ -3,10 +3,13 @@
 /// \brief The optimizer core's random engine: a seeded 64-bit Mersenne twister with its own
 /// distribution code, so that a seed gives the same stream on every standard library
 /// (std::uniform_real_distribution and std::normal_distribution are implementation-defined).
+///
+/// The twister is MT19937-64, the stream of std::mt19937_64 to the bit, generated 312 words at a
+/// time and tempered as a block (loops the compiler vectorises; the widest instruction set of
+/// the CPU is picked at run time), so a draw is a load from the block.
 
 #include <cstddef>
 #include <cstdint>
-#include <random>
 #include <vector>
 
 namespace ompl_mcoa::optim
@@ -17,20 +20,18 @@ namespace ompl_mcoa::optim
     class Rng
     {
     public:
-        explicit Rng(std::uint64_t seed = 1) : engine_(seed)
+        explicit Rng(std::uint64_t seed = 1)
         {
+            this->seed(seed);
         }
 
-        void seed(std::uint64_t s)
-        {
-            engine_.seed(s);
-            hasSpare_ = false;
-        }
+        /// Restarts the stream: std::mt19937_64(s)'s outputs from here on.
+        void seed(std::uint64_t s);
 
         /// U[0, 1): 53 random bits.
         double uniform()
         {
-            return static_cast<double>(engine_() >> 11) * 0x1.0p-53;
+            return static_cast<double>(next() >> 11) * 0x1.0p-53;
         }
 
         /// U[a, b).
@@ -61,14 +62,21 @@ namespace ompl_mcoa::optim
         /// randperm(n, k). Requires k <= n.
         std::vector<std::size_t> subset(std::size_t n, std::size_t k);
 
-        /// Raw 64-bit output, e.g. to seed another engine.
+        /// Raw 64-bit output (std::mt19937_64's next one), e.g. to seed another engine.
         std::uint64_t next()
         {
-            return engine_();
+            if (pos_ == kWords)
+                refill();
+            return block_[pos_++];
         }
 
     private:
-        std::mt19937_64 engine_;
+        static constexpr std::size_t kWords = 312;
+        void refill();  // twists state_ and tempers it into block_
+
+        std::uint64_t state_[kWords];
+        std::uint64_t block_[kWords];
+        std::size_t pos_{kWords};
         double spare_{0.0};
         bool hasSpare_{false};
     };

@@ -69,7 +69,8 @@ namespace ompl_mcoa::worlds::uav::kernel::detail
             x = clampRef(x + r * p.second * f.first, xmin, xmax);
             y = clampRef(y + r * p.second * f.second, ymin, ymax);
             z = clampRef(z + r * p.first, zmin, zmax);
-            x.store_aligned(L.px + (i + 1) * W), y.store_aligned(L.py + (i + 1) * W), z.store_aligned(L.pz + (i + 1) * W);
+            x.store_aligned(L.px + (i + 1) * W), y.store_aligned(L.py + (i + 1) * W),
+                z.store_aligned(L.pz + (i + 1) * W);
         }
         V(s.gx).store_aligned(L.px + (N - 1) * W), V(s.gy).store_aligned(L.py + (N - 1) * W);
         V(s.gz).store_aligned(L.pz + (N - 1) * W);
@@ -139,13 +140,13 @@ namespace ompl_mcoa::worlds::uav::kernel::detail
             const V cx(s.cx[t]), cy(s.cy[t]), band(s.band[t]), collide(s.collide[t]);
             for (std::size_t j = 0; j < S; ++j)
             {
-                const auto out = (cx < lox[j] - band) | (cx > hix[j] + band) | (cy < loy[j] - band) |
-                                 (cy > hiy[j] + band);
+                const auto out =
+                    (cx < lox[j] - band) | (cx > hix[j] + band) | (cy < loy[j] - band) | (cy > hiy[j] + band);
                 if (xsimd::all(out))
                     continue;
-                const V dist = pointSegmentDistance<A>(cx, cy, V::load_aligned(L.px + j * W),
-                                                       V::load_aligned(L.py + j * W), V::load_aligned(L.px + (j + 1) * W),
-                                                       V::load_aligned(L.py + (j + 1) * W));
+                const V dist =
+                    pointSegmentDistance<A>(cx, cy, V::load_aligned(L.px + j * W), V::load_aligned(L.py + j * W),
+                                            V::load_aligned(L.px + (j + 1) * W), V::load_aligned(L.py + (j + 1) * W));
                 const auto inside = !out;
                 const auto counts = inside & (dist <= band);
                 const auto hit = counts & (dist < collide);
@@ -169,8 +170,8 @@ namespace ompl_mcoa::worlds::uav::kernel::detail
         const V r = xsimd::atan2(y, x);
         if (!xsimd::any(zeros))
             return r;
-        const V atZero = xsimd::select(xsimd::copysign(V(1.0), x) < V(0.0),
-                                       xsimd::copysign(V(3.14159265358979323846), y), y);
+        const V atZero =
+            xsimd::select(xsimd::copysign(V(1.0), x) < V(0.0), xsimd::copysign(V(3.14159265358979323846), y), y);
         return xsimd::select(zeros, atZero, r);
     }
 
