@@ -34,6 +34,10 @@ target_link_libraries(mcoa_count_evaluations PRIVATE ompl_mcoa_optim ompl_mcoa_w
 add_executable(bench_grid micro/bench_grid.cpp)
 target_link_libraries(bench_grid PRIVATE ompl_mcoa_grid ompl_mcoa_planners benchmark::benchmark ompl_mcoa_warnings)
 
+# --- this machine's roofline: peak FMA rate and memory bandwidth of one thread ---
+add_executable(bench_roofline micro/bench_roofline.cpp)
+target_link_libraries(bench_roofline PRIVATE benchmark::benchmark ompl_mcoa_warnings)
+
 # --- UAV world: paper cost, paper run, threat-count scaling ---
 add_executable(bench_uav micro/bench_uav.cpp)
 target_link_libraries(bench_uav PRIVATE ompl_mcoa_uav ompl_mcoa_optim benchmark::benchmark ompl_mcoa_warnings)

@@ -1,4 +1,5 @@
-// UAV world benchmarks (Google Benchmark): the paper's cost (1 and 5 UAVs), a full paper run
+// UAV world benchmarks (Google Benchmark): the paper's cost (1 and 5 UAVs, one point at a time
+// and a population of 50 in one batch, scalar and vector kernels), a full paper run
 // (MCOA, N 50, T 1000, 5 UAVs), and how the threat count scales the paper's cost and the OMPL
 // motion check (FCL tree and linear scan). Results and commands: benchmark/RESULTS.md.
 #include <benchmark/benchmark.h>
@@ -62,6 +63,29 @@ namespace
         return w;
     }
 }  // namespace
+
+/// A population of 50 points in one batchFitness() call (what the optimizers do); the time is
+/// per point. With kernel = 0 the scalar code (point by point), 1 the best vector kernel.
+static void BM_PaperCost_5UAV_Population50(benchmark::State &state)
+{
+    PaperCost cost(World::paper());
+    if (state.range(0) == 0)
+        cost.setKernel(PaperCostKernel::Scalar);
+    state.SetLabel(toString(cost.kernel()));
+    const std::size_t n = 50, batches = 16;
+    const auto X = randomPoints(cost, n * batches, 1);
+    std::vector<double> f(n);
+    std::size_t b = 0;
+    for (auto _ : state)
+    {
+        cost.batchFitness(X.data() + (b++ % batches) * n * cost.dimension(), n, f.data());
+        benchmark::DoNotOptimize(f.data());
+    }
+    state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * n));
+    state.counters["s/eval"] = benchmark::Counter(static_cast<double>(state.iterations() * n),
+                                                  benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_PaperCost_5UAV_Population50)->ArgName("vector")->Arg(0)->Arg(1);
 
 static void BM_PaperCost_1UAV(benchmark::State &state)
 {

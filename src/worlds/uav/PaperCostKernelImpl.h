@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include <xsimd/xsimd.hpp>
 
@@ -18,6 +19,19 @@ namespace ompl_mcoa::worlds::uav::kernel::detail
 
     template <class A>
     using Vec = xsimd::batch<double, A>;
+
+    /// src[idx[l]] in every lane by the hardware gather (xsimd 8.1's batch::gather falls back to
+    /// one insert per lane for double with 64-bit indices).
+    template <class A>
+    inline Vec<A> gather(const double *src, const xsimd::batch<std::int64_t, A> &idx)
+    {
+        if constexpr (std::is_base_of<xsimd::avx512f, A>::value)
+            return _mm512_i64gather_pd(idx, src, sizeof(double));
+        else if constexpr (std::is_base_of<xsimd::avx2, A>::value)
+            return _mm256_i64gather_pd(src, idx, sizeof(double));
+        else
+            return Vec<A>::gather(src, idx);
+    }
 
     /// The reference's clamp: if v > hi, v = hi; if v < lo, v = lo (NaN passes through).
     template <class A>
@@ -63,8 +77,8 @@ namespace ompl_mcoa::worlds::uav::kernel::detail
         const V xmin(s.xmin), xmax(s.xmax), ymin(s.ymin), ymax(s.ymax), zmin(s.altMin), zmax(s.altMax);
         for (std::size_t i = 0; i < n; ++i)
         {
-            const V r = V::gather(paths + i, offs), psi = V::gather(paths + n + i, offs);
-            const V phi = V::gather(paths + 2 * n + i, offs);
+            const V r = gather<A>(paths + i, offs), psi = gather<A>(paths + n + i, offs);
+            const V phi = gather<A>(paths + 2 * n + i, offs);
             const auto p = xsimd::sincos(psi), f = xsimd::sincos(phi);  // (sin, cos)
             x = clampRef(x + r * p.second * f.first, xmin, xmax);
             y = clampRef(y + r * p.second * f.second, ymin, ymax);
@@ -84,7 +98,7 @@ namespace ompl_mcoa::worlds::uav::kernel::detail
             // Both below 2^31, the flat index below 2^52: exact in a double, read as an integer.
             const V flat = row * V(static_cast<double>(s.cols)) + col + magic;
             const I idx = xsimd::bitwise_cast<I>(flat) - xsimd::bitwise_cast<I>(magic);
-            (V::load_aligned(L.pz + k * W) + V::gather(s.height, idx)).store_aligned(L.pa + k * W);
+            (V::load_aligned(L.pz + k * W) + gather<A>(s.height, idx)).store_aligned(L.pa + k * W);
         }
     }
 
@@ -102,52 +116,60 @@ namespace ompl_mcoa::worlds::uav::kernel::detail
         return xsimd::select(h == V(0.0), h, h - e / (V(2.0) * h));
     }
 
-    /// geometry::pointSegmentDistance in every lane (the same operations; hypot by hypotRef).
-    template <class A>
-    inline Vec<A> pointSegmentDistance(Vec<A> px, Vec<A> py, Vec<A> ax, Vec<A> ay, Vec<A> bx, Vec<A> by)
-    {
-        using V = Vec<A>;
-        const V abx = bx - ax, aby = by - ay;
-        const V dab = xsimd::sqrt(abx * abx + aby * aby);
-        const V toA = hypotRef<A>(ax - px, ay - py);
-        const V dotB = (ax - bx) * (px - bx) + (ay - by) * (py - by);
-        const V dotA = abx * (px - ax) + aby * (py - ay);
-        const V perpendicular = xsimd::abs(abx * (py - ay) - aby * (px - ax)) / dab;
-        const V ends = xsimd::min(toA, hypotRef<A>(bx - px, by - py));
-        return xsimd::select(dab == V(0.0), toA, xsimd::select(dotB * dotA >= V(0.0), perpendicular, ends));
-    }
-
     /// J2 by every (threat, segment) pair, threats outer and segments inner as the reference
-    /// sums them: a box test first (every lane outside: next pair), then the distance and band.
+    /// sums them. Two exact rejects first (every lane out: next pair): the segment's box grown by
+    /// the band (the scalar code's), then the distance to the segment's line (with a 1e-12
+    /// margin, so no pair within the band is lost). Then geometry::pointSegmentDistance lane by
+    /// lane with the same operations (hypot by hypotRef), each case computed only when a lane
+    /// needs it, and the band term.
     template <class A>
     void threatTerm(const Setup &s, const Lanes<A> &L, double *J2out, unsigned *collOut)
     {
         using V = Vec<A>;
         constexpr std::size_t W = V::size;
         const std::size_t S = s.n + 1;  // segments
-        V lox[kMaxPoints], hix[kMaxPoints], loy[kMaxPoints], hiy[kMaxPoints];
+        struct Segment
+        {
+            V ax, ay, bx, by, abx, aby, dab, dab2, lox, hix, loy, hiy;
+        };
+        Segment seg[kMaxPoints];
+        const V zero(0.0), one(1.0), jInf(s.jInf), margin(1.0 + 1e-12);
         for (std::size_t j = 0; j < S; ++j)
         {
-            const V ax = V::load_aligned(L.px + j * W), bx = V::load_aligned(L.px + (j + 1) * W);
-            const V ay = V::load_aligned(L.py + j * W), by = V::load_aligned(L.py + (j + 1) * W);
-            lox[j] = xsimd::min(ax, bx), hix[j] = xsimd::max(ax, bx);
-            loy[j] = xsimd::min(ay, by), hiy[j] = xsimd::max(ay, by);
+            Segment &g = seg[j];
+            g.ax = V::load_aligned(L.px + j * W), g.bx = V::load_aligned(L.px + (j + 1) * W);
+            g.ay = V::load_aligned(L.py + j * W), g.by = V::load_aligned(L.py + (j + 1) * W);
+            g.abx = g.bx - g.ax, g.aby = g.by - g.ay;
+            const V len2 = g.abx * g.abx + g.aby * g.aby;
+            g.dab = xsimd::sqrt(len2), g.dab2 = len2 * margin;
+            g.lox = xsimd::min(g.ax, g.bx), g.hix = xsimd::max(g.ax, g.bx);
+            g.loy = xsimd::min(g.ay, g.by), g.hiy = xsimd::max(g.ay, g.by);
         }
-        const V zero(0.0), one(1.0), jInf(s.jInf);
         V J2 = zero, coll = zero;
         for (std::size_t t = 0; t < s.threats; ++t)
         {
-            const V cx(s.cx[t]), cy(s.cy[t]), band(s.band[t]), collide(s.collide[t]);
+            const V cx(s.cx[t]), cy(s.cy[t]), band(s.band[t]), collide(s.collide[t]), band2(s.band[t] * s.band[t]);
             for (std::size_t j = 0; j < S; ++j)
             {
-                const auto out =
-                    (cx < lox[j] - band) | (cx > hix[j] + band) | (cy < loy[j] - band) | (cy > hiy[j] + band);
+                const Segment &g = seg[j];
+                auto out = (cx < g.lox - band) | (cx > g.hix + band) | (cy < g.loy - band) | (cy > g.hiy + band);
                 if (xsimd::all(out))
                     continue;
-                const V dist =
-                    pointSegmentDistance<A>(cx, cy, V::load_aligned(L.px + j * W), V::load_aligned(L.py + j * W),
-                                            V::load_aligned(L.px + (j + 1) * W), V::load_aligned(L.py + (j + 1) * W));
+                const V cross = g.abx * (cy - g.ay) - g.aby * (cx - g.ax);
+                out = out | ((cross * cross > band2 * g.dab2) & (g.dab != zero));
+                if (xsimd::all(out))
+                    continue;
+                const V dotB = (g.ax - g.bx) * (cx - g.bx) + (g.ay - g.by) * (cy - g.by);
+                const V dotA = g.abx * (cx - g.ax) + g.aby * (cy - g.ay);
+                const auto perpendicular = (dotB * dotA >= zero) & (g.dab != zero);
                 const auto inside = !out;
+                V dist = xsimd::abs(cross) / g.dab;
+                if (xsimd::any(inside & !perpendicular))
+                {
+                    const V toA = hypotRef<A>(g.ax - cx, g.ay - cy);
+                    const V ends = xsimd::min(toA, hypotRef<A>(g.bx - cx, g.by - cy));
+                    dist = xsimd::select(perpendicular, dist, xsimd::select(g.dab == zero, toA, ends));
+                }
                 const auto counts = inside & (dist <= band);
                 const auto hit = counts & (dist < collide);
                 J2 = J2 + xsimd::select(counts, xsimd::select(hit, jInf, band - dist), zero);
@@ -220,11 +242,17 @@ namespace ompl_mcoa::worlds::uav::kernel::detail
             const V climb2 = deg * atan2Ref<A>(zc - zb, xsimd::sqrt(s2x[i] * s2x[i] + s2y[i] * s2y[i]));
             prevClimb2 = climb2;
             const V cr = xsimd::abs(s1x * s2y[i] - s1y * s2x[i]), dt = s1x * s2x[i] + s1y * s2y[i];
-            const V turn = xsimd::abs(deg * atan2Ref<A>(cr, dt));
-            auto counts = turn > turnMax;
-            if (skipSmallTurns)
-                counts = counts & !((dt > zero) & (cr <= tangent * dt));
-            J4 = J4 + xsimd::select(counts, turn, zero);
+            // The scalar code's shortcut: a turn with tangent <= 0.999 is below 45 degrees; when
+            // every lane's is, no atan2.
+            const auto small = (dt > zero) & (cr <= tangent * dt);
+            if (!skipSmallTurns || !xsimd::all(small))
+            {
+                const V turn = xsimd::abs(deg * atan2Ref<A>(cr, dt));
+                auto counts = turn > turnMax;
+                if (skipSmallTurns)
+                    counts = counts & !small;
+                J4 = J4 + xsimd::select(counts, turn, zero);
+            }
             const V dc = xsimd::abs(climb2 - climb1);
             J4 = J4 + xsimd::select(dc > climbMax, dc, zero);
         }
