@@ -37,6 +37,8 @@ target_link_libraries(bench_grid PRIVATE ompl_mcoa_grid ompl_mcoa_planners bench
 # --- this machine's roofline: peak FMA rate and memory bandwidth of one thread ---
 add_executable(bench_roofline micro/bench_roofline.cpp)
 target_link_libraries(bench_roofline PRIVATE benchmark::benchmark ompl_mcoa_warnings)
+# GCC 12's own AVX-512 headers trip -Wuninitialized (_mm512_reduce_add_pd).
+target_compile_options(bench_roofline PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-uninitialized -Wno-maybe-uninitialized>)
 
 # --- UAV world: paper cost, paper run, threat-count scaling ---
 add_executable(bench_uav micro/bench_uav.cpp)

@@ -2,7 +2,9 @@
 // multiply-adds, 8 lanes with AVX-512 where the CPU has it, else 4 with AVX2+FMA, else SSE2
 // multiply and add) and the memory bandwidth (a STREAM-like triad a = b + s c over 3 x 64 MiB,
 // far beyond the caches, and over 3 x 16 KiB, inside L1). benchmark/RESULTS.md, "Roofline",
-// relates the worlds' evaluations to these figures.
+// relates the worlds' evaluations to these figures. BM_LanesOfAPopulation: what reading a
+// population lane by lane from rows costs against a structure of arrays (issue 26's layout
+// decision).
 //
 //   ./build/benchmark/bench_roofline --benchmark_counters_tabular=true
 //
@@ -15,7 +17,7 @@
 
 namespace
 {
-    constexpr int kChains = 12;       // independent accumulators: enough to cover the FMA latency
+    constexpr int kChains = 12;        // independent accumulators: enough to cover the FMA latency
     constexpr long kRounds = 1 << 16;  // per benchmark iteration
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -94,11 +96,55 @@ namespace
             benchmark::DoNotOptimize(a.data());
             benchmark::ClobberMemory();
         }
-        state.counters["bytes/s"] =
-            benchmark::Counter(24.0 * static_cast<double>(n) * static_cast<double>(state.iterations()),
-                               benchmark::Counter::kIsRate);
+        state.counters["bytes/s"] = benchmark::Counter(
+            24.0 * static_cast<double>(n) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
     }
 }  // namespace
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+
+namespace
+{
+    /// Reads a population of 50 5-UAV points (256 paths of 24 doubles, the paper cost's batch)
+    /// lane by lane, 8 paths at a time: from rows with hardware gathers (what PaperCost's
+    /// kernel does) or from a structure of arrays with plain loads. Returns a checksum.
+    __attribute__((target("avx512f"), noinline)) double readLanes(const double *data, bool rows)
+    {
+        constexpr int P = 256, B = 24;
+        __m512d acc = _mm512_setzero_pd();
+        for (int g = 0; g < P / 8; ++g)
+        {
+            alignas(64) long long off[8];
+            for (int l = 0; l < 8; ++l)
+                off[l] = (g * 8 + l) * B;
+            const __m512i o = _mm512_load_si512(off);
+            for (int j = 0; j < B; ++j)
+                acc = _mm512_add_pd(acc,
+                                    rows ? _mm512_i64gather_pd(o, data + j, 8) : _mm512_loadu_pd(data + j * P + g * 8));
+        }
+        return _mm512_reduce_add_pd(acc);
+    }
+}  // namespace
+
+/// Per 5-UAV point (a 256-path batch is 51.2 points): arg 1 = rows and gathers, 0 = arrays.
+static void BM_LanesOfAPopulation(benchmark::State &state)
+{
+    if (!__builtin_cpu_supports("avx512f"))
+    {
+        state.SkipWithError("this CPU lacks AVX-512");
+        return;
+    }
+    std::vector<double> data(256 * 24);
+    for (std::size_t i = 0; i < data.size(); ++i)
+        data[i] = 1e-3 * static_cast<double>(i);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(readLanes(data.data(), state.range(0) != 0));
+    state.counters["s/eval"] = benchmark::Counter(51.2 * static_cast<double>(state.iterations()),
+                                                  benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_LanesOfAPopulation)->ArgName("rows")->Arg(1)->Arg(0);
+#endif
 
 static void BM_PeakFma_Avx512(benchmark::State &s)
 {
