@@ -49,7 +49,7 @@ namespace ompl_mcoa::optim
         /// Fitness of n points stored row by row in X (n * dimension() doubles) into out[0..n).
         /// The default calls fitness() on each row. Row layout is the only batch layout: a
         /// problem that computes across points transposes internally (benchmark/RESULTS.md,
-        /// "Batch evaluation and the vectorised paper cost": the transpose costs a few percent).
+        /// "Speed near the limit (issue 26)": at most a tenth of the paper cost's batch).
         virtual void batchFitness(const double *X, std::size_t n, double *out) const;
 
         /// The decision vector's structure, for algorithms that use it (STOMP): 0 (the default)
