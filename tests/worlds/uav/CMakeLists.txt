@@ -4,3 +4,7 @@ ompl_mcoa_test(test_uav_paper_cost test_paper_cost.cpp LIBS ompl_mcoa_uav PNG::P
 ompl_mcoa_test(test_uav_threats test_threats.cpp LIBS ompl_mcoa_uav)
 ompl_mcoa_test(test_uav_world test_uav_world.cpp LIBS ompl_mcoa_scenarios)
 ompl_mcoa_test(test_uav_paper_cost_kernels test_paper_cost_kernels.cpp LIBS ompl_mcoa_uav)
+# The two kernels keep their code apart (see the script); under a second.
+add_test(NAME uav.kernel_symbols_apart
+         COMMAND ${CMAKE_COMMAND} "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:ompl_mcoa_uav>,$<COMMA>>"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_kernel_symbols.cmake)
