@@ -1,7 +1,7 @@
 # The paper cost's vector kernels are compiled with their own instruction-set flags; a weak
 # (inline, template) symbol that both objects define could be taken by the linker for the other
-# one, and run AVX-512 code on an AVX2 CPU. This check fails when they share one, other than the
-# exception-handling personality reference. Called by ctest with -DOBJECTS=<the library's objects>.
+# one, and run AVX-512 code on an AVX2 CPU. This check fails when they share weak code. Called by
+# ctest with -DOBJECTS=<the library's objects>.
 cmake_minimum_required(VERSION 3.16)
 string(REPLACE "," ";" objects "${OBJECTS}")
 set(kernels "")
@@ -19,7 +19,7 @@ if(NOT count EQUAL 2)
   message(FATAL_ERROR "expected the AVX2 and AVX-512 kernel objects, found: ${kernels}")
 endif()
 
-# The weak symbols an object defines, into the variable `var`.
+# The weak code symbols an object defines, into the variable `var`.
 function(weak_symbols object var)
   execute_process(COMMAND nm --defined-only "${object}" OUTPUT_VARIABLE out RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
@@ -28,11 +28,9 @@ function(weak_symbols object var)
   string(REGEX MATCHALL "[^\n]+" lines "${out}")
   set(weak "")
   foreach(line IN LISTS lines)
-    if(line MATCHES "^[0-9a-f]* [WVu] (.+)$")
-      set(symbol "${CMAKE_MATCH_1}")
-      if(NOT symbol MATCHES "^DW\\.ref\\.")
-        list(APPEND weak "${symbol}")
-      endif()
+    # W: weak code. Weak data (V, u: typeinfo, static locals) is the same whatever the flags.
+    if(line MATCHES "^[0-9a-f]* W (.+)$")
+      list(APPEND weak "${CMAKE_MATCH_1}")
     endif()
   endforeach()
   set(${var} "${weak}" PARENT_SCOPE)
