@@ -31,9 +31,10 @@
 /// Vectorised: on a CPU with AVX2 and FMA (or AVX-512) the cost of many UAV paths is computed
 /// at once, one path per SIMD lane (xsimd; a 5-UAV point is 5 lanes, a population of 50 is 250),
 /// and batchFitness() takes whole populations. Every term is the scalar formula in the scalar
-/// order; only sin, cos and atan2 come from xsimd instead of glibc, which moves the last bits
-/// (at most 1, 1 and 3 ulp on these arguments). The AVX2 and AVX-512 kernels give the same bits;
-/// a CPU without AVX2 runs the scalar code (glibc's functions). setKernel() chooses explicitly.
+/// order; only sin, cos and atan2 come from xsimd instead of glibc (at most 1, 1 and 3 ulp apart
+/// on these arguments) and hypot is an fma-corrected square root (within 1 ulp), which moves the
+/// last bits. The AVX2 and AVX-512 kernels give the same bits; a CPU without AVX2 runs the scalar
+/// code (glibc's functions). setKernel() chooses explicitly.
 
 #include <array>
 #include <cstddef>
