@@ -361,7 +361,7 @@ namespace ompl_mcoa
         ctx_->search->setBudget(search_.settings().maxEvaluations);
         const auto paths = firstPath_.run(*ctx_, runner_, rescue_, ptc);
         if (useRoutes_)
-            routes_.run(*ctx_, paths, ctx_->routes, ptc, firstPath_.settings().time);
+            routes_.run(*ctx_, paths, ctx_->routes, ptc);
         try
         {
             search_.begin(*ctx_, stages(), paths, [this](std::size_t k) { return fitsMemoryLimit(k, false); });

@@ -10,7 +10,7 @@ import sys
 # Run properties whose value depends on time or the machine, not on the seeded computation, as
 # mcoa_benchmark logs them (test_shards.py and test_slurm.py compare logs without them).
 VOLATILE_PROPERTIES = {"time REAL", "memory REAL", "simplify time REAL", "first solution time REAL",
-                       "co_planner time REAL"}
+                       "co_planner time REAL", "first_path time REAL"}
 # The same as database columns (ompl_benchmark_statistics: the name without its type, spaces as
 # underscores), and the database's own ids.
 VOLATILE_RUN = {p.rsplit(" ", 1)[0].replace(" ", "_") for p in VOLATILE_PROPERTIES} | {"id", "experimentid", "plannerid"}

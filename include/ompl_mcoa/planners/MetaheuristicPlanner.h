@@ -196,10 +196,10 @@ namespace ompl_mcoa
             return ctx_ ? ctx_->routes.size() : 0;
         }
         /// Wall time the pipeline's OMPL feasibility planners spent in the current search (the
-        /// first path, the rescue, the restarts' new routes), in seconds.
+        /// first path, the rescue, the restarts' new routes, the route stage's roadmap), seconds.
         double firstPathSeconds() const
         {
-            return ctx_ ? ctx_->plannerSeconds : 0.0;
+            return ctx_ ? ctx_->plannerSeconds + ctx_->routeSeconds : 0.0;
         }
         /// Validity and motion checks the OMPL planners inside made (through the counted copy of
         /// the world: the first-path race and the portfolio's co-planners).

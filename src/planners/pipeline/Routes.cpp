@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 
@@ -133,31 +134,34 @@ namespace ompl_mcoa
         params.add(makeFieldParam("route_share", settings_.share, 0.0, 1.0));
     }
 
-    double RouteStage::shortestShortcut(SearchContext &ctx, const SerialPRM &prm,
-                                        const ob::PlannerTerminationCondition &ptc) const
+    double RouteStage::shortestTaut(SearchContext &ctx, const SerialPRM &prm) const
     {
-        const auto best = prm.routes(1);
-        if (best.empty())
+        og::PathGeometric p = onSpaceInformation(prm.anyAngleRoute(), ctx.si);
+        if (p.getStateCount() < 2)
             return std::numeric_limits<double>::infinity();
-        const og::PathGeometric p = greedyShortcut(onSpaceInformation(best.front(), ctx.si), ptc);
+        tautenPath(ctx.si, p, kTautenRounds);
         return ctx.search->problem().scalarise(ctx.pathCost(p));
     }
 
-    void RouteStage::grow(SearchContext &ctx, SerialPRM &prm, const ob::PlannerTerminationCondition &ptc,
-                          double seconds) const
+    std::uint64_t RouteStage::checks(SearchContext &ctx)
+    {
+        return ctx.counted()->counter->load();
+    }
+
+    void RouteStage::grow(SearchContext &ctx, SerialPRM &prm, const ob::PlannerTerminationCondition &ptc) const
     {
         if (settings_.gain <= 0.0)
             return;
-        const auto cap = ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(seconds));
-        double best = shortestShortcut(ctx, prm, cap);
+        const std::uint64_t c0 = checks(ctx);
+        double best = shortestTaut(ctx, prm);
         const std::size_t before = prm.milestoneCount();
         unsigned stale = 0;
-        while (!cap() && stale < kPatience)
+        for (unsigned d = 0; d < kMaxDoublings && stale < kPatience && !ptc(); ++d)
         {
             const std::size_t target = 2 * prm.milestoneCount();
             prm.growRoadmap(ob::plannerOrTerminationCondition(
-                cap, ob::PlannerTerminationCondition([&prm, target] { return prm.milestoneCount() >= target; })));
-            const double c = shortestShortcut(ctx, prm, cap);
+                ptc, ob::PlannerTerminationCondition([&prm, target] { return prm.milestoneCount() >= target; })));
+            const double c = shortestTaut(ctx, prm);
             if (c < best - settings_.gain * std::abs(best))
             {
                 best = c;
@@ -166,6 +170,7 @@ namespace ompl_mcoa
             else
                 ++stale;
         }
+        ctx.routeChecks += checks(ctx) - c0;
         OMPL_DEBUG("%s: the roadmap grew from %zu to %zu milestones", ctx.name.c_str(), before, prm.milestoneCount());
     }
 
@@ -198,7 +203,7 @@ namespace ompl_mcoa
     }
 
     void RouteStage::run(SearchContext &ctx, const std::vector<og::PathGeometric> &paths, RouteSet &routes,
-                         const ob::PlannerTerminationCondition &ptc, double seconds) const
+                         const ob::PlannerTerminationCondition &ptc) const
     {
         routes.clear();
         for (const auto &p : paths)
@@ -208,7 +213,7 @@ namespace ompl_mcoa
         if (!prm || !ctx.raceRoadmapPdef || ptc() || paths.empty())
             return;
         const auto t0 = std::chrono::steady_clock::now();
-        grow(ctx, *prm, ptc, seconds);
+        grow(ctx, *prm, ptc);
         harvest(ctx, *prm, routes, ptc, true);
         ctx.routeSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         OMPL_INFORM("%s: %zu routes from %zu first paths and a roadmap of %zu milestones (%.4f s)", ctx.name.c_str(),
@@ -220,19 +225,26 @@ namespace ompl_mcoa
         const auto prm = std::dynamic_pointer_cast<SerialPRM>(ctx.raceRoadmap);
         if (settings_.share <= 0.0 || !prm || !ctx.raceRoadmapPdef || routes.empty() || ptc())
             return;
-        const auto t0 = std::chrono::steady_clock::now();
-        const double elapsed = std::chrono::duration<double>(t0 - ctx.searchStart).count();
-        const double allowed = settings_.share * elapsed - ctx.routeSeconds;
-        if (allowed <= 0.0)
+        // The share counts checks, as the optimizer's evaluations do (one motion check per
+        // segment), so that a run is the same for one seed whatever the machine's speed.
+        const double searched =
+            static_cast<double>(ctx.search->optimizerEvaluations()) * static_cast<double>(ctx.search->waypoints() + 1);
+        const double allowed = settings_.share * searched - static_cast<double>(ctx.routeChecks);
+        if (allowed < 1.0)
             return;
+        const auto t0 = std::chrono::steady_clock::now();
+        const std::uint64_t c0 = checks(ctx), until = c0 + static_cast<std::uint64_t>(allowed);
         // One doubling at most, within the share: the route classes a denser roadmap sees.
         const std::size_t target = 2 * prm->milestoneCount();
+        const auto counter = ctx.counted()->counter;
         prm->growRoadmap(ob::plannerOrTerminationCondition(
-            ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(allowed)),
-            ob::PlannerTerminationCondition([&prm, target] { return prm->milestoneCount() >= target; })));
+            ptc,
+            ob::PlannerTerminationCondition([&prm, target, counter, until]
+                                            { return prm->milestoneCount() >= target || counter->load() >= until; })));
+        ctx.routeChecks += checks(ctx) - c0;
         harvest(ctx, *prm, routes, ptc, false);
         ctx.routeSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        OMPL_DEBUG("%s: the roadmap has %zu milestones, %zu routes (%.3f s of %.3f)", ctx.name.c_str(),
-                   prm->milestoneCount(), routes.size(), ctx.routeSeconds, elapsed);
+        OMPL_DEBUG("%s: the roadmap has %zu milestones, %zu routes (%.3f s)", ctx.name.c_str(), prm->milestoneCount(),
+                   routes.size(), ctx.routeSeconds);
     }
 }  // namespace ompl_mcoa

@@ -6,7 +6,7 @@
 /// on. The planner owns all of it; the stages (FirstPath.h, Search.h, Rescue.h, CoPlannerStage.h)
 /// hold none of it.
 
-#include <chrono>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -50,8 +50,8 @@ namespace ompl_mcoa
         /// roadmap co-planner go on with the roadmap).
         ompl::base::PlannerPtr raceRoadmap;
         ompl::base::ProblemDefinitionPtr raceRoadmapPdef;
-        /// When the search began, and the time the route stage has had since (its share).
-        std::chrono::steady_clock::time_point searchStart{std::chrono::steady_clock::now()};
+        /// The checks and the time the route stage has had since the first path (its share).
+        std::uint64_t routeChecks{0};
         double routeSeconds{0.0};
 
         /// Whether the mode runs OMPL planners in this search (the line is invalid, or always).
