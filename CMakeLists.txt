@@ -70,6 +70,8 @@ target_link_libraries(ompl_mcoa INTERFACE ${_layers})
 
 add_subdirectory(apps)
 add_subdirectory(demos)
+# The Python module ompl_mcoa (pybind11; OMPL_MCOA_PYTHON, on when pybind11 is found): docs/python.md.
+add_subdirectory(python)
 
 if(OMPL_MCOA_BUILD_TESTS)
   enable_testing()
