@@ -60,6 +60,8 @@ namespace ompl_mcoa::python
         {
             seedOmpl(rq.seed);
             out.ss = scenario->makeSetup();
+            if (rq.settings.evaluationBudget > 0)
+                out.ss->getSpaceInformation()->setup();  // scheduleFor's pilot needs it (mcoa_benchmark's order)
             out.planner = programs::buildPlanner(rq.spec, *scenario, out.ss->getSpaceInformation(), rq.settings);
             out.ss->setPlanner(out.planner);
             out.ss->setup();

@@ -83,17 +83,8 @@ namespace ompl_mcoa::python
         }
     }
 
-    double PyProblem::fitness(const double *x) const
+    double PyProblem::pointValue(const double *x) const
     {
-        if (batch_)
-        {
-            double v = 0;
-            batchFitness(x, 1, &v);
-            return v;
-        }
-        py::gil_scoped_acquire gil;
-        if (errors_.failed())
-            throw optim::EvaluationInterrupted{};
         const py::object r = call(x, -1);
         if (PyFloat_CheckExact(r.ptr()))
             return PyFloat_AS_DOUBLE(r.ptr());
@@ -107,11 +98,31 @@ namespace ompl_mcoa::python
         return v;
     }
 
+    double PyProblem::fitness(const double *x) const
+    {
+        if (batch_)
+        {
+            double v = 0;
+            batchFitness(x, 1, &v);
+            return v;
+        }
+        py::gil_scoped_acquire gil;
+        if (errors_.failed())
+            throw optim::EvaluationInterrupted{};
+        return pointValue(x);
+    }
+
     void PyProblem::batchFitness(const double *X, std::size_t n, double *out) const
     {
         py::gil_scoped_acquire gil;
         if (errors_.failed())
             throw optim::EvaluationInterrupted{};
+        if (!batch_)  // a point objective on a slice of rows (the evaluation threads' way)
+        {
+            for (std::size_t i = 0; i < n; ++i)
+                out[i] = pointValue(X + i * lower_.size());
+            return;
+        }
         const py::object r = call(X, static_cast<py::ssize_t>(n));
         using Values = py::array_t<double, py::array::c_style | py::array::forcecast>;
         const Values values = Values::ensure(r);

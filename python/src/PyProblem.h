@@ -67,6 +67,8 @@ namespace ompl_mcoa::python
         /// Calls the function on a view; throws EvaluationInterrupted on a Python error.
         py::object call(const double *X, py::ssize_t rows) const;
         void checkKept(const py::object &view) const;
+        /// The value of the point objective at x (GIL held).
+        double pointValue(const double *x) const;
 
         py::object function_;
         std::vector<double> lower_, upper_;
