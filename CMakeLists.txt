@@ -70,8 +70,6 @@ target_link_libraries(ompl_mcoa INTERFACE ${_layers})
 
 add_subdirectory(apps)
 add_subdirectory(demos)
-# The Python module ompl_mcoa (pybind11; OMPL_MCOA_PYTHON, on when pybind11 is found): docs/python.md.
-add_subdirectory(python)
 
 if(OMPL_MCOA_BUILD_TESTS)
   enable_testing()
@@ -80,6 +78,8 @@ endif()
 if(OMPL_MCOA_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()
+# The Python module ompl_mcoa (pybind11; OMPL_MCOA_PYTHON, on when pybind11 is found): docs/python.md.
+add_subdirectory(python)
 
 # ---------------------------------------------------------------------------
 # Install and CMake package export: find_package(ompl_mcoa) -> ompl_mcoa::ompl_mcoa

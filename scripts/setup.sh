@@ -16,6 +16,7 @@ PACKAGES=(
   nlohmann-json3-dev libyaml-cpp-dev libpng-dev
   libpagmo-dev
   python3-matplotlib python3-numpy python3-scipy
+  python3-dev pybind11-dev python3-pybind11 python3-pytest
   parallel
   slurm-wlm munge
 )

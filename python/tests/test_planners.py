@@ -13,11 +13,12 @@ import ompl_mcoa as om
 from conftest import message, program, run
 
 
-# Runs mcoa_plan repeats exactly (8 of 8 on the loaded 2-core VM). Not every configuration does:
-# warm_start=auto races OMPL planners for the first path, and on grid40 the evaluations of
-# MCOA/warm_start=line (25 iterations) vary by one between runs of mcoa_plan itself.
+# Runs mcoa_plan repeats exactly (8 of 8 on the loaded 2-core VM). Not every configuration does,
+# even under an iteration budget: warm_start=auto races OMPL planners for the first path, and on
+# the grids a search that does not end within the first stages meets time-shared ones (COA on
+# grid20, seed 4, or MCOA on grid40: their paths or evaluations vary between runs of mcoa_plan).
 @pytest.mark.parametrize("scenario,spec,seed", [("grid20", "MCOA/warm_start=line", 3), ("uav", "MCOA/warm_start=off", 5),
-                                                ("grid20", "COA/warm_start=line", 4)])
+                                                ("uav", "COA/warm_start=off", 4)])
 def test_plan_is_mcoa_plan(scenario, spec, seed):
     out, _ = run(program("MCOA_PLAN_EXE"), "--scenario", scenario, "--planner", spec, "--iterations", 20, "--seed",
                  seed, "--json")

@@ -1,0 +1,42 @@
+"""The examples of python/examples run as written (small budgets, in this process) and print
+what they claim: equal evaluations, the three optimizers' table, the drawn grid plan. About 2 s
+(mostly importing SciPy and Matplotlib)."""
+import runpy
+import sys
+
+import pytest
+
+from conftest import SOURCE_DIR
+
+EXAMPLES = SOURCE_DIR / "python" / "examples"
+
+
+def run_example(name, args, monkeypatch, capsys):
+    monkeypatch.setattr(sys, "argv", [name] + [str(a) for a in args])
+    runpy.run_path(str(EXAMPLES / name), run_name="__main__")
+    return capsys.readouterr().out
+
+
+def test_mcoa_against_scipy_at_equal_evaluations(monkeypatch, capsys):
+    pytest.importorskip("scipy")
+    out = run_example("mcoa_vs_scipy.py", ["--runs", 2, "--maxiter", 10, "--dim", 4], monkeypatch, capsys)
+    rows = [line.split("|") for line in out.splitlines() if line.startswith("| 1 ") or line.startswith("| 2 ")]
+    assert len(rows) == 2
+    for row in rows:
+        de, mine = (int(n) for n in row[2].split("/"))
+        assert de == 11 * 60 and 0 < mine <= de  # DE: (maxiter + 1) x popsize 15 x d points
+
+
+def test_the_paper_table_for_three_optimizers(monkeypatch, capsys):
+    pytest.importorskip("scipy")
+    out = run_example("paper_uav_table.py", ["--runs", 2, "--budget", "evals=600", "--iterations", 100], monkeypatch, capsys)
+    rows = [line for line in out.splitlines() if line.startswith("| MCOA") or line.startswith("| COA") or
+            line.startswith("| GWO")]
+    assert len(rows) == 3 and all(int(r.split("|")[-3]) <= 600 for r in rows)
+
+
+def test_a_grid_plan_drawn(monkeypatch, capsys, tmp_path):
+    pytest.importorskip("matplotlib")
+    png = tmp_path / "plan.png"
+    out = run_example("plan_grid.py", ["--scenario", "grid20", "--time", 0.2, "--out", png], monkeypatch, capsys)
+    assert "Exact solution" in out and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10000
