@@ -9,23 +9,6 @@
 
 namespace ompl_mcoa::python
 {
-    namespace
-    {
-        /// The base of every read-only view: a read-only empty array, whose flags NumPy copies
-        /// to the views (pybind11 copies a base array's flags).
-        py::handle readOnlyBase()
-        {
-            static py::handle base = []
-            {
-                py::array a(py::dtype::of<double>(), std::vector<py::ssize_t>{0});
-                a.attr("flags").attr("writeable") = false;
-                return a.release();  // lives as long as the interpreter
-            }();
-            return base;
-        }
-
-    }  // namespace
-
     std::string shapeText(const py::array &a)
     {
         std::string s = "(";
@@ -55,13 +38,24 @@ namespace ompl_mcoa::python
 
     py::array readOnlyView(const double *data, py::ssize_t rows, py::ssize_t d, py::handle owner)
     {
-        std::vector<py::ssize_t> shape;
-        if (rows >= 0)
-            shape.push_back(rows);
-        shape.push_back(d);
-        py::array view(py::dtype::of<double>(), shape, {}, data, owner && !owner.is_none() ? owner : readOnlyBase());
-        py::detail::array_proxy(view.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-        return view;
+        // NumPy's C API directly (pybind11's array constructor allocates shape and stride vectors):
+        // the objective's argument is made once per call. Flags 0: read-only; NumPy computes the
+        // contiguity. Without an owner the view owns nothing and keeps nothing alive.
+        auto &api = py::detail::npy_api::get();
+        static PyObject *const descr = api.PyArray_DescrFromType_(py::detail::npy_api::NPY_DOUBLE_);
+        Py_intptr_t shape[2] = {rows, d};
+        const int nd = rows >= 0 ? 2 : 1;
+        Py_INCREF(descr);  // PyArray_NewFromDescr steals it
+        PyObject *view = api.PyArray_NewFromDescr_(api.PyArray_Type_, descr, nd, rows >= 0 ? shape : shape + 1, nullptr,
+                                                   const_cast<double *>(data), 0, nullptr);
+        if (!view)
+            throw py::error_already_set();
+        if (owner && !owner.is_none() && api.PyArray_SetBaseObject_(view, owner.inc_ref().ptr()) != 0)
+        {
+            Py_DECREF(view);
+            throw py::error_already_set();
+        }
+        return py::reinterpret_steal<py::array>(view);
     }
 
     py::array_t<double, py::array::c_style | py::array::forcecast> vectorArg(py::handle obj, const char *what,

@@ -16,6 +16,22 @@ namespace ompl_mcoa::python
             throw optim::EvaluationInterrupted{};
         }
 
+        /// The values of \p r when it is a C-contiguous 1-D float64 array of n values, else null
+        /// (then converted by NumPy, or refused).
+        const double *contiguousValues(const py::object &r, std::size_t n)
+        {
+            auto &api = py::detail::npy_api::get();
+            if (!api.PyArray_Check_(r.ptr()))
+                return nullptr;
+            const auto *a = py::detail::array_proxy(r.ptr());
+            const bool ok =
+                a->nd == 1 && static_cast<std::size_t>(a->dimensions[0]) == n &&
+                py::detail::array_descriptor_proxy(a->descr)->type_num == py::detail::npy_api::NPY_DOUBLE_ &&
+                (n < 2 || a->strides[0] == static_cast<Py_intptr_t>(sizeof(double))) &&
+                py::detail::array_descriptor_proxy(a->descr)->byteorder != '>';
+            return ok ? reinterpret_cast<const double *>(a->data) : nullptr;
+        }
+
         std::string typeName(py::handle h)
         {
             return py::str(py::type::handle_of(h).attr("__name__")).cast<std::string>();
@@ -124,6 +140,11 @@ namespace ompl_mcoa::python
             return;
         }
         const py::object r = call(X, static_cast<py::ssize_t>(n));
+        if (const double *v = contiguousValues(r, n))  // the usual answer: read in place
+        {
+            std::memcpy(out, v, n * sizeof(double));
+            return;
+        }
         using Values = py::array_t<double, py::array::c_style | py::array::forcecast>;
         const Values values = Values::ensure(r);
         if (!values)

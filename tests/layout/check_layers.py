@@ -2,7 +2,8 @@
 """Checks that the project's layers only point down (docs: README "Layout").
 
 Layers, lowest first: optim (no OMPL, no FCL) <- planners (OMPL) <- worlds <- programs <- the
-executables (apps, benchmark, demos). Two facts are checked for every layer:
+executables (apps, benchmark, demos, and the Python module in python/). Two facts are checked for
+every layer:
   1. includes: a file of layer L includes project headers of layers <= L only, and the optimizer
      core includes neither OMPL nor FCL, the planner layer no FCL;
   2. links: a layer library in src/ links project libraries of lower (or its own) layers only.
@@ -31,7 +32,7 @@ INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 
 def layer_of(path: pathlib.Path):
     rel = path.relative_to(ROOT).parts
-    if rel[0] in ("apps", "benchmark", "demos"):
+    if rel[0] in ("apps", "benchmark", "demos", "python"):
         return "executables"
     if rel[0] == "src" and len(rel) > 2:
         return rel[1] if rel[1] in RANK else None
@@ -41,7 +42,7 @@ def layer_of(path: pathlib.Path):
 
 
 def check_includes(problems):
-    files = [f for top in ("src", "include", "apps", "benchmark", "demos") for f in (ROOT / top).glob("**/*")]
+    files = [f for top in ("src", "include", "apps", "benchmark", "demos", "python") for f in (ROOT / top).glob("**/*")]
     for path in sorted(files):
         if path.suffix not in (".h", ".hpp", ".cpp", ".cc"):
             continue

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Checks the size limits (README "Layout"): no function over 80 lines and no source file over 600
-lines, for every C++ and Python file outside tests/ (apps, benchmark, demos, include, scripts, src).
+lines, for every C++ and Python file outside tests/ (apps, benchmark, demos, include, python, scripts, src).
 
 A function's length is counted from the line its name is on to the line of its closing brace (C++)
 or its last statement (Python), both inclusive, so a signature over several lines counts too.
@@ -25,7 +25,7 @@ import tempfile
 
 MAX_FUNCTION_LINES = 80
 MAX_FILE_LINES = 600
-TOPS = ("apps", "benchmark", "demos", "include", "scripts", "src")
+TOPS = ("apps", "benchmark", "demos", "include", "python", "scripts", "src")
 CXX_SUFFIXES = (".cpp", ".cc", ".h", ".hpp")
 ALLOWLIST = pathlib.Path(__file__).resolve().with_name("size-allowlist.txt")
 
