@@ -1,6 +1,7 @@
 """The examples of python/examples run as written (small budgets, in this process) and print
-what they claim: equal evaluations, the three optimizers' table, the drawn grid plan. About 2 s
-(mostly importing SciPy and Matplotlib)."""
+what they claim: equal evaluations, the three optimizers' table, the drawn grid plan; and the
+README's Python section runs as written. About 2.5 s (mostly importing SciPy and Matplotlib)."""
+import re
 import runpy
 import sys
 
@@ -40,3 +41,14 @@ def test_a_grid_plan_drawn(monkeypatch, capsys, tmp_path):
     png = tmp_path / "plan.png"
     out = run_example("plan_grid.py", ["--scenario", "grid20", "--time", 0.2, "--out", png], monkeypatch, capsys)
     assert "Exact solution" in out and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10000
+
+
+def test_the_readme_python_section_runs_as_written(capsys):
+    text = (SOURCE_DIR / "README.md").read_text()
+    section = text[text.index("\n## Python\n"):]
+    section = section[:section.index("\n## ", 1)]
+    blocks = re.findall(r"```python\n(.*?)```", section, re.S)
+    assert blocks and "/usr/bin/python3 -c \"import ompl_mcoa" in section
+    for block in blocks:
+        exec(compile(block, "README.md", "exec"), {})
+    assert "J1" in capsys.readouterr().out
