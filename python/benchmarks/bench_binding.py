@@ -36,18 +36,21 @@ def paper_cost(paper_uav, runs, iterations):
                          capture_output=True, text=True, check=True).stdout
     rows = list(csv.DictReader(io.StringIO(out)))
     problem = om.PaperCost()
-    times = []
+    wall, cpu = [], []
     for row in rows:
         opt = om.Optimizer("MCOA", population_size=50, seed=int(row["seed"]), threads=1)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         r = opt.run(problem, iterations)
-        times.append(time.perf_counter() - t0)
+        cpu.append(time.thread_time() - c0)
+        wall.append(time.perf_counter() - t0)
         assert r.evaluations == int(row["evaluations"]) and abs(r.fun - float(row["total"])) <= 1e-9 * r.fun, row
-    cxx = statistics.median(float(r["time_s"]) for r in rows)
-    py = statistics.median(times)
+    cxx_wall = statistics.median(float(r["time_s"]) for r in rows)
+    cxx_cpu = statistics.median(float(r["cpu_s"]) for r in rows)
+    py_wall, py_cpu = statistics.median(wall), statistics.median(cpu)
     evals = statistics.median(int(r["evaluations"]) for r in rows)
-    print(f"1. PaperCost, MCOA 50 x {iterations} ({evals} evaluations), {runs} runs, median per run: "
-          f"paper_uav {cxx * 1e3:.1f} ms, Python {py * 1e3:.1f} ms, ratio {py / cxx:.3f}")
+    print(f"1. PaperCost, MCOA 50 x {iterations} ({evals} evaluations, the same results), {runs} runs, median per run: "
+          f"paper_uav {cxx_wall * 1e3:.1f} ms wall, {cxx_cpu * 1e3:.1f} ms CPU; Python {py_wall * 1e3:.1f} ms wall, "
+          f"{py_cpu * 1e3:.1f} ms CPU; ratio {py_wall / cxx_wall:.3f} wall, {py_cpu / cxx_cpu:.3f} CPU")
 
 
 def best_of(k, fn):

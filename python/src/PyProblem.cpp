@@ -70,9 +70,9 @@ namespace ompl_mcoa::python
         running_.store(false);
     }
 
-    py::object PyProblem::call(const double *X, py::ssize_t rows) const
+    py::object PyProblem::call(const double *X, py::ssize_t rows, py::object &view) const
     {
-        py::object view = readOnlyView(X, rows, static_cast<py::ssize_t>(lower_.size()), py::handle());
+        view = readOnlyView(X, rows, static_cast<py::ssize_t>(lower_.size()), py::handle());
         PyObject *r = PyObject_CallOneArg(function_.ptr(), view.ptr());
         if (!r)
         {
@@ -80,12 +80,13 @@ namespace ompl_mcoa::python
             errors_.capture(e);
             throw optim::EvaluationInterrupted{};
         }
-        checkKept(view);
         return py::reinterpret_steal<py::object>(r);
     }
 
     void PyProblem::checkKept(const py::object &view) const
     {
+        // Called once the result is released: a result that is a view of the argument (X[:, 0])
+        // is not kept.
         if (Py_REFCNT(view.ptr()) <= 1 || warned_.exchange(true))
             return;
         if (PyErr_WarnEx(PyExc_RuntimeWarning,
@@ -101,16 +102,19 @@ namespace ompl_mcoa::python
 
     double PyProblem::pointValue(const double *x) const
     {
-        const py::object r = call(x, -1);
+        py::object view;
+        py::object r = call(x, -1, view);
+        double v;
         if (PyFloat_CheckExact(r.ptr()))
-            return PyFloat_AS_DOUBLE(r.ptr());
-        const double v = PyFloat_AsDouble(r.ptr());
-        if (v == -1.0 && PyErr_Occurred())
+            v = PyFloat_AS_DOUBLE(r.ptr());
+        else if ((v = PyFloat_AsDouble(r.ptr())) == -1.0 && PyErr_Occurred())
         {
             PyErr_Clear();
             fail(errors_, PyExc_TypeError,
                  "the objective '" + name_ + "' returned " + typeName(r) + ", not a real number");
         }
+        r = py::object();
+        checkKept(view);
         return v;
     }
 
@@ -139,7 +143,15 @@ namespace ompl_mcoa::python
                 out[i] = pointValue(X + i * lower_.size());
             return;
         }
-        const py::object r = call(X, static_cast<py::ssize_t>(n));
+        py::object view;
+        py::object r = call(X, static_cast<py::ssize_t>(n), view);
+        readValues(r, n, out);
+        r = py::object();
+        checkKept(view);
+    }
+
+    void PyProblem::readValues(const py::object &r, std::size_t n, double *out) const
+    {
         if (const double *v = contiguousValues(r, n))  // the usual answer: read in place
         {
             std::memcpy(out, v, n * sizeof(double));

@@ -64,9 +64,13 @@ namespace ompl_mcoa::python
         void endRun() const;
 
     private:
-        /// Calls the function on a view; throws EvaluationInterrupted on a Python error.
-        py::object call(const double *X, py::ssize_t rows) const;
+        /// Calls the function on a view (returned in \p view); throws EvaluationInterrupted on a
+        /// Python error.
+        py::object call(const double *X, py::ssize_t rows, py::object &view) const;
+        /// A RuntimeWarning (once per run) when the objective kept its argument.
         void checkKept(const py::object &view) const;
+        /// A batch objective's n values into out (TypeError or ValueError for another answer).
+        void readValues(const py::object &r, std::size_t n, double *out) const;
         /// The value of the point objective at x (GIL held).
         double pointValue(const double *x) const;
 

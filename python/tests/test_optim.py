@@ -159,6 +159,9 @@ def test_a_kept_view_is_reported_and_results_are_copies():
         r = om.minimize(lambda x: kept.append(x) or float(x.sum()), BOUNDS, iterations=2)
     assert [str(e.message) for e in w if "keep a copy" in str(e.message)]
     assert not kept[0].flags.writeable
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a result that is a view of the argument is not kept
+        om.minimize(lambda X: X[:, 0], BOUNDS, batch=True, iterations=2)
     r.x[0] = 99.0  # the result owns its memory
     assert r.x[0] == 99.0
 
