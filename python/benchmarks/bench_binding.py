@@ -47,19 +47,20 @@ def paper_cost(paper_uav, runs, iterations):
     cxx_wall = statistics.median(float(r["time_s"]) for r in rows)
     cxx_cpu = statistics.median(float(r["cpu_s"]) for r in rows)
     py_wall, py_cpu = statistics.median(wall), statistics.median(cpu)
-    evals = statistics.median(int(r["evaluations"]) for r in rows)
+    evals = int(statistics.median(int(r["evaluations"]) for r in rows))
     print(f"1. PaperCost, MCOA 50 x {iterations} ({evals} evaluations, the same results), {runs} runs, median per run: "
           f"paper_uav {cxx_wall * 1e3:.1f} ms wall, {cxx_cpu * 1e3:.1f} ms CPU; Python {py_wall * 1e3:.1f} ms wall, "
           f"{py_cpu * 1e3:.1f} ms CPU; ratio {py_wall / cxx_wall:.3f} wall, {py_cpu / cxx_cpu:.3f} CPU")
 
 
 def best_of(k, fn):
-    """The fastest of k timings of fn(), and its last result."""
+    """The least CPU time of this thread over k calls of fn() (the runs are on it: one thread,
+    the GIL released but the same thread), and the last result."""
     best, result = float("inf"), None
     for _ in range(k):
-        t0 = time.perf_counter()
+        t0 = time.thread_time()
         result = fn()
-        best = min(best, time.perf_counter() - t0)
+        best = min(best, time.thread_time() - t0)
     return best, result
 
 
@@ -88,7 +89,7 @@ def objective_overhead(algorithm, batch, dim, evaluations, repeats):
     t_arith, _ = best_of(repeats, lambda: cxx(rows))
     per = (t_py - t_cxx - (t_objective - t_arith)) / evaluations
     print(f"{'2. batch' if batch else '3. point'} objective, {algorithm}, sphere d = {dim}, population 50, "
-          f"{evaluations} evaluations in {len(shapes)} calls (best of {repeats}): C++ run {t_cxx * 1e3:.1f} ms, "
+          f"{evaluations} evaluations in {len(shapes)} calls (least CPU time of {repeats}): C++ run {t_cxx * 1e3:.1f} ms, "
           f"Python run {t_py * 1e3:.1f} ms (NumPy objective {t_np * 1e3:.1f} ms), the objective's calls alone "
           f"{t_objective * 1e3:.1f} ms, C++ arithmetic {t_arith * 1e3:.2f} ms: binding {per * 1e6:.3f} us per "
           f"evaluation")
@@ -101,7 +102,7 @@ def main():
     ap.add_argument("--iterations", type=int, default=1000)
     ap.add_argument("--dim", type=int, default=30)
     ap.add_argument("--evaluations", type=int, default=200000)
-    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--repeats", type=int, default=7)
     args = ap.parse_args()
     if args.paper_uav:
         paper_cost(args.paper_uav, args.runs, args.iterations)
