@@ -134,7 +134,11 @@ namespace ompl_mcoa::python
                 py::gil_scoped_release nogil;
                 t = programs::scheduleFor(*self.alg, *problem, T, n);
             }
-            scope.finish();
+            if (scope.finish())  // a KeyboardInterrupt in the objective stopped the pilot
+            {
+                PyErr_SetNone(PyExc_KeyboardInterrupt);
+                throw py::error_already_set();
+            }
             return t;
         }
 

@@ -90,6 +90,25 @@ namespace ompl_mcoa::python
             return py::array(py::cast(out));
         }
 
+        py::dict anyAngle(const MapPtr &g, py::handle start, py::handle goal, py::handle timeLimit)
+        {
+            const grid::GridValidity v(g);
+            const auto s = pointArg(start, "start"), t = pointArg(goal, "goal");
+            RunScope scope;
+            const auto stop = stopPredicate(scope, secondsArg(timeLimit, "time_limit"));
+            grid::GridPath p;
+            {
+                py::gil_scoped_release nogil;
+                p = grid::anyAngleShortestPath(v, s, t, stop);
+            }
+            if (scope.finish())
+            {
+                PyErr_SetNone(PyExc_KeyboardInterrupt);
+                throw py::error_already_set();
+            }
+            return pathDict(p);
+        }
+
         void bindMap(py::module_ &m)
         {
             py::class_<grid::GridMap, MapPtr>(m, "GridMap",
@@ -167,22 +186,11 @@ namespace ompl_mcoa::python
     {
         bindMap(m);
         bindValidity(m);
-        m.def(
-            "any_angle_shortest_path",
-            [](const MapPtr &g, py::handle start, py::handle goal)
-            {
-                const grid::GridValidity v(g);
-                const auto s = pointArg(start, "start"), t = pointArg(goal, "goal");
-                grid::GridPath p;
-                {
-                    py::gil_scoped_release nogil;
-                    p = grid::anyAngleShortestPath(v, s, t);
-                }
-                return pathDict(p);
-            },
-            py::arg("map"), py::arg("start"), py::arg("goal"),
-            "The exact any-angle shortest path under the validity model: {'length', 'points' (k, 2), 'stopped'}; "
-            "length inf when there is none.");
+        m.def("any_angle_shortest_path", &anyAngle, py::arg("map"), py::arg("start"), py::arg("goal"),
+              py::arg("time_limit") = py::none(),
+              "The exact any-angle shortest path under the validity model: {'length', 'points' (k, 2), 'stopped'}; "
+              "length inf when there is none; stopped (length NaN) when time_limit seconds ran out. Ctrl-C raises "
+              "KeyboardInterrupt.");
         m.def(
             "octile_shortest_path",
             [](const MapPtr &g, std::pair<int, int> s, std::pair<int, int> t)

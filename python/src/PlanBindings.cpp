@@ -101,7 +101,16 @@ namespace ompl_mcoa::python
                      "How long the first optimum may take (0: not computed; default no limit).")
                 .def_property_readonly("optimum_note", &worlds::Scenario::optimumNote)
                 .def(
-                    "describe", [](const worlds::Scenario &s) { return fromJson(s.describe().dump()); },
+                    "describe",
+                    [](const worlds::Scenario &s)
+                    {
+                        std::string text;
+                        {
+                            py::gil_scoped_release nogil;  // a grid's first describe() computes the optimum
+                            text = s.describe().dump();
+                        }
+                        return fromJson(text);
+                    },
                     "The world as the plot scripts read it, a dict (grids: rows, start, goal, optimal_path).")
                 .def_property_readonly("grid_map", &gridMap, "The GridMap of a grid world, else None.")
                 .def_property_readonly("world", &uavWorld, "The World of a UAV world, else None.")
