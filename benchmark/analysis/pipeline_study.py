@@ -7,9 +7,9 @@ from the mcoa_benchmark logs that benchmark/experiments/route-study.sh wrote.
     /usr/bin/python3 benchmark/analysis/pipeline_study.py --out DIR [--md FILE]
 
 The score of a run is its "kept" path: OMPL's simplification of the returned path (simplifyMax,
-what simplifySolution() does) when simplifyMax calls it valid and it is correct, else the
-returned path; grids: its length over the exact optimum, the UAV world: the full objective
-J1..J4. Success (an exact solution that passes the independent re-check) is reported apart from
+what simplifySolution() does) when simplifyMax calls it valid, it is correct and it costs no more,
+else the returned path; grids: its length over the exact optimum, the UAV world: the full
+objective J1..J4. Success (an exact solution that passes the independent re-check) is reported apart from
 the score; scores are compared over the pairs (same scenario and seed) both planners solved:
 means over the pairs, the pairs where the reference is better / worse, and the two-sided
 Wilcoxon signed-rank p (scipy.stats.wilcoxon; '-' below 6 pairs)."""
@@ -79,6 +79,8 @@ def signed_rank(x, y):
 
 
 def fmt(v, d=4):
+    if isinstance(v, float) and math.isfinite(v) and abs(v) >= 100:
+        return f"{v:.1f}"  # the UAV world's costs
     return bench_tables.fmt(v, d)
 
 

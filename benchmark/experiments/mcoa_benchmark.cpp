@@ -10,8 +10,8 @@
 // Per run, after OMPL's own properties, the post-run event adds (raw = the planner's path as
 // returned; simplified = a copy simplified by a fresh ompl::geometric::PathSimplifier, the path
 // itself is left alone because Request::simplify is off; kept = the simplified copy when
-// simplifyMax() calls it valid and it is correct, else the raw path: what a user keeps who checks
-// simplify()'s answer), measured by programs::PathMeter:
+// simplifyMax() calls it valid, it is correct and its cost is not higher, else the raw path: what
+// a user keeps who checks simplify()'s answer and the cost), measured by programs::PathMeter:
 //   run index, seed, raw/simplified cost (programs::pathCost: the whole-path cost the planners
 //   minimise; on the UAV world J1..J4), raw/simplified additive cost (OMPL's sum of motion
 //   costs, PathGeometric::cost: what RRT* minimises; on the UAV world J1..J3), length, min clearance (the validity
@@ -378,10 +378,11 @@ namespace
                 logNumber(std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count());
             const auto simp = meter_.measure(copy);
             addQuality(run, "simplified", simp, knowsOptimum_);
-            // What a user keeps who simplifies and checks simplify()'s answer: the simplified path
-            // when it is valid and correct, else the path as the planner returned it.
+            // What a user keeps who simplifies, checks simplify()'s answer and compares the costs:
+            // the simplified path when it is valid, correct and not worse under the objective the
+            // planners are scored on, else the path as the planner returned it.
             run["simplified valid BOOLEAN"] = valid ? "1" : "0";
-            addQuality(run, "kept", valid && simp.correct ? simp : raw, knowsOptimum_);
+            addQuality(run, "kept", valid && simp.correct && !(simp.cost > raw.cost) ? simp : raw, knowsOptimum_);
             rec["raw_cost"] = raw.cost;
             rec["raw_length"] = raw.length;
             rec["simplified_cost"] = simp.cost;
