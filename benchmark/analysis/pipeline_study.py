@@ -4,7 +4,7 @@ the portfolio (MCOA+InformedRRTstar+SerialPRMstar), the null optimizer in each, 
 from the mcoa_benchmark logs that benchmark/experiments/route-study.sh wrote.
 
     ROUTE_MAP_SEED=S ROUTE_PLANNERS=... benchmark/experiments/route-study.sh --parts main --limits "0.1 1" --out DIR
-    /usr/bin/python3 benchmark/analysis/pipeline_study.py --out DIR [--md FILE]
+    /usr/bin/python3 benchmark/analysis/pipeline_study.py --out DIR [--out RERUN ...] [--md FILE]
 
 The score of a run is its "kept" path: OMPL's simplification of the returned path (simplifyMax,
 what simplifySolution() does) when simplifyMax calls it valid, it is correct and it costs no more,
@@ -36,10 +36,24 @@ def score_key(kind):
     return "kept_optimum_ratio" if kind == "grid" else "kept_cost"
 
 
-def load(out):
-    """{(class, limit): {label: {(scenario, seed): run}}} and the stop reasons per (class, limit, label)."""
+def load(outs):
+    """{(class, limit): {label: {(scenario, seed): run}}} and the stop reasons per (class, limit, label),
+    over the studies' folders in order: a planner of a later folder replaces the same planner of an
+    earlier one (a rerun of some planners on the same maps and seeds)."""
     runs = defaultdict(lambda: defaultdict(dict))
     reasons = defaultdict(Counter)
+    for out in outs:
+        later = defaultdict(lambda: defaultdict(dict))
+        later_reasons = defaultdict(Counter)
+        load_one(out, later, later_reasons)
+        for key, table in later.items():
+            for label, by in table.items():
+                runs[key][label] = by
+        reasons.update(later_reasons)
+    return runs, reasons
+
+
+def load_one(out, runs, reasons):
     for path in sorted(glob.glob(os.path.join(out, "main", "*.log"))):
         e = bench_tables.from_log(path)
         scen, kind = e.params.get("scenario", "?"), e.params.get("scenario_kind", "?")
@@ -52,7 +66,6 @@ def load(out):
         for p in ompl_log.read(path).planners:
             for r in p.runs:
                 reasons[(cls, limit, p.label)][r.get("stop reason VARCHAR(64)", "-")] += 1
-    return runs, reasons
 
 
 def solved(r):
@@ -158,15 +171,16 @@ def score_key_raw(r):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--out", required=True, help="the route study's output folder (its main/ logs)")
+    ap.add_argument("--out", required=True, action="append",
+                    help="the route study's output folder (its main/ logs); repeat for reruns of some planners")
     ap.add_argument("--md", help="write the tables here (default OUT/pipeline-study.md)")
     ap.add_argument("--ref", default=REF, help="the reference planner of the paired table")
     args = ap.parse_args()
     runs, reasons = load(args.out)
     if not runs:
-        sys.exit(f"pipeline_study.py: no logs in {args.out}/main")
+        sys.exit(f"pipeline_study.py: no logs in {', '.join(args.out)} (their main/ folders)")
     lines = ["## Planner identity study", ""] + overview(runs) + against(runs, args.ref) + spending(runs, reasons)
-    md = args.md or os.path.join(args.out, "pipeline-study.md")
+    md = args.md or os.path.join(args.out[-1], "pipeline-study.md")
     with open(md, "w") as f:
         f.write("\n".join(lines) + "\n")
     print(f"pipeline_study.py: {md}")

@@ -99,6 +99,7 @@ namespace ompl_mcoa
         params().remove("route_growth");
         runner_.settings().roadmapPlanner = "SerialPRMstar";
         refinement_.settings().simplify = false;
+        refinement_.settings().tauten = false;
         return *co_;
     }
 

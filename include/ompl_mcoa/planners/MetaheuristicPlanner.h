@@ -285,8 +285,9 @@ namespace ompl_mcoa
 
     protected:
         /// For presets: installs the co-planner stage (PortfolioPlanner) and declares its
-        /// parameters; the search then holds no routes (the co-planners find them) and the
-        /// race's roadmap is SerialPRMstar, which the roadmap co-planner goes on growing.
+        /// parameters; the search then holds no routes (the co-planners find them), the race's
+        /// roadmap is SerialPRMstar, which the roadmap co-planner goes on growing, and the
+        /// refinement neither cuts corners nor smooths (the portfolio's defaults).
         CoPlannerStage &installCoPlanners();
 
     private:
