@@ -152,9 +152,12 @@ TEST(ProgramsSpec, EmptyPartsAndRepeatedParametersAreRefused)
         {"RRTstar/range=1/goal_bias=0.1/range=1", "parameter 'range' is given twice"},
         {"/", "empty planner spec"},
     };
-    for (const auto &[spec, message] : cases)
-        EXPECT_TRUE(contains(refusal([&] { parsePlannerSpec(spec); }), message))
+    for (const auto &c : cases)
+    {
+        const std::string spec = c.first;  // a copy: lambdas may not capture structured bindings in C++17
+        EXPECT_TRUE(contains(refusal([&] { parsePlannerSpec(spec); }), c.second))
             << spec << ": " << refusal([&] { parsePlannerSpec(spec); });
+    }
     // The optimizers' specs share the syntax.
     EXPECT_TRUE(
         contains(refusal([] { parseOptimizerSpec("MCOA//"); }), "optimizer spec 'MCOA//': parameter 1 is empty"));
