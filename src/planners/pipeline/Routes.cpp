@@ -180,7 +180,16 @@ namespace ompl_mcoa
         const std::size_t reduceAbove = ctx.search->waypoints() + 2;
         std::vector<og::PathGeometric> candidates;
         if (auto taut = prm.anyAngleRoute(); taut.getStateCount() >= 2)
-            candidates.push_back(std::move(taut));
+        {
+            // Refined only when it is new: cheaper than the last one taken by route_gain (the
+            // refinement, not the roadmap, is what a route costs).
+            const double c = ctx.search->problem().scalarise(ctx.pathCost(onSpaceInformation(taut, ctx.si)));
+            if (alternatives || c < ctx.lastRouteCost - settings_.gain * std::abs(ctx.lastRouteCost))
+            {
+                ctx.lastRouteCost = c;
+                candidates.push_back(std::move(taut));
+            }
+        }
         if (alternatives)
             for (auto &q : prm.routes(settings_.routes))
                 candidates.push_back(std::move(q));
@@ -214,6 +223,7 @@ namespace ompl_mcoa
             return;
         const auto t0 = std::chrono::steady_clock::now();
         grow(ctx, *prm, ptc);
+        ctx.routeMilestones = prm->milestoneCount();
         harvest(ctx, *prm, routes, ptc, true);
         ctx.routeSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         OMPL_INFORM("%s: %zu routes from %zu first paths and a roadmap of %zu milestones (%.4f s)", ctx.name.c_str(),
@@ -241,8 +251,14 @@ namespace ompl_mcoa
             ptc,
             ob::PlannerTerminationCondition([&prm, target, counter, until]
                                             { return prm->milestoneCount() >= target || counter->load() >= until; })));
+        // The any-angle route (its lines of sight cost more than the growth) is searched again
+        // once the roadmap has grown by a quarter since it was last searched.
+        if (4 * prm->milestoneCount() >= 5 * ctx.routeMilestones)
+        {
+            ctx.routeMilestones = prm->milestoneCount();
+            harvest(ctx, *prm, routes, ptc, false);
+        }
         ctx.routeChecks += checks(ctx) - c0;
-        harvest(ctx, *prm, routes, ptc, false);
         ctx.routeSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         OMPL_DEBUG("%s: the roadmap has %zu milestones, %zu routes (%.3f s)", ctx.name.c_str(), prm->milestoneCount(),
                    routes.size(), ctx.routeSeconds);

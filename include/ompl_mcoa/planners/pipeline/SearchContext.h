@@ -7,6 +7,7 @@
 /// hold none of it.
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -53,6 +54,10 @@ namespace ompl_mcoa
         /// The checks and the time the route stage has had since the first path (its share).
         std::uint64_t routeChecks{0};
         double routeSeconds{0.0};
+        /// The scalarised cost of the last any-angle route the route stage refined, and the
+        /// roadmap's milestones when its any-angle route was last searched.
+        double lastRouteCost{std::numeric_limits<double>::infinity()};
+        std::size_t routeMilestones{0};
 
         /// Whether the mode runs OMPL planners in this search (the line is invalid, or always).
         bool runsPlanners() const
