@@ -51,3 +51,7 @@ target_link_libraries(bench_planner_deadline PRIVATE ompl_mcoa_grid ompl_mcoa_pl
 # --- narrow passages: OMPL's HypercubeBenchmark problem with the project's planners (issue 13) ---
 add_executable(mcoa_hypercube experiments/hypercube.cpp)
 target_link_libraries(mcoa_hypercube PRIVATE ompl_mcoa_programs Boost::program_options ompl_mcoa_warnings)
+
+# --- planner: the waypoint problem's evaluation rate, alone and in the MCOA planner (issue 26) ---
+add_executable(bench_waypoint micro/bench_waypoint.cpp)
+target_link_libraries(bench_waypoint PRIVATE ompl_mcoa_scenarios ompl_mcoa_planners benchmark::benchmark ompl_mcoa_warnings)
