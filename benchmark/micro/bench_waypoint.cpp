@@ -5,8 +5,10 @@
 ///   build/benchmark/bench_waypoint                                   # everything (~1 min)
 ///   build/benchmark/bench_waypoint --benchmark_filter=Fitness
 ///
-/// BM_Fitness/<world>: MCOA (the core's, N 50) on the WaypointProblem (8 waypoints, the line
-/// frame: offsets from the straight line, as the planner searches it), 20,000 evaluations, seed 1.
+/// BM_Fitness/<world>: MCOA (the core's, N 50) on the WaypointProblem (8 waypoints) through
+/// optim::Restarts with the planner's settings (restart_stagnation 3, seed_box 0.05,
+/// seed_window 2: two waypoints free at a time), from the straight line, 20,000 evaluations,
+/// seed 1: the kind of candidates the planner's search evaluates, without its other stages.
 /// BM_Planner/<world>: the MCOA planner with warm start "line" (the optimizer alone: no OMPL
 /// planner's time in the figure, and the same result every time), max_evaluations 20,000, seed 1.
 /// Rates are per CPU second (Google Benchmark's rate counters), a planner's set-up included, the
@@ -14,18 +16,20 @@
 /// Worlds: uav (the paper's, one UAV through OMPL), grid40, grid60, random60 (randomBlockMap 60 x
 /// 60, density 0.19, seed 1060: never used for tuning). Counters: evals_per_s (evaluations per
 /// second of the whole run), best (BM_Fitness: the best fitness) and cost (BM_Planner: the
-/// path's cost): the same values before and after a change that keeps the results.
+/// path's cost): the same values before and after a change that keeps the results; hit_rate
+/// (BM_Fitness): the fraction of segment look-ups the segment cache answered.
 #include <benchmark/benchmark.h>
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/util/Console.h>
 
 #include "ompl_mcoa/optim/Registry.h"
-#include "ompl_mcoa/optim/SubBox.h"
+#include "ompl_mcoa/optim/Restarts.h"
 #include "ompl_mcoa/planners/MCOA.h"
 #include "ompl_mcoa/planners/WaypointProblem.h"
 #include "ompl_mcoa/worlds/Scenario.h"
@@ -37,6 +41,20 @@ using namespace ompl_mcoa::worlds;
 
 namespace
 {
+    /// The segment cache's look-ups of a problem (hits, all), when it has a cache: the same source
+    /// builds against a revision without one, for "before" figures.
+    template <typename P>
+    auto cacheLookups(const P &p, int) -> decltype(p.segmentCacheStats(), std::pair<double, double>())
+    {
+        const auto s = p.segmentCacheStats();
+        return {static_cast<double>(s.hits), static_cast<double>(s.hits + s.misses)};
+    }
+    template <typename P>
+    std::pair<double, double> cacheLookups(const P &, long)
+    {
+        return {0.0, 0.0};
+    }
+
     const char *kWorlds[] = {"uav", "grid40", "grid60", "random60"};
     constexpr std::size_t kEvaluations = 20000;
 
@@ -65,27 +83,35 @@ namespace
         ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
         const auto ss = setup(*world(static_cast<int>(state.range(0))));
         const auto pd = ss->getProblemDefinition();
-        double best = 0;
+        double best = 0, hits = 0, lookups = 0;
         for (auto _ : state)
         {
             // A fresh problem per run: what a planner's solve() starts from.
             ompl_mcoa::WaypointProblem problem(ss->getSpaceInformation(), ss->getOptimizationObjective(),
-                                               pd->getStartState(0),
-                                               pd->getGoal()->as<ob::GoalState>()->getState(), 8);
-            ompl_mcoa::optim::SubBox frame(problem);
-            frame.setOrigin(problem.straightLine());
+                                               pd->getStartState(0), pd->getGoal()->as<ob::GoalState>()->getState(), 8);
             auto mcoa = ompl_mcoa::optim::createAlgorithm("MCOA");
             mcoa->setPopulationSize(50);
             mcoa->setSeed(1);
+            ompl_mcoa::optim::Restarts::Settings rs;  // the planner's: restart_stagnation, seed_box, seed_window
+            rs.stagnation = 3;
+            rs.margin = 0.05;
+            rs.window = 2;
+            rs.block = problem.encoder().dimension();
+            rs.counts = ompl_mcoa::WaypointProblem::feasibleLimit();
+            ompl_mcoa::optim::Restarts restarts(*mcoa, rs);
             ompl_mcoa::optim::Budget budget;
             budget.evaluations = kEvaluations;
-            const auto result = mcoa->run(frame, budget);
+            const auto result = restarts.run(problem, budget, {problem.straightLine()});
             best = result.bestValue;
+            const auto [h, n] = cacheLookups(problem, 0);
+            hits += h;
+            lookups += n;
         }
         state.SetLabel(kWorlds[state.range(0)]);
         state.counters["evals_per_s"] =
             benchmark::Counter(static_cast<double>(kEvaluations * state.iterations()), benchmark::Counter::kIsRate);
         state.counters["best"] = best;
+        state.counters["hit_rate"] = lookups > 0 ? hits / lookups : 0.0;
     }
     BENCHMARK(BM_Fitness)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
@@ -108,12 +134,12 @@ namespace
             state.ResumeTiming();
             ss->solve(60.0);
             evaluations += planner->evaluationCount();
-            cost = ss->haveExactSolutionPath()
-                       ? ss->getSolutionPath().cost(ss->getOptimizationObjective()).value()
-                       : -1.0;
+            cost =
+                ss->haveExactSolutionPath() ? ss->getSolutionPath().cost(ss->getOptimizationObjective()).value() : -1.0;
         }
         state.SetLabel(kWorlds[state.range(0)]);
-        state.counters["evals_per_s"] = benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kIsRate);
+        state.counters["evals_per_s"] =
+            benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kIsRate);
         state.counters["cost"] = cost;
     }
     BENCHMARK(BM_Planner)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->MinTime(2.0);

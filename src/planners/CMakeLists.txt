@@ -2,6 +2,8 @@
 ompl_mcoa_layer(ompl_mcoa_planners
   StateEncoder.cpp
   WaypointProblem.cpp
+  WaypointProblemCache.cpp
+  SegmentCache.cpp
   PathPolish.cpp
   OmplPlanners.cpp
   SerialPRMstar.cpp

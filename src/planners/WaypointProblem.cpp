@@ -30,6 +30,19 @@ namespace ompl_mcoa
             std::vector<ob::State *> states;
         };
 
+        /// A probe state for the samples of rejected segments, allocated at its first use and
+        /// freed on scope exit (also when an interrupt throws).
+        struct Probe
+        {
+            const ob::SpaceInformation &si;
+            ob::State *state{nullptr};
+            ~Probe()
+            {
+                if (state)
+                    si.freeState(state);
+            }
+        };
+
         bool probeAscending(const ob::OptimizationObjective &opt)
         {
             // The objective's own order on two probe values decides the direction; identity vs
@@ -77,6 +90,21 @@ namespace ompl_mcoa
         si_->freeState(goal_);
     }
 
+    void WaypointProblem::poll(const std::function<bool()> &interrupt)
+    {
+        if (interrupt && interrupt())
+            throw optim::EvaluationInterrupted{};
+    }
+
+    double WaypointProblem::fractionOf(double total, double invalid, std::size_t rejected, std::size_t segments)
+    {
+        if (rejected == 0)
+            return 0.0;
+        if (!(total > 0.0))
+            return static_cast<double>(rejected) / static_cast<double>(segments);
+        return std::min(1.0, invalid / total);
+    }
+
     void WaypointProblem::fill(const double *x, std::vector<ob::State *> &wps) const
     {
         const std::size_t d = encoder_->dimension();
@@ -114,75 +142,72 @@ namespace ompl_mcoa
                                             std::vector<bool> *segmentValid,
                                             const std::function<bool()> &interrupt) const
     {
-        // Polled before each segment and each sample: it throws, so the probe state is owned.
-        struct Probe
-        {
-            const ob::SpaceInformation &si;
-            ob::State *state{nullptr};
-            ~Probe()
-            {
-                if (state)
-                    si.freeState(state);
-            }
-        } owned{*si_};
-        auto poll = [&interrupt]
-        {
-            if (interrupt && interrupt())
-                throw optim::EvaluationInterrupted{};
-        };
+        Probe owned{*si_};
         const std::size_t segments = states.size() < 2 ? 0 : states.size() - 1;
         if (segmentValid)
             segmentValid->assign(segments, true);
-        const double step = std::max(si_->getStateSpace()->getLongestValidSegmentLength(), 1e-12);
         double total = 0.0, invalid = 0.0;
         std::size_t rejected = 0;
-        ob::State *&probe = owned.state;
         for (std::size_t i = 0; i < segments; ++i)
         {
-            poll();
-            const double len = si_->distance(states[i], states[i + 1]);
-            total += len;
-            if (si_->checkMotion(states[i], states[i + 1]))
+            poll(interrupt);
+            const SegmentCache::Facts f = measureSegment(states[i], states[i + 1], owned.state, interrupt);
+            total += f.length;
+            if (f.valid)
                 continue;
             ++rejected;
+            invalid += f.invalidLength;
             if (segmentValid)
                 (*segmentValid)[i] = false;
-            if (!probe)
-                probe = si_->allocState();
-            const std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / step)));
-            std::size_t bad = 0;
-            for (std::size_t j = 0; j < n; ++j)
-            {
-                poll();
-                si_->getStateSpace()->interpolate(states[i], states[i + 1], (j + 0.5) / static_cast<double>(n), probe);
-                if (!si_->isValid(probe))
-                    ++bad;
-            }
-            // A rejected segment counts at least one sample's share, even when the samples miss
-            // what the (possibly exact) motion validator found.
-            invalid += len * static_cast<double>(std::max<std::size_t>(bad, 1)) / static_cast<double>(n);
         }
-        if (rejected == 0)
-            return 0.0;
-        if (!(total > 0.0))
-            return static_cast<double>(rejected) / static_cast<double>(segments);
-        return std::min(1.0, invalid / total);
+        return fractionOf(total, invalid, rejected, segments);
+    }
+
+    SegmentCache::Facts WaypointProblem::measureSegment(const ob::State *a, const ob::State *b, ob::State *&probe,
+                                                        const std::function<bool()> &interrupt) const
+    {
+        SegmentCache::Facts f;
+        f.length = si_->distance(a, b);
+        f.valid = si_->checkMotion(a, b);
+        if (f.valid)
+            return f;
+        if (!probe)
+            probe = si_->allocState();
+        const double step = std::max(si_->getStateSpace()->getLongestValidSegmentLength(), 1e-12);
+        const std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(f.length / step)));
+        std::size_t bad = 0;
+        for (std::size_t j = 0; j < n; ++j)
+        {
+            poll(interrupt);
+            si_->getStateSpace()->interpolate(a, b, (j + 0.5) / static_cast<double>(n), probe);
+            if (!si_->isValid(probe))
+                ++bad;
+        }
+        // A rejected segment counts at least one sample's share, even when the samples miss
+        // what the (possibly exact) motion validator found.
+        f.invalidLength = f.length * static_cast<double>(std::max<std::size_t>(bad, 1)) / static_cast<double>(n);
+        return f;
     }
 
     WaypointProblem::Evaluation WaypointProblem::evaluateStates(const std::vector<const ob::State *> &states,
                                                                 const std::function<bool()> &interrupt) const
     {
+        const double m = invalidFraction(states, nullptr, interrupt);
+        return score(m, m == 0.0 ? pathCost(states) : opt_->infiniteCost());
+    }
+
+    WaypointProblem::Evaluation WaypointProblem::score(double invalidFraction, ob::Cost cost) const
+    {
         Evaluation e;
-        e.invalidFraction = invalidFraction(states, nullptr, interrupt);
+        e.invalidFraction = invalidFraction;
         e.valid = e.invalidFraction == 0.0;
+        e.cost = cost;
         const double L = feasibleLimit();
         if (!e.valid)
         {
-            e.cost = opt_->infiniteCost();
             e.fitness = 2.0 * L + L * e.invalidFraction;
             return e;
         }
-        e.cost = pathCost(states);
         const double s = scalarise(e.cost);
         e.fitness = std::isnan(s) ? L : std::min(std::max(s, -L), L);
         return e;
@@ -195,6 +220,8 @@ namespace ompl_mcoa
 
     WaypointProblem::Evaluation WaypointProblem::evaluate(const double *x, const std::function<bool()> &interrupt) const
     {
+        if (cacheOn_)
+            return evaluateCached(x, interrupt);
         StateBlock block(*si_, waypoints_);
         fill(x, block.states);
         std::vector<const ob::State *> states;

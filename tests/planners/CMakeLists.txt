@@ -1,5 +1,6 @@
 # Tests of layer planners.
 ompl_mcoa_test(test_planners_waypoint_problem test_waypoint_problem.cpp LIBS ompl_mcoa_planners)
+ompl_mcoa_test(test_planners_segment_cache test_segment_cache.cpp LIBS ompl_mcoa_planners)
 ompl_mcoa_test(test_planners_planner test_planner.cpp LIBS ompl_mcoa_planners)
 ompl_mcoa_test(test_planners_factory test_factory.cpp LIBS ompl_mcoa_planners)
 ompl_mcoa_test(test_planners_validated_param test_validated_param.cpp LIBS ompl_mcoa_planners)

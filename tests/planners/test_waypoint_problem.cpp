@@ -337,12 +337,17 @@ TEST(WaypointProblem, TheInterruptStopsAFitnessBetweenSegments)
     EXPECT_EQ(p.fitnessCalls(), 0u);                   // an interrupted evaluation is not counted
     const double full = p.evaluate(x.data()).fitness;  // evaluate() is never interrupted
     EXPECT_EQ(polls, 10u);
-    // Never true: polled at least once per segment, and the same value.
+    // Never true: polled before each segment it checks, and the same value. evaluate() has
+    // recorded every segment (SegmentCache.h), so p checks none; a new problem checks them all.
     polls = 0;
     p.setInterrupt([&] { return ++polls == 0; });
     EXPECT_EQ(p.fitness(x.data()), full);
-    EXPECT_GE(polls, 1001u);
+    EXPECT_EQ(polls, 0u);
     EXPECT_EQ(p.fitnessCalls(), 1u);
+    WaypointProblem q(si, opt, start, goal, 1000);
+    q.setInterrupt([&] { return ++polls == 0; });
+    EXPECT_EQ(q.fitness(x.data()), full);
+    EXPECT_GE(polls, 1001u);
 }
 
 TEST(WaypointProblem, EncodeSplitsTheFirstLongestSegmentFirst)

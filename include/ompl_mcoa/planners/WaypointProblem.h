@@ -23,11 +23,22 @@
 /// The cost of a path is the objective's own: initialCost(start), combineCosts over
 /// motionCost(si, si+1), terminalCost(goal) (as PathGeometric::cost does), or
 /// PathCostObjective::pathCost() on the whole path when the objective implements it.
+///
+/// Segments are remembered (SegmentCache.h): fitness() and evaluate() look each segment up by
+/// its end points' decision values before they check it, and record what they learn (validity,
+/// length, a rejected segment's invalid length, the motion cost of an additive objective; a
+/// PathCostObjective's whole-path cost is computed at every call). The values are those of an
+/// evaluation without the cache, bit for bit, whatever the threads (each evaluation in progress
+/// has a cache of its own, no lock per segment): the world (validity checker, motion validator,
+/// objective) must therefore be a fixed function of the states while the problem lives, as
+/// thread-safe evaluation already requires.
 
 #include <atomic>
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <mutex>
+#include <thread>
 #include <vector>
 
 #include <ompl/base/OptimizationObjective.h>
@@ -36,6 +47,7 @@
 
 #include "ompl_mcoa/optim/Problem.h"
 #include "ompl_mcoa/planners/PathCostObjective.h"
+#include "ompl_mcoa/planners/SegmentCache.h"
 #include "ompl_mcoa/planners/StateEncoder.h"
 
 namespace ompl_mcoa
@@ -154,8 +166,8 @@ namespace ompl_mcoa
         {
             return ascending_;
         }
-        /// A predicate fitness() polls before each path segment it checks (and before each
-        /// sample of a rejected segment); when it returns true, fitness() throws
+        /// A predicate fitness() polls before each path segment it checks (not one the segment
+        /// cache knows) and before each sample of a rejected segment; when it returns true, fitness() throws
         /// optim::EvaluationInterrupted, so a deadline falls inside one evaluation rather than
         /// after it (one evaluation of a 1000-waypoint path through clutter takes 100 ms and
         /// more). It is called from the evaluation threads: it must be thread-safe. Empty (the
@@ -171,13 +183,51 @@ namespace ompl_mcoa
             return calls_.load(std::memory_order_relaxed);
         }
 
+        /// Whether fitness() and evaluate() use the segment cache (default: on). The values are
+        /// the same either way; off, every segment is checked and costed anew. Set it before
+        /// evaluating, not while evaluations run.
+        void setSegmentCache(bool on)
+        {
+            cacheOn_ = on;
+        }
+        bool segmentCacheEnabled() const
+        {
+            return cacheOn_;
+        }
+        /// The segment caches' look-ups so far, over every thread (none before the first
+        /// evaluation with a cache).
+        SegmentCache::Stats segmentCacheStats() const;
+
     private:
+        struct Workspace;
+        struct WorkspaceDeleter  // defined where Workspace is (WaypointProblemCache.cpp)
+        {
+            void operator()(Workspace *w) const;
+        };
+        class LazyPath;
         /// \p interrupt (may be empty) as in setInterrupt().
         Evaluation evaluateStates(const std::vector<const ompl::base::State *> &states,
                                   const std::function<bool()> &interrupt) const;
+        /// The evaluation of a path of invalid-length fraction m and (when m == 0) cost c.
+        Evaluation score(double m, ompl::base::Cost c) const;
+        /// Throws optim::EvaluationInterrupted when the (possibly empty) interrupt says so.
+        static void poll(const std::function<bool()> &interrupt);
+        /// The invalid-length fraction m of a path from its sums (invalidFraction()).
+        static double fractionOf(double total, double invalid, std::size_t rejected, std::size_t segments);
         double invalidFraction(const std::vector<const ompl::base::State *> &states, std::vector<bool> *segmentValid,
                                const std::function<bool()> &interrupt) const;
         Evaluation evaluate(const double *x, const std::function<bool()> &interrupt) const;
+        /// evaluate() through the segment cache.
+        Evaluation evaluateCached(const double *x, const std::function<bool()> &interrupt) const;
+        /// The facts of one segment, computed (invalidFraction()'s measure of it).
+        SegmentCache::Facts measureSegment(const ompl::base::State *a, const ompl::base::State *b,
+                                           ompl::base::State *&probe, const std::function<bool()> &interrupt) const;
+        /// The additive objective's cost of the path, each segment's motion cost from the
+        /// workspace's facts when known there (and recorded in its cache when computed).
+        ompl::base::Cost additiveCost(Workspace &ws, LazyPath &path) const;
+        class Borrowed;
+        /// A free workspace (a segment cache and scratch), marked busy; made when none is free.
+        Workspace &takeWorkspace() const;
         void fill(const double *x, std::vector<ompl::base::State *> &wps) const;
         std::vector<double> encodeAbsolute(const ompl::geometric::PathGeometric &path) const;
         /// encodeAbsolute() of a path of at most waypoints + 2 states: its longest segments split.
@@ -196,5 +246,9 @@ namespace ompl_mcoa
         bool ascending_{true};
         mutable std::atomic<std::size_t> calls_{0};
         std::function<bool()> interrupt_;
+        bool cacheOn_{true};
+        mutable std::mutex workspacesMutex_;
+        /// One per concurrent evaluation.
+        mutable std::vector<std::unique_ptr<Workspace, WorkspaceDeleter>> workspaces_;
     };
 }  // namespace ompl_mcoa
