@@ -7,9 +7,9 @@
 /// encoder's own (absolute) coordinates; the path is start -> w1 -> ... -> wk -> goal. A search
 /// usually sees it through a frame whose zero is the straight line (WaypointSearch.h,
 /// optim::SubBox): that is a translation, made where the optimizer's box is made. fitness() is
-/// pure and thread-safe (OMPL states are allocated per call; the objective, the validity checker
-/// and the motion validator must be const-safe, which OMPL's own are, except for
-/// DiscreteMotionValidator's check counters).
+/// pure and thread-safe (each evaluation in progress has its own states and segment cache; the
+/// objective, the validity checker and the motion validator must be const-safe, which OMPL's own
+/// are, except for DiscreteMotionValidator's check counters).
 ///
 /// Fitness (a single double, smaller is better, compared with `<` by the core):
 /// - feasible path (MotionValidator accepts every segment): the objective's cost c, mapped by a
