@@ -48,13 +48,13 @@ namespace ompl_mcoa
         bool busy{false};        ///< taken (guarded by the problem's workspacesMutex_)
         const ob::SpaceInformation &si;
         SegmentCache cache;
-        std::vector<std::uint64_t> keys;          ///< segment i's key at i * keyWords()
-        std::vector<std::uint64_t> hashes;        ///< segment i's key's hash
-        std::vector<SegmentCache::Facts> facts;   ///< segment i's facts
-        std::vector<const ob::State *> states;    ///< start, waypoints (when decoded), goal
-        std::vector<ob::State *> owned;           ///< the waypoint states, allocated at first use
-        std::vector<char> decoded;                ///< waypoint j decoded for this evaluation
-        ob::State *probe{nullptr};                ///< for the samples of rejected segments
+        std::vector<std::uint64_t> keys;         ///< segment i's key at i * keyWords()
+        std::vector<std::uint64_t> hashes;       ///< segment i's key's hash
+        std::vector<SegmentCache::Facts> facts;  ///< segment i's facts
+        std::vector<const ob::State *> states;   ///< start, waypoints (when decoded), goal
+        std::vector<ob::State *> owned;          ///< the waypoint states, allocated at first use
+        std::vector<char> decoded;               ///< waypoint j decoded for this evaluation
+        ob::State *probe{nullptr};               ///< for the samples of rejected segments
     };
 
     void WaypointProblem::WorkspaceDeleter::operator()(Workspace *w) const

@@ -166,8 +166,7 @@ namespace
 TEST(SegmentCache, FindsWhatWasStoredUnderTheSameBitsOnly)
 {
     SegmentCache cache(2, 64);
-    std::vector<std::uint64_t> k1(cache.keyWords()), k2(cache.keyWords()), k3(cache.keyWords()),
-        k4(cache.keyWords());
+    std::vector<std::uint64_t> k1(cache.keyWords()), k2(cache.keyWords()), k3(cache.keyWords()), k4(cache.keyWords());
     const double a[2] = {1.0, 2.0}, b[2] = {3.0, 0.0}, bNeg[2] = {3.0, -0.0}, zero[2] = {0.0, 0.0};
     cache.makeKey(a, b, k1.data());
     cache.makeKey(a, bNeg, k2.data());     // -0.0 is another key
@@ -220,7 +219,7 @@ TEST(SegmentCache, AFullTableEvictsButNeverAnswersWrongly)
                 cache.store(key.data(), h, g);
             }
         }
-    EXPECT_LT(found, 200u);  // the second round finds only what survived
+    EXPECT_LT(found, 200u);               // the second round finds only what survived
     const double a = 4999, b = 4999 % 7;  // the last key stored is still there
     cache.makeKey(&a, &b, key.data());
     EXPECT_NE(cache.find(key.data(), cache.hash(key.data())), nullptr);

@@ -100,10 +100,10 @@ namespace ompl_mcoa
         }
         static constexpr std::size_t kFactsWords = sizeof(Facts) / sizeof(std::uint64_t);
 
-        std::size_t stride_;               ///< words per slot: the facts, then the key
-        std::vector<std::uint64_t> tags_;  ///< sets_ x kWays: the key's hash with its low bit set; 0: empty
+        std::size_t stride_;                  ///< words per slot: the facts, then the key
+        std::vector<std::uint64_t> tags_;     ///< sets_ x kWays: the key's hash with its low bit set; 0: empty
         std::vector<std::uint64_t> entries_;  ///< sets_ x kWays x stride_
-        std::vector<std::uint8_t> next_;   ///< per set: the slot to replace next
+        std::vector<std::uint8_t> next_;      ///< per set: the slot to replace next
         std::atomic<std::uint64_t> hits_{0}, misses_{0};
     };
 }  // namespace ompl_mcoa
