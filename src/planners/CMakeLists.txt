@@ -23,5 +23,9 @@ ompl_mcoa_layer(ompl_mcoa_planners
   PortfolioPlanner.cpp
   PlannerFactory.cpp
   ValidatedParam.cpp
+  objectives/PathGeometry.cpp
+  objectives/PathTerms.cpp
+  objectives/PathObjective.cpp
+  objectives/CurvedSpacePlanner.cpp
 )
 target_link_libraries(ompl_mcoa_planners PUBLIC ompl_mcoa_optim ompl_mcoa_ompl)

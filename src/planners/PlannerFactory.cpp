@@ -6,6 +6,7 @@
 #include "ompl_mcoa/planners/MCOAPlanner.h"
 #include "ompl_mcoa/planners/MetaheuristicPlanner.h"
 #include "ompl_mcoa/planners/PortfolioPlanner.h"
+#include "ompl_mcoa/planners/objectives/CurvedSpacePlanner.h"
 
 namespace ob = ompl::base;
 
@@ -24,6 +25,8 @@ namespace ompl_mcoa
                            true});
         for (const auto &e : listOmplPlanners())
             out.push_back({e.name, e.description, false});
+        for (const auto &[name, description] : objectives::listCurvedSpacePlanners())
+            out.push_back({name, description, false});
         return out;
     }
 
@@ -33,7 +36,12 @@ namespace ompl_mcoa
         if (!c.empty())
             return c;
         const std::string p = PortfolioPlanner::optimizerOf(name);
-        return p.empty() ? canonicalOmplPlannerName(name) : PortfolioPlanner::nameFor(p);
+        if (!p.empty())
+            return PortfolioPlanner::nameFor(p);
+        const std::string o = canonicalOmplPlannerName(name);
+        if (!o.empty())
+            return o;
+        return objectives::canonicalCurvedSpacePlannerName(name);
     }
 
     ob::PlannerPtr makePlanner(const std::string &name, const ob::SpaceInformationPtr &si)
@@ -47,6 +55,8 @@ namespace ompl_mcoa
         if (!portfolio.empty())
             return std::make_shared<PortfolioPlanner>(si, portfolio);
         if (auto p = makeOmplPlanner(name, si))
+            return p;
+        if (auto p = objectives::makeCurvedSpacePlanner(name, si))
             return p;
         std::string valid;
         for (const auto &p : listPlanners())

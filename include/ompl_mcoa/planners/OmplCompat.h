@@ -13,13 +13,18 @@
 /// - PathSimplifier::shortcutPath (random partial shortcuts, Geraerts & Overmars 2004) was
 ///   renamed partialShortcutPath in OMPL 1.7.0, same parameters and behaviour; the
 ///   ropeShortcutPath added then (RRT-Rope, deterministic) is another algorithm, no stand-in.
+/// - OwenStateSpace (the Dubins airplane: a turning radius and a climb-angle limit) exists from
+///   OMPL 1.6.0 on: makeOwenStateSpace() returns null before (the Owen peers of
+///   objectives/CurvedSpacePlanner.h are then not offered).
 /// - BIT* and ABIT* register the progress properties "current free states" and "current graph
 ///   vertices" (which read the graph while solve() changes it) before OMPL 1.6.0 only (removed
 ///   upstream by "Clean up BIT* planner progress properties", ompl#784): see
 ///   kBitstarHasUnsafeProgressProperties.
 
+#include <memory>
 #include <string>
 
+#include <ompl/base/StateSpace.h>
 #include <ompl/config.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
@@ -36,6 +41,10 @@
 #error "ompl-mcoa needs OMPL 1.5 or newer (tested: 1.5.2 and 2.0.2)"
 #endif
 
+#if OMPL_MCOA_OMPL_AT_LEAST(1, 6, 0)
+#include <ompl/base/spaces/OwenStateSpace.h>
+#endif
+
 namespace ompl_mcoa::compat
 {
     /// The OMPL version compiled against, "major.minor.patch" (from the numeric macros, which
@@ -49,6 +58,22 @@ namespace ompl_mcoa::compat
     /// Whether OMPL's BIT* and ABIT* still register the two progress properties that read their
     /// graph unsynchronised (OMPL < 1.6.0); the factory's variants drop them either way.
     constexpr bool kBitstarHasUnsafeProgressProperties = !OMPL_MCOA_OMPL_AT_LEAST(1, 6, 0);
+
+    /// Whether OMPL has OwenStateSpace (1.6.0 on).
+    constexpr bool kHasOwenStateSpace = OMPL_MCOA_OMPL_AT_LEAST(1, 6, 0);
+
+    /// An OwenStateSpace (a compound: position RealVector(3), then yaw SO2) with this turning
+    /// radius and largest climb angle (radians); null before OMPL 1.6.0.
+    inline ompl::base::StateSpacePtr makeOwenStateSpace(double turningRadius, double maxPitch)
+    {
+#if OMPL_MCOA_OMPL_AT_LEAST(1, 6, 0)
+        return std::make_shared<ompl::base::OwenStateSpace>(turningRadius, maxPitch);
+#else
+        (void)turningRadius;
+        (void)maxPitch;
+        return nullptr;
+#endif
+    }
 
     /// Random partial shortcutting with OMPL's defaults (as many attempts as the path has
     /// states): `shortcutPath` before OMPL 1.7, `partialShortcutPath` from 1.7 on. Returns true

@@ -1,0 +1,344 @@
+// OMPL planners in a curvature-bounded space, for problems posed on positions (CurvedSpacePlanner.h).
+#include "ompl_mcoa/planners/objectives/CurvedSpacePlanner.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <stdexcept>
+
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Exception.h>
+
+#include "ompl_mcoa/planners/OmplCompat.h"
+#include "ompl_mcoa/planners/OmplPlanners.h"
+#include "ompl_mcoa/planners/objectives/PathObjective.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace ompl_mcoa::objectives
+{
+    namespace
+    {
+        constexpr double kPi = 3.14159265358979323846;
+
+        const char *spaceName(CurvedSpacePlanner::Space s)
+        {
+            return s == CurvedSpacePlanner::Space::Dubins ? "Dubins" : "Owen";
+        }
+
+        /// The position and the yaw of a Dubins or Owen state (both: RealVector, then SO2).
+        double *innerPosition(ob::State *s)
+        {
+            return s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(0)->values;
+        }
+        double &innerYaw(ob::State *s)
+        {
+            return s->as<ob::CompoundState>()->as<ob::SO2StateSpace::StateType>(1)->value;
+        }
+
+        std::string lower(std::string s)
+        {
+            std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+            return s;
+        }
+    }  // namespace
+
+    CurvedSpacePlanner::CurvedSpacePlanner(const ob::SpaceInformationPtr &si, Space space, const std::string &inner)
+      : ob::Planner(si, std::string(spaceName(space)) + inner), space_(space), innerName_(inner)
+    {
+        if (space == Space::Owen && !compat::kHasOwenStateSpace)
+            throw std::invalid_argument("OwenStateSpace needs OMPL 1.6 or newer (this is " + compat::omplVersion() + ")");
+        specs_.approximateSolutions = true;
+        specs_.optimizingPaths = true;
+        specs_.multithreaded = false;
+        declareParam<double>("turning_radius", this, &CurvedSpacePlanner::setTurningRadius,
+                             &CurvedSpacePlanner::getTurningRadius, "0:0.1:1000000");
+        declareParam<double>("max_pitch", this, &CurvedSpacePlanner::setMaxPitch, &CurvedSpacePlanner::getMaxPitch,
+                             "0:1:89");
+        declareParam<unsigned int>("headings", this, &CurvedSpacePlanner::setHeadings, &CurvedSpacePlanner::getHeadings,
+                                   "1:1:64");
+        declareParam<double>("radius_margin", this, &CurvedSpacePlanner::setRadiusMargin,
+                             &CurvedSpacePlanner::getRadiusMargin, "1:0.01:2");
+        declareParam<double>("check_step", this, &CurvedSpacePlanner::setCheckStep, &CurvedSpacePlanner::getCheckStep,
+                             "0:0.01:1000000");
+    }
+
+    CurvedSpacePlanner::~CurvedSpacePlanner()
+    {
+        if (template_)
+            si_->freeState(template_);
+    }
+
+    void CurvedSpacePlanner::setTurningRadius(double r)
+    {
+        if (!(r >= 0) || !std::isfinite(r))
+            throw std::invalid_argument(getName() + ": turning_radius must be >= 0 (0: from the objective)");
+        radius_ = r;
+    }
+    void CurvedSpacePlanner::setMaxPitch(double degrees)
+    {
+        if (!(degrees >= 0 && degrees < 90))
+            throw std::invalid_argument(getName() + ": max_pitch must be in [0, 90) degrees (0: from the objective)");
+        pitch_ = degrees;
+    }
+    void CurvedSpacePlanner::setHeadings(unsigned int n)
+    {
+        if (n == 0 || n > 64)
+            throw std::invalid_argument(getName() + ": headings must be in [1, 64]");
+        headings_ = n;
+    }
+    void CurvedSpacePlanner::setRadiusMargin(double m)
+    {
+        if (!(m >= 1 && m <= 2))
+            throw std::invalid_argument(getName() + ": radius_margin must be in [1, 2]");
+        margin_ = m;
+    }
+    void CurvedSpacePlanner::setCheckStep(double s)
+    {
+        if (!(s >= 0) || !std::isfinite(s))
+            throw std::invalid_argument(getName() + ": check_step must be >= 0 (0: automatic)");
+        checkStep_ = s;
+    }
+
+    void CurvedSpacePlanner::resolveLimits()
+    {
+        usedRadius_ = radius_;
+        usedPitch_ = pitch_;
+        const auto *obj = pdef_ ? dynamic_cast<const PathObjective *>(pdef_->getOptimizationObjective().get()) : nullptr;
+        if (obj)
+            for (const PathTerm &t : obj->terms())
+            {
+                if (usedRadius_ == 0 && t.kind == TermKind::Curvature)
+                    usedRadius_ = t.limit * margin_;
+                if (usedPitch_ == 0 && t.kind == TermKind::Climb)
+                    usedPitch_ = t.limit / margin_;
+            }
+        if (obj && usedRadius_ == 0)
+            for (const PathTerm &t : obj->terms())
+                if (t.kind == TermKind::Turn && t.window > 0 && t.limit > 0)
+                    usedRadius_ = t.window / t.limitValue() * margin_;
+        if (usedPitch_ == 0)
+            usedPitch_ = 30.0;  // OMPL's own default for OwenStateSpace
+        if (usedRadius_ == 0)
+            refusal_ = getName() +
+                       ": no turning radius: set turning_radius, or give the problem a PathObjective with a curvature "
+                       "term or a turn term with a leg";
+    }
+
+    void CurvedSpacePlanner::buildInner()
+    {
+        const auto &bounds = reader_->positionSpace()->as<ob::RealVectorStateSpace>()->getBounds();
+        ob::StateSpacePtr space;
+        if (space_ == Space::Dubins)
+        {
+            auto dubins = std::make_shared<ob::DubinsStateSpace>(usedRadius_);
+            dubins->setBounds(bounds);
+            space = dubins;
+        }
+        else
+        {
+            space = compat::makeOwenStateSpace(usedRadius_, usedPitch_ * kPi / 180.0);
+            if (!space)
+                throw std::invalid_argument(getName() + ": OwenStateSpace needs OMPL 1.6 or newer");
+            space->as<ob::CompoundStateSpace>()->getSubspace(0)->as<ob::RealVectorStateSpace>()->setBounds(bounds);
+        }
+        innerSi_ = std::make_shared<ob::SpaceInformation>(space);
+        const ob::SpaceInformationPtr outer = si_;
+        const PositionReader *reader = reader_.get();
+        const ob::State *tmpl = template_;
+        const std::size_t dim = reader_->dimension();
+        innerSi_->setStateValidityChecker(
+            [outer, reader, tmpl, dim](const ob::State *s)
+            {
+                ob::State *o = outer->cloneState(tmpl);
+                const double *p = innerPosition(const_cast<ob::State *>(s));
+                std::copy(p, p + dim, reader->position(o));
+                const bool ok = outer->isValid(o);
+                outer->freeState(o);
+                return ok;
+            });
+        if (space_ == Space::Dubins)
+            innerSi_->setMotionValidator(std::make_shared<ob::DubinsMotionValidator>(innerSi_));
+        const double step = checkStep_ > 0 ? checkStep_ :
+                                             std::min(usedRadius_ / 10.0,
+                                                      si_->getStateSpace()->getLongestValidSegmentLength());
+        innerSi_->setStateValidityCheckingResolution(std::min(1.0, step / space->getMaximumExtent()));
+        innerSi_->setup();
+        inner_ = makeOmplPlanner(innerName_, innerSi_);
+        if (!inner_)
+            throw std::invalid_argument(getName() + ": unknown inner planner " + innerName_);
+    }
+
+    void CurvedSpacePlanner::setup()
+    {
+        ob::Planner::setup();
+        refusal_.clear();
+        inner_.reset();
+        innerPdef_.reset();
+        try
+        {
+            reader_ = std::make_unique<PositionReader>(si_->getStateSpace());
+        }
+        catch (const std::invalid_argument &e)
+        {
+            refusal_ = getName() + ": " + e.what();
+            return;
+        }
+        const std::size_t want = space_ == Space::Dubins ? 2 : 3;
+        if (reader_->dimension() != want)
+        {
+            refusal_ = getName() + ": plans for " + std::to_string(want) + "-D positions; this problem's have " +
+                       std::to_string(reader_->dimension());
+            return;
+        }
+        if (!pdef_ || pdef_->getStartStateCount() == 0)
+        {
+            refusal_ = getName() + ": the problem has no start state";
+            return;
+        }
+        resolveLimits();
+        if (!refusal_.empty())
+            return;
+        if (template_)
+            si_->freeState(template_);
+        template_ = si_->cloneState(pdef_->getStartState(0));
+        buildInner();
+    }
+
+    void CurvedSpacePlanner::clear()
+    {
+        ob::Planner::clear();
+        innerPdef_.reset();
+        if (inner_)
+            inner_->clear();
+    }
+
+    bool CurvedSpacePlanner::startInner(const ob::PlannerTerminationCondition &ptc)
+    {
+        const ob::State *start = pis_.nextStart();
+        const auto *goal = pdef_->getGoal()->as<ob::GoalSampleableRegion>();
+        if (!start || !goal)
+            return false;
+        ob::State *g = si_->allocState();
+        const ob::State *goalState = nullptr;
+        while (!goalState && !ptc())
+        {
+            if (goal->maxSampleCount() > 0)
+            {
+                goal->sampleGoal(g);
+                goalState = g;
+            }
+            else if (!goal->couldSample())
+                break;
+        }
+        if (!goalState)
+        {
+            si_->freeState(g);
+            return false;
+        }
+        const std::size_t dim = reader_->dimension();
+        innerPdef_ = std::make_shared<ob::ProblemDefinition>(innerSi_);
+        auto goals = std::make_shared<ob::GoalStates>(innerSi_);
+        ob::State *s = innerSi_->allocState();
+        for (unsigned int h = 0; h < headings_; ++h)
+        {
+            const double yaw = -kPi + 2.0 * kPi * h / headings_;
+            std::copy(reader_->position(start), reader_->position(start) + dim, innerPosition(s));
+            innerYaw(s) = yaw;
+            innerPdef_->addStartState(s);
+            std::copy(reader_->position(g), reader_->position(g) + dim, innerPosition(s));
+            innerYaw(s) = yaw;
+            goals->addState(s);
+        }
+        innerSi_->freeState(s);
+        si_->freeState(g);
+        innerPdef_->setGoal(goals);
+        innerPdef_->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(innerSi_));
+        inner_->setProblemDefinition(innerPdef_);
+        inner_->setup();
+        return true;
+    }
+
+    og::PathGeometric CurvedSpacePlanner::convert(const og::PathGeometric &inner) const
+    {
+        og::PathGeometric dense(inner);
+        const double step = usedRadius_ / 50.0;
+        dense.interpolate(static_cast<unsigned int>(std::min(1e6, std::ceil(dense.length() / step))) + 1);
+        og::PathGeometric out(si_);
+        ob::State *o = si_->cloneState(template_);
+        const std::size_t dim = reader_->dimension();
+        for (std::size_t i = 0; i < dense.getStateCount(); ++i)
+        {
+            const double *p = innerPosition(dense.getState(static_cast<unsigned int>(i)));
+            std::copy(p, p + dim, reader_->position(o));
+            out.append(o);
+        }
+        si_->freeState(o);
+        return out;
+    }
+
+    ob::PlannerStatus CurvedSpacePlanner::solve(const ob::PlannerTerminationCondition &ptc)
+    {
+        checkValidity();
+        if (!refusal_.empty() || !inner_)
+        {
+            OMPL_ERROR("%s", refusal_.empty() ? (getName() + ": not set up").c_str() : refusal_.c_str());
+            return ob::PlannerStatus::ABORT;
+        }
+        if (!innerPdef_ && !startInner(ptc))
+            return ob::PlannerStatus::INVALID_START;
+        inner_->solve(ptc);
+        if (!innerPdef_->hasSolution())
+            return ob::PlannerStatus::TIMEOUT;
+        const auto innerPath = std::dynamic_pointer_cast<og::PathGeometric>(innerPdef_->getSolutionPath());
+        auto path = std::make_shared<og::PathGeometric>(convert(*innerPath));
+        const bool approximate = innerPdef_->hasApproximateSolution() || !path->check();
+        double distance = 0.0;
+        pdef_->getGoal()->isSatisfied(path->getState(path->getStateCount() - 1), &distance);
+        pdef_->addSolutionPath(path, approximate, approximate ? distance : 0.0, getName());
+        return ob::PlannerStatus(true, approximate);
+    }
+
+    std::vector<std::pair<std::string, std::string>> listCurvedSpacePlanners()
+    {
+        std::vector<std::pair<std::string, std::string>> out = {
+            {"DubinsRRTstar", "OMPL RRT* in OMPL's DubinsStateSpace (turning radius from the objective), its path "
+                              "handed back on the problem's 2-D positions"}};
+        if (compat::kHasOwenStateSpace)
+        {
+            out.push_back({"OwenRRTstar", "OMPL RRT* in OMPL's OwenStateSpace (Dubins airplane: turning radius and "
+                                          "climb limit from the objective), on the problem's 3-D positions"});
+            out.push_back({"OwenBITstar", "OMPL BIT* in OMPL's OwenStateSpace, on the problem's 3-D positions"});
+        }
+        return out;
+    }
+
+    std::string canonicalCurvedSpacePlannerName(const std::string &name)
+    {
+        for (const auto &entry : listCurvedSpacePlanners())
+            if (lower(entry.first) == lower(name))
+                return entry.first;
+        return {};
+    }
+
+    ob::PlannerPtr makeCurvedSpacePlanner(const std::string &name, const ob::SpaceInformationPtr &si)
+    {
+        const std::string known = canonicalCurvedSpacePlannerName(name);
+        if (!known.empty())
+        {
+            const bool dubins = known.rfind("Dubins", 0) == 0;
+            const std::string inner = known.substr(dubins ? 6 : 4);
+            return std::make_shared<CurvedSpacePlanner>(si, dubins ? CurvedSpacePlanner::Space::Dubins :
+                                                                     CurvedSpacePlanner::Space::Owen,
+                                                        inner);
+        }
+        return nullptr;
+    }
+}  // namespace ompl_mcoa::objectives
