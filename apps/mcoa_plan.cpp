@@ -23,6 +23,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "ompl_mcoa/planners/PlannerFactory.h"
+#include "ompl_mcoa/planners/objectives/PathObjective.h"
 #include "ompl_mcoa/programs/Cli.h"
 #include "ompl_mcoa/programs/Interrupt.h"
 #include "ompl_mcoa/programs/PathMetrics.h"
@@ -141,7 +142,7 @@ namespace
     {
         std::string optimumTimeText = "1";
         std::string plannerText, seedText, timeText, iterationsText, populationText, waypointsText, startText, goalText,
-            scenCountText;
+            scenCountText, objectiveText;
         std::vector<std::string> removedParam;
         bool noRefiner = false;
     };
@@ -152,6 +153,10 @@ namespace
         opts.add_options()("help,h", "this help")("version", pr::kVersionOptionHelp)(
             "scenario", po::value(&rq.scenario)->default_value("uav"),
             "uav (the paper's world, default), a UAV world file (.yaml/.yml/.json) or another built-in scenario")(
+            "objective", po::value(&o.objectiveText),
+            "whole-path terms added to the world's objective, TERM[/key=value...] joined by '+' (docs/objectives.md), "
+            "e.g. turn/limit=45/leg=1/share=0.3+curvature/radius=2/hard; a path that breaks a hard limit is no "
+            "solution (exit code 1)")(
             "planner", po::value(&o.plannerText)->default_value("MCOA"),
             "NAME[/param=value...]: an optimizer of the core (MCOA, COA, GWO, ...) or an OMPL planner (RRTstar, "
             "PRMstar, InformedRRTstar, BITstar, RRTConnect, ...), with planner parameters by their OMPL names, e.g. "
@@ -207,6 +212,8 @@ namespace
         rq.settings.worldRefiner = !o.noRefiner;
         rq.scenCount = pr::parseInteger("--scen-count", o.scenCountText, 0, 10000000);
         rq.spec = pr::parsePlannerSpec(o.plannerText);
+        if (vm.count("objective"))
+            rq.options.objective = o.objectiveText;
         if (vm.count("start"))
             rq.options.start = parseCoordinates("start", o.startText);
         if (vm.count("goal"))
@@ -330,12 +337,31 @@ namespace
     /// What the report shows of a run: the JSON object, and the figures the text shows.
     struct Result
     {
-        bool solved{false}, exact{false};
+        bool solved{false}, exact{false}, withinLimits{true};
         double cost{std::numeric_limits<double>::quiet_NaN()}, length{cost}, optimum{cost};
         std::size_t states{0};
         pr::PlannerEffort effort;
         json out;
     };
+
+    /// A PathObjective's terms, base cost and hard limits (docs/objectives.md); a path that
+    /// breaks a hard limit is no solution.
+    void addTerms(const Planning &run, const og::PathGeometric &path, Result &r)
+    {
+        const auto *po =
+            dynamic_cast<const ompl_mcoa::objectives::PathObjective *>(run.ss->getOptimizationObjective().get());
+        if (!po)
+            return;
+        const auto e = po->evaluate(path);
+        json terms = json::object();
+        for (std::size_t k = 0; k < po->terms().size(); ++k)
+            terms[ompl_mcoa::objectives::termName(po->terms()[k].kind)] = e.values[k];
+        r.out["objective"] = ompl_mcoa::objectives::describeTerms(po->terms());
+        r.out["base_cost"] = e.base;
+        r.out["terms"] = terms;
+        r.out["within_limits"] = e.withinLimits;
+        r.withinLimits = e.withinLimits;
+    }
 
     Result describe(const Request &rq, const Planning &run)
     {
@@ -359,6 +385,7 @@ namespace
                 wps.push_back(run.scenario->toWorld(path.getState(static_cast<unsigned>(i))));
             r.cost = pr::pathCost(run.ss->getOptimizationObjective(), path);
             r.length = run.scenario->pathLength(path);
+            addTerms(run, path, r);
         }
         r.states = wps.size();
         out["cost"] = std::isfinite(r.cost) ? json(r.cost) : json(nullptr);
@@ -418,6 +445,14 @@ namespace
                   << (run.interrupted ? " (interrupted: the best path found so far)" : "") << "\n";
         if (r.solved)
             std::cout << "  cost " << r.cost << ", length " << r.length << ", " << r.states << " states\n";
+        if (r.out.contains("terms"))
+        {
+            std::cout << "  objective " << r.out["objective"].get<std::string>() << ": base cost "
+                      << r.out["base_cost"];
+            for (const auto &[name, value] : r.out["terms"].items())
+                std::cout << ", " << name << " " << value;
+            std::cout << (r.withinLimits ? "" : "; breaks a hard limit: no solution") << "\n";
+        }
         std::cout << "  time " << run.elapsed << " s, evaluations " << r.effort.evaluations << ", iterations "
                   << r.effort.iterations << "\n";
         if (!std::isnan(r.optimum))
@@ -430,7 +465,9 @@ namespace
     {
         Result r = describe(rq, run);
         addOptimum(rq, *run.scenario, r);
-        int rc = run.interrupted ? pr::kExitInterrupted : r.solved ? pr::kExitOk : pr::kExitNoSolution;
+        int rc = run.interrupted            ? pr::kExitInterrupted :
+                 r.solved && r.withinLimits ? pr::kExitOk :
+                                              pr::kExitNoSolution;
         if (!rq.plotFile.empty())
             rc = plot(rq, run, r, rc);
         if (rq.json)

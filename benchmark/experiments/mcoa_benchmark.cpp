@@ -49,6 +49,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "ompl_mcoa/planners/PlannerFactory.h"
+#include "ompl_mcoa/planners/objectives/PathObjective.h"
 #include "ompl_mcoa/programs/BenchmarkLog.h"
 #include "ompl_mcoa/programs/Cli.h"
 #include "ompl_mcoa/programs/CommandLine.h"
@@ -89,6 +90,15 @@ namespace
         run[prefix + " correct BOOLEAN"] = q.correct ? "1" : "0";
         if (knowsOptimum)
             run[prefix + " optimum ratio REAL"] = logNumber(q.ratio);
+        run[prefix + " max curvature REAL"] = logNumber(q.maxCurvature);
+        run[prefix + " aol REAL"] = logNumber(q.aol);
+        if (!q.terms.empty())
+        {
+            run[prefix + " base cost REAL"] = logNumber(q.baseCost);
+            run[prefix + " within limits BOOLEAN"] = q.withinLimits ? "1" : "0";
+            for (const auto &[name, value] : q.terms)
+                run[prefix + " term " + name + " REAL"] = logNumber(value);
+        }
     }
 
     /// The options as written (converted by readRequest()).
@@ -96,7 +106,7 @@ namespace
     {
         std::string scenarioSpec = "uav", plannersText = "MCOA,COA,RRTstar,PRMstar", budgetText = "paper", out = ".",
                     name, range, warmStart, runsText, timeText, optimumTimeText, populationText, iterationsText,
-                    waypointsText, seedText, memoryText, updatesText;
+                    waypointsText, seedText, memoryText, updatesText, objective;
         bool quiet = false, noDb = false, worldRefiner = false;
     };
 
@@ -104,6 +114,7 @@ namespace
     struct Request
     {
         std::string scenarioSpec, budgetText, out, name;
+        std::optional<std::string> objective;
         unsigned runs = 0, first = 0, last = 0;
         double maxTime = 0, memory = 0, updates = 0, optimumSeconds = pr::kDefaultOptimumSeconds;
         std::uint64_t seed = 1;
@@ -119,6 +130,9 @@ namespace
                                      "ompl::tools::Benchmark\nOptions");
         desc.add_options()("help,h", "this help")("list", "list the planners")(
             "scenario", po::value(&o.scenarioSpec)->default_value("uav"), "uav | grid20 | grid40 | grid60 | FILE")(
+            "objective", po::value(&o.objective),
+            "whole-path terms added to the world's objective, TERM[/key=value...] joined by '+' (docs/objectives.md), "
+            "e.g. turn/limit=45/leg=1/share=0.3; replaces a UAV world file's path_objective")(
             "planners", po::value(&o.plannersText)->default_value("MCOA,COA,RRTstar,PRMstar"),
             "comma-separated planner specs NAME[/param=value...] (docs/planner.md)")(
             "runs", po::value(&o.runsText)->default_value("30"), "runs per planner, 1..100000")(
@@ -189,6 +203,8 @@ namespace
     {
         Request rq;
         rq.scenarioSpec = o.scenarioSpec;
+        if (!o.objective.empty())
+            rq.objective = o.objective;
         rq.budgetText = o.budgetText;
         rq.out = o.out;
         rq.name = o.name;
@@ -246,7 +262,8 @@ namespace
         std::string name, stem;
     };
 
-    void addExperimentParameters(Benchmark &b, const Request &rq, const ompl_mcoa::worlds::Scenario &scenario)
+    void addExperimentParameters(Benchmark &b, const Request &rq, const ompl_mcoa::worlds::Scenario &scenario,
+                                 const std::string &objective)
     {
         b.addExperimentParameter("scenario", "VARCHAR(256)", scenario.name());
         b.addExperimentParameter("scenario_kind", "VARCHAR(16)", scenario.kind());
@@ -259,13 +276,16 @@ namespace
         b.addExperimentParameter("evaluation_budget", "INTEGER", std::to_string(rq.evalBudget));
         b.addExperimentParameter("optimum", "REAL", logNumber(scenario.optimum()));
         b.addExperimentParameter("cost_shown", "VARCHAR(64)", "raw and simplified (see run properties)");
+        b.addExperimentParameter("objective", "VARCHAR(1024)", objective);
     }
 
     /// Builds the experiment. Throws (bad input: a world, a planner or an output folder).
     Experiment buildExperiment(const Request &rq)
     {
         Experiment ex;
-        ex.scenario = ompl_mcoa::worlds::makeScenario(rq.scenarioSpec);
+        ompl_mcoa::worlds::ScenarioOptions options;
+        options.objective = rq.objective;
+        ex.scenario = ompl_mcoa::worlds::makeScenario(rq.scenarioSpec, options);
         ex.scenario->setOptimumTimeLimit(rq.optimumSeconds);
         if (!std::isfinite(ex.scenario->optimum()) && !ex.scenario->optimumNote().empty())
             std::cerr << "mcoa_benchmark: " << ex.scenario->optimumNote()
@@ -279,7 +299,10 @@ namespace
             ex.name.erase(std::remove(ex.name.begin(), ex.name.end(), '='), ex.name.end());
         }
         ex.bench = std::make_unique<Benchmark>(*ex.ss, ex.name);
-        addExperimentParameters(*ex.bench, rq, *ex.scenario);
+        const auto *terms =
+            dynamic_cast<const ompl_mcoa::objectives::PathObjective *>(ex.ss->getOptimizationObjective().get());
+        addExperimentParameters(*ex.bench, rq, *ex.scenario,
+                                terms ? ompl_mcoa::objectives::describeTerms(terms->terms()) : std::string());
         std::vector<std::string> labels;
         for (const auto &spec : rq.specs)
         {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ompl_mcoa/planners/PathCostObjective.h"
+#include "ompl_mcoa/planners/objectives/PathObjective.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -33,6 +34,36 @@ namespace ompl_mcoa::programs
     {
     }
 
+    namespace
+    {
+        /// The PathObjective's terms and limits, and Bench-MR's curvature and AOL.
+        void measureShape(const og::PathGeometric &path, const ob::OptimizationObjectivePtr &objective, PathQuality &q)
+        {
+            std::vector<const ob::State *> states;
+            for (std::size_t i = 0; i < path.getStateCount(); ++i)
+                states.push_back(path.getState(static_cast<unsigned>(i)));
+            if (const auto *po = dynamic_cast<const objectives::PathObjective *>(objective.get()))
+            {
+                const objectives::PathEvaluation e = po->evaluate(states);
+                q.baseCost = e.base;
+                q.withinLimits = e.withinLimits;
+                for (std::size_t k = 0; k < po->terms().size(); ++k)
+                    q.terms.emplace_back(objectives::termName(po->terms()[k].kind), e.values[k]);
+            }
+            try
+            {
+                const objectives::PositionReader reader(path.getSpaceInformation()->getStateSpace());
+                const objectives::Polyline line(reader, states);
+                q.aol = objectives::angleOverLength(line);
+                q.maxCurvature = objectives::maxCurvature(line, kBenchMrWindow);
+            }
+            catch (const std::invalid_argument &)
+            {
+                // a space without a position part: no shape metrics (NaN)
+            }
+        }
+    }  // namespace
+
     PathQuality PathMeter::measure(const og::PathGeometric &path) const
     {
         PathQuality q;
@@ -55,6 +86,7 @@ namespace ompl_mcoa::programs
             q.world.push_back(pts.back());
         }
         q.turning = turningDegrees(pts);
+        measureShape(path, objective, q);
 
         const auto checker = si->getStateValidityChecker();
         ob::State *s = si->allocState();

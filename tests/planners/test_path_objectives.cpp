@@ -173,8 +173,8 @@ TEST(PathObjective, AHardLimitRanksViolatorsAboveTheBandAndByHowFarTheyAre)
 {
     auto si = plane();
     const auto obj = objective(si, "turn/limit=45/leg=1/hard");
-    const auto right = obj->pathCost(statesOf(pathOf(si, kL))).value();  // 90 degrees
-    const auto sharp = obj->pathCost(statesOf(pathOf(si, {{0, 0}, {10, 0}, {5, 5}}))).value();  // 135
+    const auto right = obj->pathCost(statesOf(pathOf(si, kL))).value();                           // 90 degrees
+    const auto sharp = obj->pathCost(statesOf(pathOf(si, {{0, 0}, {10, 0}, {5, 5}}))).value();    // 135
     const auto gentle = obj->pathCost(statesOf(pathOf(si, {{0, 0}, {10, 0}, {20, 5}}))).value();  // 26.6
     EXPECT_GE(right, PathObjective::kHardLimitCost);
     EXPECT_LT(right, 2 * PathObjective::kHardLimitCost);

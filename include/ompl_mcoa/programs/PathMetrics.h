@@ -4,6 +4,8 @@
 /// figures the benchmark logs and mcoa_plan reports.
 
 #include <cstddef>
+#include <string>
+#include <utility>
 #include <limits>
 #include <vector>
 
@@ -34,8 +36,16 @@ namespace ompl_mcoa::programs
         std::size_t states{0};     ///< states of the path, start and goal included
         bool correct{false};       ///< the independent re-check found every sample valid and in bounds
         double ratio{nan};         ///< length / Scenario::optimum() when the world knows its optimum
-        nlohmann::json world = nlohmann::json::array();  ///< the states in world coordinates
+        double baseCost{nan};      ///< a PathObjective's base cost (the world's own objective)
+        bool withinLimits{true};   ///< every hard limit of a PathObjective met
+        std::vector<std::pair<std::string, double>> terms;  ///< a PathObjective's terms: name, value
+        double maxCurvature{nan};                           ///< Bench-MR's maximum curvature (window kBenchMrWindow)
+        double aol{nan};                                    ///< Bench-MR's angle over length, radians per unit length
+        nlohmann::json world = nlohmann::json::array();     ///< the states in world coordinates
     };
+
+    /// Bench-MR's point spacing for its maximum curvature (its maps' units; here world units).
+    constexpr double kBenchMrWindow = 0.3;
 
     /// Measures paths of one scenario's setup. The validity re-check is independent of the
     /// planner's motion validator: point validity (and the state space's bounds) every

@@ -24,6 +24,10 @@ namespace ompl_mcoa::worlds
     {
         std::optional<std::vector<double>> start;  ///< world coordinates (grid: cell "c,r")
         std::optional<std::vector<double>> goal;
+        /// Whole-path terms added to the world's objective (docs/objectives.md), as a spec
+        /// "turn/limit=45/leg=1/share=0.3+curvature/radius=2/hard"; replaces a UAV world file's
+        /// path_objective. Unset: the world's own objective.
+        std::optional<std::string> objective;
     };
 
     class Scenario

@@ -54,7 +54,8 @@ namespace ompl_mcoa::objectives
       : ob::Planner(si, std::string(spaceName(space)) + inner), space_(space), innerName_(inner)
     {
         if (space == Space::Owen && !compat::kHasOwenStateSpace)
-            throw std::invalid_argument("OwenStateSpace needs OMPL 1.6 or newer (this is " + compat::omplVersion() + ")");
+            throw std::invalid_argument("OwenStateSpace needs OMPL 1.6 or newer (this is " + compat::omplVersion() +
+                                        ")");
         specs_.approximateSolutions = true;
         specs_.optimizingPaths = true;
         specs_.multithreaded = false;
@@ -111,7 +112,8 @@ namespace ompl_mcoa::objectives
     {
         usedRadius_ = radius_;
         usedPitch_ = pitch_;
-        const auto *obj = pdef_ ? dynamic_cast<const PathObjective *>(pdef_->getOptimizationObjective().get()) : nullptr;
+        const auto *obj =
+            pdef_ ? dynamic_cast<const PathObjective *>(pdef_->getOptimizationObjective().get()) : nullptr;
         if (obj)
             for (const PathTerm &t : obj->terms())
             {
@@ -166,9 +168,9 @@ namespace ompl_mcoa::objectives
             });
         if (space_ == Space::Dubins)
             innerSi_->setMotionValidator(std::make_shared<ob::DubinsMotionValidator>(innerSi_));
-        const double step = checkStep_ > 0 ? checkStep_ :
-                                             std::min(usedRadius_ / 10.0,
-                                                      si_->getStateSpace()->getLongestValidSegmentLength());
+        const double step = checkStep_ > 0 ?
+                                checkStep_ :
+                                std::min(usedRadius_ / 10.0, si_->getStateSpace()->getLongestValidSegmentLength());
         innerSi_->setStateValidityCheckingResolution(std::min(1.0, step / space->getMaximumExtent()));
         innerSi_->setup();
         inner_ = makeOmplPlanner(innerName_, innerSi_);
@@ -335,9 +337,8 @@ namespace ompl_mcoa::objectives
         {
             const bool dubins = known.rfind("Dubins", 0) == 0;
             const std::string inner = known.substr(dubins ? 6 : 4);
-            return std::make_shared<CurvedSpacePlanner>(si, dubins ? CurvedSpacePlanner::Space::Dubins :
-                                                                     CurvedSpacePlanner::Space::Owen,
-                                                        inner);
+            return std::make_shared<CurvedSpacePlanner>(
+                si, dubins ? CurvedSpacePlanner::Space::Dubins : CurvedSpacePlanner::Space::Owen, inner);
         }
         return nullptr;
     }

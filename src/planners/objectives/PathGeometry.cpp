@@ -194,6 +194,14 @@ namespace ompl_mcoa::objectives
         return out;
     }
 
+    double maxCurvature(const Polyline &line, double window)
+    {
+        double best = 0.0;
+        for (const auto &m : measureVertices(line, window, false))
+            best = std::max(best, m.curvature);
+        return best;
+    }
+
     double angleOverLength(const Polyline &line)
     {
         const double length = line.length();

@@ -64,7 +64,8 @@ namespace ompl_mcoa::objectives
                                             "space's has " +
                                             std::to_string(reader_.dimension()));
             if (t.horizontal && reader_.dimension() < 3)
-                throw std::invalid_argument("path term '" + name + "': horizontal needs a 3-D position; this space's "
+                throw std::invalid_argument("path term '" + name +
+                                            "': horizontal needs a 3-D position; this space's "
                                             "has " +
                                             std::to_string(reader_.dimension()));
             if (t.kind == TermKind::Clearance)
@@ -183,7 +184,8 @@ namespace ompl_mcoa::objectives
             }
             case TermKind::Climb:
                 value = climbExcess(line, lim);
-                violation = t.hard ? climbExcess(line, std::min(slack, 1.5707963)) / std::max(line.length(), 1e-300) : 0;
+                violation =
+                    t.hard ? climbExcess(line, std::min(slack, 1.5707963)) / std::max(line.length(), 1e-300) : 0;
                 break;
             case TermKind::Aol:
                 value = angleOverLength(line);

@@ -267,7 +267,8 @@ namespace ompl_mcoa::objectives
         for (const std::string &part : split(text, '+'))
         {
             if (part.empty())
-                throw std::invalid_argument("path objective '" + text + "': an empty term (two '+' in a row, or '+' "
+                throw std::invalid_argument("path objective '" + text +
+                                            "': an empty term (two '+' in a row, or '+' "
                                             "at an end)");
             PathTerm t = parseTerm(part);
             for (const auto &other : terms)

@@ -4,6 +4,7 @@
 #include "ompl_mcoa/worlds/grid/GridScenario.h"
 #include "ompl_mcoa/worlds/grid/PathRefiner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -14,6 +15,8 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include "ompl_mcoa/planners/objectives/PathObjective.h"
+
 #ifndef OMPL_MCOA_GRID_DATA_DIR
 #define OMPL_MCOA_GRID_DATA_DIR "data"
 #endif
@@ -22,6 +25,16 @@ namespace ompl_mcoa::worlds::grid
 {
     namespace
     {
+        /// GridValidity::clearance() of a state, capped (the clearance band asks no more).
+        objectives::ClearanceFunction clearanceFunction(const GridValidity &validity)
+        {
+            return [validity](const ompl::base::State *s, double cap)
+            {
+                const double *v = s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+                return validity.clearance(v[0], v[1], cap);
+            };
+        }
+
         std::string fmt(double v)
         {
             std::ostringstream ss;
@@ -144,8 +157,73 @@ namespace ompl_mcoa::worlds::grid
         g[0] = goal_[0];
         g[1] = goal_[1];
         ss->setStartAndGoalStates(s, g);
-        ss->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+        auto length = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+        if (terms_.empty())
+            ss->setOptimizationObjective(length);
+        else
+            ss->setOptimizationObjective(
+                std::make_shared<objectives::PathObjective>(si, length, pathTerms(), clearanceFunction(validity_)));
         return ss;
+    }
+
+    void GridScenario::setPathTerms(std::vector<objectives::PathTerm> terms)
+    {
+        std::lock_guard<std::mutex> lk(termsMutex_);
+        terms_ = std::move(terms);
+        termsResolved_ = false;
+    }
+
+    const std::vector<objectives::PathTerm> &GridScenario::pathTerms() const
+    {
+        {
+            std::lock_guard<std::mutex> lk(termsMutex_);
+            if (termsResolved_)
+                return resolved_;
+        }
+        const bool needsReference = std::any_of(terms_.begin(), terms_.end(),
+                                                [](const auto &t) { return !(t.weight > 0) && !std::isnan(t.share); });
+        std::vector<objectives::PathTerm> resolved = terms_;
+        if (needsReference)
+        {
+            const GridPath &ref = optimalPath();
+            if (!ref.found())
+                throw std::runtime_error(
+                    map().source() +
+                    ": a path term's share is calibrated on the exact shortest "
+                    "path, which is not known (" +
+                    (optimumNote().empty() ? std::string("no path from start to goal") : optimumNote()) +
+                    "); give weight=W instead, or a longer --optimum-time");
+            resolved = calibrateOnPath(ref);
+        }
+        std::lock_guard<std::mutex> lk(termsMutex_);
+        resolved_ = std::move(resolved);
+        termsResolved_ = true;
+        return resolved_;
+    }
+
+    std::vector<objectives::PathTerm> GridScenario::calibrateOnPath(const GridPath &ref) const
+    {
+        namespace ob = ompl::base;
+        auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+        space->setBounds(-1e9, 1e9);
+        auto si = std::make_shared<ob::SpaceInformation>(space);
+        si->setStateValidityChecker(std::make_shared<GridStateValidityChecker>(si, validity_));
+        si->setup();
+        std::vector<ob::State *> owned;
+        std::vector<const ob::State *> states;
+        for (const auto &p : ref.points)
+        {
+            ob::State *s = si->allocState();
+            s->as<ob::RealVectorStateSpace::StateType>()->values[0] = p[0];
+            s->as<ob::RealVectorStateSpace::StateType>()->values[1] = p[1];
+            owned.push_back(s);
+            states.push_back(s);
+        }
+        auto terms = objectives::calibrateTerms(si, std::make_shared<ob::PathLengthOptimizationObjective>(si), terms_,
+                                                states, clearanceFunction(validity_));
+        for (auto *s : owned)
+            si->freeState(s);
+        return terms;
     }
 
     std::vector<double> GridScenario::toWorld(const ompl::base::State *state) const
@@ -219,7 +297,19 @@ namespace ompl_mcoa::worlds::grid
                                             cellCentre(*map, {0.0, map->height() - 1.0}, "start");
         const Point goal = options.goal ? cellCentre(*map, *options.goal, "goal") :
                                           cellCentre(*map, {map->width() - 1.0, 0.0}, "goal");
-        return std::make_shared<GridScenario>(map, spec, start, goal);
+        auto scenario = std::make_shared<GridScenario>(map, spec, start, goal);
+        if (options.objective)
+        {
+            try
+            {
+                scenario->setPathTerms(objectives::parsePathTerms(*options.objective));
+            }
+            catch (const std::invalid_argument &e)
+            {
+                throw std::invalid_argument(std::string("--objective: ") + e.what());
+            }
+        }
+        return scenario;
     }
     Scenario::PathRefiner GridScenario::pathRefiner() const
     {

@@ -273,11 +273,11 @@ namespace ompl_mcoa::worlds::grid
         }
     }  // namespace
 
-    double GridValidity::clearance(double x, double y) const
+    double GridValidity::clearance(double x, double y, double cap) const
     {
         const GridMap &g = *map_;
         const long w = g.width(), h = g.height();
-        double best = std::min({x, y, static_cast<double>(w) - x, static_cast<double>(h) - y});
+        double best = std::min({x, y, static_cast<double>(w) - x, static_cast<double>(h) - y, cap});
         if (!(best > 0))
             return 0.0;  // on or outside the border (or NaN)
         const long cx = static_cast<long>(std::floor(x)), cy = static_cast<long>(std::floor(y));

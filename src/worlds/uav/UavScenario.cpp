@@ -7,6 +7,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include "ompl_mcoa/planners/objectives/PathObjective.h"
 #include "ompl_mcoa/worlds/uav/WorldFile.h"
 
 namespace ob = ompl::base;
@@ -40,6 +41,13 @@ namespace ompl_mcoa::worlds::uav
     UavScenario::UavScenario(World world, std::string name, const ScenarioOptions &options)
       : name_(std::move(name)), model_(std::make_shared<const UavModel>(withOptions(std::move(world), options)))
     {
+        const std::string spec = options.objective ? *options.objective : model_->world.pathObjective;
+        terms_ = objectives::parsePathTerms(spec);
+        for (const auto &t : terms_)
+            if (!(t.weight > 0) && !std::isnan(t.share))
+                throw std::invalid_argument(std::string("path term '") + objectives::termName(t.kind) +
+                                            "': share needs a reference path to calibrate on, and the UAV world "
+                                            "has none: give weight=W");
     }
 
     Point3 UavScenario::startPoint() const
@@ -72,7 +80,11 @@ namespace ompl_mcoa::worlds::uav
             g[i] = b[i];
         }
         ss->setStartAndGoalStates(s, g);
-        ss->setOptimizationObjective(std::make_shared<UavObjective>(si, model_, world().weights));
+        auto objective = std::make_shared<UavObjective>(si, model_, world().weights);
+        if (terms_.empty())
+            ss->setOptimizationObjective(objective);
+        else
+            ss->setOptimizationObjective(std::make_shared<objectives::PathObjective>(si, objective, terms_));
         return ss;
     }
 

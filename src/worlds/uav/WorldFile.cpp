@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "ompl_mcoa/optim/Params.h"
+#include "ompl_mcoa/planners/objectives/PathTerms.h"
 
 namespace ompl_mcoa::worlds::uav
 {
@@ -326,6 +327,19 @@ namespace ompl_mcoa::worlds::uav
                     w.weights.altitude = optNumber(wt, "altitude", "weights.altitude", 10, 0, kWeight);
                     w.weights.smoothness = optNumber(wt, "smoothness", "weights.smoothness", 1, 0, kWeight);
                 }
+                if (const YAML::Node po = root["path_objective"])
+                {
+                    lines["path_objective"] = lineOf(po);
+                    w.pathObjective = text(po, "path_objective");
+                    try
+                    {
+                        objectives::parsePathTerms(w.pathObjective);
+                    }
+                    catch (const std::invalid_argument &e)
+                    {
+                        fail(po, "path_objective", e.what());
+                    }
+                }
                 if (const YAML::Node p = root["paper_cost"])
                 {
                     lines["paper_cost"] = lineOf(p);
@@ -373,7 +387,7 @@ namespace ompl_mcoa::worlds::uav
                     fail(root, "(top level)", "expected a mapping of fields");
                 onlyKnown(root, "",
                           {"name", "bounds", "terrain", "threats", "start", "goal", "altitude", "drone_radius",
-                           "danger_margin", "terrain_clearance", "j_inf", "weights", "paper_cost"});
+                           "danger_margin", "terrain_clearance", "j_inf", "weights", "paper_cost", "path_objective"});
                 World w = World::paper();  // defaults for the optional fields
                 w.threats.clear();
                 w.name = root["name"] ? text(root["name"], "name") : origin;

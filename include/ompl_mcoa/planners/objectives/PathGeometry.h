@@ -114,6 +114,10 @@ namespace ompl_mcoa::objectives
     /// a heading change; a vertical direction then turns by 0).
     std::vector<VertexMeasure> measureVertices(const Polyline &line, double window, bool horizontal);
 
+    /// The largest windowed curvature of a vertex (0 without interior vertices). Bench-MR's
+    /// maximum curvature is the circle through path points at least 0.3 apart: window 0.3.
+    double maxCurvature(const Polyline &line, double window);
+
     /// Bench-MR's angle over length (AOL): the sum of the angles between consecutive segments
     /// divided by the length (radians per unit length); 0 for a path of length 0. Bench-MR
     /// measures the yaw in the plane; here the angle is in the position's own dimension.

@@ -40,11 +40,11 @@ namespace ompl_mcoa::objectives
     {
         static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
         TermKind kind{TermKind::Turn};
-        double weight{0};  ///< soft weight: cost units per unit of value(); 0: no soft term
-        double share{nan};  ///< calibrated weight: value(reference) x weight = share x base cost(reference)
-        bool hard{false};   ///< also a hard limit
-        double limit{nan};  ///< turn, climb: degrees; curvature: minimum radius; clearance: band; aol: max AOL
-        double window{0};   ///< turn: the leg; curvature: the window (0: radius / 4); 0 for the others
+        double weight{0};        ///< soft weight: cost units per unit of value(); 0: no soft term
+        double share{nan};       ///< calibrated weight: value(reference) x weight = share x base cost(reference)
+        bool hard{false};        ///< also a hard limit
+        double limit{nan};       ///< turn, climb: degrees; curvature: minimum radius; clearance: band; aol: max AOL
+        double window{0};        ///< turn: the leg; curvature: the window (0: radius / 4); 0 for the others
         bool horizontal{false};  ///< turn, curvature: in the plane of the first two coordinates
         double tolerance{1e-3};  ///< relative slack of the hard limit
 

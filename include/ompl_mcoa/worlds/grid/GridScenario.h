@@ -6,14 +6,18 @@
 /// The OMPL state is (x, y) in the map plane of GridMap.h: RealVectorStateSpace(2) with bounds
 /// [0, W] x [0, H], y pointing down (row 0 of the file is at y in [0, 1]). Start and goal are
 /// cell centres; by default the bottom-left cell (0, H-1) and the top-right cell (W-1, 0), the
-/// paper's (1,1) and (n,n). The objective is path length; optimum() is the exact any-angle
-/// shortest path length under the same validity model (Optimum.h).
+/// paper's (1,1) and (n,n). The objective is path length, or path length plus the whole-path
+/// terms of ScenarioOptions::objective (docs/objectives.md; a term's share is calibrated on the
+/// exact shortest path, its clearance is GridValidity::clearance capped at the band);
+/// optimum() is the exact any-angle shortest path length under the same validity model
+/// (Optimum.h).
 
 #include <limits>
 #include <mutex>
 #include <string>
 #include <vector>
 
+#include "ompl_mcoa/planners/objectives/PathTerms.h"
 #include "ompl_mcoa/worlds/Scenario.h"
 #include "ompl_mcoa/worlds/grid/GridValidity.h"
 #include "ompl_mcoa/worlds/grid/Optimum.h"
@@ -73,8 +77,17 @@ namespace ompl_mcoa::worlds::grid
         {
             return goal_;
         }
+        /// The whole-path terms every setup's objective gets (empty: path length alone).
+        void setPathTerms(std::vector<objectives::PathTerm> terms);
+        /// The terms with every share resolved into a weight on the exact shortest path (computed
+        /// at the first call, within setOptimumTimeLimit()). Throws std::runtime_error naming the
+        /// map when a share needs the shortest path and it is not known (no path, or not
+        /// computed within the limit).
+        const std::vector<objectives::PathTerm> &pathTerms() const;
 
     private:
+        std::vector<objectives::PathTerm> calibrateOnPath(const GridPath &ref) const;
+
         std::string name_;
         GridValidity validity_;
         Point start_, goal_;
@@ -83,6 +96,10 @@ namespace ompl_mcoa::worlds::grid
         mutable bool optimumDone_ = false;
         mutable GridPath optimal_;
         mutable std::string optimumNote_;
+        std::vector<objectives::PathTerm> terms_;
+        mutable std::mutex termsMutex_;
+        mutable bool termsResolved_ = false;
+        mutable std::vector<objectives::PathTerm> resolved_;
     };
 
     /// The directory holding maps/mcoa-*.map: $OMPL_MCOA_DATA_DIR when set, else the source

@@ -23,6 +23,7 @@
 /// vertices are decided correctly, not up to a tolerance.
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 
 #include <ompl/base/MotionValidator.h>
@@ -66,8 +67,10 @@ namespace ompl_mcoa::worlds::grid
         /// Euclidean distance from (x, y) to the nearest blocked cell (cells outside the map
         /// count as blocked, so it is at most the distance to the map's border); 0 on or outside
         /// the border. Searches square rings of cells outward from the point's cell and stops
-        /// when no farther ring can be nearer: time proportional to the clearance squared.
-        double clearance(double x, double y) const;
+        /// when no farther ring can be nearer: time proportional to the clearance squared. With
+        /// \p cap: min(clearance, cap), the search stopping at cap (time proportional to cap
+        /// squared; the path objectives' clearance band asks no more than its band).
+        double clearance(double x, double y, double cap = std::numeric_limits<double>::infinity()) const;
 
     private:
         bool axisSegmentValid(double fixed, double a0, double a1, bool vertical, std::size_t *steps) const;

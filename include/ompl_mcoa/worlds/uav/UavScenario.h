@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "ompl_mcoa/planners/objectives/PathTerms.h"
 #include "ompl_mcoa/worlds/Scenario.h"
 #include "ompl_mcoa/worlds/uav/UavProblem.h"
 #include "ompl_mcoa/worlds/uav/World.h"
@@ -15,7 +16,9 @@ namespace ompl_mcoa::worlds::uav
     public:
         /// options.start / options.goal: x, y[, z] with z above the terrain, as in a world
         /// file (two values keep the world's altitude). Throws std::invalid_argument naming
-        /// the problem (a start inside a threat, ...).
+        /// the problem (a start inside a threat, ...). options.objective replaces the world's
+        /// path_objective; a term with a share is refused (the UAV world has no reference path
+        /// to calibrate it on).
         UavScenario(World world, std::string name, const ScenarioOptions &options = {});
 
         std::string name() const override
@@ -46,10 +49,16 @@ namespace ompl_mcoa::worlds::uav
         /// Absolute start and goal (z = altitude above terrain + bilinear terrain height).
         Point3 startPoint() const;
         Point3 goalPoint() const;
+        /// The whole-path terms added to J1..J4 (empty: none).
+        const std::vector<objectives::PathTerm> &pathTerms() const
+        {
+            return terms_;
+        }
 
     private:
         std::string name_;
         UavModelPtr model_;
+        std::vector<objectives::PathTerm> terms_;
     };
 
     /// "uav" (the paper's world) or a .yaml/.yml/.json world file.

@@ -57,6 +57,9 @@ namespace ompl_mcoa::worlds::uav
         double climbMax{45};    ///< degrees
         unsigned waypoints{8};  ///< free waypoints per UAV (paper's encoding)
         unsigned uavs{5};       ///< UAVs optimised jointly by the paper's cost
+        /// Whole-path terms added to the J1..J4 cost (docs/objectives.md: a spec such as
+        /// "turn/limit=45/leg=60/horizontal/weight=20+climb/limit=15/hard"); empty: none.
+        std::string pathObjective;
 
         /// The paper's world (Exp1 as coded): the 10 threats with threat 9 at radius 50 and
         /// the start (50, 150, 50) of the code and figures.
