@@ -16,11 +16,13 @@
 #   --jobs N     parallel shards (default: the number of cores)
 #   --runs N     runs of the paper-UAV and ablation tables (default 30)
 #   --grid-runs N, --uav-runs N   runs of the planner experiments (default 30)
-#   --sections   which sections to run (default 1,2,3,4,route; 1,2,3,4 with --quick); the report
+#   --sections   which sections to run (default 1,2,3,4,route,objectives; 1,2,3,4 with --quick); the report
 #                covers every section whose data is in OUT, so sections can be run one at a time
 #                into the same OUT. "route" is issue 13's route study, benchmark/experiments/route-study.sh
 #                (into OUT/route-study, its own block of the results file; its --quick is a ctest
-#                of its own)
+#                of its own); "objectives" is issue 25's path-objective study,
+#                benchmark/experiments/objective-study.sh (into OUT/objective-study, its own block;
+#                long: see its --estimate; its --quick is a ctest of its own)
 #   --grid-time S  time limit of the OMPL planners on the grids (default 1)
 #   --cap S      time cap of the metaheuristics under the paper budget (default 10)
 #   --only REGEX only the planner experiments (sections 2, 3) whose name matches, e.g. uav-5s-long
@@ -61,13 +63,13 @@ while [[ $# -gt 0 ]]; do
     --sections) sections="$2"; shift ;;
     --revision) revision="$2"; shift ;;
     --only) only="$2"; shift ;;
-    -h|--help) sed -n '2,29p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,31p' "$0"; exit 0 ;;
     *) echo "run-all.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
 done
 build="$(cd "$build" && pwd)"
-[[ -n "$sections" ]] || { [[ $quick == 1 ]] && sections="1,2,3,4" || sections="1,2,3,4,route"; }
+[[ -n "$sections" ]] || { [[ $quick == 1 ]] && sections="1,2,3,4" || sections="1,2,3,4,route,objectives"; }
 [[ -n "$revision" ]] || revision="$(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown)"
 bench="$build/benchmark/mcoa_benchmark"
 paper="$build/benchmark/paper_uav"
@@ -270,6 +272,10 @@ machine="$(nproc)-core $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed
   --commands "$cmdlog" --grids "$GRIDS" --uav-times "$UAV_TIMES"
 if has route; then
   "$here/experiments/route-study.sh" --build "$build" --out "$out/route-study" --jobs "$jobs" --results "$results" \
+    $([[ $quick == 1 ]] && echo --quick)
+fi
+if has objectives; then
+  "$here/experiments/objective-study.sh" --build "$build" --out "$out/objective-study" --jobs "$jobs" --results "$results" \
     $([[ $quick == 1 ]] && echo --quick)
 fi
 echo "run-all.sh: done in $(( $(date +%s) - start )) s; tables in $results"

@@ -23,6 +23,11 @@ if(OMPL_MCOA_BUILD_BENCHMARKS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_route_quick.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/route-quick)
   set_tests_properties(benchmark.route_study_quick PROPERTIES TIMEOUT 300)
+  # The path-objective study of issue 25, small (objective-study.sh --quick, about 20 s).
+  add_test(NAME benchmark.objective_study_quick
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_objective_quick.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/objective-quick)
+  set_tests_properties(benchmark.objective_study_quick PROPERTIES TIMEOUT 300)
   # benchmark/cluster/ on a private one-node Slurm cluster the test starts and stops itself
   # (slurm_cluster.py; skipped when not root). Select them with `ctest -L slurm`. An array =
   # a single process (about 16 s); a task killed by scancel and one failed at start, then

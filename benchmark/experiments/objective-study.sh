@@ -1,0 +1,190 @@
+#!/usr/bin/env bash
+# The path-objective study of issue 25: objectives OMPL's optimal planners cannot express
+# (turning angle, curvature, angle over length: whole-path terms, docs/objectives.md) and a
+# clearance band, soft and hard, on seeded random maps, two game-map crops and the UAV world with
+# a fixed-wing's limits; the MCOA planner against the optimisers of the core in the same pipeline
+# (CMA-ES, xNES, SaDE, STOMP, COA, GWO, PSO, the null optimizer; each seeded from the planner's
+# first path and cold) and OMPL's Informed RRT*, BIT* and AIT* on the additive part (scored on the
+# true objective, raw or after OMPL's PathSimplifier), RRT* in OMPL's Dubins space for the
+# curvature objectives and, with OMPL >= 1.6, RRT* and BIT* in OwenStateSpace in the UAV world.
+# Every run goes through mcoa_benchmark (ompl::tools::Benchmark logs); objective_study.py reads
+# them and writes the tables, the Wilcoxon tests with Holm's correction and the anytime plots.
+#
+#   benchmark/experiments/objective-study.sh [--quick] [--build DIR] [--out DIR] [--jobs N]
+#       [--seeds N] [--maps N] [--limits "0.1 1 5"] [--evals N] [--objectives LIST]
+#       [--planners LIST] [--parts time,evals] [--results FILE] [--estimate]
+#
+#   --quick       a small version (one small random map, the hard UAV world, 2 objectives, 3
+#                 planners, 0.1 s, 2 seeds, 2000 evaluations): seconds; ctest runs it
+#   --seeds N     runs (seeds 1..N) per planner, scenario, objective and limit (default 20)
+#   --maps N      random block maps (default 20; mcoa_route_maps, map seed $OBJ_MAP_SEED, default 4201)
+#   --limits L    time limits, seconds (default "0.1 1 5")
+#   --evals N     the equal-evaluation budget of the optimisers (default 20000; part "evals")
+#   --objectives  a comma-separated subset of the objectives below (default: all)
+#   --planners    a comma-separated subset of the planner groups: seeded, cold, ompl, curved
+#                 (default all four)
+#   --parts P     time (every planner at each limit), evals (the optimisers at --evals), or both
+#   --results F   also replace the objective-study block of F (e.g. benchmark/RESULTS.md) and copy
+#                 the anytime plots to docs/images/ (F = benchmark/RESULTS.md) or beside F
+#   --estimate    print the job list's cost and stop
+# Environment: PYTHON (default /usr/bin/python3), OBJ_MAP_SEED.
+#
+# Objectives, fixed before any result (docs/objectives.md gives the reasons): on the grids, path
+# length plus one term, its weight the share 0.3 of the exact shortest path's length (the rule
+# "a soft term between a tenth and a half of the best path's cost"); on the UAV world the
+# fixed-wing limits of data/worlds/uav-limits.yaml (soft) and uav-limits-hard.yaml (hard).
+set -euo pipefail
+
+invocation="benchmark/experiments/objective-study.sh $*"
+[[ -n "${OBJ_MAP_SEED:-}" ]] && invocation="OBJ_MAP_SEED=$OBJ_MAP_SEED $invocation"
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+PYTHON="${PYTHON:-/usr/bin/python3}"
+quick=0; build="$root/build"; out=""; jobs="$(nproc 2>/dev/null || echo 2)"
+seeds=20; nmaps=20; limits="0.1 1 5"; evals=20000; objectives=""; groups="seeded,cold,ompl,curved"
+parts="time,evals"; results=""; estimate=0
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --quick) quick=1 ;;
+    --build) build="$2"; shift ;;
+    --out) out="$2"; shift ;;
+    --jobs) jobs="$2"; shift ;;
+    --seeds) seeds="$2"; shift ;;
+    --maps) nmaps="$2"; shift ;;
+    --limits) limits="$2"; shift ;;
+    --evals) evals="$2"; shift ;;
+    --objectives) objectives="$2"; shift ;;
+    --planners) groups="$2"; shift ;;
+    --parts) parts="$2"; shift ;;
+    --results) results="$2"; shift ;;
+    --estimate) estimate=1 ;;
+    -h|--help) sed -n '2,33p' "$0"; exit 0 ;;
+    *) echo "objective-study.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+for n in "$seeds" "$nmaps" "$jobs" "$evals"; do
+  [[ "$n" =~ ^[1-9][0-9]*$ ]] || { echo "objective-study.sh: '$n' is not a positive integer" >&2; exit 2; }
+done
+build="$(cd "$build" && pwd)"
+bench="$build/benchmark/mcoa_benchmark"
+mapgen="$build/benchmark/mcoa_route_maps"
+for exe in "$bench" "$mapgen"; do
+  [[ -x "$exe" ]] || { echo "objective-study.sh: $exe is missing: cmake --build $build --target mcoa_benchmark mcoa_route_maps" >&2; exit 1; }
+done
+
+# name|class|objective spec (grids) or world file (uav)
+OBJECTIVES=(
+  "turn|grid|turn/limit=45/leg=1/share=0.3"
+  "aol|grid|aol/share=0.3"
+  "curvature|grid|curvature/radius=1/share=0.3"
+  "clearance|grid|clearance/band=1/share=0.3"
+  "turn-hard|grid|turn/limit=45/leg=1/hard"
+  "curvature-hard|grid|curvature/radius=1/hard"
+  "uav-limits|uav|$root/data/worlds/uav-limits.yaml"
+  "uav-limits-hard|uav|$root/data/worlds/uav-limits-hard.yaml"
+)
+OPTIMISERS="MCOA CMAES xNES SaDE STOMP COA GWO PSO Random"
+owen=""
+"$bench" --list | grep -q '^OwenRRTstar' && owen="OwenRRTstar,OwenBITstar"
+if [[ $quick == 1 ]]; then
+  out="${out:-$root/results/objective-quick}"
+  seeds=2; nmaps=1; limits="0.1"; evals=2000
+  objectives="${objectives:-curvature-hard,uav-limits-hard}"
+  map_args=(--min-size 32 --max-size 36)
+  game_maps=""
+  OPTIMISERS="MCOA STOMP"
+else
+  out="${out:-$root/results/objective-study}"
+  map_args=()
+  game_maps="$(ls "$root"/data/maps/hog2-*.map)"
+fi
+mkdir -p "$out"
+out="$(cd "$out" && pwd)"
+"$mapgen" --count "$nmaps" --seed "${OBJ_MAP_SEED:-4201}" "${map_args[@]}" --out "$out/maps" > /dev/null
+random_maps="$(ls "$out"/maps/random-*.map)"
+
+# The planners of an objective: the optimisers seeded from the planner's first path (the default
+# warm start) and cold (warm_start=off), OMPL's peers on the additive part, the curved-space peers.
+planners_for() {  # class name
+  local cls=$1 name=$2 list="" o
+  has() { [[ ",$groups," == *",$1,"* ]]; }
+  if has seeded; then for o in $OPTIMISERS; do list+="${list:+,}$o"; done; fi
+  if has cold; then for o in $OPTIMISERS; do list+="${list:+,}$o/warm_start=off"; done; fi
+  if has ompl; then
+    if [[ $quick == 1 ]]; then list+=",InformedRRTstar"; else list+=",InformedRRTstar,BITstar,AITstar"; fi
+  fi
+  if has curved; then
+    [[ $cls == grid && $name == curvature* ]] && list+=",DubinsRRTstar"
+    [[ $cls == uav && -n $owen ]] && list+=",$owen"
+  fi
+  echo "${list#,}"
+}
+optimisers_only() {
+  local list="" o
+  for o in $OPTIMISERS; do list+="${list:+,}$o"; done
+  echo "$list"
+}
+
+jobsfile="$out/jobs.txt"; : > "$jobsfile"; : > "$out/cost.txt"
+q() { printf '%q' "$1"; }
+tag() { local b; b="$(basename "$1")"; b="${b%.map}"; echo "${b%.yaml}"; }
+nexp=0
+add() {  # part objective scenario spec-or-empty limit planners budget
+  local part=$1 obj=$2 scen=$3 spec=$4 t=$5 planners=$6 budget=$7
+  local name="$part-$obj-$(tag "$scen")-${t/./_}s"
+  if (( nexp++ % 2 == 1 )); then  # every other experiment lists the planners in reverse (route-study.sh)
+    local list rev="" i
+    IFS=, read -ra list <<< "$planners"
+    for (( i = ${#list[@]} - 1; i >= 0; i-- )); do rev+="${rev:+,}${list[i]}"; done
+    planners=$rev name+="-reversed"
+  fi
+  local dir="$out/$part/$obj"
+  mkdir -p "$dir"
+  echo "$(q "$bench") --scenario $(q "$scen") ${spec:+--objective $(q "$spec")} --planners $(q "$planners") --runs $seeds --time $t --budget $budget --seed 1 --name $name --out $(q "$dir") --no-db -q > $(q "$dir/$name.stdout") 2>&1" >> "$jobsfile"
+  echo "$seeds $t $(awk -F, '{print NF}' <<< "$planners")" >> "$out/cost.txt"
+}
+for entry in "${OBJECTIVES[@]}"; do
+  IFS='|' read -r name cls spec <<< "$entry"
+  [[ -z "$objectives" || ",$objectives," == *",$name,"* ]] || continue
+  if [[ $cls == grid ]]; then scens="$random_maps $game_maps"; sp=$spec; else scens=$spec; sp=""; fi
+  for s in $scens; do
+    if [[ ",$parts," == *",time,"* ]]; then
+      for t in $limits; do add time "$name" "$s" "$sp" "$t" "$(planners_for "$cls" "$name")" time; done
+    fi
+    if [[ ",$parts," == *",evals,"* ]]; then
+      # The equal-evaluation budget: the optimisers only (OMPL's planners count no evaluations),
+      # each stopping at --evals evaluations (a 60 s cap that no run should reach).
+      add evals "$name" "$s" "$sp" 60 "$(optimisers_only)" "evals=$evals"
+    fi
+  done
+done
+# Cost: a run takes its limit plus about 0.2 s (Benchmark's checks, the post-run re-check and
+# simplification of a copy, the planner's setup); an evals run about 1 s (an estimate).
+est=$(awk -v j="$jobs" '{ t = ($2 >= 60) ? 1 : $2; s += $1 * $3 * (t + 0.2) } END { printf "%.0f", s / j }' "$out/cost.txt")
+njobs=$(wc -l < "$jobsfile")
+echo "objective-study.sh: $njobs experiments, about $est s of wall time on $jobs parallel jobs ($out)"
+[[ $estimate == 1 ]] && exit 0
+
+start=$(date +%s)
+if command -v parallel > /dev/null; then
+  parallel --will-cite --halt now,fail=1 -j "$jobs" < "$jobsfile"
+else
+  bash -e "$jobsfile"
+fi
+elapsed=$(( $(date +%s) - start ))
+machine="$(nproc)-core $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $jobs parallel jobs"
+revision="$("$bench" --version 2>/dev/null | sed -n 's/.*revision \([^,]*\),.*/\1/p')"
+echo "\`$invocation\`: $njobs experiments, $elapsed s of wall time (estimate $est s), binaries of revision ${revision:-unknown}, $machine, finished $(date -u '+%F %H:%M') UTC" > "$out/timing.txt"
+figdir=""
+if [[ -n "$results" ]]; then
+  results_dir="$(cd "$(dirname "$results")" && pwd)"
+  if [[ "$results_dir/$(basename "$results")" == "$root/benchmark/RESULTS.md" ]]; then
+    figdir="$root/docs/images"
+  else
+    figdir="$results_dir"
+  fi
+fi
+"$PYTHON" "$here/../analysis/objective_study.py" --out "$out" --timing "$out/timing.txt" ${results:+--results "$results"} \
+  ${figdir:+--figures "$figdir"} $([[ $quick == 1 ]] && echo --quick)
+echo "objective-study.sh: done in $(( $(date +%s) - start )) s; report in $out/objective-study.md"

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# benchmark/experiments/objective-study.sh --quick into a scratch directory (about 20 s), then
+# checks that the report has the verdict tables, a planner table with every run counted, the
+# equal-evaluation part and an anytime plot per objective, and that its block replaces (not
+# appends to) an earlier one.
+# Usage: check_objective_quick.sh SOURCE_DIR BUILD_DIR WORK_DIR
+set -euo pipefail
+src=$1 build=$2 work=$3
+rm -rf "$work"; mkdir -p "$work"
+results="$work/RESULTS.md"
+printf '# kept above\n\n<!-- BEGIN benchmark/experiments/objective-study.sh -->\nstale\n<!-- END benchmark/experiments/objective-study.sh -->\n\n# kept below\n' > "$results"
+"$src/benchmark/experiments/objective-study.sh" --quick --build "$build" --out "$work/out" --jobs 2 --results "$results" > "$work/log.txt" 2>&1 \
+  || { cat "$work/log.txt"; exit 1; }
+report="$work/out/objective-study.md"
+fail=0
+for s in "## Path objectives (issue 25)" "### MCOA against the best OMPL planner" "| curvature-hard | random | 0.1 s |" \
+         "| uav-limits-hard | uav | 0.1 s |" "### MCOA against CMA-ES and STOMP" "| STOMP |" "#### curvature-hard, random, 0.1 s" \
+         "| DubinsRRTstar |" "### Equal evaluations" "term curvature" "max curvature" "AOL" "min clearance"; do
+  grep -qF -- "$s" "$report" || { echo "FAIL: '$s' missing from $report"; fail=1; }
+done
+for o in curvature-hard uav-limits-hard; do
+  [[ -s "$work/out/anytime-$o.png" ]] || { echo "FAIL: no anytime plot for $o"; fail=1; }
+  [[ -s "$work/objective-study-anytime-$o.png" ]] || { echo "FAIL: no anytime plot beside $results for $o"; fail=1; }
+done
+# Every run is counted: 2 seeds per planner and cell.
+rows=$(grep -cE "^\| (MCOA|STOMP|InformedRRTstar) \| [0-9]/2 \|" "$report" || true)
+[[ "$rows" == 6 ]] || { echo "FAIL: $rows planner rows with 2 runs each in the time part, expected 6"; fail=1; }
+grep -qF "stale" "$results" && { echo "FAIL: the old block was not replaced"; fail=1; }
+for s in "# kept above" "# kept below" "## Path objectives (issue 25)"; do
+  grep -qF -- "$s" "$results" || { echo "FAIL: '$s' missing from $results"; fail=1; }
+done
+[[ $(grep -c "BEGIN benchmark/experiments/objective-study.sh" "$results") == 1 ]] || { echo "FAIL: not exactly one block"; fail=1; }
+[[ $fail == 0 ]] && echo "objective-study.sh --quick: report complete ($report)"
+exit $fail
