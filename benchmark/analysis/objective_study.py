@@ -37,7 +37,7 @@ import bench_tables  # noqa: E402
 BEGIN = "<!-- BEGIN benchmark/experiments/objective-study.sh -->"
 END = "<!-- END benchmark/experiments/objective-study.sh -->"
 REF = "MCOA"
-OMPL = {"InformedRRTstar", "BITstar", "AITstar", "RRTstar", "DubinsRRTstar", "OwenRRTstar", "OwenBITstar"}
+OMPL = {"InformedRRTstar", "BITstar", "kBITstar", "AITstar", "RRTstar", "DubinsRRTstar", "OwenRRTstar", "OwenBITstar"}
 CLASSES = ("random", "game", "uav")
 
 

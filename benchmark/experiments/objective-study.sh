@@ -11,18 +11,24 @@
 # them and writes the tables, the Wilcoxon tests with Holm's correction and the anytime plots.
 #
 #   benchmark/experiments/objective-study.sh [--quick] [--build DIR] [--out DIR] [--jobs N]
-#       [--seeds N] [--maps N] [--limits "0.1 1 5"] [--evals N] [--objectives LIST]
-#       [--planners LIST] [--parts time,evals] [--results FILE] [--estimate]
+#       [--seeds N] [--uav-seeds N] [--maps N] [--limits "0.1 1 5"] [--evals N] [--objectives LIST]
+#       [--planners LIST] [--cold LIST] [--long-seeds N] [--long-optimisers LIST] [--parts time,evals]
+#       [--results FILE] [--estimate]
 #
 #   --quick       a small version (one small random map, the hard UAV world, 2 objectives, 3
 #                 planners, 0.1 s, 2 seeds, 2000 evaluations): seconds; ctest runs it
 #   --seeds N     runs (seeds 1..N) per planner, scenario, objective and limit (default 20)
+#   --uav-seeds N   the same in the UAV world (default: --seeds; one scenario needs more seeds for
+#                 a paired test to reach p < 0.01 after Holm's correction)
 #   --maps N      random block maps (default 20; mcoa_route_maps, map seed $OBJ_MAP_SEED, default 4201)
 #   --limits L    time limits, seconds (default "0.1 1 5")
 #   --evals N     the equal-evaluation budget of the optimisers (default 20000; part "evals")
 #   --objectives  a comma-separated subset of the objectives below (default: all)
 #   --planners    a comma-separated subset of the planner groups: seeded, cold, ompl, curved
 #                 (default all four)
+#   --cold LIST   the optimisers also run cold (warm_start=off), space-separated (default: all)
+#   --long-seeds N, --long-optimisers LIST   at limits of 3 s and more: the seeds (grids; default
+#                 --seeds) and the optimisers (default all; given, the cold runs are left out there)
 #   --parts P     time (every planner at each limit), evals (the optimisers at --evals), or both
 #   --results F   also replace the objective-study block of F (e.g. benchmark/RESULTS.md) and copy
 #                 the anytime plots to docs/images/ (F = benchmark/RESULTS.md) or beside F
@@ -41,7 +47,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 PYTHON="${PYTHON:-/usr/bin/python3}"
 quick=0; build="$root/build"; out=""; jobs="$(nproc 2>/dev/null || echo 2)"
-seeds=20; nmaps=20; limits="0.1 1 5"; evals=20000; objectives=""; groups="seeded,cold,ompl,curved"
+seeds=20; uav_seeds=""; nmaps=20; cold=""; long_seeds=""; long_optimisers=""; limits="0.1 1 5"; evals=20000; objectives=""; groups="seeded,cold,ompl,curved"
 parts="time,evals"; results=""; estimate=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -50,6 +56,10 @@ while [[ $# -gt 0 ]]; do
     --out) out="$2"; shift ;;
     --jobs) jobs="$2"; shift ;;
     --seeds) seeds="$2"; shift ;;
+    --uav-seeds) uav_seeds="$2"; shift ;;
+    --cold) cold="$2"; shift ;;
+    --long-seeds) long_seeds="$2"; shift ;;
+    --long-optimisers) long_optimisers="$2"; shift ;;
     --maps) nmaps="$2"; shift ;;
     --limits) limits="$2"; shift ;;
     --evals) evals="$2"; shift ;;
@@ -58,12 +68,13 @@ while [[ $# -gt 0 ]]; do
     --parts) parts="$2"; shift ;;
     --results) results="$2"; shift ;;
     --estimate) estimate=1 ;;
-    -h|--help) sed -n '2,33p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,39p' "$0"; exit 0 ;;
     *) echo "objective-study.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
 done
-for n in "$seeds" "$nmaps" "$jobs" "$evals"; do
+uav_seeds="${uav_seeds:-$seeds}"; long_seeds="${long_seeds:-$seeds}"
+for n in "$seeds" "$uav_seeds" "$long_seeds" "$nmaps" "$jobs" "$evals"; do
   [[ "$n" =~ ^[1-9][0-9]*$ ]] || { echo "objective-study.sh: '$n' is not a positive integer" >&2; exit 2; }
 done
 build="$(cd "$build" && pwd)"
@@ -89,7 +100,7 @@ owen=""
 "$bench" --list | grep -q '^OwenRRTstar' && owen="OwenRRTstar,OwenBITstar"
 if [[ $quick == 1 ]]; then
   out="${out:-$root/results/objective-quick}"
-  seeds=2; nmaps=1; limits="0.1"; evals=2000
+  seeds=2; uav_seeds=2; nmaps=1; limits="0.1"; evals=2000
   objectives="${objectives:-curvature-hard,uav-limits-hard}"
   map_args=(--min-size 32 --max-size 36)
   game_maps=""
@@ -106,11 +117,13 @@ random_maps="$(ls "$out"/maps/random-*.map)"
 
 # The planners of an objective: the optimisers seeded from the planner's first path (the default
 # warm start) and cold (warm_start=off), OMPL's peers on the additive part, the curved-space peers.
-planners_for() {  # class name
-  local cls=$1 name=$2 list="" o
+long() { awk "BEGIN { exit !($1 >= 3) }"; }
+planners_for() {  # class name limit
+  local cls=$1 name=$2 t=$3 list="" o opts=$OPTIMISERS cold_opts=${cold:-$OPTIMISERS}
   has() { [[ ",$groups," == *",$1,"* ]]; }
-  if has seeded; then for o in $OPTIMISERS; do list+="${list:+,}$o"; done; fi
-  if has cold; then for o in $OPTIMISERS; do list+="${list:+,}$o/warm_start=off"; done; fi
+  if long "$t" && [[ -n $long_optimisers ]]; then opts=$long_optimisers; cold_opts=""; fi
+  if has seeded; then for o in $opts; do list+="${list:+,}$o"; done; fi
+  if has cold; then for o in $cold_opts; do list+="${list:+,}$o/warm_start=off"; done; fi
   if has ompl; then
     if [[ $quick == 1 ]]; then list+=",InformedRRTstar"; else list+=",InformedRRTstar,BITstar,AITstar"; fi
   fi
@@ -130,8 +143,8 @@ jobsfile="$out/jobs.txt"; : > "$jobsfile"; : > "$out/cost.txt"
 q() { printf '%q' "$1"; }
 tag() { local b; b="$(basename "$1")"; b="${b%.map}"; echo "${b%.yaml}"; }
 nexp=0
-add() {  # part objective scenario spec-or-empty limit planners budget
-  local part=$1 obj=$2 scen=$3 spec=$4 t=$5 planners=$6 budget=$7
+add() {  # part objective scenario spec-or-empty limit planners budget seeds
+  local part=$1 obj=$2 scen=$3 spec=$4 t=$5 planners=$6 budget=$7 seeds=$8
   local name="$part-$obj-$(tag "$scen")-${t/./_}s"
   if (( nexp++ % 2 == 1 )); then  # every other experiment lists the planners in reverse (route-study.sh)
     local list rev="" i
@@ -147,15 +160,19 @@ add() {  # part objective scenario spec-or-empty limit planners budget
 for entry in "${OBJECTIVES[@]}"; do
   IFS='|' read -r name cls spec <<< "$entry"
   [[ -z "$objectives" || ",$objectives," == *",$name,"* ]] || continue
-  if [[ $cls == grid ]]; then scens="$random_maps $game_maps"; sp=$spec; else scens=$spec; sp=""; fi
+  if [[ $cls == grid ]]; then scens="$random_maps $game_maps"; sp=$spec; n=$seeds; else scens=$spec; sp=""; n=$uav_seeds; fi
   for s in $scens; do
     if [[ ",$parts," == *",time,"* ]]; then
-      for t in $limits; do add time "$name" "$s" "$sp" "$t" "$(planners_for "$cls" "$name")" time; done
+      for t in $limits; do
+        m=$n
+        [[ $cls == grid ]] && long "$t" && m=$long_seeds
+        add time "$name" "$s" "$sp" "$t" "$(planners_for "$cls" "$name" "$t")" time "$m"
+      done
     fi
     if [[ ",$parts," == *",evals,"* ]]; then
       # The equal-evaluation budget: the optimisers only (OMPL's planners count no evaluations),
       # each stopping at --evals evaluations (a 60 s cap that no run should reach).
-      add evals "$name" "$s" "$sp" 60 "$(optimisers_only)" "evals=$evals"
+      add evals "$name" "$s" "$sp" 60 "$(optimisers_only)" "evals=$evals" "$n"
     fi
   done
 done

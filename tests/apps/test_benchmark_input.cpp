@@ -72,6 +72,10 @@ TEST(BenchmarkInput, McoaBenchmarkRefusesBadValues)
             {"--planners MCOA,RRTstar/range=1/range=2",
              "planner spec 'RRTstar/range=1/range=2': parameter 'range' is given twice"},
             {"--planners ,", "--planners names no planner"},
+            {"--objective aol/limit=1/weight=1",
+             "--objective: path term 'aol': limit is the hard limit; add hard (the soft term is the AOL itself)"},
+            {"--objective clearance/band=0/weight=1",
+             "--objective: path term 'clearance': band=0 is outside (0, 1e+07]"},
         });
     EXPECT_FALSE(fs::exists(out)) << "nothing is written for bad input";
 }

@@ -71,6 +71,18 @@ namespace
         {"--param warm_start=off", "--param is replaced by the planner spec: write --planner NAME/warm_start=off "
                                    "(docs/planner.md)"},
         {"--start 1,nan", "--start: 'nan' is not a finite number (expected x,y[,z])"},
+        {"--objective wiggle/weight=1",
+         "--objective: unknown path term 'wiggle' (known: turn, climb, curvature, aol, clearance)"},
+        {"--objective turn/limit=200/weight=1", "--objective: path term 'turn': limit=200 is outside [0, 180)"},
+        {"--objective turn/limit=30",
+         "--objective: path term 'turn' is neither soft nor hard: give weight=W (0, 1e+06], share=S (0, 10] or hard"},
+        {"--objective curvature/weight=1", "--objective: path term 'curvature' needs radius"},
+        {"--objective turn/weight=1+turn/hard",
+         "--objective: path objective 'turn/weight=1+turn/hard': the term turn is given twice"},
+        {"--objective turn/speed=3/weight=1",
+         "--objective: path term 'turn' has no parameter 'speed' (known: weight, share, hard, tolerance, limit, leg, horizontal)"},
+        {"--objective climb/limit=10/weight=1",
+         "--objective: path term 'climb' needs a 3-D position; the grid worlds are 2-D"},
     };
 }  // namespace
 
@@ -157,4 +169,23 @@ TEST(McoaPlanInput, ASearchTooLargeForMemoryIsRefusedWithTheFigure)
     EXPECT_TRUE(r.out.empty());
     EXPECT_EQ(r.err, "mcoa_plan: population 10000 x 8 waypoints x 2 reals per state x 8 bytes = 1280000 bytes (1.2 "
                      "MiB) exceeds the planner's limit of 1048576 bytes (1 MiB)\n");
+}
+
+TEST(McoaPlanInput, APathBreakingAHardLimitIsNoSolution)
+{
+    // Informed RRT* optimises the length alone: its path turns at the walls' corners, sharper
+    // than a radius of one cell allows (docs/objectives.md). About 0.3 s.
+    const auto r = run("--scenario grid20 --planner InformedRRTstar --objective curvature/radius=1/hard --time 0.2 "
+                       "--seed 3 --json");
+    EXPECT_EQ(r.rc, 1) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(j["exact"].get<bool>());
+    EXPECT_FALSE(j["within_limits"].get<bool>());
+    EXPECT_GE(j["cost"].get<double>(), 1e9);
+    EXPECT_EQ(j["objective"], "curvature/radius=1/hard");
+    EXPECT_GT(j["terms"]["curvature"].get<double>(), 0.0);
+    const auto text = run("--scenario grid20 --planner InformedRRTstar --objective curvature/radius=1/hard --time 0.2 "
+                          "--seed 3");
+    EXPECT_EQ(text.rc, 1);
+    EXPECT_NE(text.out.find("breaks a hard limit: no solution"), std::string::npos) << text.out;
 }

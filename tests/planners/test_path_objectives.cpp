@@ -325,3 +325,110 @@ TEST(PathTerms, BadSpecsAreRefusedWithTheReason)
     refused("turn/hard=maybe", "is not a switch");
     refused("turn/share=11", "outside (0, 10]");
 }
+
+// ---------------------------------------------------------------- the curved-space peers
+
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "ompl_mcoa/planners/OmplCompat.h"
+#include "ompl_mcoa/planners/PlannerFactory.h"
+#include "ompl_mcoa/planners/objectives/CurvedSpacePlanner.h"
+
+namespace
+{
+    og::SimpleSetupPtr freeSetup(int dim, double size, const std::string &spec)
+    {
+        auto space = std::make_shared<ob::RealVectorStateSpace>(dim);
+        space->setBounds(0, size);
+        auto ss = std::make_shared<og::SimpleSetup>(space);
+        ss->setStateValidityChecker([](const ob::State *) { return true; });
+        ob::ScopedState<> s(space), g(space);
+        for (int k = 0; k < dim; ++k)
+        {
+            s[k] = 0.1 * size + k;
+            g[k] = 0.9 * size - 2 * k;
+        }
+        ss->setStartAndGoalStates(s, g);
+        ss->getSpaceInformation()->setup();
+        if (!spec.empty())
+            ss->setOptimizationObjective(
+                std::make_shared<PathObjective>(ss->getSpaceInformation(), nullptr, parsePathTerms(spec)));
+        return ss;
+    }
+}  // namespace
+
+TEST(CurvedSpacePlanner, DubinsRRTstarMeetsTheObjectivesTurningRadius)
+{
+    ompl::RNG::setSeed(5);
+    auto ss = freeSetup(2, 20, "curvature/radius=2/hard");
+    auto planner = ompl_mcoa::makePlanner("dubinsrrtstar", ss->getSpaceInformation());
+    ss->setPlanner(planner);
+    // Until the first exact path (within a minute: a free 20 x 20 square takes milliseconds), so
+    // that a loaded machine does not fail the test.
+    const auto pdef = ss->getProblemDefinition();
+    ASSERT_EQ(ss->solve(ob::plannerOrTerminationCondition(ob::exactSolnPlannerTerminationCondition(pdef),
+                                                          ob::timedPlannerTerminationCondition(60.0))),
+              ob::PlannerStatus::EXACT_SOLUTION);
+    const auto *curved = dynamic_cast<CurvedSpacePlanner *>(planner.get());
+    ASSERT_NE(curved, nullptr);
+    EXPECT_DOUBLE_EQ(curved->usedTurningRadius(), 2.0 * 1.02);
+    const og::PathGeometric &path = ss->getSolutionPath();
+    EXPECT_GT(path.getStateCount(), 50u);  // sampled every radius / 50
+    const auto *obj = dynamic_cast<const PathObjective *>(ss->getOptimizationObjective().get());
+    EXPECT_TRUE(obj->evaluate(path).withinLimits);
+    const double *first = path.getState(0)->as<ob::RealVectorStateSpace::StateType>()->values;
+    EXPECT_DOUBLE_EQ(first[0], 2.0);
+    EXPECT_DOUBLE_EQ(first[1], 3.0);
+}
+
+TEST(CurvedSpacePlanner, RefusesAProblemWithoutARadiusOrOfTheWrongDimension)
+{
+    auto ss = freeSetup(2, 20, "");
+    ss->setPlanner(ompl_mcoa::makePlanner("DubinsRRTstar", ss->getSpaceInformation()));
+    EXPECT_EQ(ss->solve(0.1), ob::PlannerStatus::ABORT);
+    auto planner = std::dynamic_pointer_cast<CurvedSpacePlanner>(ss->getPlanner());
+    EXPECT_EQ(planner->refusal(), "DubinsRRTstar: no turning radius: set turning_radius, or give the problem a "
+                                  "PathObjective with a curvature term or a turn term with a leg");
+    auto ss3 = freeSetup(3, 20, "curvature/radius=2/hard");
+    ss3->setPlanner(ompl_mcoa::makePlanner("DubinsRRTstar", ss3->getSpaceInformation()));
+    EXPECT_EQ(ss3->solve(0.1), ob::PlannerStatus::ABORT);
+    EXPECT_EQ(std::dynamic_pointer_cast<CurvedSpacePlanner>(ss3->getPlanner())->refusal(),
+              "DubinsRRTstar: plans for 2-D positions; this problem's have 3");
+    // A turn over a leg stands for a radius: leg / limit.
+    auto turn = freeSetup(2, 20, "turn/limit=45/leg=1/hard");
+    turn->setPlanner(ompl_mcoa::makePlanner("DubinsRRTstar", turn->getSpaceInformation()));
+    turn->setup();
+    EXPECT_NEAR(std::dynamic_pointer_cast<CurvedSpacePlanner>(turn->getPlanner())->usedTurningRadius(),
+                1.0 / (kPi / 4) * 1.02, 1e-12);
+}
+
+TEST(CurvedSpacePlanner, TheFactoryOffersOwenFromOmpl16On)
+{
+    bool dubins = false, owen = false;
+    for (const auto &p : ompl_mcoa::listPlanners())
+    {
+        dubins = dubins || p.name == "DubinsRRTstar";
+        owen = owen || p.name == "OwenRRTstar" || p.name == "OwenBITstar";
+    }
+    EXPECT_TRUE(dubins);
+    EXPECT_EQ(owen, ompl_mcoa::compat::kHasOwenStateSpace);
+    EXPECT_EQ(ompl_mcoa::canonicalPlannerName("DUBINSRRTSTAR"), "DubinsRRTstar");
+}
+
+TEST(CurvedSpacePlanner, OwenRRTstarMeetsTheRadiusAndTheClimbLimit)
+{
+    if (!ompl_mcoa::compat::kHasOwenStateSpace)
+        GTEST_SKIP() << "OwenStateSpace needs OMPL 1.6 (this is " << ompl_mcoa::compat::omplVersion() << ")";
+    ompl::RNG::setSeed(5);
+    auto ss = freeSetup(3, 60, "curvature/radius=5/horizontal/hard+climb/limit=20/hard");
+    ss->setPlanner(ompl_mcoa::makePlanner("OwenRRTstar", ss->getSpaceInformation()));
+    const auto pdef = ss->getProblemDefinition();
+    ASSERT_EQ(ss->solve(ob::plannerOrTerminationCondition(ob::exactSolnPlannerTerminationCondition(pdef),
+                                                          ob::timedPlannerTerminationCondition(60.0))),
+              ob::PlannerStatus::EXACT_SOLUTION);
+    const auto *obj = dynamic_cast<const PathObjective *>(ss->getOptimizationObjective().get());
+    const auto e = obj->evaluate(ss->getSolutionPath());
+    EXPECT_TRUE(e.withinLimits) << e.values[0] << " " << e.values[1];
+}

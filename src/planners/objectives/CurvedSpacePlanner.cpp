@@ -71,8 +71,20 @@ namespace ompl_mcoa::objectives
                              "0:0.01:1000000");
     }
 
+    void CurvedSpacePlanner::freeEnds()
+    {
+        for (auto *s : innerStarts_)
+            innerSi_->freeState(s);
+        for (auto *s : innerGoals_)
+            innerSi_->freeState(s);
+        innerStarts_.clear();
+        innerGoals_.clear();
+    }
+
     CurvedSpacePlanner::~CurvedSpacePlanner()
     {
+        if (innerSi_)
+            freeEnds();
         if (template_)
             si_->freeState(template_);
     }
@@ -184,6 +196,8 @@ namespace ompl_mcoa::objectives
         refusal_.clear();
         inner_.reset();
         innerPdef_.reset();
+        if (innerSi_)
+            freeEnds();
         try
         {
             reader_ = std::make_unique<PositionReader>(si_->getStateSpace());
@@ -248,24 +262,64 @@ namespace ompl_mcoa::objectives
         const std::size_t dim = reader_->dimension();
         innerPdef_ = std::make_shared<ob::ProblemDefinition>(innerSi_);
         auto goals = std::make_shared<ob::GoalStates>(innerSi_);
-        ob::State *s = innerSi_->allocState();
+        freeEnds();
         for (unsigned int h = 0; h < headings_; ++h)
         {
             const double yaw = -kPi + 2.0 * kPi * h / headings_;
+            ob::State *s = innerSi_->allocState();
             std::copy(reader_->position(start), reader_->position(start) + dim, innerPosition(s));
             innerYaw(s) = yaw;
             innerPdef_->addStartState(s);
-            std::copy(reader_->position(g), reader_->position(g) + dim, innerPosition(s));
-            innerYaw(s) = yaw;
-            goals->addState(s);
+            innerStarts_.push_back(s);
+            ob::State *e = innerSi_->allocState();
+            std::copy(reader_->position(g), reader_->position(g) + dim, innerPosition(e));
+            innerYaw(e) = yaw;
+            goals->addState(e);
+            innerGoals_.push_back(e);
         }
-        innerSi_->freeState(s);
         si_->freeState(g);
         innerPdef_->setGoal(goals);
         innerPdef_->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(innerSi_));
+        forwardImprovements();
         inner_->setProblemDefinition(innerPdef_);
         inner_->setup();
         return true;
+    }
+
+    og::PathGeometric CurvedSpacePlanner::completed(const std::vector<const ob::State *> &states) const
+    {
+        // OMPL's planners pass their path goal first (RRT* without its start and goal, BIT* and
+        // AIT* with them): in start-to-goal order, and closed with the start and goal headings
+        // nearest to its ends (an unchecked edge makes the path invalid; it is then skipped).
+        const std::size_t d = reader_->dimension();
+        auto gap = [&](const ob::State *a, const ob::State *b)
+        {
+            const double *p = innerPosition(const_cast<ob::State *>(a)), *q = innerPosition(const_cast<ob::State *>(b));
+            double s = 0;
+            for (std::size_t k = 0; k < d; ++k)
+                s += (p[k] - q[k]) * (p[k] - q[k]);
+            return s;
+        };
+        std::vector<const ob::State *> seq(states.begin(), states.end());
+        if (!seq.empty() && gap(seq.front(), innerGoals_.front()) < gap(seq.front(), innerStarts_.front()))
+            std::reverse(seq.begin(), seq.end());
+        auto nearest = [&](const std::vector<ob::State *> &ends, const ob::State *to, bool from)
+        {
+            const ob::State *best = ends.front();
+            for (const auto *e : ends)
+                if ((from ? innerSi_->distance(e, to) : innerSi_->distance(to, e)) <
+                    (from ? innerSi_->distance(best, to) : innerSi_->distance(to, best)))
+                    best = e;
+            return best;
+        };
+        og::PathGeometric path(innerSi_);
+        if (seq.empty() || gap(seq.front(), innerStarts_.front()) > 1e-18)
+            path.append(nearest(innerStarts_, seq.empty() ? innerGoals_.front() : seq.front(), true));
+        for (const auto *s : seq)
+            path.append(s);
+        if (gap(path.getStates().back(), innerGoals_.front()) > 1e-18)
+            path.append(nearest(innerGoals_, path.getStates().back(), false));
+        return path;
     }
 
     og::PathGeometric CurvedSpacePlanner::convert(const og::PathGeometric &inner) const
@@ -302,10 +356,36 @@ namespace ompl_mcoa::objectives
         const auto innerPath = std::dynamic_pointer_cast<og::PathGeometric>(innerPdef_->getSolutionPath());
         auto path = std::make_shared<og::PathGeometric>(convert(*innerPath));
         const bool approximate = innerPdef_->hasApproximateSolution() || !path->check();
+        report(path, approximate);
+        return ob::PlannerStatus(true, approximate);
+    }
+
+    void CurvedSpacePlanner::report(const std::shared_ptr<og::PathGeometric> &path, bool approximate)
+    {
         double distance = 0.0;
         pdef_->getGoal()->isSatisfied(path->getState(path->getStateCount() - 1), &distance);
         pdef_->addSolutionPath(path, approximate, approximate ? distance : 0.0, getName());
-        return ob::PlannerStatus(true, approximate);
+    }
+
+    void CurvedSpacePlanner::forwardImprovements()
+    {
+        // Every better inner path becomes a solution of the problem at once, so that a caller's
+        // termination condition on the problem's solution and its intermediate-solution callback
+        // (a benchmark's time to the first solution) see it when the inner planner finds it.
+        innerPdef_->setIntermediateSolutionCallback(
+            [this](const ob::Planner *, const std::vector<const ob::State *> &states, const ob::Cost)
+            {
+                const og::PathGeometric inner = completed(states);
+                auto path = std::make_shared<og::PathGeometric>(convert(inner));
+                if (!path->check())
+                    return;
+                report(path, false);
+                if (const auto &cb = pdef_->getIntermediateSolutionCallback())
+                {
+                    std::vector<const ob::State *> out(path->getStates().begin(), path->getStates().end());
+                    cb(this, out, path->cost(pdef_->getOptimizationObjective()));
+                }
+            });
     }
 
     std::vector<std::pair<std::string, std::string>> listCurvedSpacePlanners()

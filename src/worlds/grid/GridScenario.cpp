@@ -300,14 +300,21 @@ namespace ompl_mcoa::worlds::grid
         auto scenario = std::make_shared<GridScenario>(map, spec, start, goal);
         if (options.objective)
         {
+            std::vector<objectives::PathTerm> terms;
             try
             {
-                scenario->setPathTerms(objectives::parsePathTerms(*options.objective));
+                terms = objectives::parsePathTerms(*options.objective);
             }
             catch (const std::invalid_argument &e)
             {
                 throw std::invalid_argument(std::string("--objective: ") + e.what());
             }
+            for (const auto &t : terms)
+                if (t.kind == objectives::TermKind::Climb || t.horizontal)
+                    throw std::invalid_argument(std::string("--objective: path term '") + objectives::termName(t.kind) +
+                                                "'" + (t.horizontal ? " with horizontal" : "") +
+                                                " needs a 3-D position; the grid worlds are 2-D");
+            scenario->setPathTerms(std::move(terms));
         }
         return scenario;
     }

@@ -41,11 +41,18 @@ namespace ompl_mcoa::worlds::uav
     UavScenario::UavScenario(World world, std::string name, const ScenarioOptions &options)
       : name_(std::move(name)), model_(std::make_shared<const UavModel>(withOptions(std::move(world), options)))
     {
-        const std::string spec = options.objective ? *options.objective : model_->world.pathObjective;
-        terms_ = objectives::parsePathTerms(spec);
+        const std::string where = options.objective ? "--objective: " : "path_objective: ";
+        try
+        {
+            terms_ = objectives::parsePathTerms(options.objective ? *options.objective : model_->world.pathObjective);
+        }
+        catch (const std::invalid_argument &e)
+        {
+            throw std::invalid_argument(where + e.what());
+        }
         for (const auto &t : terms_)
             if (!(t.weight > 0) && !std::isnan(t.share))
-                throw std::invalid_argument(std::string("path term '") + objectives::termName(t.kind) +
+                throw std::invalid_argument(where + "path term '" + objectives::termName(t.kind) +
                                             "': share needs a reference path to calibrate on, and the UAV world "
                                             "has none: give weight=W");
     }

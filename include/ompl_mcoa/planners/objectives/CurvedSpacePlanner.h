@@ -20,7 +20,9 @@
 /// is (the problem's validity checker); motions are checked at `check_step` (default: a tenth
 /// of the turning radius, at most the problem's longest valid segment length), and the path
 /// handed back is sampled every turning radius / 50 and checked again with the problem's own
-/// motion validator (an invalid one is reported as approximate).
+/// motion validator (an invalid one is reported as approximate). Every better path the inner
+/// planner finds is added to the problem's solutions at once (and passed to its intermediate-
+/// solution callback), so that a termination condition on the problem's solution sees it.
 
 #include <memory>
 #include <string>
@@ -95,6 +97,11 @@ namespace ompl_mcoa::objectives
         void resolveLimits();
         void buildInner();
         bool startInner(const ompl::base::PlannerTerminationCondition &ptc);
+        void report(const std::shared_ptr<ompl::geometric::PathGeometric> &path, bool approximate);
+        /// An inner planner's intermediate path, start to goal, with its start and goal.
+        ompl::geometric::PathGeometric completed(const std::vector<const ompl::base::State *> &states) const;
+        void freeEnds();
+        void forwardImprovements();
         /// The inner path handed back in the problem's space.
         ompl::geometric::PathGeometric convert(const ompl::geometric::PathGeometric &inner) const;
 
@@ -109,6 +116,7 @@ namespace ompl_mcoa::objectives
         ompl::base::ProblemDefinitionPtr innerPdef_;
         ompl::base::PlannerPtr inner_;
         ompl::base::State *template_{nullptr};  ///< the problem's start: what a converted state keeps
+        std::vector<ompl::base::State *> innerStarts_, innerGoals_;  ///< one per heading (owned)
     };
 
     /// The curved-space planners this OMPL provides: name and one-line description.
