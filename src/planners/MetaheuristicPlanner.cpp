@@ -99,6 +99,7 @@ namespace ompl_mcoa
         params().remove("route_growth");
         runner_.settings().roadmapPlanner = "SerialPRMstar";
         refinement_.settings().simplify = false;
+        refinement_.settings().tauten = false;
         return *co_;
     }
 
@@ -361,7 +362,7 @@ namespace ompl_mcoa
         ctx_->search->setBudget(search_.settings().maxEvaluations);
         const auto paths = firstPath_.run(*ctx_, runner_, rescue_, ptc);
         if (useRoutes_)
-            routes_.run(*ctx_, paths, ctx_->routes, ptc, firstPath_.settings().time);
+            routes_.run(*ctx_, paths, ctx_->routes, ptc);
         try
         {
             search_.begin(*ctx_, stages(), paths, [this](std::size_t k) { return fitsMemoryLimit(k, false); });

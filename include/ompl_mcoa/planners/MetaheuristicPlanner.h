@@ -196,10 +196,10 @@ namespace ompl_mcoa
             return ctx_ ? ctx_->routes.size() : 0;
         }
         /// Wall time the pipeline's OMPL feasibility planners spent in the current search (the
-        /// first path, the rescue, the restarts' new routes), in seconds.
+        /// first path, the rescue, the restarts' new routes, the route stage's roadmap), seconds.
         double firstPathSeconds() const
         {
-            return ctx_ ? ctx_->plannerSeconds : 0.0;
+            return ctx_ ? ctx_->plannerSeconds + ctx_->routeSeconds : 0.0;
         }
         /// Validity and motion checks the OMPL planners inside made (through the counted copy of
         /// the world: the first-path race and the portfolio's co-planners).
@@ -285,8 +285,9 @@ namespace ompl_mcoa
 
     protected:
         /// For presets: installs the co-planner stage (PortfolioPlanner) and declares its
-        /// parameters; the search then holds no routes (the co-planners find them) and the
-        /// race's roadmap is SerialPRMstar, which the roadmap co-planner goes on growing.
+        /// parameters; the search then holds no routes (the co-planners find them), the race's
+        /// roadmap is SerialPRMstar, which the roadmap co-planner goes on growing, and the
+        /// refinement neither cuts corners nor smooths (the portfolio's defaults).
         CoPlannerStage &installCoPlanners();
 
     private:

@@ -6,7 +6,8 @@
 /// on. The planner owns all of it; the stages (FirstPath.h, Search.h, Rescue.h, CoPlannerStage.h)
 /// hold none of it.
 
-#include <chrono>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -50,9 +51,13 @@ namespace ompl_mcoa
         /// roadmap co-planner go on with the roadmap).
         ompl::base::PlannerPtr raceRoadmap;
         ompl::base::ProblemDefinitionPtr raceRoadmapPdef;
-        /// When the search began, and the time the route stage has had since (its share).
-        std::chrono::steady_clock::time_point searchStart{std::chrono::steady_clock::now()};
+        /// The checks and the time the route stage has had since the first path (its share).
+        std::uint64_t routeChecks{0};
         double routeSeconds{0.0};
+        /// The scalarised cost of the last any-angle route the route stage refined, and the
+        /// roadmap's milestones when its any-angle route was last searched.
+        double lastRouteCost{std::numeric_limits<double>::infinity()};
+        std::size_t routeMilestones{0};
 
         /// Whether the mode runs OMPL planners in this search (the line is invalid, or always).
         bool runsPlanners() const
