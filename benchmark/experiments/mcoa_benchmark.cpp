@@ -276,7 +276,8 @@ namespace
         b.addExperimentParameter("evaluation_budget", "INTEGER", std::to_string(rq.evalBudget));
         b.addExperimentParameter("optimum", "REAL", logNumber(scenario.optimum()));
         b.addExperimentParameter("cost_shown", "VARCHAR(64)", "raw and simplified (see run properties)");
-        b.addExperimentParameter("objective", "VARCHAR(1024)", objective);
+        // ompl_benchmark_statistics cannot read an empty value: "none" when no term is added.
+        b.addExperimentParameter("objective", "VARCHAR(1024)", objective.empty() ? "none" : objective);
     }
 
     /// Builds the experiment. Throws (bad input: a world, a planner or an output folder).

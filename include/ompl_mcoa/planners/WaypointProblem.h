@@ -77,11 +77,6 @@ namespace ompl_mcoa
             return upper_;
         }
         double fitness(const double *x) const override;
-        /// Each waypoint is a point of the encoder's dimension (STOMP smooths along the sequence).
-        std::size_t pointDimension() const override
-        {
-            return encoder_->dimension();
-        }
         std::string name() const override
         {
             return "waypoints(" + std::to_string(waypoints_) + ")";
