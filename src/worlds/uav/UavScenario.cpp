@@ -7,6 +7,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include "ompl_mcoa/planners/objectives/PathObjective.h"
 #include "ompl_mcoa/worlds/uav/WorldFile.h"
 
 namespace ob = ompl::base;
@@ -40,6 +41,20 @@ namespace ompl_mcoa::worlds::uav
     UavScenario::UavScenario(World world, std::string name, const ScenarioOptions &options)
       : name_(std::move(name)), model_(std::make_shared<const UavModel>(withOptions(std::move(world), options)))
     {
+        const std::string where = options.objective ? "--objective: " : "path_objective: ";
+        try
+        {
+            terms_ = objectives::parsePathTerms(options.objective ? *options.objective : model_->world.pathObjective);
+        }
+        catch (const std::invalid_argument &e)
+        {
+            throw std::invalid_argument(where + e.what());
+        }
+        for (const auto &t : terms_)
+            if (!(t.weight > 0) && !std::isnan(t.share))
+                throw std::invalid_argument(where + "path term '" + objectives::termName(t.kind) +
+                                            "': share needs a reference path to calibrate on, and the UAV world "
+                                            "has none: give weight=W");
     }
 
     Point3 UavScenario::startPoint() const
@@ -72,7 +87,11 @@ namespace ompl_mcoa::worlds::uav
             g[i] = b[i];
         }
         ss->setStartAndGoalStates(s, g);
-        ss->setOptimizationObjective(std::make_shared<UavObjective>(si, model_, world().weights));
+        auto objective = std::make_shared<UavObjective>(si, model_, world().weights);
+        if (terms_.empty())
+            ss->setOptimizationObjective(objective);
+        else
+            ss->setOptimizationObjective(std::make_shared<objectives::PathObjective>(si, objective, terms_));
         return ss;
     }
 
