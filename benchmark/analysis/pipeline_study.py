@@ -49,7 +49,8 @@ def load(outs):
         for key, table in later.items():
             for label, by in table.items():
                 runs[key][label] = by
-        reasons.update(later_reasons)
+        for key, counts in later_reasons.items():
+            reasons[key] = counts
     return runs, reasons
 
 
@@ -62,7 +63,8 @@ def load_one(out, runs, reasons):
         for label in e.planners:
             for r in e.runs[label]:
                 r["kind"] = kind
-                runs[(cls, limit)][label][(scen, int(r.get("seed", 0)))] = r
+                # By the map file's name: a rerun regenerates the same maps in its own folder.
+                runs[(cls, limit)][label][(os.path.basename(scen), int(r.get("seed", 0)))] = r
         for p in ompl_log.read(path).planners:
             for r in p.runs:
                 reasons[(cls, limit, p.label)][r.get("stop reason VARCHAR(64)", "-")] += 1
