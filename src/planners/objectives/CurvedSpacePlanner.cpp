@@ -10,6 +10,10 @@
 #include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/DubinsStateSpace.h>
+#if __has_include(<ompl/base/spaces/DubinsMotionValidator.h>)
+#include <ompl/base/spaces/DubinsMotionValidator.h>  // OMPL 2: a template over the Dubins space
+#define OMPL_MCOA_DUBINS_VALIDATOR_TEMPLATE 1
+#endif
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -21,6 +25,15 @@
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
+
+namespace
+{
+#ifdef OMPL_MCOA_DUBINS_VALIDATOR_TEMPLATE
+    using DubinsValidator = ob::DubinsMotionValidator<ob::DubinsStateSpace>;
+#else
+    using DubinsValidator = ob::DubinsMotionValidator;
+#endif
+}  // namespace
 
 namespace ompl_mcoa::objectives
 {
@@ -179,7 +192,7 @@ namespace ompl_mcoa::objectives
                 return ok;
             });
         if (space_ == Space::Dubins)
-            innerSi_->setMotionValidator(std::make_shared<ob::DubinsMotionValidator>(innerSi_));
+            innerSi_->setMotionValidator(std::make_shared<DubinsValidator>(innerSi_));
         const double step = checkStep_ > 0 ?
                                 checkStep_ :
                                 std::min(usedRadius_ / 10.0, si_->getStateSpace()->getLongestValidSegmentLength());
