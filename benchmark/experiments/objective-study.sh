@@ -96,8 +96,9 @@ OBJECTIVES=(
   "uav-limits-hard|uav|$root/data/worlds/uav-limits-hard.yaml"
 )
 OPTIMISERS="MCOA CMAES xNES SaDE STOMP COA GWO PSO Random"
-owen=""
+owen="" dubins=""
 "$bench" --list | grep -q '^OwenRRTstar' && owen="OwenRRTstar,OwenBITstar"
+"$bench" --list | grep -q '^DubinsRRTstar' && dubins=1  # OMPL >= 1.7 (OmplCompat.h)
 if [[ $quick == 1 ]]; then
   out="${out:-$root/results/objective-quick}"
   seeds=2; uav_seeds=2; nmaps=1; limits="0.1"; evals=2000
@@ -128,7 +129,7 @@ planners_for() {  # class name limit
     if [[ $quick == 1 ]]; then list+=",InformedRRTstar"; else list+=",InformedRRTstar,BITstar,AITstar"; fi
   fi
   if has curved; then
-    [[ $cls == grid && $name == curvature* ]] && list+=",DubinsRRTstar"
+    [[ $cls == grid && $name == curvature* && -n $dubins ]] && list+=",DubinsRRTstar"
     [[ $cls == uav && -n $owen ]] && list+=",$owen"
   fi
   echo "${list#,}"

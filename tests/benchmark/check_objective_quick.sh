@@ -15,9 +15,13 @@ report="$work/out/objective-study.md"
 fail=0
 for s in "## Path objectives (issue 25)" "### MCOA against the best OMPL planner" "| curvature-hard | random | 0.1 s |" \
          "| uav-limits-hard | uav | 0.1 s |" "### MCOA against CMA-ES and STOMP" "| STOMP |" "#### curvature-hard, random, 0.1 s" \
-         "| DubinsRRTstar |" "### Equal evaluations" "term curvature" "max curvature" "AOL" "min clearance"; do
+         "### Equal evaluations" "term curvature" "max curvature" "AOL" "min clearance"; do
   grep -qF -- "$s" "$report" || { echo "FAIL: '$s' missing from $report"; fail=1; }
 done
+# OMPL >= 1.7 only (its Dubins space; OmplCompat.h).
+if "$build/benchmark/mcoa_benchmark" --list | grep -q '^DubinsRRTstar'; then
+  grep -qF -- "| DubinsRRTstar |" "$report" || { echo "FAIL: '| DubinsRRTstar |' missing from $report"; fail=1; }
+fi
 for o in curvature-hard uav-limits-hard; do
   [[ -s "$work/out/anytime-$o.png" ]] || { echo "FAIL: no anytime plot for $o"; fail=1; }
   [[ -s "$work/objective-study-anytime-$o.png" ]] || { echo "FAIL: no anytime plot beside $results for $o"; fail=1; }

@@ -361,6 +361,8 @@ namespace
 
 TEST(CurvedSpacePlanner, DubinsRRTstarMeetsTheObjectivesTurningRadius)
 {
+    if (!ompl_mcoa::compat::kHasSafeDubinsStateSpace)
+        GTEST_SKIP() << "DubinsRRTstar needs OMPL 1.7 (this is " << ompl_mcoa::compat::omplVersion() << ")";
     ompl::RNG::setSeed(5);
     auto ss = freeSetup(2, 20, "curvature/radius=2/hard");
     auto planner = ompl_mcoa::makePlanner("dubinsrrtstar", ss->getSpaceInformation());
@@ -385,6 +387,24 @@ TEST(CurvedSpacePlanner, DubinsRRTstarMeetsTheObjectivesTurningRadius)
 
 TEST(CurvedSpacePlanner, RefusesAProblemWithoutARadiusOrOfTheWrongDimension)
 {
+    if (!ompl_mcoa::compat::kHasSafeDubinsStateSpace)
+    {
+        // Not offered, and refused by name with the reason, where OMPL's Dubins space can abort.
+        EXPECT_THROW(ompl_mcoa::makePlanner("DubinsRRTstar", freeSetup(2, 20, "")->getSpaceInformation()),
+                     std::invalid_argument);
+        try
+        {
+            CurvedSpacePlanner(freeSetup(2, 20, "")->getSpaceInformation(), CurvedSpacePlanner::Space::Dubins,
+                               "RRTstar");
+            ADD_FAILURE() << "DubinsRRTstar was built on OMPL " << ompl_mcoa::compat::omplVersion();
+        }
+        catch (const std::invalid_argument &e)
+        {
+            EXPECT_NE(std::string(e.what()).find("DubinsRRTstar needs OMPL 1.7 or newer"), std::string::npos)
+                << e.what();
+        }
+        return;
+    }
     auto ss = freeSetup(2, 20, "");
     ss->setPlanner(ompl_mcoa::makePlanner("DubinsRRTstar", ss->getSpaceInformation()));
     EXPECT_EQ(ss->solve(0.1), ob::PlannerStatus::ABORT);
@@ -404,7 +424,7 @@ TEST(CurvedSpacePlanner, RefusesAProblemWithoutARadiusOrOfTheWrongDimension)
                 1.0 / (kPi / 4) * 1.02, 1e-12);
 }
 
-TEST(CurvedSpacePlanner, TheFactoryOffersOwenFromOmpl16On)
+TEST(CurvedSpacePlanner, TheFactoryOffersDubinsFromOmpl17AndOwenFromOmpl16On)
 {
     bool dubins = false, owen = false;
     for (const auto &p : ompl_mcoa::listPlanners())
@@ -412,9 +432,10 @@ TEST(CurvedSpacePlanner, TheFactoryOffersOwenFromOmpl16On)
         dubins = dubins || p.name == "DubinsRRTstar";
         owen = owen || p.name == "OwenRRTstar" || p.name == "OwenBITstar";
     }
-    EXPECT_TRUE(dubins);
+    EXPECT_EQ(dubins, ompl_mcoa::compat::kHasSafeDubinsStateSpace);
     EXPECT_EQ(owen, ompl_mcoa::compat::kHasOwenStateSpace);
-    EXPECT_EQ(ompl_mcoa::canonicalPlannerName("DUBINSRRTSTAR"), "DubinsRRTstar");
+    if (ompl_mcoa::compat::kHasSafeDubinsStateSpace)
+        EXPECT_EQ(ompl_mcoa::canonicalPlannerName("DUBINSRRTSTAR"), "DubinsRRTstar");
 }
 
 TEST(CurvedSpacePlanner, OwenRRTstarMeetsTheRadiusAndTheClimbLimit)

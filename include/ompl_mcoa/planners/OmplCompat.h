@@ -59,6 +59,13 @@ namespace ompl_mcoa::compat
     /// graph unsynchronised (OMPL < 1.6.0); the factory's variants drop them either way.
     constexpr bool kBitstarHasUnsafeProgressProperties = !OMPL_MCOA_OMPL_AT_LEAST(1, 6, 0);
 
+    /// Whether OMPL's DubinsStateSpace can be used on long paths (1.7.0 on). Before, its path
+    /// formulas assert their result to a fixed tolerance of 2e-6, which a path many turning radii
+    /// long exceeds by rounding, and a failed assertion stops the process (Debian's 1.5.2 is
+    /// built with assertions: a grid map 100 radii across did so within minutes); 1.7.0 scales
+    /// the tolerance with the path's length.
+    constexpr bool kHasSafeDubinsStateSpace = OMPL_MCOA_OMPL_AT_LEAST(1, 7, 0);
+
     /// Whether OMPL has OwenStateSpace (1.6.0 on).
     constexpr bool kHasOwenStateSpace = OMPL_MCOA_OMPL_AT_LEAST(1, 6, 0);
 

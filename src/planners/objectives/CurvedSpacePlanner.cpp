@@ -66,6 +66,10 @@ namespace ompl_mcoa::objectives
     CurvedSpacePlanner::CurvedSpacePlanner(const ob::SpaceInformationPtr &si, Space space, const std::string &inner)
       : ob::Planner(si, std::string(spaceName(space)) + inner), space_(space), innerName_(inner)
     {
+        if (space == Space::Dubins && !compat::kHasSafeDubinsStateSpace)
+            throw std::invalid_argument("DubinsRRTstar needs OMPL 1.7 or newer (this is " + compat::omplVersion() +
+                                        "): before 1.7, DubinsStateSpace stops the process on a failed assertion "
+                                        "for paths many turning radii long");
         if (space == Space::Owen && !compat::kHasOwenStateSpace)
             throw std::invalid_argument("OwenStateSpace needs OMPL 1.6 or newer (this is " + compat::omplVersion() +
                                         ")");
@@ -403,9 +407,10 @@ namespace ompl_mcoa::objectives
 
     std::vector<std::pair<std::string, std::string>> listCurvedSpacePlanners()
     {
-        std::vector<std::pair<std::string, std::string>> out = {
-            {"DubinsRRTstar", "OMPL RRT* in OMPL's DubinsStateSpace (turning radius from the objective), its path "
-                              "handed back on the problem's 2-D positions"}};
+        std::vector<std::pair<std::string, std::string>> out;
+        if (compat::kHasSafeDubinsStateSpace)
+            out.push_back({"DubinsRRTstar", "OMPL RRT* in OMPL's DubinsStateSpace (turning radius from the objective), "
+                                            "its path handed back on the problem's 2-D positions"});
         if (compat::kHasOwenStateSpace)
         {
             out.push_back({"OwenRRTstar", "OMPL RRT* in OMPL's OwenStateSpace (Dubins airplane: turning radius and "
