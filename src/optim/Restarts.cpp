@@ -126,6 +126,11 @@ namespace ompl_mcoa::optim
         else
             inner_.setSeed(seedFor(++restarts_));
         ++runs_;
+        // runIteration_ keeps the previous run's last iteration until this run's first: an
+        // improvement by the new run's first population counts there, so such a run lasts at
+        // least the previous run's length plus `stagnation` (runs grow). Resetting it makes the
+        // planner worse under time limits (benchmark/RESULTS.md, "Why the search does not beat the
+        // null optimizer"); it is kept, and documented, until restart_stagnation is re-chosen.
         lastImprovement_ = 0;
         runSchedule_ = 0;
         inner_.start(*frame_);

@@ -12,7 +12,9 @@
 /// the others are pinned to the anchor, and the window moves on by its width at every restart,
 /// so a short run searches a few dimensions at a time. A restart is due after `stagnation`
 /// iterations of a run without an improvement (only improvements to values up to `counts`
-/// count: the planner's feasible paths). Each run draws from its own stream: the first from the
+/// count: the planner's feasible paths; an improvement by a run's first population counts at the
+/// previous run's last iteration, so such a run lasts at least as long as the previous one plus
+/// `stagnation`). Each run draws from its own stream: the first from the
 /// inner algorithm's seed, restart n from seedFor(n).
 ///
 /// Two ways to use it. Alone, run() restarts from the best point and the carried rows until the
