@@ -96,7 +96,8 @@ namespace ompl_mcoa
         co_->declareParams(params(), getName());
         useRoutes_ = false;
         params().remove("routes");
-        params().remove("route_growth");
+        params().remove("route_gain");
+        params().remove("route_share");
         runner_.settings().roadmapPlanner = "SerialPRMstar";
         refinement_.settings().simplify = false;
         refinement_.settings().tauten = false;
