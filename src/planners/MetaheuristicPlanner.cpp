@@ -101,6 +101,7 @@ namespace ompl_mcoa
         runner_.settings().roadmapPlanner = "SerialPRMstar";
         refinement_.settings().simplify = false;
         refinement_.settings().tauten = false;
+        search_.settings().restartPlanner = true;
         return *co_;
     }
 

@@ -334,7 +334,13 @@ TEST(SearchMechanisms, TheExplorerAndTheRangeKeepTheSearchDeterministicPerSeed)
 
 TEST(SearchMechanisms, RestartsWithTheWarmStartPlannerAreDeterministicPerSeed)
 {
-    // restart_planner: each stagnation restart runs the warm-start planner once more.
+    // restart_planner: each stagnation restart runs the warm-start planner once more (off by
+    // default in the pure planner, on in the portfolio).
+    {
+        auto ss = testworlds::discWorld();
+        EXPECT_FALSE(planner(ss, 10)->searchSettings().restartPlanner);
+        EXPECT_TRUE(portfolio(ss, 10)->searchSettings().restartPlanner);
+    }
     std::vector<double> costs;
     for (int run = 0; run < 2; ++run)
     {
@@ -342,6 +348,7 @@ TEST(SearchMechanisms, RestartsWithTheWarmStartPlannerAreDeterministicPerSeed)
         auto ss = testworlds::discWorld();
         auto p = planner(ss, 200);
         p->set("restart_stagnation", "5");
+        p->set("restart_planner", "1");
         ASSERT_TRUE(p->searchSettings().restartPlanner);
         ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
         costs.push_back(ss->getSolutionPath().length());

@@ -37,8 +37,10 @@ namespace ompl_mcoa
             unsigned int iterations{1000};
             /// Evaluations of the whole search across solve() calls (max_evaluations; 0: none).
             unsigned long maxEvaluations{0};
-            /// A restart also seeds a new route of the first-path planner (restart_planner).
-            bool restartPlanner{true};
+            /// A restart also seeds a new route of the first-path planner (restart_planner; off
+            /// in the pure planner, where the roadmap's routes serve better, on in the portfolio:
+            /// benchmark/RESULTS.md, "Planner identity (issue 24)").
+            bool restartPlanner{false};
             /// Iterations without an improvement of the best valid path that end a run
             /// (restart_stagnation; 0: never).
             unsigned int restartStagnation{3};
