@@ -62,8 +62,8 @@ namespace ompl_mcoa::compat
     /// Whether OMPL's DubinsStateSpace can be used on long paths (1.7.0 on). Before, its path
     /// formulas assert their result to a fixed tolerance of 2e-6, which a path many turning radii
     /// long exceeds by rounding, and a failed assertion stops the process (Debian's 1.5.2 is
-    /// built with assertions: a grid map 100 radii across did so within minutes); 1.7.0 scales
-    /// the tolerance with the path's length.
+    /// built with assertions: a 64 x 64 game-map crop with a turning radius of one cell hit it
+    /// within 5 runs of 1 s); 1.7.0 scales the tolerance with the path's length.
     constexpr bool kHasSafeDubinsStateSpace = OMPL_MCOA_OMPL_AT_LEAST(1, 7, 0);
 
     /// Whether OMPL has OwenStateSpace (1.6.0 on).
