@@ -184,16 +184,9 @@ njobs=$(wc -l < "$jobsfile")
 echo "objective-study.sh: $njobs experiments, about $est s of wall time on $jobs parallel jobs ($out)"
 [[ $estimate == 1 ]] && exit 0
 
+. "$here/study-jobs.sh"
 start=$(date +%s)
-if command -v parallel > /dev/null; then
-  parallel --will-cite --halt now,fail=1 -j "$jobs" < "$jobsfile"
-else
-  bash -e "$jobsfile"
-fi
-elapsed=$(( $(date +%s) - start ))
-machine="$(nproc)-core $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $jobs parallel jobs"
-revision="$("$bench" --version 2>/dev/null | sed -n 's/.*revision \([^,]*\),.*/\1/p')"
-echo "\`$invocation\`: $njobs experiments, $elapsed s of wall time (estimate $est s), binaries of revision ${revision:-unknown}, $machine, finished $(date -u '+%F %H:%M') UTC" > "$out/timing.txt"
+run_study_jobs "$jobsfile" "$jobs" "$bench" "$out" "$invocation" "$est"
 figdir=""
 if [[ -n "$results" ]]; then
   results_dir="$(cd "$(dirname "$results")" && pwd)"

@@ -143,19 +143,9 @@ njobs=$(wc -l < "$jobsfile")
 echo "route-study.sh: $njobs experiments, about $est s of wall time on $jobs parallel jobs ($out)"
 [[ $estimate == 1 ]] && exit 0
 
+. "$here/study-jobs.sh"
 start=$(date +%s)
-if command -v parallel > /dev/null; then
-  parallel --will-cite --halt now,fail=1 -j "$jobs" < "$jobsfile"
-else
-  bash -e "$jobsfile"
-fi
-elapsed=$(( $(date +%s) - start ))
-machine="$(nproc)-core $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), $jobs parallel jobs"
-# The revision the binaries were built from (they print it), not the checkout's: with --build
-# the two may differ.
-revision="$("$build/benchmark/mcoa_benchmark" --version 2>/dev/null | sed -n 's/.*revision \([^,]*\),.*/\1/p')"
-revision="${revision:-unknown}"
-echo "\`$invocation\`: $njobs experiments, $elapsed s of wall time (estimate $est s), binaries of revision $revision, $machine, finished $(date -u '+%F %H:%M') UTC" > "$out/timing.txt"
+run_study_jobs "$jobsfile" "$jobs" "$build/benchmark/mcoa_benchmark" "$out" "$invocation" "$est"
 # With --results the anytime plot is copied and linked: into docs/images for the repository's
 # benchmark/RESULTS.md, else beside the results file (a scratch file, e.g. the tests' in the
 # build folder, must never overwrite the repository's plot).

@@ -58,19 +58,26 @@ namespace ompl_mcoa::python
         return py::reinterpret_steal<py::array>(view);
     }
 
+    namespace
+    {
+        /// obj as a C-contiguous array of doubles (a copy only when it is not one already).
+        py::array_t<double, py::array::c_style | py::array::forcecast> realArray(py::handle obj, const char *what)
+        {
+            try
+            {
+                return py::cast<py::array_t<double, py::array::c_style | py::array::forcecast>>(obj);
+            }
+            catch (const py::cast_error &)
+            {
+                throw py::value_error(std::string(what) + ": expected an array of real numbers");
+            }
+        }
+    }  // namespace
+
     py::array_t<double, py::array::c_style | py::array::forcecast> vectorArg(py::handle obj, const char *what,
                                                                              std::size_t size)
     {
-        using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-        Array a;
-        try
-        {
-            a = py::cast<Array>(obj);
-        }
-        catch (const py::cast_error &)
-        {
-            throw py::value_error(std::string(what) + ": expected an array of real numbers");
-        }
+        auto a = realArray(obj, what);
         if (a.ndim() != 1)
             throw py::value_error(std::string(what) + ": expected a 1-D array, got shape " + shapeText(a));
         if (size && static_cast<std::size_t>(a.shape(0)) != size)
@@ -88,16 +95,7 @@ namespace ompl_mcoa::python
     py::array_t<double, py::array::c_style | py::array::forcecast> rowsArg(py::handle obj, const char *what,
                                                                            std::size_t d)
     {
-        using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-        Array a;
-        try
-        {
-            a = py::cast<Array>(obj);
-        }
-        catch (const py::cast_error &)
-        {
-            throw py::value_error(std::string(what) + ": expected an array of real numbers");
-        }
+        auto a = realArray(obj, what);
         if (a.ndim() == 1 && static_cast<std::size_t>(a.shape(0)) == d)
             return a.reshape({py::ssize_t{1}, static_cast<py::ssize_t>(d)});
         if (a.ndim() != 2 || static_cast<std::size_t>(a.shape(1)) != d)
