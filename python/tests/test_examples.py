@@ -1,6 +1,6 @@
 """The examples of python/examples run as written (small budgets, in this process) and print
-what they claim: equal evaluations, the three optimizers' table, the drawn grid plan; and the
-README's Python section runs as written. About 2.5 s (mostly importing SciPy and Matplotlib)."""
+what they claim: equal evaluations, the three optimizers' table, the drawn grid plan, the
+crayfish rules' pull toward the origin; and the README's Python section runs as written. About 2.5 s (mostly importing SciPy and Matplotlib)."""
 import re
 import runpy
 import sys
@@ -52,3 +52,13 @@ def test_the_readme_python_section_runs_as_written(capsys):
     for block in blocks:
         exec(compile(block, "README.md", "exec"), {})
     assert "J1" in capsys.readouterr().out
+
+
+def test_the_crayfish_rules_are_drawn_to_the_origin_and_pso_is_not(monkeypatch, capsys):
+    out = run_example("origin_bias.py", ["--runs", 2, "--evaluations", 1500, "--algorithms", "MCOA,PSO"],
+                      monkeypatch, capsys)
+    rows = {r.split("|")[1].strip(): [float(v) for v in r.split("|")[2:5]]
+            for r in out.splitlines() if r.startswith("| MCOA") or r.startswith("| PSO")}
+    mcoa, pso = rows["MCOA"], rows["PSO"]
+    assert mcoa[0] < 1e-6 * mcoa[1] and mcoa[0] < 1e-6 * mcoa[2]  # far closer at the origin than off it
+    assert max(pso) < 100 * min(pso) and max(pso) < mcoa[1]  # translation-invariant, and ahead off the origin
