@@ -237,6 +237,11 @@ def verdict_lines(vs_peer, vs_opt):
     return lines + [""]
 
 
+def is_ompl(label):
+    """OMPL's planners (dashed in the plots): RRT*, BIT*, AIT* and the curved-space ones."""
+    return label.endswith("star") or label.startswith(("Dubins", "Owen"))
+
+
 def anytime_plots(time_cells, out):
     """One PNG per objective: median normalised cost of the successful runs against the limit."""
     import matplotlib
@@ -249,7 +254,8 @@ def anytime_plots(time_cells, out):
         for ax, cls in zip(axes[0], classes):
             keys = sorted(k for k in time_cells if k[0] == obj and k[1] == cls)
             labels = order_of([x.label for k in keys for x in time_cells[k] if "warm_start=off" not in x.label])
-            for label in labels:
+            colours = plt.get_cmap("tab20").colors
+            for i, label in enumerate(labels):
                 xs, ys = [], []
                 for k in keys:
                     c = [x.cost for x in time_cells[k] if x.label == label and x.ok]
@@ -257,7 +263,8 @@ def anytime_plots(time_cells, out):
                         xs.append(k[2])
                         ys.append(float(np.median(c)))
                 if xs:
-                    ax.plot(xs, ys, marker="o", lw=2.2 if label == REF else 1.0, label=label)
+                    ax.plot(xs, ys, marker="o", lw=2.2 if label == REF else 1.0, label=label,
+                            color=colours[2 * i % 20 + 2 * i // 20 % 2], ls="--" if is_ompl(label) else "-")
             ax.set_xscale("log")
             ax.set_xlabel("time limit (s)")
             ax.set_ylabel("median cost / shortest path" if cls != "uav" else "median cost")
