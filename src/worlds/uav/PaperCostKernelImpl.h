@@ -11,49 +11,12 @@
 #include <xsimd/xsimd.hpp>
 
 #include "PaperCostKernel.h"
+#include "PaperCostKernelMath.h"
 
 namespace ompl_mcoa::worlds::uav::kernel::detail
 {
     constexpr std::size_t kMaxPoints = 66;  // PaperCost::maxWaypoints + 2
     constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
-
-    template <class A>
-    using Vec = xsimd::batch<double, A>;
-
-    /// src[idx[l]] in every lane by the hardware gather (xsimd 8.1's batch::gather falls back to
-    /// one insert per lane for double with 64-bit indices).
-    template <class A>
-    inline Vec<A> gather(const double *src, const xsimd::batch<std::int64_t, A> &idx)
-    {
-        if constexpr (std::is_base_of<xsimd::avx512f, A>::value)
-            return _mm512_i64gather_pd(idx, src, sizeof(double));
-        else if constexpr (std::is_base_of<xsimd::avx2, A>::value)
-            return _mm256_i64gather_pd(src, idx, sizeof(double));
-        else
-            return Vec<A>::gather(src, idx);
-    }
-
-    /// The reference's clamp: if v > hi, v = hi; if v < lo, v = lo (NaN passes through).
-    template <class A>
-    inline Vec<A> clampRef(Vec<A> v, Vec<A> lo, Vec<A> hi)
-    {
-        v = xsimd::select(v > hi, hi, v);
-        return xsimd::select(v < lo, lo, v);
-    }
-
-    /// Terrain::nearestIndex as a double: clamp(|round(u)|, 1, n) - 1, round half away from
-    /// zero, NaN reading index 0. c - a is exact for a >= 1/2 (Sterbenz); below, the clamp to 1
-    /// gives index 0 whatever the rounding.
-    template <class A>
-    inline Vec<A> nearestIndex(Vec<A> u, double n)
-    {
-        const Vec<A> a = xsimd::abs(u), c = xsimd::ceil(a);
-        Vec<A> r = xsimd::select(c - a > Vec<A>(0.5), c - Vec<A>(1.0), c);
-        r = xsimd::select(r < Vec<A>(1.0), Vec<A>(1.0), r);
-        r = xsimd::select(r > Vec<A>(n), Vec<A>(n), r);
-        r = xsimd::select(u != u, Vec<A>(1.0), r);
-        return r - Vec<A>(1.0);
-    }
 
     template <class A>
     struct Lanes
@@ -62,58 +25,56 @@ namespace ompl_mcoa::worlds::uav::kernel::detail
         alignas(64) double px[kMaxPoints * W], py[kMaxPoints * W], pz[kMaxPoints * W], pa[kMaxPoints * W];
     };
 
+    /// The flat terrain index of W points, stored in idx[0..W).
+    template <class A>
+    inline void terrainIndex(const Axis &rows, const Axis &cols, Vec<A> x, Vec<A> y, std::int64_t *idx)
+    {
+        using V = Vec<A>;
+        using I = xsimd::batch<std::int64_t, A>;
+        const V magic(0x1p52);
+        // Both below 2^31, the flat index below 2^52: exact in a double, read as an integer.
+        const V flat = axisIndex<A>(y, rows) * V(cols.cells) + axisIndex<A>(x, cols) + magic;
+        (xsimd::bitwise_cast<I>(flat) - xsimd::bitwise_cast<I>(magic)).store_aligned(idx);
+    }
+
     /// Decodes W paths (lane l reads paths + off[l]) into L: start, n spherical steps, goal, and
-    /// the absolute altitude over the nearest terrain grid point.
+    /// the absolute altitude over the nearest terrain grid point. The variables are read as
+    /// columns (loadColumns), the heights by scalar loads from the indices.
     template <class A>
     void decode(const Setup &s, const double *paths, const std::int64_t *off, Lanes<A> &L)
     {
         using V = Vec<A>;
-        using I = xsimd::batch<std::int64_t, A>;
         constexpr std::size_t W = V::size;
         const std::size_t n = s.n, N = n + 2;
-        const I offs = I::load_aligned(off);
+        alignas(64) double T[3 * (kMaxPoints - 2) * W];
+        loadColumns<A>(paths, off, 3 * n, T);
+        const Axis rows{s.ty0, s.tdy, 1.0 / s.tdy, static_cast<double>(s.rows)};
+        const Axis cols{s.tx0, s.tdx, 1.0 / s.tdx, static_cast<double>(s.cols)};
         V x(s.sx), y(s.sy), z(s.sz);
         x.store_aligned(L.px), y.store_aligned(L.py), z.store_aligned(L.pz);
+        alignas(64) std::int64_t idx[kMaxPoints * W];
+        terrainIndex<A>(rows, cols, x, y, idx);
         const V xmin(s.xmin), xmax(s.xmax), ymin(s.ymin), ymax(s.ymax), zmin(s.altMin), zmax(s.altMax);
         for (std::size_t i = 0; i < n; ++i)
         {
-            const V r = gather<A>(paths + i, offs), psi = gather<A>(paths + n + i, offs);
-            const V phi = gather<A>(paths + 2 * n + i, offs);
+            const V r = V::load_aligned(T + i * W), psi = V::load_aligned(T + (n + i) * W);
+            const V phi = V::load_aligned(T + (2 * n + i) * W);
             const auto p = xsimd::sincos(psi), f = xsimd::sincos(phi);  // (sin, cos)
             x = clampRef(x + r * p.second * f.first, xmin, xmax);
             y = clampRef(y + r * p.second * f.second, ymin, ymax);
             z = clampRef(z + r * p.first, zmin, zmax);
             x.store_aligned(L.px + (i + 1) * W), y.store_aligned(L.py + (i + 1) * W),
                 z.store_aligned(L.pz + (i + 1) * W);
+            terrainIndex<A>(rows, cols, x, y, idx + (i + 1) * W);
         }
-        V(s.gx).store_aligned(L.px + (N - 1) * W), V(s.gy).store_aligned(L.py + (N - 1) * W);
-        V(s.gz).store_aligned(L.pz + (N - 1) * W);
-        const V magic(0x1p52);
+        x = V(s.gx), y = V(s.gy), z = V(s.gz);
+        x.store_aligned(L.px + (N - 1) * W), y.store_aligned(L.py + (N - 1) * W), z.store_aligned(L.pz + (N - 1) * W);
+        terrainIndex<A>(rows, cols, x, y, idx + (N - 1) * W);
+        // Scalar loads: here 5 % faster in all than hardware gathers of the scattered heights.
+        for (std::size_t k = 0; k < N * W; ++k)
+            L.pa[k] = s.height[idx[k]];
         for (std::size_t k = 0; k < N; ++k)
-        {
-            const V row = nearestIndex<A>((V::load_aligned(L.py + k * W) - V(s.ty0)) / V(s.tdy) + V(1.0),
-                                          static_cast<double>(s.rows));
-            const V col = nearestIndex<A>((V::load_aligned(L.px + k * W) - V(s.tx0)) / V(s.tdx) + V(1.0),
-                                          static_cast<double>(s.cols));
-            // Both below 2^31, the flat index below 2^52: exact in a double, read as an integer.
-            const V flat = row * V(static_cast<double>(s.cols)) + col + magic;
-            const I idx = xsimd::bitwise_cast<I>(flat) - xsimd::bitwise_cast<I>(magic);
-            (V::load_aligned(L.pz + k * W) + gather<A>(s.height, idx)).store_aligned(L.pa + k * W);
-        }
-    }
-
-    /// hypot(dx, dy) as sqrt(a^2 + b^2) with one fma correction step (|a| >= |b|): within an
-    /// ulp of glibc's hypot, equal to it in 99.4 % of the cost's arguments.
-    template <class A>
-    inline Vec<A> hypotRef(Vec<A> dx, Vec<A> dy)
-    {
-        using V = Vec<A>;
-        const V u = xsimd::abs(dx), v = xsimd::abs(dy);
-        const V a = xsimd::max(u, v), b = xsimd::min(u, v);
-        const V h = xsimd::sqrt(xsimd::fma(a, a, b * b));
-        const V hh = h * h, aa = a * a;
-        const V e = (xsimd::fma(-b, b, hh - aa) + xsimd::fma(h, h, -hh)) - xsimd::fma(a, a, -aa);
-        return xsimd::select(h == V(0.0), h, h - e / (V(2.0) * h));
+            (V::load_aligned(L.pz + k * W) + V::load_aligned(L.pa + k * W)).store_aligned(L.pa + k * W);
     }
 
     /// J2 by every (threat, segment) pair, threats outer and segments inner as the reference
@@ -180,21 +141,6 @@ namespace ompl_mcoa::worlds::uav::kernel::detail
         J2.store_aligned(J2out), coll.store_aligned(c);
         for (std::size_t l = 0; l < W; ++l)
             collOut[l] = static_cast<unsigned>(c[l]);
-    }
-
-    /// atan2 with IEEE's zeros (xsimd's gives NaN for atan2(+-0, +-0); glibc and the reference
-    /// give +-0 for x = +0 and +-pi for x = -0: a zero segment's turn can be 180 degrees).
-    template <class A>
-    inline Vec<A> atan2Ref(Vec<A> y, Vec<A> x)
-    {
-        using V = Vec<A>;
-        const auto zeros = (y == V(0.0)) & (x == V(0.0));
-        const V r = xsimd::atan2(y, x);
-        if (!xsimd::any(zeros))
-            return r;
-        const V atZero =
-            xsimd::select(xsimd::copysign(V(1.0), x) < V(0.0), xsimd::copysign(V(3.14159265358979323846), y), y);
-        return xsimd::select(zeros, atZero, r);
     }
 
     /// J4 as geometry::smoothness: per interior node the turn and the climb-angle change, a
