@@ -4,6 +4,7 @@
 /// architecture; included only by the per-instruction-set sources, each compiled with its own
 /// flags (every instantiation's name carries its architecture, so none is shared).
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
@@ -143,62 +144,86 @@ namespace ompl_mcoa::worlds::uav::kernel::detail
             collOut[l] = static_cast<unsigned>(c[l]);
     }
 
+    /// The tangent below which a turn or a climb-angle change is surely under limitDeg: tan of
+    /// min(limitDeg, 89) less 1e-9 of it and 1e-9 degrees, far more than the rounding of the
+    /// angles (a few ulps of 180 degrees) and of the tangent test's products (a few ulps of
+    /// 1 radian). Off (-1: no angle passes) for limits of 1e-6 degrees or less.
+    inline double gentleTangent(double limitDeg)
+    {
+        if (!(limitDeg > 1e-6))
+            return -1.0;
+        const double a = limitDeg < 89.0 ? limitDeg : 89.0;
+        return std::tan((a * (1 - 1e-9) - 1e-9) / kDegPerRad);
+    }
+
+    /// The atan2 of the kernels' J4.
+    template <class A>
+    inline Vec<A> angle(Vec<A> y, Vec<A> x)
+    {
+        return atan2Ref<A>(y, x);
+    }
+
     /// J4 as geometry::smoothness: per interior node the turn and the climb-angle change, a
     /// zero x-y segment replaced by the nearest non-zero one before (incoming) or after
-    /// (outgoing; the last segment when none).
+    /// (outgoing; the last segment when none). Two shortcuts leave every term unchanged: a node
+    /// where every lane's turn is surely below turnMax (gentleTangent; |s1 x s2| <= t s1 . s2)
+    /// has no turn atan2, and one where every lane's climb-angle change is surely below climbMax
+    /// has no climb atan2s: the change is the angle between (h1, dz1) and (h2, dz2), whose
+    /// tangent is (h1 dz2 - dz1 h2) / (h1 h2 + dz1 dz2).
     template <class A>
-    Vec<A> smoothness(const Setup &s, const Lanes<A> &L)
+    Vec<A> smoothness(const Setup &s, const Lanes<A> &L, double turnTangent, double climbTangent)
     {
         using V = Vec<A>;
         constexpr std::size_t W = V::size;
         const std::size_t N = s.n + 2, S = N - 1;
         const V zero(0.0), deg(kDegPerRad);
-        // Segment k = point k to k + 1; s1[k] (incoming at node k + 1) and s2[k] (outgoing).
-        V sx[kMaxPoints], sy[kMaxPoints], s2x[kMaxPoints], s2y[kMaxPoints];
-        xsimd::batch_bool<double, A> nz[kMaxPoints];
+        // Segment k = point k to k + 1 (x-y components, length); s2 the outgoing one at node i:
+        // the first non-zero of segments i + 1 .. S - 1, else segment S - 1.
+        V sx[kMaxPoints], sy[kMaxPoints], sh[kMaxPoints], s2x[kMaxPoints], s2y[kMaxPoints], s2h[kMaxPoints];
+        Mask<A> nz[kMaxPoints];
         for (std::size_t k = 0; k < S; ++k)
         {
             sx[k] = V::load_aligned(L.px + (k + 1) * W) - V::load_aligned(L.px + k * W);
             sy[k] = V::load_aligned(L.py + (k + 1) * W) - V::load_aligned(L.py + k * W);
+            sh[k] = xsimd::sqrt(sx[k] * sx[k] + sy[k] * sy[k]);
             nz[k] = (sx[k] != zero) | (sy[k] != zero);
         }
-        // Outgoing at node i: the first non-zero of segments i + 1 .. S - 1, else segment S - 1.
-        s2x[S - 2] = sx[S - 1], s2y[S - 2] = sy[S - 1];
+        s2x[S - 2] = sx[S - 1], s2y[S - 2] = sy[S - 1], s2h[S - 2] = sh[S - 1];
         for (std::size_t i = S - 2; i-- > 0;)
         {
             s2x[i] = xsimd::select(nz[i + 1], sx[i + 1], s2x[i + 1]);
             s2y[i] = xsimd::select(nz[i + 1], sy[i + 1], s2y[i + 1]);
+            s2h[i] = xsimd::select(nz[i + 1], sh[i + 1], s2h[i + 1]);
         }
-        const bool skipSmallTurns = s.turnMax >= 45.0;
-        const V turnMax(s.turnMax), climbMax(s.climbMax), tangent(0.999);
-        V J4 = zero, s1x = sx[0], s1y = sy[0], prevClimb2 = zero;
+        const V turnMax(s.turnMax), climbMax(s.climbMax);
+        const V turnTan(turnTangent), climbTan(climbTangent);
+        V J4 = zero, s1x = sx[0], s1y = sy[0], s1h = sh[0], prevClimb2 = zero;
+        bool havePrev = false;  // prevClimb2 is node i - 1's climb2
         for (std::size_t i = 0; i + 2 < N; ++i)
         {
             // Incoming at node i: the last non-zero of segments 0 .. i, else segment 0.
             if (i > 0)
-                s1x = xsimd::select(nz[i], sx[i], s1x), s1y = xsimd::select(nz[i], sy[i], s1y);
-            const V za = V::load_aligned(L.pa + i * W), zb = V::load_aligned(L.pa + (i + 1) * W);
-            const V zc = V::load_aligned(L.pa + (i + 2) * W);
-            V climb1 = prevClimb2;
-            if (i == 0 || !xsimd::all(nz[i]))
-            {
-                const V c = deg * atan2Ref<A>(zb - za, xsimd::sqrt(s1x * s1x + s1y * s1y));
-                climb1 = i == 0 ? c : xsimd::select(nz[i], prevClimb2, c);
-            }
-            const V climb2 = deg * atan2Ref<A>(zc - zb, xsimd::sqrt(s2x[i] * s2x[i] + s2y[i] * s2y[i]));
-            prevClimb2 = climb2;
+                s1x = xsimd::select(nz[i], sx[i], s1x), s1y = xsimd::select(nz[i], sy[i], s1y),
+                s1h = xsimd::select(nz[i], sh[i], s1h);
+            const V zb = V::load_aligned(L.pa + (i + 1) * W);
+            const V dz1 = zb - V::load_aligned(L.pa + i * W), dz2 = V::load_aligned(L.pa + (i + 2) * W) - zb;
             const V cr = xsimd::abs(s1x * s2y[i] - s1y * s2x[i]), dt = s1x * s2x[i] + s1y * s2y[i];
-            // The scalar code's shortcut: a turn with tangent <= 0.999 is below 45 degrees; when
-            // every lane's is, no atan2.
-            const auto small = (dt > zero) & (cr <= tangent * dt);
-            if (!skipSmallTurns || !xsimd::all(small))
+            const auto gentleTurn = (dt > zero) & (cr <= turnTan * dt);
+            if (!xsimd::all(gentleTurn))
             {
-                const V turn = xsimd::abs(deg * atan2Ref<A>(cr, dt));
-                auto counts = turn > turnMax;
-                if (skipSmallTurns)
-                    counts = counts & !small;
-                J4 = J4 + xsimd::select(counts, turn, zero);
+                const V turn = xsimd::abs(deg * angle<A>(cr, dt));
+                J4 = J4 + xsimd::select((turn > turnMax) & !gentleTurn, turn, zero);
             }
+            const V h2 = s2h[i], C = s1h * dz2 - dz1 * h2, D = s1h * h2 + dz1 * dz2;
+            if (xsimd::all((D > zero) & (xsimd::abs(C) <= climbTan * D)))
+            {
+                havePrev = false;
+                continue;
+            }
+            // Node i - 1's climb2 had node i's climb1 inputs where segment i is non-zero.
+            const V climb1 = havePrev && xsimd::all(nz[i]) ? prevClimb2 : deg * angle<A>(dz1, s1h);
+            const V climb2 = deg * angle<A>(dz2, h2);
+            prevClimb2 = climb2, havePrev = true;
             const V dc = xsimd::abs(climb2 - climb1);
             J4 = J4 + xsimd::select(dc > climbMax, dc, zero);
         }
@@ -214,6 +239,7 @@ namespace ompl_mcoa::worlds::uav::kernel::detail
         const std::size_t n = s.n, N = n + 2, stride = 3 * n;
         Lanes<A> L;
         const V zero(0.0), jInf(s.jInf), mid((s.altMax + s.altMin) / 2);
+        const double turnTan = gentleTangent(s.turnMax), climbTan = gentleTangent(s.climbMax);
         for (std::size_t base = 0; base < count; base += W)
         {
             alignas(64) std::int64_t off[W];
@@ -235,7 +261,7 @@ namespace ompl_mcoa::worlds::uav::kernel::detail
             }
             alignas(64) double j1[W], j3[W], j4[W], J2[W];
             unsigned coll[W];
-            J1.store_aligned(j1), J3.store_aligned(j3), smoothness<A>(s, L).store_aligned(j4);
+            J1.store_aligned(j1), J3.store_aligned(j3), smoothness<A>(s, L, turnTan, climbTan).store_aligned(j4);
             const std::size_t lanes = count - base < W ? count - base : W;
             if (s.bucketedJ2)
             {

@@ -1,8 +1,8 @@
 #pragma once
 /// \file PaperCostKernelMath.h
 /// \brief The vector kernels' small pieces (PaperCostKernelImpl.h): reading the population's
-/// rows into lanes, the reference's clamp, the terrain index without a division, hypot and an
-/// atan2 with one division. Templates over the xsimd architecture, included only by the
+/// rows into lanes, the reference's clamp, the terrain index without a division, hypot and
+/// atan2 with the reference's zeros. Templates over the xsimd architecture, included only by the
 /// per-instruction-set sources.
 
 #include <cstdint>
@@ -172,45 +172,5 @@ namespace ompl_mcoa::worlds::uav::kernel::detail
         const V atZero =
             xsimd::select(xsimd::copysign(V(1.0), x) < V(0.0), xsimd::copysign(V(3.14159265358979323846), y), y);
         return xsimd::select(zeros, atZero, r);
-    }
-
-    /// atan2(y, x) with one division (xsimd's has four: y / x, 1 / q, (q - 1) / (q + 1) and
-    /// its rational function). r = min(|x|, |y|) / max(|x|, |y|) in [0, 1] is never formed:
-    /// the nearest c in {0, 1/4, 1/2, 3/4, 1} is chosen by comparisons of the numerator with
-    /// multiples of the denominator, and atan r = atan c + atan t with t = (r - c) / (1 + r c),
-    /// |t| < 1/8, computed as one quotient (fma numerator and denominator). atan t by its
-    /// Taylor series to t^17 (the next term is below 3e-18 of t); atan c as a double-double;
-    /// then pi/2 - (swapped), pi - (x < 0 or x = -0) and y's sign, as glibc's atan2, zeros
-    /// included (atan2(+-0, -0) = +-pi). Within 2 ulps of glibc's on the cost's arguments (the
-    /// kernel test's 1e-12 and the golden tests hold); both infinite gives NaN.
-    template <class A>
-    inline Vec<A> atan2One(Vec<A> y, Vec<A> x)
-    {
-        using V = Vec<A>;
-        const V ay = xsimd::abs(y), ax = xsimd::abs(x);
-        const auto swap = ay > ax;
-        const V num = xsimd::select(swap, ax, ay), den = xsimd::select(swap, ay, ax);
-        const auto k1 = num >= V(0.125) * den, k2 = num >= V(0.375) * den;
-        const auto k3 = num >= V(0.625) * den, k4 = num >= V(0.875) * den;
-        V c = xsimd::select(k1, V(0.25), V(0.0)), hi = xsimd::select(k1, V(0x1.f5b75f92c80ddp-3), V(0.0));
-        V lo = xsimd::select(k1, V(0x1.8ab6e3cf7afbdp-57), V(0.0));
-        c = xsimd::select(k2, V(0.5), c), hi = xsimd::select(k2, V(0x1.dac670561bb4fp-2), hi);
-        lo = xsimd::select(k2, V(0x1.a2b7f222f65e2p-56), lo);
-        c = xsimd::select(k3, V(0.75), c), hi = xsimd::select(k3, V(0x1.4978fa3269ee1p-1), hi);
-        lo = xsimd::select(k3, V(0x1.2419a87f2a458p-56), lo);
-        c = xsimd::select(k4, V(1.0), c), hi = xsimd::select(k4, V(0x1.921fb54442d18p-1), hi);
-        lo = xsimd::select(k4, V(0x1.1a62633145c07p-55), lo);
-        const V td = xsimd::fma(c, num, den);
-        const V t = xsimd::fnma(c, den, num) / xsimd::select(td == V(0.0), V(1.0), td);  // 0 / 0 at (0, 0)
-        const V z = t * t;
-        V p(1.0 / 17);
-        p = xsimd::fma(p, z, V(-1.0 / 15)), p = xsimd::fma(p, z, V(1.0 / 13)), p = xsimd::fma(p, z, V(-1.0 / 11));
-        p = xsimd::fma(p, z, V(1.0 / 9)), p = xsimd::fma(p, z, V(-1.0 / 7)), p = xsimd::fma(p, z, V(1.0 / 5));
-        p = xsimd::fma(p, z, V(-1.0 / 3));
-        V r = hi + (xsimd::fma(t * z, p, t) + lo);
-        r = xsimd::select(swap, (V(0x1.921fb54442d18p+0) - r) + V(0x1.1a62633145c07p-54), r);
-        r = xsimd::select(xsimd::copysign(V(1.0), x) < V(0.0), (V(0x1.921fb54442d18p+1) - r) + V(0x1.1a62633145c07p-53),
-                          r);
-        return xsimd::copysign(r, y);
     }
 }  // namespace ompl_mcoa::worlds::uav::kernel::detail
