@@ -42,7 +42,7 @@ namespace ompl_mcoa::worlds::uav::kernel::detail
     /// the absolute altitude over the nearest terrain grid point. The variables are read as
     /// columns (loadColumns), the heights by scalar loads from the indices.
     template <class A>
-    void decode(const Setup &s, const double *paths, const std::int64_t *off, Lanes<A> &L)
+    OMPL_MCOA_KERNEL_STAGE void decode(const Setup &s, const double *paths, const std::int64_t *off, Lanes<A> &L)
     {
         using V = Vec<A>;
         constexpr std::size_t W = V::size;

@@ -10,6 +10,15 @@
 
 #include <xsimd/xsimd.hpp>
 
+/// Inlines everything a kernel stage calls (GCC and Clang). On decode: xsimd's sincos is
+/// otherwise left a call returning its two vectors through memory; inlined, the population of
+/// 50 costs about 5 % less. (On J2 and J4 it measured slower.)
+#if defined(__GNUC__)
+#define OMPL_MCOA_KERNEL_STAGE __attribute__((flatten))
+#else
+#define OMPL_MCOA_KERNEL_STAGE
+#endif
+
 namespace ompl_mcoa::worlds::uav::kernel::detail
 {
     template <class A>
