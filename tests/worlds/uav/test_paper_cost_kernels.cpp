@@ -1,7 +1,8 @@
 // The vector kernels of the paper's cost against its scalar code (the golden tests check every
 // kernel against the reference too): the same terms to 1e-12 on random points, on points that
 // make zero-length segments (the reference's J4 fallback) and with bucketed threats; AVX2 and
-// AVX-512 bit for bit; batchFitness() equal to fitness() point by point. About 1 s.
+// AVX-512 bit for bit; batchFitness() equal to fitness() point by point; the terrain cell found
+// without a division on half-integer grid coordinates. About 1 s.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -165,4 +166,46 @@ TEST(PaperCostKernels, TheBestKernelIsTheDefaultAndAMissingOneIsAnError)
             }
             EXPECT_EQ(c.kernel(), PaperCost::bestKernel());
         }
+}
+
+// The kernels find the terrain cell by a multiplication with 1 / step and take the division
+// only where a lane is within 1e-9 of a half-integer grid coordinate, where the product may
+// round to the other cell. Points placed on half-integer coordinates of grids whose step has no
+// exact reciprocal (all r = 0: every point at the start) must read the reference's cell; the
+// test also checks that the product alone would have read another cell for some of them.
+TEST(PaperCostKernels, TheTerrainCellIsTheReferencesOnHalfIntegerCoordinates)
+{
+    if (vectorKernels().empty())
+        GTEST_SKIP() << "no vector kernel on this CPU or build";
+    std::size_t productWouldMiss = 0, points = 0;
+    for (double step : {0.3, 0.7, 1.1, 3.3})
+    {
+        const std::size_t n = static_cast<std::size_t>(1000 / step) + 2;
+        std::vector<double> h(n * n);
+        for (std::size_t k = 0; k < h.size(); ++k)
+            h[k] = static_cast<double>(k);  // a wrong cell reads another height
+        World w = World::paper();
+        w.terrain = std::make_shared<const Terrain>(n, n, std::move(h), 1.0, 1.0, step, step);
+        for (int k = 2; k < 300; k += 7)
+        {
+            const double p = 1.0 + step * (k - 0.5);
+            w.start = {{p, p, 50}};
+            PaperCost scalar(w, 1), vec(w, 1);
+            scalar.setKernel(PaperCostKernel::Scalar);
+            std::vector<double> x(scalar.dimension(), 0.0);  // r = 0: the waypoints stay at the start
+            const auto a = scalar.decode(x.data());
+            const double u = (p - 1.0) / step + 1, v = (p - 1.0) * (1.0 / step) + 1;
+            productWouldMiss += std::round(u) != std::round(v);
+            ++points;
+            for (PaperCostKernel kern : vectorKernels())
+            {
+                vec.setKernel(kern);
+                const auto b = vec.decode(x.data());
+                for (std::size_t q = 0; q < a.size(); ++q)
+                    EXPECT_EQ(b[q].zabs - b[q].zrel, a[q].zabs - a[q].zrel)
+                        << toString(kern) << ", step " << step << ", k " << k << ", point " << q;
+            }
+        }
+    }
+    EXPECT_GT(productWouldMiss, 0u) << "of " << points << " points: the test does not reach the division";
 }
