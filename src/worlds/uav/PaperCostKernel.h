@@ -9,7 +9,12 @@
 /// (decode, terrain lookup, J1, J2 threat outer and segment inner, J3, J4 with the reference's
 /// zero-segment fallback), so every term equals the scalar one except for the last bits of
 /// sin, cos, atan2 and hypot: xsimd's sin, cos and atan2 (at most 1, 1 and 3 ulp from glibc's
-/// on the cost's arguments) and an fma-corrected hypot (within 1 ulp of glibc's).
+/// on the cost's arguments) and an fma-corrected hypot (within 1 ulp of glibc's). Where the
+/// kernel departs from the scalar code's operations, the terms stay the same: the terrain
+/// index by a multiplication with 1 / step, the division wherever the product could round to
+/// another cell (axisIndex); J4's atan2s skipped where a tangent test proves the angle below
+/// its limit in every lane (smoothness); a climb angle computed again instead of reused (same
+/// inputs, same value); the line reject of J2 (threatTerm).
 
 #include <cstddef>
 
