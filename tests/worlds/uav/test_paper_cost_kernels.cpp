@@ -103,6 +103,13 @@ TEST(PaperCostKernels, EveryVectorKernelMatchesTheScalarCode)
         compareWithScalar(World::paper(), 1, k);
         compareWithScalar(World::paper(), 5, k);
         compareWithScalar(manyThreats(), 2, k);
+        // 3n variables not a multiple of the lanes: the transposed reads' column-by-column rest.
+        for (unsigned waypoints : {1u, 5u})
+        {
+            World w = World::paper();
+            w.waypoints = waypoints;
+            compareWithScalar(w, 3, k);
+        }
     }
 }
 
