@@ -178,7 +178,8 @@ namespace ompl_mcoa
         std::size_t bad = 0;
         for (std::size_t j = 0; j < n; ++j)
         {
-            poll(interrupt);
+            if ((j + 1) % kSamplesPerPoll == 0)
+                poll(interrupt);
             si_->getStateSpace()->interpolate(a, b, (j + 0.5) / static_cast<double>(n), probe);
             if (!si_->isValid(probe))
                 ++bad;

@@ -127,6 +127,9 @@ namespace ompl_mcoa
         double invalidFraction(const std::vector<const ompl::base::State *> &states,
                                std::vector<bool> *segmentValid = nullptr) const;
 
+        /// Samples of a rejected segment between two polls of the interrupt (setInterrupt()).
+        static constexpr std::size_t kSamplesPerPoll = 64;
+
         static constexpr double feasibleLimit()
         {
             return 1e12;
@@ -167,7 +170,8 @@ namespace ompl_mcoa
             return ascending_;
         }
         /// A predicate fitness() polls before each path segment it checks (not one the segment
-        /// cache knows) and before each sample of a rejected segment; when it returns true, fitness() throws
+        /// cache knows) and after every kSamplesPerPoll samples of a rejected segment (a poll costs
+        /// a clock read, 25 ns on a VM, about what a sample costs); when it returns true, fitness() throws
         /// optim::EvaluationInterrupted, so a deadline falls inside one evaluation rather than
         /// after it (one evaluation of a 1000-waypoint path through clutter takes 100 ms and
         /// more). It is called from the evaluation threads: it must be thread-safe. Empty (the
