@@ -74,6 +74,7 @@ namespace ompl_mcoa
         if (waypoints_ == 0)
             throw std::invalid_argument("WaypointProblem: at least one waypoint is needed");
         pathObjective_ = dynamic_cast<const PathCostObjective *>(opt_.get());
+        sampler_ = std::dynamic_pointer_cast<const SegmentSampler>(si_->getStateValidityChecker());
         ascending_ = probeAscending(*opt_);
         for (std::size_t i = 0; i < waypoints_; ++i)
         {
@@ -176,14 +177,17 @@ namespace ompl_mcoa
         const double step = std::max(si_->getStateSpace()->getLongestValidSegmentLength(), 1e-12);
         const std::size_t n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(f.length / step)));
         std::size_t bad = 0;
-        for (std::size_t j = 0; j < n; ++j)
-        {
-            if ((j + 1) % kSamplesPerPoll == 0)
-                poll(interrupt);
-            si_->getStateSpace()->interpolate(a, b, (j + 0.5) / static_cast<double>(n), probe);
-            if (!si_->isValid(probe))
-                ++bad;
-        }
+        if (sampler_ && samplerOn_)
+            bad = sampler_->invalidSamples(*si_->getStateSpace(), a, b, n, probe, [&interrupt] { poll(interrupt); });
+        else
+            for (std::size_t j = 0; j < n; ++j)
+            {
+                if ((j + 1) % kSamplesPerPoll == 0)
+                    poll(interrupt);
+                si_->getStateSpace()->interpolate(a, b, (j + 0.5) / static_cast<double>(n), probe);
+                if (!si_->isValid(probe))
+                    ++bad;
+            }
         // A rejected segment counts at least one sample's share, even when the samples miss
         // what the (possibly exact) motion validator found.
         f.invalidLength = f.length * static_cast<double>(std::max<std::size_t>(bad, 1)) / static_cast<double>(n);

@@ -48,6 +48,7 @@
 #include "ompl_mcoa/optim/Problem.h"
 #include "ompl_mcoa/planners/PathCostObjective.h"
 #include "ompl_mcoa/planners/SegmentCache.h"
+#include "ompl_mcoa/planners/SegmentSampler.h"
 #include "ompl_mcoa/planners/StateEncoder.h"
 
 namespace ompl_mcoa
@@ -198,6 +199,17 @@ namespace ompl_mcoa
         {
             return cacheOn_;
         }
+        /// Whether a rejected segment's samples are counted by the state validity checker's
+        /// SegmentSampler when it implements one (default: on), else by one isValid() each. The
+        /// values are the same either way. Set it before evaluating, not while evaluations run.
+        void setSegmentSampler(bool on)
+        {
+            samplerOn_ = on;
+        }
+        bool usesSegmentSampler() const
+        {
+            return samplerOn_ && sampler_ != nullptr;
+        }
         /// The segment caches' look-ups so far, over every thread (none before the first
         /// evaluation with a cache).
         SegmentCache::Stats segmentCacheStats() const;
@@ -242,6 +254,9 @@ namespace ompl_mcoa
         ompl::base::SpaceInformationPtr si_;
         ompl::base::OptimizationObjectivePtr opt_;
         const PathCostObjective *pathObjective_{nullptr};
+        /// The state validity checker as a SegmentSampler (null when it is none).
+        std::shared_ptr<const SegmentSampler> sampler_;
+        bool samplerOn_{true};
         std::shared_ptr<const StateEncoder> encoder_;
         ompl::base::State *start_{nullptr};
         ompl::base::State *goal_{nullptr};

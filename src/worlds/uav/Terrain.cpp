@@ -30,11 +30,23 @@ namespace ompl_mcoa::worlds::uav
         auto mm = std::minmax_element(h_.begin(), h_.end());
         min_ = *mm.first;
         max_ = *mm.second;
-        // Block maxima: block (bi, bj) covers grid rows bi*B .. bi*B + B and columns
-        // bj*B .. bj*B + B (inclusive, so the cells at its border are covered whole).
-        brows_ = (rows_ + blockSize - 1) / blockSize;
-        bcols_ = (cols_ + blockSize - 1) / blockSize;
-        blockMax_.assign(brows_ * bcols_, -std::numeric_limits<double>::infinity());
+        // height() is a convex combination of four grid values computed in a few roundings
+        // (relative error well below 1e-15 of the largest |value|): this allowance covers it.
+        invDx_ = 1.0 / dx_;
+        invDy_ = 1.0 / dy_;
+        margin_ = 1e-12 * (1.0 + std::max(std::fabs(min_), std::fabs(max_)));
+        buildPyramid();
+    }
+
+    void Terrain::buildPyramid()
+    {
+        // Block (bi, bj) of level 0 covers grid rows bi*B .. bi*B + B and columns bj*B .. bj*B + B
+        // (inclusive, so the cells at its border are covered whole). A block of level L + 1 is
+        // the 2 x 2 blocks of level L it covers, so it covers its grid points, borders included.
+        constexpr double inf = std::numeric_limits<double>::infinity();
+        Level base{blockSize, (rows_ + blockSize - 1) / blockSize, (cols_ + blockSize - 1) / blockSize, {}, {}};
+        base.lo.assign(base.rows * base.cols, inf);
+        base.hi.assign(base.rows * base.cols, -inf);
         for (std::size_t r = 0; r < rows_; ++r)
             for (std::size_t c = 0; c < cols_; ++c)
             {
@@ -42,33 +54,99 @@ namespace ompl_mcoa::worlds::uav
                 const std::size_t br = r / blockSize, bc = c / blockSize;
                 for (std::size_t i = br > 0 && r % blockSize == 0 ? br - 1 : br; i <= br; ++i)
                     for (std::size_t j = bc > 0 && c % blockSize == 0 ? bc - 1 : bc; j <= bc; ++j)
-                        blockMax_[i * bcols_ + j] = std::max(blockMax_[i * bcols_ + j], v);
+                    {
+                        base.lo[i * base.cols + j] = std::min(base.lo[i * base.cols + j], v);
+                        base.hi[i * base.cols + j] = std::max(base.hi[i * base.cols + j], v);
+                    }
             }
+        blockBounds_.resize(2 * base.lo.size());
+        for (std::size_t k = 0; k < base.lo.size(); ++k)
+        {
+            blockBounds_[2 * k] = base.lo[k] - margin_;
+            blockBounds_[2 * k + 1] = base.hi[k] + margin_;
+        }
+        levels_.assign(1, std::move(base));
+        while (levels_.back().rows > 1 || levels_.back().cols > 1)
+        {
+            const Level &f = levels_.back();
+            Level up{2 * f.span, (f.rows + 1) / 2, (f.cols + 1) / 2, {}, {}};
+            up.lo.assign(up.rows * up.cols, inf);
+            up.hi.assign(up.rows * up.cols, -inf);
+            for (std::size_t i = 0; i < f.rows; ++i)
+                for (std::size_t j = 0; j < f.cols; ++j)
+                {
+                    const std::size_t k = (i / 2) * up.cols + j / 2;
+                    up.lo[k] = std::min(up.lo[k], f.lo[i * f.cols + j]);
+                    up.hi[k] = std::max(up.hi[k], f.hi[i * f.cols + j]);
+                }
+            levels_.push_back(std::move(up));
+        }
+    }
+
+    void Terrain::pointRange(double lo, double hi, double o, double d, std::size_t n, std::size_t &a, std::size_t &b)
+    {
+        const double top = static_cast<double>(n - 1);
+        double u0 = std::clamp((lo - o) / d, 0.0, top), u1 = std::clamp((hi - o) / d, 0.0, top);
+        if (std::isnan(u0) || std::isnan(u1))
+            u0 = 0, u1 = top;
+        a = static_cast<std::size_t>(u0);
+        b = static_cast<std::size_t>(std::ceil(u1));
     }
 
     double Terrain::maxOver(double xlo, double xhi, double ylo, double yhi) const
     {
-        auto cellRange = [](double lo, double hi, double o, double d, std::size_t n, std::size_t &a, std::size_t &b)
-        {
-            const double top = static_cast<double>(n - 1);
-            double u0 = std::clamp((lo - o) / d, 0.0, top), u1 = std::clamp((hi - o) / d, 0.0, top);
-            if (std::isnan(u0) || std::isnan(u1))
-                u0 = 0, u1 = top;
-            a = static_cast<std::size_t>(u0);
-            b = static_cast<std::size_t>(std::ceil(u1));
-        };
         std::size_t c0, c1, r0, r1;
-        cellRange(xlo, xhi, x0_, dx_, cols_, c0, c1);
-        cellRange(ylo, yhi, y0_, dy_, rows_, r0, r1);
+        pointRange(xlo, xhi, x0_, dx_, cols_, c0, c1);
+        pointRange(ylo, yhi, y0_, dy_, rows_, r0, r1);
         // A grid point on a block border belongs to both blocks; the lower one suffices for the
         // cells below the border, so use (index - 1) / B for the upper ends except at 0.
-        const std::size_t bc0 = c0 / blockSize, bc1 = std::min(bcols_ - 1, c1 == 0 ? 0 : (c1 - 1) / blockSize);
-        const std::size_t br0 = r0 / blockSize, br1 = std::min(brows_ - 1, r1 == 0 ? 0 : (r1 - 1) / blockSize);
+        const Level &L = levels_.front();
+        const std::size_t bc0 = c0 / blockSize, bc1 = std::min(L.cols - 1, c1 == 0 ? 0 : (c1 - 1) / blockSize);
+        const std::size_t br0 = r0 / blockSize, br1 = std::min(L.rows - 1, r1 == 0 ? 0 : (r1 - 1) / blockSize);
         double m = -std::numeric_limits<double>::infinity();
         for (std::size_t i = br0; i <= std::max(br0, br1); ++i)
             for (std::size_t j = bc0; j <= std::max(bc0, bc1); ++j)
-                m = std::max(m, blockMax_[i * bcols_ + j]);
+                m = std::max(m, L.hi[i * L.cols + j]);
         return m;
+    }
+
+    void Terrain::boundsOver(double xlo, double xhi, double ylo, double yhi, double &lo, double &hi) const
+    {
+        // The grid point ranges by a multiplication (a division costs more than the rest), widened
+        // by one point each way for its rounding (a relative 1e-16, far below one point).
+        const auto range = [](double a, double b, double o, double inv, std::size_t n, std::size_t &i0, std::size_t &i1)
+        {
+            const double top = static_cast<double>(n - 1);
+            const double u0 = (a - o) * inv - 1.0, u1 = (b - o) * inv + 1.0;
+            if (!(u0 <= top && u1 >= 0.0))  // NaN, or wholly beyond one edge: the whole axis
+            {
+                i0 = 0, i1 = n - 1;
+                return;
+            }
+            i0 = u0 > 0.0 ? static_cast<std::size_t>(u0) : 0;
+            i1 = u1 < top ? static_cast<std::size_t>(std::ceil(u1)) : n - 1;
+        };
+        std::size_t c0, c1, r0, r1;
+        range(xlo, xhi, x0_, invDx_, cols_, c0, c1);
+        range(ylo, yhi, y0_, invDy_, rows_, r0, r1);
+        // The first level whose blocks span the range: it meets at most two blocks per axis.
+        const std::size_t extent = std::max(c1 - c0, r1 - r0);
+        std::size_t l = 0;
+        while (l + 1 < levels_.size() && levels_[l].span < extent)
+            ++l;
+        const Level &L = levels_[l];
+        const std::size_t s = L.span;
+        const std::size_t bc0 = std::min(L.cols - 1, c0 / s), bc1 = std::min(L.cols - 1, c1 == 0 ? 0 : (c1 - 1) / s);
+        const std::size_t br0 = std::min(L.rows - 1, r0 / s), br1 = std::min(L.rows - 1, r1 == 0 ? 0 : (r1 - 1) / s);
+        double a = std::numeric_limits<double>::infinity(), b = -a;
+        for (std::size_t i = br0; i <= std::max(br0, br1); ++i)
+            for (std::size_t j = bc0; j <= std::max(bc0, bc1); ++j)
+            {
+                a = std::min(a, L.lo[i * L.cols + j]);
+                b = std::max(b, L.hi[i * L.cols + j]);
+            }
+        lo = a - margin_;
+        hi = b + margin_;
     }
 
     std::size_t Terrain::nearestIndex(double u, std::size_t n)
@@ -83,21 +161,49 @@ namespace ompl_mcoa::worlds::uav
         return static_cast<std::size_t>(r) - 1;
     }
 
-    double Terrain::height(double x, double y) const
+    void Terrain::locate(double x, double y, std::size_t &i, std::size_t &j, double &tu, double &tv) const
     {
         double u = (x - x0_) / dx_, v = (y - y0_) / dy_;
         u = std::clamp(std::isnan(u) ? 0.0 : u, 0.0, static_cast<double>(cols_ - 1));
         v = std::clamp(std::isnan(v) ? 0.0 : v, 0.0, static_cast<double>(rows_ - 1));
-        std::size_t j = static_cast<std::size_t>(u), i = static_cast<std::size_t>(v);
+        j = static_cast<std::size_t>(u), i = static_cast<std::size_t>(v);
         if (j + 1 >= cols_)
             j = cols_ >= 2 ? cols_ - 2 : 0;
         if (i + 1 >= rows_)
             i = rows_ >= 2 ? rows_ - 2 : 0;
-        const double tu = cols_ >= 2 ? u - static_cast<double>(j) : 0.0;
-        const double tv = rows_ >= 2 ? v - static_cast<double>(i) : 0.0;
+        tu = cols_ >= 2 ? u - static_cast<double>(j) : 0.0;
+        tv = rows_ >= 2 ? v - static_cast<double>(i) : 0.0;
+    }
+
+    double Terrain::bilinear(std::size_t i, std::size_t j, double tu, double tv) const
+    {
         const std::size_t j1 = cols_ >= 2 ? j + 1 : j, i1 = rows_ >= 2 ? i + 1 : i;
         const double h00 = at(i, j), h01 = at(i, j1), h10 = at(i1, j), h11 = at(i1, j1);
         return (1 - tv) * ((1 - tu) * h00 + tu * h01) + tv * ((1 - tu) * h10 + tu * h11);
+    }
+
+    double Terrain::height(double x, double y) const
+    {
+        std::size_t i, j;
+        double tu, tv;
+        locate(x, y, i, j, tu, tv);
+        return bilinear(i, j, tu, tv);
+    }
+
+    bool Terrain::above(double x, double y, double z, double clearance) const
+    {
+        // The cell's four grid points (i..i + 1, j..j + 1) lie in block (i / B, j / B), whose
+        // border belongs to it. lo <= height <= hi, so fl(lo + c) <= fl(height + c) <= fl(hi + c)
+        // (rounding is monotone): z decided against them is decided against the height.
+        std::size_t i, j;
+        double tu, tv;
+        locate(x, y, i, j, tu, tv);
+        const double *b = blockBounds_.data() + 2 * ((i / blockSize) * levels_.front().cols + j / blockSize);
+        if (z >= b[1] + clearance)
+            return true;
+        if (z < b[0] + clearance)
+            return false;
+        return z >= bilinear(i, j, tu, tv) + clearance;
     }
 
     namespace

@@ -69,14 +69,46 @@ namespace ompl_mcoa::worlds::uav
         };
     }  // namespace
 
+    namespace
+    {
+        /// The offset (ex, ey) from the axis (cx, cy) to the closest point of a-b in x-y:
+        /// axisSegmentDistance() is its hypot.
+        void axisOffset(double cx, double cy, const Point3 &a, const Point3 &b, double &ex, double &ey)
+        {
+            const double dx = b[0] - a[0], dy = b[1] - a[1];
+            const double L2 = dx * dx + dy * dy;
+            double t = 0;
+            if (L2 > 0)
+                t = std::clamp(((cx - a[0]) * dx + (cy - a[1]) * dy) / L2, 0.0, 1.0);
+            ex = a[0] + t * dx - cx;
+            ey = a[1] + t * dy - cy;
+        }
+
+        /// Exactly axisSegmentDistance(cx, cy, a, b) < R, mostly without the (slow) hypot: the
+        /// sum of squares, off by a relative 2^-52 at most, decides unless it lies within a
+        /// relative 1e-12 of R^2 (hypot is within an ulp of the true distance). R^2 must not
+        /// underflow for that, so a tiny R always takes hypot.
+        bool axisCloserThan(double cx, double cy, const Point3 &a, const Point3 &b, double R)
+        {
+            double ex, ey;
+            axisOffset(cx, cy, a, b, ex, ey);
+            if (R > 1e-100 && R < 1e100)
+            {
+                const double s = ex * ex + ey * ey, R2 = R * R;
+                if (s > R2 * (1 + 1e-12))
+                    return false;
+                if (s < R2 * (1 - 1e-12))
+                    return true;
+            }
+            return std::hypot(ex, ey) < R;
+        }
+    }  // namespace
+
     double axisSegmentDistance(double cx, double cy, const Point3 &a, const Point3 &b)
     {
-        const double dx = b[0] - a[0], dy = b[1] - a[1];
-        const double L2 = dx * dx + dy * dy;
-        double t = 0;
-        if (L2 > 0)
-            t = std::clamp(((cx - a[0]) * dx + (cy - a[1]) * dy) / L2, 0.0, 1.0);
-        return std::hypot(a[0] + t * dx - cx, a[1] + t * dy - cy);
+        double ex, ey;
+        axisOffset(cx, cy, a, b, ex, ey);
+        return std::hypot(ex, ey);
     }
 
     ThreatField::ThreatField(std::vector<Cylinder> cylinders, double inflation, double zlo, double zhi)
@@ -144,12 +176,42 @@ namespace ompl_mcoa::worlds::uav
         double t0, t1;
         if (!clipZ(a, b, c.zmin - inflation_, c.zmax + inflation_, t0, t1))
             return false;
-        return axisSegmentDistance(c.x, c.y, lerp(a, b, t0), lerp(a, b, t1)) < c.radius + inflation_;
+        return axisCloserThan(c.x, c.y, lerp(a, b, t0), lerp(a, b, t1), c.radius + inflation_);
     }
 
     bool ThreatField::pointClear(const Point3 &p) const
     {
         return segmentClear(p, p);
+    }
+
+    bool ThreatField::clearAround(const Point3 &p, const Point3 &q) const
+    {
+        // The point test of a sample s near p-q: z in [zmin - r, zmax + r] and x-y distance to the
+        // axis < R. Each sample's z lies between p's and q's (monotone rounding), its x-y
+        // distance to the axis is at least the segment's minus its rounding error (~1e-15 of
+        // the size): the margin covers that, the distance's own rounding and the broadphase's.
+        double size = 0;
+        for (int i = 0; i < 3; ++i)
+            size = std::max({size, std::fabs(p[i]), std::fabs(q[i])});
+        const double margin = 1e-9 + 1e-12 * size;
+        bool near = false;
+        forCandidates(p, q, 2 * margin,
+                      [&](std::size_t i)
+                      {
+                          const Cylinder &c = cyl_[i];
+                          const double R = c.radius + inflation_;
+                          const double slack = margin + 1e-12 * (std::fabs(c.x) + std::fabs(c.y) + R);
+                          if (std::max(p[2], q[2]) < c.zmin - inflation_ - slack ||
+                              std::min(p[2], q[2]) > c.zmax + inflation_ + slack)
+                              return false;
+                          double ex, ey;
+                          axisOffset(c.x, c.y, p, q, ex, ey);
+                          const double far = R + slack;  // squares: off by a relative 1e-16
+                          if (!(far < 1e100))
+                              return near = true;  // its square could overflow: not decided here
+                          return near = !(ex * ex + ey * ey >= far * far * (1 + 1e-12));
+                      });
+        return !near;
     }
 
     bool ThreatField::segmentClear(const Point3 &a, const Point3 &b) const

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <typeinfo>
 
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -29,8 +30,7 @@ namespace ompl_mcoa::worlds::uav
 
     bool UavModel::pointValid(const Point3 &p) const
     {
-        if (!(p[0] >= world.xmin && p[0] <= world.xmax && p[1] >= world.ymin && p[1] <= world.ymax && p[2] >= zlo &&
-              p[2] <= zhi))
+        if (!inBounds(p))
             return false;
         return aboveTerrain(p[0], p[1], p[2]) && threats->pointClear(p);
     }
@@ -45,54 +45,135 @@ namespace ompl_mcoa::worlds::uav
         }
     }  // namespace
 
+    namespace
+    {
+        /// What bounds say of every sample of a run: all pass, all fail, or test them one by one.
+        enum class Run
+        {
+            Pass,
+            Fail,
+            Unknown
+        };
+        constexpr std::size_t kFirstRun = 16;     ///< samples in the first run (a block's at 2 a cell)
+        constexpr std::size_t kFirstSamples = 8;  ///< the same for invalidSamples (7 map units apart)
+        constexpr std::size_t kMaxRun = 1024;     ///< runs grow to at most this many samples
+
+        /// Samples 0 .. n - 1 in runs, left to right: `judge(k0, k1)` gives the verdict on the run
+        /// [k0, k1) from bounds (cheap); a run it cannot decide is halved down to `leaf` samples,
+        /// and then `exact(k)` tests each of its samples (a run of one sample is judged first when
+        /// leaf is 1: cheaper bounds than the exact test). A decided run doubles the next one.
+        /// `fail(k0, k1)` is told of every run of failing samples and returns true to stop.
+        template <class Judge, class Exact, class Fail>
+        void scanRuns(std::size_t n, std::size_t first, std::size_t leaf, const Judge &judge, const Exact &exact,
+                      const Fail &fail)
+        {
+            std::size_t k = 0, run = first;
+            while (k < n)
+            {
+                const std::size_t end = std::min(n, k + run);
+                const Run v = end - k > leaf || leaf == 1 ? judge(k, end) : Run::Unknown;
+                if (v == Run::Unknown && end - k > leaf)
+                {
+                    run = std::max(leaf, (end - k) / 2);
+                    continue;
+                }
+                if (v == Run::Fail && fail(k, end))
+                    return;
+                if (v == Run::Unknown)
+                    for (; k < end; ++k)
+                        if (!exact(k) && fail(k, k + 1))
+                            return;
+                k = end;
+                run = std::min(kMaxRun, 2 * run);
+            }
+        }
+
+        /// The terrain's verdict on every point whose coordinates lie between p's and q's: all
+        /// at least `clearance` above the terrain, all below that, or not known. Exact: the
+        /// bounds contain height()'s rounding, and a + c rounds monotonically in a.
+        Run terrainVerdict(const Terrain &T, double clearance, const Point3 &p, const Point3 &q)
+        {
+            for (int i = 0; i < 3; ++i)
+                if (std::isnan(p[i]) || std::isnan(q[i]))
+                    return Run::Unknown;
+            double lo, hi;
+            T.boundsOver(std::min(p[0], q[0]), std::max(p[0], q[0]), std::min(p[1], q[1]), std::max(p[1], q[1]), lo,
+                         hi);
+            if (std::max(p[2], q[2]) < lo + clearance)
+                return Run::Fail;
+            if (std::min(p[2], q[2]) >= hi + clearance)
+                return Run::Pass;
+            return Run::Unknown;
+        }
+    }  // namespace
+
     std::size_t UavModel::firstTerrainFailure(const Point3 &a, const Point3 &b, std::size_t &n) const
     {
         // The fine test: samples t_k = k / (n - 1), k = 0..n-1, at x-y spacing <= resolution.
-        // Pieces of about one terrain block are first tested against the block maxima: a piece
-        // whose lower end flies above every grid value around it cannot fail, so its samples
-        // are skipped. The answer is the same as testing every sample.
+        // A sample's coordinates grow monotonically with k (a + t (b - a) rounds monotonically in
+        // t), so the samples of a run lie in the box of its first and last: where the terrain's
+        // bounds over that box decide, they decide every sample of the run.
         n = terrainSamples(a, b, terrainResolution);
         const Terrain &T = *world.terrain;
         const double c = world.terrainClearance;
-        auto sampleOk = [&](std::size_t k)
-        {
-            const double t = n == 1 ? 1.0 : static_cast<double>(k) / static_cast<double>(n - 1);
-            return aboveTerrain(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]));
-        };
-        if (n == 1)
-            return sampleOk(0) ? n : 0;
-        const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
-        const double pieceLen = static_cast<double>(Terrain::blockSize) * std::min(T.dx(), T.dy());
-        const std::size_t pieces = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / pieceLen)));
         const double last = static_cast<double>(n - 1);
-        std::size_t k = 0;  // next sample to test
-        for (std::size_t p = 0; p < pieces && k < n; ++p)
+        auto sample = [&](std::size_t k)
         {
-            const double ta = static_cast<double>(p) / static_cast<double>(pieces);
-            const double tb = p + 1 == pieces ? 1.0 : static_cast<double>(p + 1) / static_cast<double>(pieces);
-            const double xa = a[0] + ta * (b[0] - a[0]), xb = a[0] + tb * (b[0] - a[0]);
-            const double ya = a[1] + ta * (b[1] - a[1]), yb = a[1] + tb * (b[1] - a[1]);
-            const double zlow = std::min(a[2] + ta * (b[2] - a[2]), a[2] + tb * (b[2] - a[2]));
-            const std::size_t kEnd =
-                p + 1 == pieces ? n : std::min(n, static_cast<std::size_t>(std::floor(tb * last)) + 1);
-            if (zlow >= T.maxOver(std::min(xa, xb), std::max(xa, xb), std::min(ya, yb), std::max(ya, yb)) + c)
+            const double t = n == 1 ? 1.0 : static_cast<double>(k) / last;
+            return Point3{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
+        };
+        std::size_t first = n;
+        scanRuns(
+            n, kFirstRun, 4,
+            [&](std::size_t k0, std::size_t k1) { return terrainVerdict(T, c, sample(k0), sample(k1 - 1)); },
+            [&](std::size_t k)
             {
-                k = std::max(k, kEnd);
-                continue;
-            }
-            for (; k < kEnd; ++k)
-                if (!sampleOk(k))
-                    return k;
-        }
-        return n;
+                const Point3 p = sample(k);
+                return aboveTerrain(p[0], p[1], p[2]);
+            },
+            [&](std::size_t k0, std::size_t) { return first = k0, true; });
+        return first;
+    }
+
+    std::size_t UavModel::invalidSamples(const ob::StateSpace &space, const ob::State *a, const ob::State *b,
+                                         std::size_t n, ob::State *probe, const std::function<void()> &poll) const
+    {
+        // The samples are the space's interpolations, as the generic count makes them; a
+        // RealVectorStateSpace's (from + (to - from) t per coordinate) grow monotonically with t,
+        // so a run's samples lie in the box of its first and last (firstTerrainFailure()).
+        const bool monotone = typeid(space) == typeid(ob::RealVectorStateSpace);
+        std::size_t work = 0, bad = 0;
+        auto sample = [&](std::size_t j)
+        {
+            if (++work % 32 == 0)
+                poll();
+            space.interpolate(a, b, (static_cast<double>(j) + 0.5) / static_cast<double>(n), probe);
+            return toPoint(probe);
+        };
+        const auto judge = [&](std::size_t j0, std::size_t j1)
+        {
+            if (!monotone)
+                return Run::Unknown;
+            const Point3 p = sample(j0), q = sample(j1 - 1);
+            const Run v = terrainVerdict(*world.terrain, world.terrainClearance, p, q);
+            if (v != Run::Pass)
+                return v;
+            // The bounds test is monotone too: both ends inside, every sample inside.
+            return inBounds(p) && inBounds(q) && threats->clearAround(p, q) ? Run::Pass : Run::Unknown;
+        };
+        scanRuns(
+            n, kFirstSamples, 4, judge, [&](std::size_t j) { return pointValid(sample(j)); },
+            [&](std::size_t j0, std::size_t j1) { return bad += j1 - j0, false; });
+        return bad;
     }
 
     bool UavModel::segmentValid(const Point3 &a, const Point3 &b) const
     {
-        std::size_t n;
-        if (firstTerrainFailure(a, b, n) < n)
+        // The threats first: their exact test costs less than the terrain's samples.
+        if (!threats->segmentClear(a, b))
             return false;
-        return threats->segmentClear(a, b);
+        std::size_t n;
+        return firstTerrainFailure(a, b, n) >= n;
     }
 
     double UavModel::lastValidFraction(const Point3 &a, const Point3 &b) const
@@ -148,6 +229,13 @@ namespace ompl_mcoa::worlds::uav
     bool UavValidityChecker::isValid(const ob::State *state) const
     {
         return model_->pointValid(toPoint(state));
+    }
+
+    std::size_t UavValidityChecker::invalidSamples(const ob::StateSpace &space, const ob::State *a, const ob::State *b,
+                                                   std::size_t n, ob::State *probe,
+                                                   const std::function<void()> &poll) const
+    {
+        return model_->invalidSamples(space, a, b, n, probe, poll);
     }
 
     double UavValidityChecker::clearance(const ob::State *state) const

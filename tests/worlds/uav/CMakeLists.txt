@@ -8,3 +8,4 @@ ompl_mcoa_test(test_uav_paper_cost_kernels test_paper_cost_kernels.cpp LIBS ompl
 add_test(NAME uav.kernel_symbols_apart
          COMMAND ${CMAKE_COMMAND} "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:ompl_mcoa_uav>,$<COMMA>>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_kernel_symbols.cmake)
+ompl_mcoa_test(test_uav_fast_checks test_fast_checks.cpp LIBS ompl_mcoa_scenarios)

@@ -97,6 +97,12 @@ namespace ompl_mcoa::worlds::uav
         /// Bilinear height (see the file comment).
         double height(double x, double y) const;
 
+        /// Exactly `z >= height(x, y) + clearance`, usually without reading the heights: the
+        /// bounds of the block of blockSize x blockSize cells that holds (x, y)'s cell (a small
+        /// table that stays in the cache, where the heights are 8 MB for the paper's world)
+        /// decide first, the bilinear height only when z lies within them.
+        bool above(double x, double y, double z, double clearance) const;
+
         /// 0-based grid index of the reference's clamp(|round(u)|, 1, n).
         static std::size_t nearestIndex(double u, std::size_t n);
 
@@ -107,13 +113,43 @@ namespace ompl_mcoa::worlds::uav
         double maxOver(double xlo, double xhi, double ylo, double yhi) const;
         static constexpr std::size_t blockSize = 8;
 
+        /// Bounds of what height() computes anywhere in the box [xlo, xhi] x [ylo, yhi]:
+        /// lo <= height(x, y) <= hi, the rounding of height()'s arithmetic included (a margin of
+        /// 1e-12 (1 + the largest |height|)), so that a test against them is as exact as
+        /// height() itself. From a pyramid of block minima and maxima (blocks of blockSize x 2^L
+        /// cells, the level whose blocks are at least the box's size: at most 2 x 2 of them), so
+        /// a box of any size costs a few look-ups; the bounds are looser the larger the box.
+        void boundsOver(double xlo, double xhi, double ylo, double yhi, double &lo, double &hi) const;
+
     private:
+        /// One level of the pyramid: blocks of `span` x `span` cells, each with the least and the
+        /// largest value of its grid points, its border's included.
+        struct Level
+        {
+            std::size_t span, rows, cols;
+            std::vector<double> lo, hi;
+        };
+        /// The grid point range [a, b] along one axis that a coordinate range [lo, hi] reads
+        /// (clamped like height(); the whole axis for NaN).
+        static void pointRange(double lo, double hi, double o, double d, std::size_t n, std::size_t &a, std::size_t &b);
+        /// Level 0 from the heights, then each level from the one below (2 x 2 blocks each).
+        void buildPyramid();
+        /// The cell height() reads at (x, y): its grid point of least indices (row i, col j) and
+        /// (x, y)'s fractions across it.
+        void locate(double x, double y, std::size_t &i, std::size_t &j, double &tu, double &tv) const;
+        /// height()'s interpolation in the cell of (i, j) at fractions (tu, tv).
+        double bilinear(std::size_t i, std::size_t j, double tu, double tv) const;
+
         std::size_t rows_, cols_;
         std::vector<double> h_;
         double x0_, y0_, dx_, dy_;
         double min_{0}, max_{0};
-        std::size_t brows_{0}, bcols_{0};
-        std::vector<double> blockMax_;  ///< per block: max over its grid points, borders included
+        double invDx_{1}, invDy_{1};  ///< 1 / dx, 1 / dy (boundsOver())
+        double margin_{0};            ///< boundsOver()'s allowance for height()'s rounding
+        std::vector<Level> levels_;   ///< level L: blocks of blockSize x 2^L cells, up to one block
+        /// Level 0's bounds with the margin, side by side (one cache line per look-up): block k's
+        /// at 2k (least) and 2k + 1 (largest).
+        std::vector<double> blockBounds_;
     };
 
     using TerrainPtr = std::shared_ptr<const Terrain>;

@@ -61,6 +61,11 @@ namespace ompl_mcoa::worlds::uav
 
         /// Exact: the point lies in no inflated cylinder.
         bool pointClear(const Point3 &p) const;
+        /// True when every inflated cylinder stays farther than a small margin (1e-9 + 1e-12 of
+        /// the coordinates' size) from the segment p-q, in z or in x-y: then pointClear() holds
+        /// at every point within rounding error of the segment (the samples of a straight
+        /// motion between p and q), exactly. False says nothing. For testing many points at once.
+        bool clearAround(const Point3 &p, const Point3 &q) const;
         /// Exact: the closed segment a-b meets no inflated cylinder (FCL broadphase + analytic).
         bool segmentClear(const Point3 &a, const Point3 &b) const;
         /// The smallest t in [0, 1] at which a + t(b - a) enters an inflated cylinder, or a value

@@ -15,6 +15,7 @@
 /// `terrainResolution` apart in x-y along it (default: half the terrain's grid spacing, 0.5
 /// map units for the paper's world), end points included.
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -24,6 +25,7 @@
 #include <ompl/base/StateValidityChecker.h>
 
 #include "ompl_mcoa/planners/PathCostObjective.h"
+#include "ompl_mcoa/planners/SegmentSampler.h"
 #include "ompl_mcoa/worlds/uav/Threats.h"
 #include "ompl_mcoa/worlds/uav/World.h"
 
@@ -41,7 +43,7 @@ namespace ompl_mcoa::worlds::uav
         /// Terrain part of validity at one point: z >= H(x, y) + clearance.
         bool aboveTerrain(double x, double y, double z) const
         {
-            return z >= world.terrain->height(x, y) + world.terrainClearance;
+            return world.terrain->above(x, y, z, world.terrainClearance);  // z >= H(x, y) + clearance
         }
         /// The whole validity test of a point (bounds, terrain, threats).
         bool pointValid(const Point3 &p) const;
@@ -52,7 +54,22 @@ namespace ompl_mcoa::worlds::uav
         /// last terrain sample before the first failure, or just before the first threat contact).
         double lastValidFraction(const Point3 &a, const Point3 &b) const;
         /// Index of the first terrain sample of a-b that fails (n = the sample count when none).
+        /// Runs of samples are decided whole where the terrain's bounds near them (Terrain::
+        /// boundsOver) leave no doubt; the answer is that of testing every sample.
         std::size_t firstTerrainFailure(const Point3 &a, const Point3 &b, std::size_t &n) const;
+        /// SegmentSampler::invalidSamples for pointValid() on states of a RealVectorStateSpace(3)
+        /// (any other space: one isValid-equivalent test per sample). Runs of samples below the
+        /// terrain's lower bound count whole, runs above its upper bound, inside the bounds and
+        /// clear of every threat's box pass whole; the others are tested one by one.
+        std::size_t invalidSamples(const ompl::base::StateSpace &space, const ompl::base::State *a,
+                                   const ompl::base::State *b, std::size_t n, ompl::base::State *probe,
+                                   const std::function<void()> &poll) const;
+        /// The bounds test of pointValid() alone.
+        bool inBounds(const Point3 &p) const
+        {
+            return p[0] >= world.xmin && p[0] <= world.xmax && p[1] >= world.ymin && p[1] <= world.ymax &&
+                   p[2] >= zlo && p[2] <= zhi;
+        }
     };
     using UavModelPtr = std::shared_ptr<const UavModel>;
 
@@ -61,11 +78,15 @@ namespace ompl_mcoa::worlds::uav
 
     Point3 toPoint(const ompl::base::State *s);
 
-    class UavValidityChecker : public ompl::base::StateValidityChecker
+    class UavValidityChecker : public ompl::base::StateValidityChecker, public ompl_mcoa::SegmentSampler
     {
     public:
         UavValidityChecker(const ompl::base::SpaceInformationPtr &si, UavModelPtr model);
         bool isValid(const ompl::base::State *state) const override;
+        /// UavModel::invalidSamples: the count the samples' isValid() would give, faster.
+        std::size_t invalidSamples(const ompl::base::StateSpace &space, const ompl::base::State *a,
+                                   const ompl::base::State *b, std::size_t n, ompl::base::State *probe,
+                                   const std::function<void()> &poll) const override;
         /// min(height above terrain - clearance, x-y gap to the nearest inflated threat at this
         /// altitude, distance to the map's x-y edge); negative when invalid.
         double clearance(const ompl::base::State *state) const override;
