@@ -11,6 +11,7 @@
 /// generic loop's, exactly: WaypointProblem uses it in place of that loop when the state
 /// validity checker implements this interface, and tests compare the two.
 
+#include <algorithm>
 #include <cstddef>
 #include <functional>
 
@@ -33,4 +34,43 @@ namespace ompl_mcoa
                                            const ompl::base::State *b, std::size_t n, ompl::base::State *probe,
                                            const std::function<void()> &poll) const = 0;
     };
+
+    /// What bounds say of every sample of a run (sampleRuns()): all pass, all fail, or not known.
+    enum class SampleRun
+    {
+        Pass,
+        Fail,
+        Unknown
+    };
+
+    /// A sampler's scan of samples 0 .. n - 1 in runs, left to right: `judge(k0, k1)` gives the
+    /// verdict on the run [k0, k1) from bounds (cheap; a world's, on the box of the run's first
+    /// and last samples); a run it cannot decide is halved down to `leaf` samples, and `exact(k)`
+    /// then tests each of its samples. The first run has `first` samples; a decided run doubles
+    /// the next one, up to `most`. `fail(k0, k1)` is told of every run of failing samples and
+    /// returns true to stop the scan.
+    template <class Judge, class Exact, class Fail>
+    void sampleRuns(std::size_t n, std::size_t first, std::size_t leaf, std::size_t most, const Judge &judge,
+                    const Exact &exact, const Fail &fail)
+    {
+        std::size_t k = 0, run = first;
+        while (k < n)
+        {
+            const std::size_t end = std::min(n, k + run);
+            const SampleRun v = end - k > leaf ? judge(k, end) : SampleRun::Unknown;
+            if (v == SampleRun::Unknown && end - k > leaf)
+            {
+                run = std::max(leaf, (end - k) / 2);
+                continue;
+            }
+            if (v == SampleRun::Fail && fail(k, end))
+                return;
+            if (v == SampleRun::Unknown)
+                for (; k < end; ++k)
+                    if (!exact(k) && fail(k, k + 1))
+                        return;
+            k = end;
+            run = std::min(most, 2 * run);
+        }
+    }
 }  // namespace ompl_mcoa

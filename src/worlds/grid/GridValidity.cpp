@@ -273,6 +273,27 @@ namespace ompl_mcoa::worlds::grid
         }
     }  // namespace
 
+    std::size_t GridValidity::invalidSamples(const ompl::base::StateSpace &space, const ompl::base::State *a,
+                                             const ompl::base::State *b, std::size_t n, ompl::base::State *probe,
+                                             const std::function<void()> &poll) const
+    {
+        // The samples one by one, as the generic loop makes them, without its two virtual calls
+        // per sample (SpaceInformation::isValid, then isValid()): a sample's test costs about
+        // as much as they do. Runs decided by a summed-area table of the blocked cells were
+        // tried and were slower: on these maps a run's neighbourhood is seldom all free or all
+        // blocked, and its two end samples cost more than the tests they save.
+        std::size_t bad = 0;
+        for (std::size_t j = 0; j < n; ++j)
+        {
+            if ((j + 1) % 64 == 0)
+                poll();
+            space.interpolate(a, b, (static_cast<double>(j) + 0.5) / static_cast<double>(n), probe);
+            const double *v = xy(probe);
+            bad += !pointValid(v[0], v[1]);
+        }
+        return bad;
+    }
+
     double GridValidity::clearance(double x, double y, double cap) const
     {
         const GridMap &g = *map_;
@@ -311,6 +332,14 @@ namespace ompl_mcoa::worlds::grid
     {
         const double *v = xy(state);
         return validity_.pointValid(v[0], v[1]);
+    }
+
+    std::size_t GridStateValidityChecker::invalidSamples(const ompl::base::StateSpace &space,
+                                                         const ompl::base::State *a, const ompl::base::State *b,
+                                                         std::size_t n, ompl::base::State *probe,
+                                                         const std::function<void()> &poll) const
+    {
+        return validity_.invalidSamples(space, a, b, n, probe, poll);
     }
 
     double GridStateValidityChecker::clearance(const ompl::base::State *state) const

@@ -47,46 +47,11 @@ namespace ompl_mcoa::worlds::uav
 
     namespace
     {
-        /// What bounds say of every sample of a run: all pass, all fail, or test them one by one.
-        enum class Run
-        {
-            Pass,
-            Fail,
-            Unknown
-        };
+        using Run = ompl_mcoa::SampleRun;
         constexpr std::size_t kFirstRun = 16;     ///< samples in the first run (a block's at 2 a cell)
         constexpr std::size_t kFirstSamples = 8;  ///< the same for invalidSamples (7 map units apart)
         constexpr std::size_t kMaxRun = 1024;     ///< runs grow to at most this many samples
-
-        /// Samples 0 .. n - 1 in runs, left to right: `judge(k0, k1)` gives the verdict on the run
-        /// [k0, k1) from bounds (cheap); a run it cannot decide is halved down to `leaf` samples,
-        /// and then `exact(k)` tests each of its samples (a run of one sample is judged first when
-        /// leaf is 1: cheaper bounds than the exact test). A decided run doubles the next one.
-        /// `fail(k0, k1)` is told of every run of failing samples and returns true to stop.
-        template <class Judge, class Exact, class Fail>
-        void scanRuns(std::size_t n, std::size_t first, std::size_t leaf, const Judge &judge, const Exact &exact,
-                      const Fail &fail)
-        {
-            std::size_t k = 0, run = first;
-            while (k < n)
-            {
-                const std::size_t end = std::min(n, k + run);
-                const Run v = end - k > leaf || leaf == 1 ? judge(k, end) : Run::Unknown;
-                if (v == Run::Unknown && end - k > leaf)
-                {
-                    run = std::max(leaf, (end - k) / 2);
-                    continue;
-                }
-                if (v == Run::Fail && fail(k, end))
-                    return;
-                if (v == Run::Unknown)
-                    for (; k < end; ++k)
-                        if (!exact(k) && fail(k, k + 1))
-                            return;
-                k = end;
-                run = std::min(kMaxRun, 2 * run);
-            }
-        }
+        constexpr std::size_t kLeafRun = 4;       ///< an undecided run this short is tested sample by sample
 
         /// The terrain's verdict on every point whose coordinates lie between p's and q's: all
         /// at least `clearance` above the terrain, all below that, or not known. Exact: the
@@ -123,8 +88,8 @@ namespace ompl_mcoa::worlds::uav
             return Point3{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
         };
         std::size_t first = n;
-        scanRuns(
-            n, kFirstRun, 4,
+        ompl_mcoa::sampleRuns(
+            n, kFirstRun, kLeafRun, kMaxRun,
             [&](std::size_t k0, std::size_t k1) { return terrainVerdict(T, c, sample(k0), sample(k1 - 1)); },
             [&](std::size_t k)
             {
@@ -161,8 +126,8 @@ namespace ompl_mcoa::worlds::uav
             // The bounds test is monotone too: both ends inside, every sample inside.
             return inBounds(p) && inBounds(q) && threats->clearAround(p, q) ? Run::Pass : Run::Unknown;
         };
-        scanRuns(
-            n, kFirstSamples, 4, judge, [&](std::size_t j) { return pointValid(sample(j)); },
+        ompl_mcoa::sampleRuns(
+            n, kFirstSamples, kLeafRun, kMaxRun, judge, [&](std::size_t j) { return pointValid(sample(j)); },
             [&](std::size_t j0, std::size_t j1) { return bad += j1 - j0, false; });
         return bad;
     }

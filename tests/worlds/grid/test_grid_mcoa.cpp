@@ -6,10 +6,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <random>
 
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/util/Console.h>
 
 #include "ompl_mcoa/planners/MCOA.h"
+#include "ompl_mcoa/planners/SegmentSampler.h"
+#include "ompl_mcoa/planners/WaypointProblem.h"
 #include "ompl_mcoa/worlds/grid/GridScenario.h"
 #include "ompl_mcoa/worlds/grid/PathRefiner.h"
 
@@ -110,4 +116,53 @@ TEST(GridMCOA, UnseenRandomMaps)
     for (double m : means)
         sum += m;
     EXPECT_LE(sum / static_cast<double>(means.size()), 1.05);
+}
+
+// The grid's SegmentSampler counts a rejected segment's invalid samples as one isValid() each
+// does: on random segments (ends often on grid lines and vertices) and in the waypoint
+// problem's fitness, bit for bit with and without it.
+TEST(GridSampler, CountsAsIsValidDoesAndKeepsTheFitness)
+{
+    auto map = std::make_shared<GridMap>(randomBlockMap(40, 30, 0.25, 77));
+    const GridScenario sc(map, "sampler", Point{0.5, 29.5}, Point{39.5, 0.5});
+    auto ss = sc.makeSetup();
+    ss->setup();
+    const auto si = ss->getSpaceInformation();
+    const auto *sampler = dynamic_cast<const ompl_mcoa::SegmentSampler *>(si->getStateValidityChecker().get());
+    ASSERT_NE(sampler, nullptr);
+    std::mt19937_64 rng(8);
+    std::uniform_real_distribution<double> X(-1, 41), Y(-1, 31);
+    ompl::base::ScopedState<> a(si), b(si), probe(si), probe2(si);
+    std::size_t polls = 0;
+    for (int k = 0; k < 20000; ++k)
+    {
+        const bool lines = k % 3 == 0;  // ends on grid points
+        a[0] = lines ? std::round(X(rng)) : X(rng), a[1] = lines ? std::round(Y(rng)) : Y(rng);
+        b[0] = k % 5 == 0 ? a[0] : X(rng), b[1] = Y(rng);
+        const std::size_t n = 1 + static_cast<std::size_t>(k % 150);
+        std::size_t plain = 0;
+        for (std::size_t j = 0; j < n; ++j)
+        {
+            si->getStateSpace()->interpolate(a.get(), b.get(), (static_cast<double>(j) + 0.5) / static_cast<double>(n),
+                                             probe.get());
+            plain += !si->isValid(probe.get());
+        }
+        ASSERT_EQ(sampler->invalidSamples(*si->getStateSpace(), a.get(), b.get(), n, probe2.get(), [&] { ++polls; }),
+                  plain);
+    }
+    EXPECT_GT(polls, 0u);
+    const auto pd = ss->getProblemDefinition();
+    const auto *start = pd->getStartState(0), *goal = pd->getGoal()->as<ompl::base::GoalState>()->getState();
+    ompl_mcoa::WaypointProblem fast(si, ss->getOptimizationObjective(), start, goal, 6);
+    ompl_mcoa::WaypointProblem slow(si, ss->getOptimizationObjective(), start, goal, 6);
+    slow.setSegmentSampler(false);
+    ASSERT_TRUE(fast.usesSegmentSampler());
+    for (int k = 0; k < 3000; ++k)
+    {
+        std::vector<double> x(fast.dimension());
+        for (std::size_t j = 0; j < x.size(); ++j)
+            x[j] = std::uniform_real_distribution<double>(fast.lowerBounds()[j], fast.upperBounds()[j])(rng);
+        const double f = fast.fitness(x.data()), g = slow.fitness(x.data());
+        ASSERT_EQ(std::memcmp(&f, &g, sizeof f), 0) << k;
+    }
 }

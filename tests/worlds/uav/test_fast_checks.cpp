@@ -93,8 +93,7 @@ namespace
     /// A segment of the world whose ends are near the terrain (it dips in and out of it).
     std::pair<Point3, Point3> segmentNearGround(std::mt19937_64 &rng, const World &w, double reach)
     {
-        std::uniform_real_distribution<double> X(w.xmin, w.xmax), Y(w.ymin, w.ymax), D(-reach, reach),
-            Z(-40, 60);
+        std::uniform_real_distribution<double> X(w.xmin, w.xmax), Y(w.ymin, w.ymax), D(-reach, reach), Z(-40, 60);
         Point3 a{X(rng), Y(rng), 0}, b{a[0] + D(rng), a[1] + D(rng), 0};
         a[2] = w.terrain->height(a[0], a[1]) + Z(rng);
         b[2] = w.terrain->height(b[0], b[1]) + Z(rng);
@@ -131,7 +130,8 @@ TEST(UavFastChecks, BoundsOverContainEveryHeightOfTheBox)
         std::uniform_real_distribution<double> S(0, 300 * T->dx()), V(0, 1);
         for (int k = 0; k < 5000; ++k)
         {
-            const double x0 = coordinate(rng, T->x0(), T->dx(), T->cols()), y0 = coordinate(rng, T->y0(), T->dy(), T->rows());
+            const double x0 = coordinate(rng, T->x0(), T->dx(), T->cols()),
+                         y0 = coordinate(rng, T->y0(), T->dy(), T->rows());
             const double x1 = x0 + S(rng) * (k % 3 == 0 ? 0.01 : 1.0), y1 = y0 + S(rng) * (k % 3 == 0 ? 0.01 : 1.0);
             double lo, hi;
             T->boundsOver(x0, x1, y0, y1, lo, hi);

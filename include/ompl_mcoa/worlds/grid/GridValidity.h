@@ -23,12 +23,14 @@
 /// vertices are decided correctly, not up to a tolerance.
 
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <memory>
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/StateValidityChecker.h>
 
+#include "ompl_mcoa/planners/SegmentSampler.h"
 #include "ompl_mcoa/worlds/grid/GridMap.h"
 
 namespace ompl_mcoa::worlds::grid
@@ -72,6 +74,12 @@ namespace ompl_mcoa::worlds::grid
         /// squared; the path objectives' clearance band asks no more than its band).
         double clearance(double x, double y, double cap = std::numeric_limits<double>::infinity()) const;
 
+        /// SegmentSampler::invalidSamples for pointValid(): the space's samples, one pointValid()
+        /// each (the checker's isValid() without its virtual calls).
+        std::size_t invalidSamples(const ompl::base::StateSpace &space, const ompl::base::State *a,
+                                   const ompl::base::State *b, std::size_t n, ompl::base::State *probe,
+                                   const std::function<void()> &poll) const;
+
     private:
         bool axisSegmentValid(double fixed, double a0, double a1, bool vertical, std::size_t *steps) const;
 
@@ -80,11 +88,15 @@ namespace ompl_mcoa::worlds::grid
 
     /// OMPL state validity checker for a RealVectorStateSpace(2) whose state is (x, y) in the
     /// map plane (y down, see GridMap.h).
-    class GridStateValidityChecker : public ompl::base::StateValidityChecker
+    class GridStateValidityChecker : public ompl::base::StateValidityChecker, public ompl_mcoa::SegmentSampler
     {
     public:
         GridStateValidityChecker(const ompl::base::SpaceInformationPtr &si, GridValidity validity);
         bool isValid(const ompl::base::State *state) const override;
+        /// GridValidity::invalidSamples: the count the samples' isValid() would give, faster.
+        std::size_t invalidSamples(const ompl::base::StateSpace &space, const ompl::base::State *a,
+                                   const ompl::base::State *b, std::size_t n, ompl::base::State *probe,
+                                   const std::function<void()> &poll) const override;
         /// GridValidity::clearance() of the state: the distance to the nearest blocked cell.
         double clearance(const ompl::base::State *state) const override;
 
