@@ -48,6 +48,7 @@
 #include "ompl_mcoa/optim/Problem.h"
 #include "ompl_mcoa/planners/PathCostObjective.h"
 #include "ompl_mcoa/planners/SegmentCache.h"
+#include "ompl_mcoa/planners/SegmentSampler.h"
 #include "ompl_mcoa/planners/StateEncoder.h"
 
 namespace ompl_mcoa
@@ -127,6 +128,9 @@ namespace ompl_mcoa
         double invalidFraction(const std::vector<const ompl::base::State *> &states,
                                std::vector<bool> *segmentValid = nullptr) const;
 
+        /// Samples of a rejected segment between two polls of the interrupt (setInterrupt()).
+        static constexpr std::size_t kSamplesPerPoll = 64;
+
         static constexpr double feasibleLimit()
         {
             return 1e12;
@@ -167,7 +171,8 @@ namespace ompl_mcoa
             return ascending_;
         }
         /// A predicate fitness() polls before each path segment it checks (not one the segment
-        /// cache knows) and before each sample of a rejected segment; when it returns true, fitness() throws
+        /// cache knows) and after every kSamplesPerPoll samples of a rejected segment (a poll costs
+        /// a clock read, 25 ns on a VM, about what a sample costs); when it returns true, fitness() throws
         /// optim::EvaluationInterrupted, so a deadline falls inside one evaluation rather than
         /// after it (one evaluation of a 1000-waypoint path through clutter takes 100 ms and
         /// more). It is called from the evaluation threads: it must be thread-safe. Empty (the
@@ -193,6 +198,17 @@ namespace ompl_mcoa
         bool segmentCacheEnabled() const
         {
             return cacheOn_;
+        }
+        /// Whether a rejected segment's samples are counted by the state validity checker's
+        /// SegmentSampler when it implements one (default: on), else by one isValid() each. The
+        /// values are the same either way. Set it before evaluating, not while evaluations run.
+        void setSegmentSampler(bool on)
+        {
+            samplerOn_ = on;
+        }
+        bool usesSegmentSampler() const
+        {
+            return samplerOn_ && sampler_ != nullptr;
         }
         /// The segment caches' look-ups so far, over every thread (none before the first
         /// evaluation with a cache).
@@ -238,6 +254,9 @@ namespace ompl_mcoa
         ompl::base::SpaceInformationPtr si_;
         ompl::base::OptimizationObjectivePtr opt_;
         const PathCostObjective *pathObjective_{nullptr};
+        /// The state validity checker as a SegmentSampler (null when it is none).
+        std::shared_ptr<const SegmentSampler> sampler_;
+        bool samplerOn_{true};
         std::shared_ptr<const StateEncoder> encoder_;
         ompl::base::State *start_{nullptr};
         ompl::base::State *goal_{nullptr};
