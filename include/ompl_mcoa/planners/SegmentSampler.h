@@ -20,6 +20,11 @@
 
 namespace ompl_mcoa
 {
+    /// Samples of a rejected segment between two polls of the evaluation's interrupt, in the
+    /// generic loop and in every sampler (a poll reads the clock, 25 ns on a VM: about what a
+    /// sample's test costs).
+    constexpr std::size_t kSamplesPerPoll = 64;
+
     class SegmentSampler
     {
     public:
@@ -28,8 +33,8 @@ namespace ompl_mcoa
         /// How many of the states s_j, j = 0 .. n - 1, that space.interpolate(a, b, (j + 0.5) / n,
         /// s_j) makes are invalid (isValid() false): exactly what that loop counts. \p probe is a
         /// state of the space to interpolate into (its value on return is unspecified). \p poll
-        /// is called now and then between samples (every few dozen; it may throw, which ends
-        /// the count).
+        /// is called between samples, every kSamplesPerPoll tests (it may throw, which ends the
+        /// count).
         virtual std::size_t invalidSamples(const ompl::base::StateSpace &space, const ompl::base::State *a,
                                            const ompl::base::State *b, std::size_t n, ompl::base::State *probe,
                                            const std::function<void()> &poll) const = 0;

@@ -128,9 +128,6 @@ namespace ompl_mcoa
         double invalidFraction(const std::vector<const ompl::base::State *> &states,
                                std::vector<bool> *segmentValid = nullptr) const;
 
-        /// Samples of a rejected segment between two polls of the interrupt (setInterrupt()).
-        static constexpr std::size_t kSamplesPerPoll = 64;
-
         static constexpr double feasibleLimit()
         {
             return 1e12;

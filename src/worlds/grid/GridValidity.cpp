@@ -285,7 +285,7 @@ namespace ompl_mcoa::worlds::grid
         std::size_t bad = 0;
         for (std::size_t j = 0; j < n; ++j)
         {
-            if ((j + 1) % 64 == 0)
+            if ((j + 1) % kSamplesPerPoll == 0)
                 poll();
             space.interpolate(a, b, (static_cast<double>(j) + 0.5) / static_cast<double>(n), probe);
             const double *v = xy(probe);

@@ -110,7 +110,7 @@ namespace ompl_mcoa::worlds::uav
         std::size_t work = 0, bad = 0;
         auto sample = [&](std::size_t j)
         {
-            if (++work % 32 == 0)
+            if (++work % kSamplesPerPoll == 0)
                 poll();
             space.interpolate(a, b, (static_cast<double>(j) + 0.5) / static_cast<double>(n), probe);
             return toPoint(probe);
