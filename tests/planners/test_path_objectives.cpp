@@ -435,7 +435,9 @@ TEST(CurvedSpacePlanner, TheFactoryOffersDubinsFromOmpl17AndOwenFromOmpl16On)
     EXPECT_EQ(dubins, ompl_mcoa::compat::kHasSafeDubinsStateSpace);
     EXPECT_EQ(owen, ompl_mcoa::compat::kHasOwenStateSpace);
     if (ompl_mcoa::compat::kHasSafeDubinsStateSpace)
+    {
         EXPECT_EQ(ompl_mcoa::canonicalPlannerName("DUBINSRRTSTAR"), "DubinsRRTstar");
+    }
 }
 
 TEST(CurvedSpacePlanner, OwenRRTstarMeetsTheRadiusAndTheClimbLimit)

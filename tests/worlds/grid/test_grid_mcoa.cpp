@@ -18,6 +18,7 @@
 #include "ompl_mcoa/planners/WaypointProblem.h"
 #include "ompl_mcoa/worlds/grid/GridScenario.h"
 #include "ompl_mcoa/worlds/grid/PathRefiner.h"
+#include "support/SamplerFitness.h"
 
 using namespace ompl_mcoa::worlds::grid;
 
@@ -151,18 +152,5 @@ TEST(GridSampler, CountsAsIsValidDoesAndKeepsTheFitness)
                   plain);
     }
     EXPECT_GT(polls, 0u);
-    const auto pd = ss->getProblemDefinition();
-    const auto *start = pd->getStartState(0), *goal = pd->getGoal()->as<ompl::base::GoalState>()->getState();
-    ompl_mcoa::WaypointProblem fast(si, ss->getOptimizationObjective(), start, goal, 6);
-    ompl_mcoa::WaypointProblem slow(si, ss->getOptimizationObjective(), start, goal, 6);
-    slow.setSegmentSampler(false);
-    ASSERT_TRUE(fast.usesSegmentSampler());
-    for (int k = 0; k < 3000; ++k)
-    {
-        std::vector<double> x(fast.dimension());
-        for (std::size_t j = 0; j < x.size(); ++j)
-            x[j] = std::uniform_real_distribution<double>(fast.lowerBounds()[j], fast.upperBounds()[j])(rng);
-        const double f = fast.fitness(x.data()), g = slow.fitness(x.data());
-        ASSERT_EQ(std::memcmp(&f, &g, sizeof f), 0) << k;
-    }
+    ompl_mcoa::test::expectSameFitnessWithAndWithoutSampler(*ss, 6, rng);
 }

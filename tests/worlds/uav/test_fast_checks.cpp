@@ -17,6 +17,7 @@
 #include "ompl_mcoa/planners/WaypointProblem.h"
 #include "ompl_mcoa/worlds/Scenario.h"
 #include "ompl_mcoa/worlds/uav/UavProblem.h"
+#include "support/SamplerFitness.h"
 
 using namespace ompl_mcoa::worlds::uav;
 namespace ob = ompl::base;
@@ -242,23 +243,7 @@ TEST(UavFastChecks, WaypointFitnessIsTheSameWithAndWithoutTheSampler)
     const auto sc = ompl_mcoa::worlds::makeScenario("uav");
     auto ss = sc->makeSetup();
     ss->setup();
-    const auto pd = ss->getProblemDefinition();
-    const ob::State *start = pd->getStartState(0), *goal = pd->getGoal()->as<ob::GoalState>()->getState();
-    ompl_mcoa::WaypointProblem fast(ss->getSpaceInformation(), ss->getOptimizationObjective(), start, goal, 8);
-    ompl_mcoa::WaypointProblem plain(ss->getSpaceInformation(), ss->getOptimizationObjective(), start, goal, 8);
-    plain.setSegmentSampler(false);
-    ASSERT_TRUE(fast.usesSegmentSampler());
-    ASSERT_FALSE(plain.usesSegmentSampler());
     std::mt19937_64 rng(6);
-    std::size_t infeasible = 0;
-    for (int k = 0; k < 3000; ++k)
-    {
-        std::vector<double> x(fast.dimension());
-        for (std::size_t j = 0; j < x.size(); ++j)
-            x[j] = std::uniform_real_distribution<double>(fast.lowerBounds()[j], fast.upperBounds()[j])(rng);
-        const double f = fast.fitness(x.data()), g = plain.fitness(x.data());
-        ASSERT_EQ(std::memcmp(&f, &g, sizeof f), 0) << k;
-        infeasible += !ompl_mcoa::WaypointProblem::isFeasibleFitness(f);
-    }
+    const std::size_t infeasible = ompl_mcoa::test::expectSameFitnessWithAndWithoutSampler(*ss, 8, rng);
     EXPECT_GT(infeasible, 100u);
 }
