@@ -208,6 +208,107 @@ namespace ompl_mcoa::worlds::uav
 
     namespace
     {
+        /// The parameters s in (0, 1), increasing, at which the grid coordinate ua + s (ub - ua)
+        /// crosses an integer of [0, n - 1]: where a segment crosses the grid lines of one axis.
+        /// Beyond the grid height() is constant along the axis, so no line there matters.
+        class Crossings
+        {
+        public:
+            Crossings(double ua, double ub, std::size_t n) : ua_(ua), span_(ub - ua)
+            {
+                const double top = n >= 2 ? static_cast<double>(n - 1) : -1.0;
+                if (ub > ua)
+                    first_ = std::max(0.0, std::floor(ua) + 1), last_ = std::min(top, std::ceil(ub) - 1), step_ = 1;
+                else
+                    first_ = std::min(top, std::ceil(ua) - 1), last_ = std::max(0.0, std::floor(ub) + 1), step_ = -1;
+                const double count = (last_ - first_) * step_ + 1;
+                count_ = ub != ua && n >= 2 && count > 0 ? static_cast<std::size_t>(count) : 0;
+            }
+            bool done() const
+            {
+                return i_ >= count_;
+            }
+            double at() const
+            {
+                return (first_ + step_ * static_cast<double>(i_) - ua_) / span_;
+            }
+            void next()
+            {
+                ++i_;
+            }
+
+        private:
+            double ua_, span_, first_{0}, last_{0}, step_{1};
+            std::size_t count_{0}, i_{0};
+        };
+
+        std::array<double, 3> along(const std::array<double, 3> &p, const std::array<double, 3> &q, double s)
+        {
+            return {p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1]), p[2] + s * (q[2] - p[2])};
+        }
+    }  // namespace
+
+    bool Terrain::segmentAbove(const std::array<double, 3> &p, const std::array<double, 3> &q, double clearance,
+                               bool startKnown) const
+    {
+        for (int k = 0; k < 3; ++k)
+            if (!std::isfinite(p[k]) || !std::isfinite(q[k]))
+                return false;
+        if ((!startKnown && !above(p[0], p[1], p[2], clearance)) || !above(q[0], q[1], q[2], clearance))
+            return false;
+        // The pieces between consecutive crossings of either axis's grid lines each lie in one
+        // cell: their ends are tested, then each piece's stationary point.
+        Crossings cu((p[0] - x0_) / dx_, (q[0] - x0_) / dx_, cols_), cv((p[1] - y0_) / dy_, (q[1] - y0_) / dy_, rows_);
+        double s0 = 0;
+        while (!cu.done() || !cv.done())
+        {
+            const double su = cu.done() ? 2.0 : cu.at(), sv = cv.done() ? 2.0 : cv.at(), s1 = std::min(su, sv);
+            if (su == s1)
+                cu.next();
+            if (sv == s1)
+                cv.next();
+            const auto m = along(p, q, s1);
+            if (!above(m[0], m[1], m[2], clearance) || (s1 > s0 && !pieceAbove(p, q, s0, s1, clearance)))
+                return false;
+            s0 = std::max(s0, s1);
+        }
+        return pieceAbove(p, q, s0, 1.0, clearance);
+    }
+
+    bool Terrain::pieceAbove(const std::array<double, 3> &p, const std::array<double, 3> &q, double s0, double s1,
+                             double clearance) const
+    {
+        // In the cell, height = h00 + (h01 - h00) tu + (h10 - h00) tv + e tu tv with tu, tv
+        // linear along the piece (tu0 + du r, tv0 + dv r, r in [0, 1]); z - height has the
+        // second derivative -2 e du dv, so an interior least value needs e du dv < 0.
+        const auto m = along(p, q, 0.5 * (s0 + s1));
+        std::size_t i, j;
+        double tum, tvm;
+        locate(m[0], m[1], i, j, tum, tvm);
+        const auto fraction = [](double u, std::size_t n, std::size_t cell)
+        { return n >= 2 ? std::clamp(u, 0.0, static_cast<double>(n - 1)) - static_cast<double>(cell) : 0.0; };
+        const auto a = along(p, q, s0), b = along(p, q, s1);
+        const double *block = blockBounds_.data() + 2 * ((i / blockSize) * levels_.front().cols + j / blockSize);
+        if (std::min(a[2], b[2]) >= block[1] + clearance)
+            return true;  // above the cell's block: no need to read the heights (above())
+        const double tu0 = fraction((a[0] - x0_) / dx_, cols_, j), tv0 = fraction((a[1] - y0_) / dy_, rows_, i);
+        const double du = fraction((b[0] - x0_) / dx_, cols_, j) - tu0,
+                     dv = fraction((b[1] - y0_) / dy_, rows_, i) - tv0;
+        const std::size_t j1 = cols_ >= 2 ? j + 1 : j, i1 = rows_ >= 2 ? i + 1 : i;
+        const double h00 = at(i, j), h01 = at(i, j1), h10 = at(i1, j), h11 = at(i1, j1);
+        const double e = h00 - h01 - h10 + h11, bend = e * du * dv;
+        if (!(bend < 0))
+            return true;  // z - height is concave or linear here: its least value is at an end
+        const double slope = (b[2] - a[2]) - (h01 - h00) * du - (h10 - h00) * dv - e * (du * tv0 + dv * tu0);
+        const double r = slope / (2 * bend);
+        if (!(r > 0 && r < 1))
+            return true;
+        const auto x = along(p, q, s0 + r * (s1 - s0));
+        return above(x[0], x[1], x[2], clearance);
+    }
+
+    namespace
+    {
         /// Octave's linspace(-3, 3, n), built symmetrically from both ends (liboctave does
         /// x1 + i*d for the first half and x2 - i*d for the second), so the grid ends exactly
         /// at +-3 and the golden vectors' terrain is reproduced to the last bit.

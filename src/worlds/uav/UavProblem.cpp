@@ -74,28 +74,25 @@ namespace ompl_mcoa::worlds::uav
 
     std::size_t UavModel::firstTerrainFailure(const Point3 &a, const Point3 &b, std::size_t &n) const
     {
-        // The fine test: samples t_k = k / (n - 1), k = 0..n-1, at x-y spacing <= resolution.
-        // A sample's coordinates grow monotonically with k (a + t (b - a) rounds monotonically in
-        // t), so the samples of a run lie in the box of its first and last: where the terrain's
-        // bounds over that box decide, they decide every sample of the run.
-        n = terrainSamples(a, b, terrainResolution);
+        // The pieces [t_k, t_k+1], t_k = k / n, of x-y length <= terrainResolution, each tested
+        // exactly (Terrain::segmentAbove). A point's coordinates grow monotonically with t
+        // (a + t (b - a) rounds monotonically in t), so the pieces of a run lie in the box of
+        // its first and last points: where the terrain's bounds over that box decide, they
+        // decide every point of the run.
+        n = std::max<std::size_t>(1, terrainSamples(a, b, terrainResolution) - 1);
         const Terrain &T = *world.terrain;
-        const double c = world.terrainClearance;
-        const double last = static_cast<double>(n - 1);
-        auto sample = [&](std::size_t k)
+        const double c = world.terrainClearance, last = static_cast<double>(n);
+        auto point = [&](std::size_t k)
         {
-            const double t = n == 1 ? 1.0 : static_cast<double>(k) / last;
+            const double t = static_cast<double>(k) / last;
             return Point3{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
         };
         std::size_t first = n;
         ompl_mcoa::sampleRuns(
             n, kFirstRun, kLeafRun, kMaxRun,
-            [&](std::size_t k0, std::size_t k1) { return terrainVerdict(T, c, sample(k0), sample(k1 - 1)); },
-            [&](std::size_t k)
-            {
-                const Point3 p = sample(k);
-                return aboveTerrain(p[0], p[1], p[2]);
-            },
+            [&](std::size_t k0, std::size_t k1) { return terrainVerdict(T, c, point(k0), point(k1)); },
+            // Point k > 0 ended the piece before or a run found above: known to pass.
+            [&](std::size_t k) { return T.segmentAbove(point(k), point(k + 1), c, k > 0); },
             [&](std::size_t k0, std::size_t) { return first = k0, true; });
         return first;
     }
@@ -146,10 +143,10 @@ namespace ompl_mcoa::worlds::uav
         std::size_t n;
         const std::size_t bad = firstTerrainFailure(a, b, n);
         double tBad = 2, tGood = 1;
-        if (bad < n)
+        if (bad < n)  // the piece [bad / n, (bad + 1) / n] dips; its start is valid (or is a)
         {
-            tBad = n == 1 ? 0.0 : static_cast<double>(bad) / static_cast<double>(n - 1);
-            tGood = bad == 0 ? 0.0 : static_cast<double>(bad - 1) / static_cast<double>(n - 1);
+            tBad = static_cast<double>(bad + 1) / static_cast<double>(n);
+            tGood = static_cast<double>(bad) / static_cast<double>(n);
         }
         const double tThreat = threats->firstContact(a, b);
         if (tThreat < tBad)

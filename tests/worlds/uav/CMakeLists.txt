@@ -9,3 +9,4 @@ add_test(NAME uav.kernel_symbols_apart
          COMMAND ${CMAKE_COMMAND} "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:ompl_mcoa_uav>,$<COMMA>>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_kernel_symbols.cmake)
 ompl_mcoa_test(test_uav_fast_checks test_fast_checks.cpp LIBS ompl_mcoa_scenarios)
+ompl_mcoa_test(test_uav_terrain_segment test_terrain_segment.cpp LIBS ompl_mcoa_uav)

@@ -76,18 +76,20 @@ namespace
         return true;
     }
 
-    /// The motion validator's terrain samples, one height() each.
+    /// The motion validator's terrain pieces (UavModel::firstTerrainFailure), one
+    /// Terrain::segmentAbove each.
     std::size_t plainFirstFailure(const UavModel &m, const Point3 &a, const Point3 &b)
     {
-        const std::size_t n =
-            static_cast<std::size_t>(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / m.terrainResolution)) + 1;
-        for (std::size_t k = 0; k < n; ++k)
+        const std::size_t n = std::max<std::size_t>(
+            1, static_cast<std::size_t>(std::ceil(std::hypot(b[0] - a[0], b[1] - a[1]) / m.terrainResolution)));
+        auto point = [&](std::size_t k)
         {
-            const double t = n == 1 ? 1.0 : static_cast<double>(k) / static_cast<double>(n - 1);
-            const double x = a[0] + t * (b[0] - a[0]), y = a[1] + t * (b[1] - a[1]), z = a[2] + t * (b[2] - a[2]);
-            if (!(z >= m.world.terrain->height(x, y) + m.world.terrainClearance))
+            const double t = static_cast<double>(k) / static_cast<double>(n);
+            return Point3{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
+        };
+        for (std::size_t k = 0; k < n; ++k)
+            if (!m.world.terrain->segmentAbove(point(k), point(k + 1), m.world.terrainClearance))
                 return k;
-        }
         return n;
     }
 
@@ -176,7 +178,7 @@ TEST(UavFastChecks, ThreatTestsEqualHypotOverEveryCylinder)
     EXPECT_EQ(mismatches, 0u);
 }
 
-TEST(UavFastChecks, TerrainSamplesOfAMotionEqualOneTestEach)
+TEST(UavFastChecks, TerrainPiecesOfAMotionEqualOneTestEach)
 {
     for (const bool rough : {false, true})
     {

@@ -13,6 +13,7 @@
 ///    grid first (the surface is extended flat-wise beyond its edge). Continuous, so OMPL's
 ///    validity checks see no steps. It equals nearest() on grid points.
 
+#include <array>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -103,6 +104,17 @@ namespace ompl_mcoa::worlds::uav
         /// decide first, the bilinear height only when z lies within them.
         bool above(double x, double y, double z, double clearance) const;
 
+        /// Exactly whether every point of the segment p-q is at least `clearance` above height(),
+        /// each decided as above() decides a point. Within a cell height() is bilinear and the
+        /// segment's coordinates are linear, so z - height() is a quadratic along the cell's piece
+        /// of the segment: its least value lies at the piece's ends (p, q and the grid lines the
+        /// segment crosses) or at the piece's one stationary point, and those are the points
+        /// tested. A ridge or a saddle between two samples is not missed. False for a non-finite
+        /// coordinate. Costs a few above() tests per cell the segment crosses. `startKnown`: the
+        /// caller has already found p above (a chain of pieces), so p is not tested again.
+        bool segmentAbove(const std::array<double, 3> &p, const std::array<double, 3> &q, double clearance,
+                          bool startKnown = false) const;
+
         /// 0-based grid index of the reference's clamp(|round(u)|, 1, n).
         static std::size_t nearestIndex(double u, std::size_t n);
 
@@ -137,6 +149,10 @@ namespace ompl_mcoa::worlds::uav
         /// The cell height() reads at (x, y): its grid point of least indices (row i, col j) and
         /// (x, y)'s fractions across it.
         void locate(double x, double y, std::size_t &i, std::size_t &j, double &tu, double &tv) const;
+        /// segmentAbove() on the piece p + s (q - p), s in [s0, s1], that lies in one cell: the
+        /// test of its stationary point, where z - height() is least when it is not at an end.
+        bool pieceAbove(const std::array<double, 3> &p, const std::array<double, 3> &q, double s0, double s1,
+                        double clearance) const;
         /// height()'s interpolation in the cell of (i, j) at fractions (tu, tv).
         double bilinear(std::size_t i, std::size_t j, double tu, double tv) const;
 

@@ -11,9 +11,10 @@
 /// A state is valid when it lies inside the bounds, at least terrainClearance above the
 /// terrain, and outside every threat inflated by the drone radius (ThreatField). A motion is
 /// valid when its end state is valid, it meets no inflated cylinder (exact, analytic;
-/// ThreatField::segmentClear), and the terrain test holds at points spaced at most
-/// `terrainResolution` apart in x-y along it (default: half the terrain's grid spacing, 0.5
-/// map units for the paper's world), end points included.
+/// ThreatField::segmentClear), and every point of it is at least terrainClearance above the
+/// bilinear terrain (exact: Terrain::segmentAbove, on pieces of at most `terrainResolution` in
+/// x-y, by default half the terrain's grid spacing, so that the terrain's bounds can decide
+/// runs of pieces at once).
 
 #include <functional>
 #include <memory>
@@ -37,7 +38,7 @@ namespace ompl_mcoa::worlds::uav
         explicit UavModel(World w, double terrainResolution = 0);
         World world;
         double zlo, zhi;                             ///< state-space z bounds
-        double terrainResolution;                    ///< x-y spacing of terrain checks along a motion
+        double terrainResolution;                    ///< x-y length of a motion's pieces (firstTerrainFailure)
         std::shared_ptr<const ThreatField> threats;  ///< inflated by world.droneRadius
 
         /// Terrain part of validity at one point: z >= H(x, y) + clearance.
@@ -47,15 +48,18 @@ namespace ompl_mcoa::worlds::uav
         }
         /// The whole validity test of a point (bounds, terrain, threats).
         bool pointValid(const Point3 &p) const;
-        /// The segment test (threats exact, terrain at terrainResolution); the end points'
-        /// bounds are not checked here.
+        /// The segment test (threats and terrain exact); the end points' bounds are not
+        /// checked here.
         bool segmentValid(const Point3 &a, const Point3 &b) const;
         /// Largest t in [0, 1] such that a..a + t(b - a) passes segmentValid (approximately: the
-        /// last terrain sample before the first failure, or just before the first threat contact).
+        /// start of the first piece of at most terrainResolution that dips below the terrain's
+        /// clearance, or just before the first threat contact).
         double lastValidFraction(const Point3 &a, const Point3 &b) const;
-        /// Index of the first terrain sample of a-b that fails (n = the sample count when none).
-        /// Runs of samples are decided whole where the terrain's bounds near them (Terrain::
-        /// boundsOver) leave no doubt; the answer is that of testing every sample.
+        /// a-b as n pieces [k / n, (k + 1) / n] of x-y length at most terrainResolution: the index
+        /// of the first piece some point of which is less than the clearance above the terrain
+        /// (n when none). Runs of pieces are decided whole where the terrain's bounds near them
+        /// (Terrain::boundsOver) leave no doubt; the answer is that of Terrain::segmentAbove on
+        /// every piece.
         std::size_t firstTerrainFailure(const Point3 &a, const Point3 &b, std::size_t &n) const;
         /// SegmentSampler::invalidSamples for pointValid() on states of a RealVectorStateSpace(3)
         /// (any other space: one isValid-equivalent test per sample). Runs of samples below the
