@@ -8,6 +8,7 @@ Optimizers (the C++ core; any Python objective, on one point or a batch at a tim
     FunctionProblem(f, lower, upper, batch=False), test_problem(name, d, lower, upper)
 Worlds:
     World.paper(), load_world(path), PaperCost(world, uavs)   the paper's UAV cost
+    UavValidity(world)                  the UAV planners' checkers (exact motions)
     GridMap, read_map(path), GridValidity, any_angle_shortest_path()   grid maps, exact
     Scenario(spec)                      a world as the programs' --scenario names it
 Planners:
@@ -22,7 +23,8 @@ validation's message. See docs/python.md.
 from . import benchmark_db
 from ._core import (FunctionProblem, GridMap, GridValidity, PaperCost, Problem, Scenario, World, __version__,
                     any_angle_shortest_path, builtin_scenarios, convex_corners, evaluate_test_function, load_world,
-                    octile_shortest_path, random_block_map, read_map, set_log_level, test_problem, test_shift)
+                    octile_shortest_path, random_block_map, read_map, set_log_level, test_problem, test_shift,
+                    UavValidity)
 from ._optimize import Optimizer, algorithms, minimize
 from ._planning import plan, planners
 from ._results import Interrupted, OptimizeResult, PlanResult
@@ -32,5 +34,5 @@ __all__ = [
     "PlanResult", "Problem", "Scenario", "World", "__version__", "algorithms", "any_angle_shortest_path",
     "benchmark_db", "builtin_scenarios", "convex_corners", "evaluate_test_function", "load_world", "minimize",
     "octile_shortest_path", "plan", "planners", "random_block_map", "read_map", "set_log_level", "test_problem",
-    "test_shift",
+    "test_shift", "UavValidity",
 ]

@@ -1,11 +1,13 @@
-// The paper's UAV world in Python: World (the paper's or a world file) and PaperCost, the paper's
-// 5-UAV cost as a problem of the optimizer core.
+// The paper's UAV world in Python: World (the paper's or a world file), UavValidity (what the
+// planners' checkers answer) and PaperCost, the paper's 5-UAV cost as a problem of the optimizer
+// core.
 #include <memory>
 
 #include <pybind11/stl.h>
 
 #include "Bindings.h"
 #include "Common.h"
+#include "ompl_mcoa/worlds/uav/UavProblem.h"
 #include "ompl_mcoa/worlds/uav/UavScenario.h"
 #include "ompl_mcoa/worlds/uav/World.h"
 #include "ompl_mcoa/worlds/uav/WorldFile.h"
@@ -128,9 +130,55 @@ namespace ompl_mcoa::python
         }
     }  // namespace
 
+    namespace
+    {
+        uav::Point3 point3(py::handle p, const char *what)
+        {
+            const auto v = toVector(p, what, 3);
+            return {v[0], v[1], v[2]};
+        }
+
+        void bindValidity(py::module_ &m)
+        {
+            using Model = uav::UavModel;
+            py::class_<Model, std::shared_ptr<Model>>(
+                m, "UavValidity",
+                "What the UAV world's OMPL checkers answer (docs/uav.md), on states (x, y, z) with z the "
+                "absolute altitude, as the OMPL problem's states and the planners' paths have it.")
+                .def(py::init([](const WorldPtr &w) { return std::make_shared<Model>(*w); }), py::arg("world"))
+                .def(
+                    "point_valid", [](const Model &v, py::handle p) { return v.pointValid(point3(p, "p")); },
+                    py::arg("p"),
+                    "Inside the bounds, at least terrain_clearance above the terrain, outside every threat?")
+                .def(
+                    "segment_valid",
+                    [](const Model &v, py::handle a, py::handle b)
+                    {
+                        const auto p = point3(a, "a"), q = point3(b, "b");
+                        return v.pointValid(q) && v.segmentValid(p, q);
+                    },
+                    py::arg("a"), py::arg("b"),
+                    "The motion validator's verdict on a-b (a assumed valid, as OMPL assumes): b valid, no "
+                    "threat met and every point at least terrain_clearance above the terrain (exact).")
+                .def(
+                    "path_valid",
+                    [](const Model &v, py::handle points)
+                    {
+                        const auto P = rowsArg(points, "points", 3);
+                        auto row = [&](py::ssize_t i) { return uav::Point3{P.at(i, 0), P.at(i, 1), P.at(i, 2)}; };
+                        bool ok = P.shape(0) > 0 && v.pointValid(row(0));
+                        for (py::ssize_t i = 1; ok && i < P.shape(0); ++i)
+                            ok = v.pointValid(row(i)) && v.segmentValid(row(i - 1), row(i));
+                        return ok;
+                    },
+                    py::arg("points"), "Is the first state and every motion of the polyline (n, 3) valid?");
+        }
+    }  // namespace
+
     void bindUav(py::module_ &m)
     {
         bindWorld(m);
+        bindValidity(m);
         bindPaperCost(m);
     }
 }  // namespace ompl_mcoa::python

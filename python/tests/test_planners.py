@@ -32,6 +32,7 @@ def test_plan_is_mcoa_plan(scenario, spec, seed):
     assert r.properties["evaluations"] == r.evaluations and r.stop_reason == r.properties["stop_reason"]
     if scenario == "uav":
         assert r.terms["cost"] == pytest.approx(r.cost, rel=1e-12) and r.path.shape[1] == 3
+        assert om.UavValidity(om.World.paper()).path_valid(r.path)
     else:
         assert r.optimum == theirs["optimum"] and r.ratio == theirs["ratio"] and r.terms is None
         assert om.GridValidity(om.Scenario(scenario).grid_map).path_valid(r.path)

@@ -73,6 +73,24 @@ def test_a_bad_world_file_raises_the_programs_message(tmp_path):
         om.PaperCost(uavs=51)
 
 
+def test_uav_validity_is_the_planners_checker():
+    world = om.World.paper()
+    v = om.UavValidity(world)
+    c = world.terrain_clearance
+    x, y = 400.0, 300.0
+    ground = world.height(x, y)
+    assert v.point_valid((x, y, ground + c + 1e-9)) and not v.point_valid((x, y, ground + c - 1e-9))
+    t = world.threats[0]  # inside a threat at an altitude it covers
+    assert not v.point_valid((t[0], t[1], 0.5 * (t[3] + t[4])))
+    top = world.height(x, y) + 400
+    high = [(x, y, top), (x + 50, y + 20, top)]
+    assert v.segment_valid(*high) and v.path_valid(np.array(high))
+    assert not v.segment_valid(high[0], (x + 50, y + 20, world.height(x + 50, y + 20) + c - 1e-6))
+    assert not v.path_valid(np.empty((0, 3)))
+    with pytest.raises(ValueError, match="a"):
+        v.segment_valid((1.0, 2.0), high[1])
+
+
 def test_grid_validity_is_the_exact_model():
     g = om.GridMap(["..@", ".@.", "..."])
     v = om.GridValidity(g)

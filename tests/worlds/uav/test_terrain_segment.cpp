@@ -97,8 +97,8 @@ TEST(TerrainSegment, RefusesNonFiniteCoordinatesAndTestsTheEnds)
     EXPECT_FALSE(T.segmentAbove({0, 0, 1}, {1, inf, 1}, 0.0));
     EXPECT_FALSE(T.segmentAbove({0, 0, -0.1}, {1, 1, 1}, 0.0));
     EXPECT_FALSE(T.segmentAbove({0, 0, 1}, {1, 1, -0.1}, 0.0));
-    EXPECT_TRUE(T.segmentAbove({0.5, 0.5, 0}, {0.5, 0.5, 3}, 0.0));    // vertical
-    EXPECT_TRUE(T.segmentAbove({-40, -9, 0}, {70, 12, 0}, 0.0));       // far beyond the grid
+    EXPECT_TRUE(T.segmentAbove({0.5, 0.5, 0}, {0.5, 0.5, 3}, 0.0));     // vertical
+    EXPECT_TRUE(T.segmentAbove({-40, -9, 0}, {70, 12, 0}, 0.0));        // far beyond the grid
     EXPECT_FALSE(T.segmentAbove({-40, -9, 0}, {70, 12, -1e-12}, 0.0));  // the end dips
     // One row: the height is piecewise linear along x, so the grid-line crossings decide.
     const Terrain row(1, 3, {0.0, 2.0, 0.0}, 0.0, 0.0, 1.0, 1.0);
