@@ -254,10 +254,10 @@ namespace ompl_mcoa::worlds::uav
         for (int k = 0; k < 3; ++k)
             if (!std::isfinite(p[k]) || !std::isfinite(q[k]))
                 return false;
-        if ((!startKnown && !above(p[0], p[1], p[2], clearance)) || !above(q[0], q[1], q[2], clearance))
+        if (!startKnown && !above(p[0], p[1], p[2], clearance))
             return false;
         // The pieces between consecutive crossings of either axis's grid lines each lie in one
-        // cell: their ends are tested, then each piece's stationary point.
+        // cell; each piece's end and stationary point are tested (pieceAbove()).
         Crossings cu((p[0] - x0_) / dx_, (q[0] - x0_) / dx_, cols_), cv((p[1] - y0_) / dy_, (q[1] - y0_) / dy_, rows_);
         double s0 = 0;
         while (!cu.done() || !cv.done())
@@ -267,8 +267,7 @@ namespace ompl_mcoa::worlds::uav
                 cu.next();
             if (sv == s1)
                 cv.next();
-            const auto m = along(p, q, s1);
-            if (!above(m[0], m[1], m[2], clearance) || (s1 > s0 && !pieceAbove(p, q, s0, s1, clearance)))
+            if (s1 > s0 && !pieceAbove(p, q, s0, s1, clearance))
                 return false;
             s0 = std::max(s0, s1);
         }
@@ -278,19 +277,22 @@ namespace ompl_mcoa::worlds::uav
     bool Terrain::pieceAbove(const std::array<double, 3> &p, const std::array<double, 3> &q, double s0, double s1,
                              double clearance) const
     {
-        // In the cell, height = h00 + (h01 - h00) tu + (h10 - h00) tv + e tu tv with tu, tv
-        // linear along the piece (tu0 + du r, tv0 + dv r, r in [0, 1]); z - height has the
-        // second derivative -2 e du dv, so an interior least value needs e du dv < 0.
+        // Its end (q itself for the last piece), then its stationary point. In the cell, height =
+        // h00 + (h01 - h00) tu + (h10 - h00) tv + e tu tv with tu, tv linear along the piece
+        // (tu0 + du r, tv0 + dv r, r in [0, 1]); z - height has the second derivative
+        // -2 e du dv, so an interior least value needs e du dv < 0.
         const auto m = along(p, q, 0.5 * (s0 + s1));
         std::size_t i, j;
         double tum, tvm;
         locate(m[0], m[1], i, j, tum, tvm);
         const auto fraction = [](double u, std::size_t n, std::size_t cell)
         { return n >= 2 ? std::clamp(u, 0.0, static_cast<double>(n - 1)) - static_cast<double>(cell) : 0.0; };
-        const auto a = along(p, q, s0), b = along(p, q, s1);
+        const auto a = along(p, q, s0), b = s1 == 1.0 ? q : along(p, q, s1);
         const double *block = blockBounds_.data() + 2 * ((i / blockSize) * levels_.front().cols + j / blockSize);
         if (std::min(a[2], b[2]) >= block[1] + clearance)
-            return true;  // above the cell's block: no need to read the heights (above())
+            return true;  // above the cell's block, the end included: no height read (above())
+        if (!above(b[0], b[1], b[2], clearance))
+            return false;
         const double tu0 = fraction((a[0] - x0_) / dx_, cols_, j), tv0 = fraction((a[1] - y0_) / dy_, rows_, i);
         const double du = fraction((b[0] - x0_) / dx_, cols_, j) - tu0,
                      dv = fraction((b[1] - y0_) / dy_, rows_, i) - tv0;

@@ -149,8 +149,9 @@ namespace ompl_mcoa::worlds::uav
         /// The cell height() reads at (x, y): its grid point of least indices (row i, col j) and
         /// (x, y)'s fractions across it.
         void locate(double x, double y, std::size_t &i, std::size_t &j, double &tu, double &tv) const;
-        /// segmentAbove() on the piece p + s (q - p), s in [s0, s1], that lies in one cell: the
-        /// test of its stationary point, where z - height() is least when it is not at an end.
+        /// segmentAbove() on the piece p + s (q - p), s in [s0, s1], that lies in one cell, its
+        /// start already tested: the tests of its end and of its stationary point, where
+        /// z - height() is least when it is not at an end.
         bool pieceAbove(const std::array<double, 3> &p, const std::array<double, 3> &q, double s0, double s1,
                         double clearance) const;
         /// height()'s interpolation in the cell of (i, j) at fractions (tu, tv).
