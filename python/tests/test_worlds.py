@@ -87,8 +87,10 @@ def test_uav_validity_is_the_planners_checker():
     assert v.segment_valid(*high) and v.path_valid(np.array(high))
     assert not v.segment_valid(high[0], (x + 50, y + 20, world.height(x + 50, y + 20) + c - 1e-6))
     assert not v.path_valid(np.empty((0, 3)))
-    with pytest.raises(ValueError, match="a"):
+    with pytest.raises(ValueError, match="a: expected 3 values, got 2"):
         v.segment_valid((1.0, 2.0), high[1])
+    with pytest.raises(ValueError, match=r"points: expected shape \(n, 3\)"):
+        v.path_valid([[1.0, 2.0]])
 
 
 def test_grid_validity_is_the_exact_model():
