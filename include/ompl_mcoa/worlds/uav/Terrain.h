@@ -11,7 +11,8 @@
 ///    the reference's H(clamp(|round(y)|), clamp(|round(x)|)). The paper's cost uses it.
 ///  - height(): bilinear between the four surrounding grid points, coordinates clamped to the
 ///    grid first (the surface is extended flat-wise beyond its edge). Continuous, so OMPL's
-///    validity checks see no steps. It equals nearest() on grid points.
+///    validity checks see no steps. It equals nearest() on grid points. above() and
+///    segmentAbove() test a point and a whole segment against it, exactly.
 
 #include <array>
 #include <cstddef>
