@@ -10,7 +10,7 @@ Worlds:
     World.paper(), load_world(path), PaperCost(world, uavs)   the paper's UAV cost
     UavValidity(world)                  the UAV planners' checkers (exact motions)
     GridMap, read_map(path), GridValidity, any_angle_shortest_path()   grid maps, exact
-    Scenario(spec)                      a world as the programs' --scenario names it
+    Scenario(spec)                      a world as the programs' --scenario names it; score_path()
 Planners:
     plan(scenario, planner, ...)        -> PlanResult (path array, cost terms, properties)
     planners()                          MCOA, the portfolio, OMPL's planners

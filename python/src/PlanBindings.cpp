@@ -114,6 +114,10 @@ namespace ompl_mcoa::python
                     "The world as the plot scripts read it, a dict (grids: rows, start, goal, optimal_path).")
                 .def_property_readonly("grid_map", &gridMap, "The GridMap of a grid world, else None.")
                 .def_property_readonly("world", &uavWorld, "The World of a UAV world, else None.")
+                .def("score_path", &scorePath, py::arg("points"),
+                     "Scores a path (rows of world coordinates, as PlanResult.path) as the programs score a "
+                     "run's: cost under the world's objective, within_limits, path_terms, correct (the "
+                     "benchmark's re-check), length, clearance, max_curvature, aol; terms J1..J4 in UAV worlds.")
                 .def("planner_params", &plannerParams, py::arg("planner"),
                      "The parameters of a planner spec on this world: {name: {'value', 'range'}} (OMPL's names).");
             m.def("builtin_scenarios", &worlds::builtinScenarios, "The scenario names known without a file.");

@@ -9,11 +9,13 @@
 #include <optional>
 
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include "ompl_mcoa/planners/MetaheuristicPlanner.h"
+#include "ompl_mcoa/planners/objectives/PathObjective.h"
 #include "ompl_mcoa/programs/PathMetrics.h"
 #include "ompl_mcoa/programs/RunRecord.h"
 #include "ompl_mcoa/worlds/uav/UavProblem.h"
@@ -89,6 +91,21 @@ namespace ompl_mcoa::python
             out.ss->getProblemDefinition()->setIntermediateSolutionCallback({});
         }
 
+        /// J1..J4 of a path under a UAV objective (or a PathObjective whose base is one), else none.
+        std::optional<worlds::uav::UavCostTerms> uavTerms(const ob::OptimizationObjectivePtr &objective,
+                                                          const og::PathGeometric &path)
+        {
+            const auto *whole = dynamic_cast<const objectives::PathObjective *>(objective.get());
+            const auto *uav =
+                dynamic_cast<const worlds::uav::UavObjective *>(whole ? whole->base().get() : objective.get());
+            if (!uav)
+                return std::nullopt;
+            std::vector<const ob::State *> states;
+            for (std::size_t i = 0; i < path.getStateCount(); ++i)
+                states.push_back(path.getState(static_cast<unsigned>(i)));
+            return uav->terms(states);
+        }
+
         /// The path and its figures, the planner's counters, the world's optimum (within its limit).
         void measure(const worlds::ScenarioPtr &scenario, const PlanRequest &rq, Outcome &out)
         {
@@ -106,14 +123,7 @@ namespace ompl_mcoa::python
                     out.path.insert(out.path.end(), w.begin(), w.end());
                 }
                 out.quality = programs::PathMeter(scenario, out.ss).measure(path);
-                const auto objective = out.ss->getProblemDefinition()->getOptimizationObjective();
-                if (const auto *uav = dynamic_cast<const worlds::uav::UavObjective *>(objective.get()))
-                {
-                    std::vector<const ob::State *> states;
-                    for (std::size_t i = 0; i < path.getStateCount(); ++i)
-                        states.push_back(path.getState(static_cast<unsigned>(i)));
-                    out.terms = uav->terms(states);
-                }
+                out.terms = uavTerms(out.ss->getProblemDefinition()->getOptimizationObjective(), path);
             }
             out.properties["time REAL"] = programs::logNumber(out.elapsed);
             out.properties["solved BOOLEAN"] = solved ? "1" : "0";
@@ -145,6 +155,12 @@ namespace ompl_mcoa::python
             d["cost"] = q.cost, d["additive_cost"] = q.additiveCost, d["length"] = q.length;
             d["clearance"] = q.clearance, d["turning"] = q.turning, d["states"] = q.states;
             d["correct"] = q.correct, d["ratio"] = q.ratio;
+            d["base_cost"] = q.baseCost, d["within_limits"] = q.withinLimits;
+            d["max_curvature"] = q.maxCurvature, d["aol"] = q.aol;
+            py::dict terms;
+            for (const auto &[name, value] : q.terms)
+                terms[py::str(name)] = value;
+            d["path_terms"] = terms;
             return d;
         }
 
@@ -207,5 +223,38 @@ namespace ompl_mcoa::python
         }
         const bool interrupted = scope.finish();
         return toDict(*scenario, rq, out, interrupted);
+    }
+
+    py::dict scorePath(const worlds::ScenarioPtr &scenario, py::handle points)
+    {
+        const og::SimpleSetupPtr ss = scenario->makeSetup();
+        const ob::SpaceInformationPtr si = ss->getSpaceInformation();
+        const auto *space = dynamic_cast<const ob::RealVectorStateSpace *>(si->getStateSpace().get());
+        if (!space)
+            throw py::value_error("score_path: this scenario's states are not a real vector");
+        const auto P = rowsArg(points, "points", space->getDimension());
+        if (P.shape(0) < 2)
+            throw py::value_error("points: a path needs at least 2 states, got " + std::to_string(P.shape(0)));
+        og::PathGeometric path(si);
+        ob::State *state = si->allocState();
+        for (py::ssize_t i = 0; i < P.shape(0); ++i)
+        {
+            for (unsigned k = 0; k < space->getDimension(); ++k)
+                state->as<ob::RealVectorStateSpace::StateType>()->values[k] = P.at(i, k);
+            path.append(state);
+        }
+        si->freeState(state);
+        programs::PathQuality quality;
+        std::optional<worlds::uav::UavCostTerms> terms;
+        {
+            py::gil_scoped_release nogil;
+            if (!si->isSetup())
+                si->setup();
+            quality = programs::PathMeter(scenario, ss).measure(path);
+            terms = uavTerms(ss->getProblemDefinition()->getOptimizationObjective(), path);
+        }
+        py::dict d = qualityDict(quality);
+        d["terms"] = termsObject(terms);
+        return d;
     }
 }  // namespace ompl_mcoa::python

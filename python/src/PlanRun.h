@@ -28,4 +28,10 @@ namespace ompl_mcoa::python
     /// evaluations, iterations, stop_reason, quality, terms (UAV worlds: J1..J4), properties,
     /// optimum, ratio, convergence.
     py::dict planRun(const worlds::ScenarioPtr &scenario, const PlanRequest &request);
+
+    /// Scores a path given as rows of world coordinates (the planners' paths, PlanResult.path) as
+    /// the programs score a run's path (programs::PathMeter under the scenario's own objective):
+    /// the quality dict of planRun (cost, within_limits, terms, correct, ...) and, in UAV worlds,
+    /// J1..J4. ValueError for a path of fewer than 2 states or of the wrong width.
+    py::dict scorePath(const worlds::ScenarioPtr &scenario, py::handle points);
 }  // namespace ompl_mcoa::python

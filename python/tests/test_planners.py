@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import ompl_mcoa as om
-from conftest import message, program, run
+from conftest import SOURCE_DIR, message, program, run
 
 
 # Runs mcoa_plan repeats exactly (8 of 8 on the loaded 2-core VM). Not every configuration does,
@@ -33,6 +33,10 @@ def test_plan_is_mcoa_plan(scenario, spec, seed):
     if scenario == "uav":
         assert r.terms["cost"] == pytest.approx(r.cost, rel=1e-12) and r.path.shape[1] == 3
         assert om.UavValidity(om.World.paper()).path_valid(r.path)
+    score = om.Scenario(scenario).score_path(r.path)  # as the run was scored
+    assert score["cost"] == r.cost and score["correct"] and score["length"] == r.length
+    if scenario == "uav":
+        assert score["terms"] == r.terms and score["within_limits"] and score["path_terms"] == {}
     else:
         assert r.optimum == theirs["optimum"] and r.ratio == theirs["ratio"] and r.terms is None
         assert om.GridValidity(om.Scenario(scenario).grid_map).path_valid(r.path)
@@ -82,3 +86,38 @@ def test_ctrl_c_stops_the_planner_with_its_best_path():
     r = e.value.result
     assert r.interrupted and r.stop_reason == "interrupted" and r.solved and 0.25 < r.time < 3
     assert om.GridValidity(om.Scenario("grid40").grid_map).path_valid(r.path)
+
+
+def test_score_path_reports_a_broken_hard_limit_and_refuses_bad_paths():
+    sc = om.Scenario(str(SOURCE_DIR / "data/worlds/uav-limits-hard.yaml"))
+    w = sc.world
+    start = np.array(w.start) + [0, 0, w.height(*w.start[:2])]
+    goal = np.array(w.goal) + [0, 0, w.height(*w.goal[:2])]
+    side = (start + goal) / 2 + [300, -300, 0]  # a sharp corner: far tighter than the turning radius
+    side[2] = w.height(side[0], side[1]) + 0.5 * (w.altitude_min + w.altitude_max)
+    straight, bent = sc.score_path(np.array([start, goal])), sc.score_path(np.array([start, side, goal]))
+    assert set(bent["path_terms"]) == {"curvature", "climb"} and bent["path_terms"]["curvature"] > 0
+    assert not bent["within_limits"] and bent["cost"] > 1e9  # a hard limit broken: not a solution
+    assert straight["terms"]["cost"] == pytest.approx(straight["base_cost"], rel=1e-12)  # J1..J4 of the base
+    assert straight["length"] == pytest.approx(np.linalg.norm(goal - start), rel=1e-12)
+    with pytest.raises(ValueError, match="at least 2 states, got 1"):
+        sc.score_path(np.array([start]))
+    with pytest.raises(ValueError, match=r"points: expected shape \(n, 3\)"):
+        sc.score_path(np.zeros((4, 2)))
+
+
+
+def test_path_neighbourhood_counts_every_try(monkeypatch, capsys, tmp_path):
+    """benchmark/analysis/path_neighbourhood.py (RESULTS.md's reading of a stuck run) on a
+    straight path: each row's four counts add up to the tries."""
+    sc = om.Scenario("grid20")
+    r = om.plan(sc, "MCOA/warm_start=line", iterations=5, seed=2)
+    paths = tmp_path / "run.paths.jsonl"
+    paths.write_text(json.dumps({"run": 0, "raw": r.path.tolist()}) + "\n")
+    script = SOURCE_DIR / "benchmark" / "analysis" / "path_neighbourhood.py"
+    monkeypatch.setattr("sys.argv", [str(script), "grid20", str(paths), "--tries", "7", "--sigmas", "0.5,3"])
+    import runpy
+    runpy.run_path(str(script), run_name="__main__")
+    rows = [line.split("|")[3:7] for line in capsys.readouterr().out.splitlines() if line.startswith("| one") or
+            line.startswith("| a new")]
+    assert len(rows) == 4 and all(sum(int(c) for c in row) == 7 for row in rows)
