@@ -17,6 +17,7 @@
 #include "ompl_mcoa/planners/WaypointProblem.h"
 #include "ompl_mcoa/worlds/Scenario.h"
 #include "ompl_mcoa/worlds/uav/UavProblem.h"
+#include "support/RandomTerrain.h"
 #include "support/SamplerFitness.h"
 
 using namespace ompl_mcoa::worlds::uav;
@@ -27,12 +28,8 @@ namespace
     /// A rough terrain with negative heights, grid spacing 0.7, 203 x 157 points.
     TerrainPtr roughTerrain()
     {
-        std::mt19937_64 rng(11);
-        std::uniform_real_distribution<double> H(-40, 160);
-        std::vector<double> h(203 * 157);
-        for (auto &v : h)
-            v = H(rng);
-        return std::make_shared<const Terrain>(203, 157, std::move(h), -3.0, 5.0, 0.7, 0.7);
+        return std::make_shared<const Terrain>(
+            ompl_mcoa::test::randomTerrain(203, 157, -40, 160, -3.0, 5.0, 0.7, 0.7, 11));
     }
 
     /// z a few ulps around the terrain's height + clearance at (x, y), or anywhere in [lo, hi].

@@ -11,6 +11,7 @@
 
 #include "ompl_mcoa/worlds/uav/Terrain.h"
 #include "ompl_mcoa/worlds/uav/UavProblem.h"
+#include "support/RandomTerrain.h"
 
 using namespace ompl_mcoa::worlds::uav;
 
@@ -62,12 +63,7 @@ namespace
     /// A rough grid: 41 x 57 points, spacing 0.7 in x and 1.3 in y, heights in [-30, 90].
     Terrain roughGrid()
     {
-        std::mt19937_64 rng(21);
-        std::uniform_real_distribution<double> H(-30, 90);
-        std::vector<double> h(41 * 57);
-        for (auto &v : h)
-            v = H(rng);
-        return Terrain(41, 57, std::move(h), -5.0, 2.0, 0.7, 1.3);
+        return ompl_mcoa::test::randomTerrain(41, 57, -30, 90, -5.0, 2.0, 0.7, 1.3, 21);
     }
 }  // namespace
 
