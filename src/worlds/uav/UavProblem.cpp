@@ -37,11 +37,11 @@ namespace ompl_mcoa::worlds::uav
 
     namespace
     {
-        /// Number of terrain samples along a-b (end points included) at x-y spacing <= res.
-        std::size_t terrainSamples(const Point3 &a, const Point3 &b, double res)
+        /// Number of pieces of a-b of x-y length <= res (at least one: a vertical motion).
+        std::size_t terrainPieces(const Point3 &a, const Point3 &b, double res)
         {
             const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
-            return static_cast<std::size_t>(std::ceil(len / res)) + 1;
+            return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / res)));
         }
     }  // namespace
 
@@ -79,7 +79,7 @@ namespace ompl_mcoa::worlds::uav
         // (a + t (b - a) rounds monotonically in t), so the pieces of a run lie in the box of
         // its first and last points: where the terrain's bounds over that box decide, they
         // decide every point of the run.
-        n = std::max<std::size_t>(1, terrainSamples(a, b, terrainResolution) - 1);
+        n = terrainPieces(a, b, terrainResolution);
         const Terrain &T = *world.terrain;
         const double c = world.terrainClearance, last = static_cast<double>(n);
         auto point = [&](std::size_t k)
