@@ -4,6 +4,7 @@ ompl_mcoa_layer(ompl_mcoa_planners
   WaypointProblem.cpp
   WaypointProblemCache.cpp
   SegmentCache.cpp
+  CornerFillet.cpp
   PathPolish.cpp
   OmplPlanners.cpp
   SerialPRMstar.cpp

@@ -265,9 +265,14 @@ namespace ompl_mcoa
                 return status;
         }
         const auto fits = [this](std::size_t k) { return fitsMemoryLimit(k, false); };
-        ctx_->search->setBudget(search_.settings().maxEvaluations);
+        // The final rounding's evaluations are kept back from the search, so that a spent
+        // evaluation budget does not leave unrounded a path the rounding would make a solution.
+        const std::size_t budget = search_.settings().maxEvaluations;
+        const std::size_t reserve = budget > 0 ? refinement_.reserve(*opt_) : 0;
+        ctx_->search->setBudget(budget > reserve ? budget - reserve : budget);
         if (search_.run(*ctx_, stages(), ptc, fits) == ob::PlannerStatus::CRASH)
             return ob::PlannerStatus::CRASH;
+        ctx_->search->setBudget(budget);
         // The polish runs after the search: under the caller's ptc while it is still false, else
         // within a short grace period, so that solve() keeps its deadline; not at all once the
         // objective is satisfied.
@@ -419,8 +424,7 @@ namespace ompl_mcoa
         if (!best || !ctx_)
             return;
         og::PathGeometric candidate(*best);
-        bool changed = refinement_.improve(*ctx_->search, opt_, candidate, cost, ptc);
-        changed = refinement_.simplify(*ctx_->search, opt_, candidate, cost, ptc) || changed;
+        const bool changed = refinement_.finish(*ctx_->search, opt_, candidate, cost, ptc);
         if (changed)
             best_.offer(std::make_shared<og::PathGeometric>(candidate), cost, Source::Refinement);
     }

@@ -4,6 +4,7 @@
 
 #include <ompl/geometric/PathSimplifier.h>
 
+#include "ompl_mcoa/planners/CornerFillet.h"
 #include "ompl_mcoa/planners/PathPolish.h"
 #include "ompl_mcoa/planners/ValidatedParam.h"
 
@@ -127,6 +128,57 @@ namespace ompl_mcoa
         return true;
     }
 
+    bool Refinement::fillet(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
+                            og::PathGeometric &path, ob::Cost &cost, const ob::PlannerTerminationCondition &ptc) const
+    {
+        const FilletSpec spec = filletSpec(*opt);
+        if (!settings_.fillet || !spec.active() || ptc() || path.getStateCount() < 3)
+            return false;
+        og::PathGeometric candidate(path);
+        if (filletCorners(candidate, spec, ptc) == 0 || !search.takePath() || !candidate.check())
+            return false;
+        const ob::Cost c = search.problem().pathCost(candidate);
+        if (!opt->isCostBetterThan(c, cost))
+            return false;
+        path = candidate;
+        cost = c;
+        return true;
+    }
+
+    bool Refinement::finish(WaypointSearch &search, const ob::OptimizationObjectivePtr &opt, og::PathGeometric &path,
+                            ob::Cost &cost, const ob::PlannerTerminationCondition &ptc) const
+    {
+        const std::size_t budget = search.budget();
+        std::size_t held = budget > 0 ? reserve(*opt) : 0;
+        const auto hold = [&]
+        {
+            if (budget > 0)
+                search.setBudget(budget - std::min(held, budget));
+        };
+        const auto round = [&]
+        {
+            held -= held > 0 ? 1 : 0;
+            hold();
+            return fillet(search, opt, path, cost, ptc);
+        };
+        // Rounded first (cheap, and what a curvature limit needs most), then after the
+        // improvement and after the smoothing (either may change a corner).
+        bool changed = round();
+        hold();
+        changed = improve(search, opt, path, cost, ptc) || changed;
+        changed = round() || changed;
+        hold();
+        changed = simplify(search, opt, path, cost, ptc) || changed;
+        changed = round() || changed;
+        search.setBudget(budget);
+        return changed;
+    }
+
+    std::size_t Refinement::reserve(const ob::OptimizationObjective &opt) const
+    {
+        return settings_.fillet && filletSpec(opt).active() ? kFilletReserve : 0;
+    }
+
     void Refinement::declareParams(ob::ParamSet &params, const std::string &)
     {
         Settings &s = settings_;
@@ -135,5 +187,6 @@ namespace ompl_mcoa
         params.add(makeFieldParam("max_waypoints", s.maxWaypoints, 0, 1000));
         params.add(makeFieldParam("simplify", s.simplify));
         params.add(makeFieldParam("tauten", s.tauten));
+        params.add(makeFieldParam("fillet", s.fillet));
     }
 }  // namespace ompl_mcoa

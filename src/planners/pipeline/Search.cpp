@@ -233,7 +233,7 @@ namespace ompl_mcoa
     bool SearchStage::resumeRun(SearchContext &ctx, const Stages &stages, const std::function<bool()> &ask,
                                 std::size_t sliceEnd) const
     {
-        const std::size_t most = settings_.maxEvaluations;
+        const std::size_t most = ctx.search->budget();
         const std::size_t calls = ctx.search->evaluations();
         const std::size_t evaluations = most > 0 ? (most > calls ? most - calls : 0) : optim::Budget::unlimited;
         const auto stop = [&ctx, &stages, &ask, sliceEnd]
@@ -352,7 +352,7 @@ namespace ompl_mcoa
             }
             if (ptc())
                 break;
-            if (settings_.maxEvaluations > 0 && ctx.search->evaluations() >= settings_.maxEvaluations)
+            if (ctx.search->budget() > 0 && ctx.search->evaluations() >= ctx.search->budget())
             {
                 ctx.stopReason = "evaluation budget spent";
                 return ob::PlannerStatus::UNKNOWN;

@@ -7,8 +7,9 @@
 /// shortcut (`polish`), the local refinement (`local_refinement`: PathPolish.h's slideVertices
 /// and greedyShortcut, on the search's waypoints), a world's own refiner
 /// (MetaheuristicPlanner::setPathRefiner), and before the report OMPL's B-spline smoothing
-/// (`simplify`). So no step can make a path worse or invalid. Every path a step checks and costs
-/// counts as an evaluation of the search, within its budget (WaypointSearch::takePath).
+/// (`simplify`) and the corners rounded to the objective's turning radius (`fillet`). So no step can make a path worse
+/// or invalid. Every path a step checks and costs counts as an evaluation of the search, within its budget
+/// (WaypointSearch::takePath).
 
 #include <functional>
 
@@ -35,6 +36,10 @@ namespace ompl_mcoa
             /// The local refinement also cuts every corner as deep as the motion validator allows
             /// (PathPolish.h's tautenPath), kept when better under the objective (tauten).
             bool tauten{true};
+            /// Before the report, the corners rounded by arcs of the objective's minimum turning
+            /// radius (CornerFillet.h; objectives with a curvature term only), kept when valid
+            /// and better (fillet).
+            bool fillet{true};
         };
         /// A world's refiner: may change the path in place, returns whether it did; should stop
         /// soon once the condition is true.
@@ -82,6 +87,27 @@ namespace ompl_mcoa
         bool simplify(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
                       ompl::geometric::PathGeometric &path, ompl::base::Cost &cost,
                       const ompl::base::PlannerTerminationCondition &ptc) const;
+
+        /// The path's corners rounded with arcs of the objective's curvature radius
+        /// (filletCorners), kept when valid and better (the final step, with `fillet`). The path
+        /// may then have more states than the search's waypoints.
+        bool fillet(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
+                    ompl::geometric::PathGeometric &path, ompl::base::Cost &cost,
+                    const ompl::base::PlannerTerminationCondition &ptc) const;
+
+        /// What the best path goes through before the report: rounded (fillet), improved,
+        /// rounded, smoothed (simplify), rounded; each step keeps only what is better. Under an
+        /// evaluation budget the search has kept reserve() evaluations back: each rounding
+        /// releases one, the other steps run without them.
+        bool finish(WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
+                    ompl::geometric::PathGeometric &path, ompl::base::Cost &cost,
+                    const ompl::base::PlannerTerminationCondition &ptc) const;
+
+        /// Evaluations the search keeps back for the final roundings under an evaluation budget:
+        /// kFilletReserve when `fillet` is on and the objective has a curvature radius, else 0.
+        std::size_t reserve(const ompl::base::OptimizationObjective &opt) const;
+        /// One per rounding of finish().
+        static constexpr std::size_t kFilletReserve = 3;
 
     private:
         /// The candidate cut taut (tautenPath) when that is better under the objective and fits

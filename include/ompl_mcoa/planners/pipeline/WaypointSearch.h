@@ -123,6 +123,10 @@ namespace ompl_mcoa
         {
             budget_ = evaluations;
         }
+        std::size_t budget() const
+        {
+            return budget_;
+        }
         std::size_t pathEvaluations() const
         {
             return paths_.load(std::memory_order_relaxed);

@@ -1,0 +1,280 @@
+// Corner fillets (CornerFillet.h): the arc's geometry with known answers, the curvature limit met
+// after rounding on random polylines, the remedies where an arc cannot be drawn as it is (a leg
+// too short, a corner touching an obstacle, a gap between two obstacles' corners), what it leaves
+// alone, and the planner's parameter. About 1 s.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+
+#include "TestWorlds.h"
+#include "ompl_mcoa/planners/CornerFillet.h"
+#include "ompl_mcoa/planners/PlannerFactory.h"
+#include "ompl_mcoa/planners/objectives/PathObjective.h"
+#include "ompl_mcoa/planners/objectives/PathTerms.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using ompl_mcoa::FilletSpec;
+using ompl_mcoa::objectives::PathObjective;
+using Points = std::vector<std::vector<double>>;
+
+namespace
+{
+    const testworlds::LogLevel quiet(ompl::msg::LOG_ERROR);
+    const ob::PlannerTerminationCondition never([] { return false; });
+
+    /// A plane of side 2 x size (centred) with boxes, checked exactly.
+    ob::SpaceInformationPtr plane(const testworlds::Obstacles &o, double size = 20.0)
+    {
+        auto ss = testworlds::plane(o, {0.0, 0.0}, {1.0, 1.0});
+        auto si = ss->getSpaceInformation();
+        si->getStateSpace()->as<ob::RealVectorStateSpace>()->setBounds(-size, size);
+        si->setup();
+        return si;
+    }
+
+    og::PathGeometric pathOf(const ob::SpaceInformationPtr &si, const Points &pts)
+    {
+        og::PathGeometric p(si);
+        ob::State *s = si->allocState();
+        for (const auto &q : pts)
+        {
+            si->getStateSpace()->copyFromReals(s, q);
+            p.append(s);
+        }
+        si->freeState(s);
+        return p;
+    }
+
+    std::shared_ptr<PathObjective> objective(const ob::SpaceInformationPtr &si, const std::string &spec)
+    {
+        return std::make_shared<PathObjective>(si, nullptr, ompl_mcoa::objectives::parsePathTerms(spec));
+    }
+
+    std::vector<double> at(const og::PathGeometric &p, std::size_t i)
+    {
+        std::vector<double> q;
+        p.getSpaceInformation()->getStateSpace()->copyToReals(q, p.getState(i));
+        return q;
+    }
+
+    double dist(const std::vector<double> &a, const std::vector<double> &b)
+    {
+        double s = 0.0;
+        for (std::size_t k = 0; k < a.size(); ++k)
+            s += (a[k] - b[k]) * (a[k] - b[k]);
+        return std::sqrt(s);
+    }
+
+    /// Rounds \p pts under \p spec and expects the result valid, within the limit, with its ends
+    /// unchanged; returns it.
+    og::PathGeometric roundedWithinLimits(const ob::SpaceInformationPtr &si, const Points &pts,
+                                          const std::string &spec)
+    {
+        const auto obj = objective(si, spec);
+        og::PathGeometric path = pathOf(si, pts);
+        EXPECT_TRUE(path.check());
+        EXPECT_FALSE(obj->evaluate(path).withinLimits);
+        EXPECT_GT(ompl_mcoa::filletCorners(path, ompl_mcoa::filletSpec(*obj), never), 0u);
+        EXPECT_TRUE(path.check());
+        EXPECT_TRUE(obj->evaluate(path).withinLimits);
+        EXPECT_EQ(at(path, 0), pts.front());
+        EXPECT_EQ(at(path, path.getStateCount() - 1), pts.back());
+        return path;
+    }
+}  // namespace
+
+TEST(CornerFillet, TheSpecComesFromTheObjectivesCurvatureTerms)
+{
+    auto si = plane({});
+    const auto spec = [&](const std::string &s) { return ompl_mcoa::filletSpec(*objective(si, s)); };
+    EXPECT_DOUBLE_EQ(spec("curvature/radius=2/hard").radius, 2.0 * ompl_mcoa::kFilletMargin);
+    EXPECT_DOUBLE_EQ(spec("curvature/radius=2/hard").chord, 0.5);  // the window, radius / 4
+    EXPECT_DOUBLE_EQ(spec("curvature/radius=2/window=0.2/weight=1").chord, 0.2);
+    EXPECT_DOUBLE_EQ(spec("turn/limit=30/weight=1+curvature/radius=3/hard").radius, 3.0 * ompl_mcoa::kFilletMargin);
+    // Nothing to round: a horizontal curvature (its arcs would lie in the x-y plane only), a
+    // turn limit, an objective that is not a PathObjective.
+    const auto space3 = testworlds::plane({}, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0})->getSpaceInformation();
+    EXPECT_FALSE(ompl_mcoa::filletSpec(*objective(space3, "curvature/radius=2/horizontal/hard")).active());
+    EXPECT_TRUE(ompl_mcoa::filletSpec(*objective(space3, "curvature/radius=2/hard")).active());
+    EXPECT_FALSE(spec("turn/limit=45/leg=1/hard").active());
+    EXPECT_FALSE(ompl_mcoa::filletSpec(ob::PathLengthOptimizationObjective(si)).active());
+}
+
+TEST(CornerFillet, TheArcIsTangentToBothLegsAtTheRadius)
+{
+    const FilletSpec spec{2.0, 0.1};
+    const auto arc = ompl_mcoa::cornerArc({0, 0}, {10, 0}, {10, 10}, 100.0, spec);
+    ASSERT_EQ(arc.size(), 33u);  // a quarter circle of radius 2, pieces of at most 0.1
+    EXPECT_NEAR(dist(arc.front(), {8, 0}), 0.0, 1e-12);
+    EXPECT_NEAR(dist(arc.back(), {10, 2}), 0.0, 1e-12);
+    for (std::size_t i = 0; i < arc.size(); ++i)
+    {
+        EXPECT_NEAR(dist(arc[i], {8, 2}), 2.0, 1e-12);
+        if (i > 0)
+            EXPECT_LE(dist(arc[i - 1], arc[i]), 0.1);
+    }
+    EXPECT_NEAR(ompl_mcoa::arcDepth({0, 0}, {10, 0}, {10, 10}, 100.0, spec), 2.0 * (std::sqrt(2.0) - 1.0), 1e-12);
+    // Less room on the legs: a smaller arc, tangent where the room ends.
+    const auto tight = ompl_mcoa::cornerArc({0, 0}, {10, 0}, {10, 10}, 1.0, spec);
+    EXPECT_NEAR(dist(tight.front(), {9, 0}), 0.0, 1e-12);
+    EXPECT_NEAR(dist(tight[tight.size() / 2], {9, 1}), 1.0, 1e-12);
+    // In 3-D, in the plane of the legs.
+    const auto up = ompl_mcoa::cornerArc({0, 0, 5}, {10, 0, 5}, {10, 0, 15}, 100.0, spec);
+    for (const auto &q : up)
+    {
+        EXPECT_NEAR(q[1], 0.0, 1e-12);
+        EXPECT_NEAR(dist(q, {8, 0, 7}), 2.0, 1e-12);
+    }
+    // No arc: straight on, back on itself, a leg of no length, no room.
+    EXPECT_TRUE(ompl_mcoa::cornerArc({0, 0}, {1, 0}, {2, 0}, 100.0, spec).empty());
+    EXPECT_TRUE(ompl_mcoa::cornerArc({0, 0}, {1, 0}, {0, 0}, 100.0, spec).empty());
+    EXPECT_TRUE(ompl_mcoa::cornerArc({1, 0}, {1, 0}, {2, 5}, 100.0, spec).empty());
+    EXPECT_TRUE(ompl_mcoa::cornerArc({0, 0}, {10, 0}, {10, 10}, 0.0, spec).empty());
+}
+
+TEST(CornerFillet, RandomPolylinesMeetTheCurvatureLimitOnceRounded)
+{
+    // Legs of at least 10 and turns below 150 degrees: every corner's arc of radius 1.05 fits
+    // (a tangent length of at most 1.05 tan(75 degrees) = 3.9 on each side).
+    auto si = plane({}, 200.0);
+    std::mt19937 rng(25);
+    std::uniform_real_distribution<double> leg(10.0, 30.0), turn(-150.0, 150.0);
+    for (int trial = 0; trial < 50; ++trial)
+    {
+        Points pts{{0.0, 0.0}};
+        double heading = 0.0;
+        for (int k = 0; k < 6; ++k)
+        {
+            const double l = leg(rng);
+            pts.push_back({pts.back()[0] + l * std::cos(heading), pts.back()[1] + l * std::sin(heading)});
+            heading += turn(rng) * M_PI / 180.0;
+        }
+        const auto before = pathOf(si, pts);
+        const auto after = roundedWithinLimits(si, pts, "curvature/radius=1/hard");
+        EXPECT_LT(after.length(), before.length());  // an arc is shorter than the corner it cuts
+    }
+}
+
+TEST(CornerFillet, CornersOnAShortLegMergeWhereTheirOuterLegsMeet)
+{
+    // Two 45 degree corners 0.3 apart: together they ask 2 x 2.1 tan(22.5) = 1.74 of the leg.
+    const double c = 0.3 / std::sqrt(2.0);
+    const Points pts{{0, 0}, {10, 0}, {10 + c, c}, {10 + c, 10}};
+    auto si = plane({});
+    const auto rounded = roundedWithinLimits(si, pts, "curvature/radius=2/hard");
+    EXPECT_NEAR(at(rounded, 1)[0], 10 + c - 2.1, 1e-9);  // the merged corner's tangent point
+    // With the meeting point inside an obstacle they stay apart on smaller arcs: the violation
+    // shrinks, and the path stays valid.
+    auto blocked = plane({{}, {{10.1, -1.0, 11.0, 0.05}}});
+    const auto obj = objective(blocked, "curvature/radius=2/hard/weight=1");
+    og::PathGeometric path = pathOf(blocked, pts);
+    ASSERT_TRUE(path.check());
+    const double violation = obj->evaluate(path).values[0];
+    EXPECT_GT(ompl_mcoa::filletCorners(path, ompl_mcoa::filletSpec(*obj), never), 0u);
+    EXPECT_TRUE(path.check());
+    EXPECT_LT(obj->evaluate(path).values[0], violation);
+}
+
+TEST(CornerFillet, ACornerTouchingAnObstaclesCornerMovesOut)
+{
+    // The taut path around the box's corner (10, 0): its arc would cut into the box.
+    const testworlds::Obstacles box{{}, {{0.0, 0.0, 10.0, 10.0}}};
+    auto si = plane(box);
+    const Points pts{{-10, -2}, {10, 0}, {12, 10}};
+    const auto arc = ompl_mcoa::cornerArc(pts[0], pts[1], pts[2], 100.0, ompl_mcoa::filletSpec(*objective(si, "curvature/radius=1/hard")));
+    EXPECT_FALSE(box.segmentFree(arc[arc.size() / 2][0], arc[arc.size() / 2][1], arc.back()[0], arc.back()[1]) &&
+                 box.segmentFree(arc.front()[0], arc.front()[1], arc[arc.size() / 2][0], arc[arc.size() / 2][1]));
+    roundedWithinLimits(si, pts, "curvature/radius=1/hard");
+}
+
+TEST(CornerFillet, AGapBetweenTwoObstaclesCornersIsCrossedStraight)
+{
+    // Two boxes touching at (0, 0); the path turns 57 degrees there. No arc fits at the gap and
+    // moving the corner out runs into the lower box: the path crosses the gap straight and turns
+    // before and after it.
+    const testworlds::Obstacles pinch{{}, {{-10.0, 0.0, 0.0, 10.0}, {0.0, -10.0, 10.0, 0.0}}};
+    auto si = plane(pinch);
+    const auto rounded = roundedWithinLimits(si, {{-10, -3}, {0, 0}, {3, 10}}, "curvature/radius=1/hard");
+    bool throughGap = false;
+    for (std::size_t i = 0; i < rounded.getStateCount(); ++i)
+        throughGap = throughGap || dist(at(rounded, i), {0, 0}) < 1e-12;
+    EXPECT_TRUE(throughGap);
+}
+
+TEST(CornerFillet, LeavesAloneWhatItCannotOrNeedNotRound)
+{
+    auto si = plane({});
+    const auto spec = ompl_mcoa::filletSpec(*objective(si, "curvature/radius=1/hard"));
+    const Points pts{{0, 0}, {10, 0}, {10, 10}};
+    og::PathGeometric path = pathOf(si, pts);
+    EXPECT_EQ(ompl_mcoa::filletCorners(path, FilletSpec{}, never), 0u);  // no radius
+    const ob::PlannerTerminationCondition now([] { return true; });
+    EXPECT_EQ(ompl_mcoa::filletCorners(path, spec, now), 0u);  // out of time
+    og::PathGeometric line = pathOf(si, {{0, 0}, {10, 0}});
+    EXPECT_EQ(ompl_mcoa::filletCorners(line, spec, never), 0u);  // no corner
+    EXPECT_EQ(path.getStateCount(), 3u);
+    EXPECT_EQ(at(path, 1), pts[1]);
+    // SE(2): a straight motion there is not a segment of positions and headings.
+    auto se2 = std::make_shared<ob::SE2StateSpace>();
+    ob::RealVectorBounds b(2);
+    b.setLow(-20);
+    b.setHigh(20);
+    se2->setBounds(b);
+    auto sse = std::make_shared<ob::SpaceInformation>(se2);
+    sse->setStateValidityChecker([](const ob::State *) { return true; });
+    sse->setup();
+    og::PathGeometric turned = pathOf(sse, {{0, 0, 0}, {10, 0, 0}, {10, 10, 1.5}});
+    EXPECT_EQ(ompl_mcoa::filletCorners(turned, spec, never), 0u);
+}
+
+namespace
+{
+    /// MCOA over a tall box between start and goal with a curvature limit, \p budget as its
+    /// planner parameters (from the straight line: deterministic for the seed). Returns whether
+    /// its path meets the limit, and its evaluations.
+    std::pair<bool, std::size_t> overTheBox(
+        const std::vector<std::pair<const char *, const char *>> &budget)
+    {
+        const testworlds::Obstacles box{{}, {{3.0, 2.0, 7.0, 8.0}}};
+        testworlds::reseed(3);
+        auto ss = testworlds::plane(box, {1.0, 5.0}, {9.0, 5.0});
+        ss->setOptimizationObjective(objective(ss->getSpaceInformation(), "curvature/radius=1/hard"));
+        auto planner = ompl_mcoa::makePlanner("MCOA", ss->getSpaceInformation());
+        EXPECT_TRUE(planner->params().setParam("seed", "3"));
+        EXPECT_TRUE(planner->params().setParam("warm_start", "line"));
+        for (const auto &[k, v] : budget)
+            EXPECT_TRUE(planner->params().setParam(k, v)) << k;
+        ss->setPlanner(planner);
+        EXPECT_TRUE(ss->solve(60.0));
+        EXPECT_TRUE(ss->getSolutionPath().check());
+        const auto *obj = dynamic_cast<const PathObjective *>(ss->getOptimizationObjective().get());
+        return {obj->evaluate(ss->getSolutionPath()).withinLimits,
+                std::stoul(planner->getPlannerProgressProperties().at("evaluations INTEGER")())};
+    }
+}  // namespace
+
+TEST(CornerFillet, TheWaypointPlannerMeetsATurningRadiusThroughTheRounding)
+{
+    // 8 waypoints over the box: such a polyline turns about 220 degrees in corners of at most 14
+    // degrees each (the window of radius / 4), so it cannot meet the limit, nor does its B-spline
+    // smoothing here; the rounded path does. One schedule.
+    EXPECT_TRUE(overTheBox({{"fillet", "1"}, {"iterations", "40"}, {"schedules", "1"}}).first);
+    EXPECT_FALSE(overTheBox({{"fillet", "0"}, {"iterations", "40"}, {"schedules", "1"}}).first);
+}
+
+TEST(CornerFillet, AnEvaluationBudgetKeepsTheRoundingsEvaluations)
+{
+    // The search stops short of the budget by the rounding's reserve; the budget holds.
+    const auto [within, evaluations] = overTheBox({{"max_evaluations", "3000"}});
+    EXPECT_TRUE(within);
+    EXPECT_LE(evaluations, 3000u);
+}
