@@ -13,7 +13,7 @@
 #   benchmark/experiments/objective-study.sh [--quick] [--build DIR] [--out DIR] [--jobs N]
 #       [--seeds N] [--uav-seeds N] [--maps N] [--limits "0.1 1 5"] [--evals N] [--objectives LIST]
 #       [--planners LIST] [--cold LIST] [--long-seeds N] [--long-optimisers LIST] [--parts time,evals]
-#       [--results FILE] [--estimate]
+#       [--also LIST] [--results FILE] [--estimate]
 #
 #   --quick       a small version (one small random map, the hard UAV world, 2 objectives, 3
 #                 planners, 0.1 s, 2 seeds, 2000 evaluations): seconds; ctest runs it
@@ -30,6 +30,8 @@
 #   --long-seeds N, --long-optimisers LIST   at limits of 3 s and more: the seeds (grids; default
 #                 --seeds) and the optimisers (default all; given, the cold runs are left out there)
 #   --parts P     time (every planner at each limit), evals (the optimisers at --evals), or both
+#   --also LIST   more planner specs, comma-separated, in every time experiment (an ablation:
+#                 e.g. MCOA/fillet=0); they appear as planners of their own in the tables
 #   --results F   also replace the objective-study block of F (e.g. benchmark/RESULTS.md) and copy
 #                 the anytime plots to docs/images/ (F = benchmark/RESULTS.md) or beside F
 #   --estimate    print the job list's cost and stop
@@ -48,7 +50,7 @@ root="$(cd "$here/../.." && pwd)"
 PYTHON="${PYTHON:-/usr/bin/python3}"
 quick=0; build="$root/build"; out=""; jobs="$(nproc 2>/dev/null || echo 2)"
 seeds=20; uav_seeds=""; nmaps=20; cold=""; long_seeds=""; long_optimisers=""; limits="0.1 1 5"; evals=20000; objectives=""; groups="seeded,cold,ompl,curved"
-parts="time,evals"; results=""; estimate=0
+parts="time,evals"; results=""; estimate=0; also=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --quick) quick=1 ;;
@@ -67,8 +69,9 @@ while [[ $# -gt 0 ]]; do
     --planners) groups="$2"; shift ;;
     --parts) parts="$2"; shift ;;
     --results) results="$2"; shift ;;
+    --also) also="$2"; shift ;;
     --estimate) estimate=1 ;;
-    -h|--help) sed -n '2,39p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,43p' "$0"; exit 0 ;;
     *) echo "objective-study.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -132,6 +135,7 @@ planners_for() {  # class name limit
     [[ $cls == grid && $name == curvature* && -n $dubins ]] && list+=",DubinsRRTstar"
     [[ $cls == uav && -n $owen ]] && list+=",$owen"
   fi
+  [[ -n $also ]] && list+=",$also"
   echo "${list#,}"
 }
 optimisers_only() {

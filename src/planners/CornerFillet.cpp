@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
 
 #include <ompl/base/SpaceInformation.h>
@@ -383,7 +382,8 @@ namespace ompl_mcoa
                     const double reach = scale * std::max(allow, spec.chord);
                     if ((scale > 0.0 && reach >= room) || (push == 0.0 && scale == 0.0))
                         continue;
-                    std::vector<Point> d = push > 0.0 ? detour(a, p, b, reach, allow, spec, push) : split(a, p, b, reach);
+                    std::vector<Point> d =
+                        push > 0.0 ? detour(a, p, b, reach, allow, spec, push) : split(a, p, b, reach);
                     std::vector<Point> local{a};
                     local.insert(local.end(), d.begin(), d.end());
                     local.push_back(b);
@@ -435,7 +435,8 @@ namespace ompl_mcoa
         }
     }  // namespace
 
-    std::size_t filletCorners(og::PathGeometric &path, const FilletSpec &spec, const ob::PlannerTerminationCondition &ptc)
+    std::size_t filletCorners(og::PathGeometric &path, const FilletSpec &spec,
+                              const ob::PlannerTerminationCondition &ptc)
     {
         const auto &si = path.getSpaceInformation();
         if (!spec.active() || si->getStateSpace()->getType() != ob::STATE_SPACE_REAL_VECTOR)

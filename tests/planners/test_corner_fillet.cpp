@@ -76,8 +76,7 @@ namespace
 
     /// Rounds \p pts under \p spec and expects the result valid, within the limit, with its ends
     /// unchanged; returns it.
-    og::PathGeometric roundedWithinLimits(const ob::SpaceInformationPtr &si, const Points &pts,
-                                          const std::string &spec)
+    og::PathGeometric roundedWithinLimits(const ob::SpaceInformationPtr &si, const Points &pts, const std::string &spec)
     {
         const auto obj = objective(si, spec);
         og::PathGeometric path = pathOf(si, pts);
@@ -190,7 +189,8 @@ TEST(CornerFillet, ACornerTouchingAnObstaclesCornerMovesOut)
     const testworlds::Obstacles box{{}, {{0.0, 0.0, 10.0, 10.0}}};
     auto si = plane(box);
     const Points pts{{-10, -2}, {10, 0}, {12, 10}};
-    const auto arc = ompl_mcoa::cornerArc(pts[0], pts[1], pts[2], 100.0, ompl_mcoa::filletSpec(*objective(si, "curvature/radius=1/hard")));
+    const auto arc = ompl_mcoa::cornerArc(pts[0], pts[1], pts[2], 100.0,
+                                          ompl_mcoa::filletSpec(*objective(si, "curvature/radius=1/hard")));
     EXPECT_FALSE(box.segmentFree(arc[arc.size() / 2][0], arc[arc.size() / 2][1], arc.back()[0], arc.back()[1]) &&
                  box.segmentFree(arc.front()[0], arc.front()[1], arc[arc.size() / 2][0], arc[arc.size() / 2][1]));
     roundedWithinLimits(si, pts, "curvature/radius=1/hard");
@@ -241,8 +241,7 @@ namespace
     /// MCOA over a tall box between start and goal with a curvature limit, \p budget as its
     /// planner parameters (from the straight line: deterministic for the seed). Returns whether
     /// its path meets the limit, and its evaluations.
-    std::pair<bool, std::size_t> overTheBox(
-        const std::vector<std::pair<const char *, const char *>> &budget)
+    std::pair<bool, std::size_t> overTheBox(const std::vector<std::pair<const char *, const char *>> &budget)
     {
         const testworlds::Obstacles box{{}, {{3.0, 2.0, 7.0, 8.0}}};
         testworlds::reseed(3);

@@ -9,10 +9,14 @@
 /// points are at most a chord apart: the windowed curvature of the rounded path is then 1 / r on
 /// the arc and less where it meets the legs. A leg shared by two corners is shared in proportion
 /// to what each asks; a corner that gets less turns on a smaller arc (still a smaller violation
-/// than the corner's). The arc lies inside the corner, so it may leave the free space: each
-/// corner is kept sharp when the motion validator rejects its arc. Real-vector spaces only (a
-/// straight motion there is the segment itself); the arc of a corner lies in the plane of its
-/// legs, so any dimension works.
+/// than the corner's). The arc lies inside the corner, so it may leave the free space. Before the
+/// arcs are drawn, such corners are remedied where the motion validator allows: two corners on a
+/// leg too short for both arcs merge where their outer legs meet; a corner whose arc cuts into
+/// an obstacle moves out along its bisector (a detour between points on its legs, or with its
+/// whole legs); a corner in a gap between two obstacles' corners is split in two, so that the
+/// path crosses the gap straight. A corner none of this helps is kept sharp. Real-vector spaces
+/// only (a straight motion there is the segment itself); the arc of a corner lies in the plane
+/// of its legs, so any dimension works.
 
 #include <cstddef>
 #include <vector>
@@ -48,8 +52,7 @@ namespace ompl_mcoa
     /// give, is shorter than what the radius asks). Empty when the legs are collinear or a leg
     /// has no length. Points are vectors of the space's coordinates.
     std::vector<std::vector<double>> cornerArc(const std::vector<double> &a, const std::vector<double> &p,
-                                               const std::vector<double> &b, double allowance,
-                                               const FilletSpec &spec);
+                                               const std::vector<double> &b, double allowance, const FilletSpec &spec);
 
     /// How far inside the corner the middle of cornerArc()'s arc lies (0 without an arc).
     double arcDepth(const std::vector<double> &a, const std::vector<double> &p, const std::vector<double> &b,
