@@ -119,7 +119,9 @@ TEST(CornerFillet, TheArcIsTangentToBothLegsAtTheRadius)
     {
         EXPECT_NEAR(dist(arc[i], {8, 2}), 2.0, 1e-12);
         if (i > 0)
+        {
             EXPECT_LE(dist(arc[i - 1], arc[i]), 0.1);
+        }
     }
     EXPECT_NEAR(ompl_mcoa::arcDepth({0, 0}, {10, 0}, {10, 10}, 100.0, spec), 2.0 * (std::sqrt(2.0) - 1.0), 1e-12);
     // Less room on the legs: a smaller arc, tangent where the room ends.
