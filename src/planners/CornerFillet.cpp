@@ -291,15 +291,16 @@ namespace ompl_mcoa
                           const ob::PlannerTerminationCondition &ptc)
         {
             Point unit;
+            std::vector<double> want = wants(points, radius);
             for (std::size_t i = 1; i + 2 < points.size() && !ptc();)
             {
-                const std::vector<double> want = wants(points, radius);
                 const double leg = direction(points[i], points[i + 1], unit);
                 const auto meet = want[i] + want[i + 1] > leg ? legsMeet(points, i) : std::nullopt;
                 if (meet && motions.valid({points[i - 1], *meet, points[i + 2]}))
                 {
                     points[i] = *meet;
                     points.erase(points.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+                    want = wants(points, radius);  // the merged corner may crowd its next one
                 }
                 else
                     ++i;
