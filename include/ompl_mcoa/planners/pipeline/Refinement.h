@@ -7,9 +7,9 @@
 /// shortcut (`polish`), the local refinement (`local_refinement`: PathPolish.h's slideVertices
 /// and greedyShortcut, on the search's waypoints), a world's own refiner
 /// (MetaheuristicPlanner::setPathRefiner), and before the report OMPL's B-spline smoothing
-/// (`simplify`) and the corners rounded to the objective's turning radius (`fillet`). So no step can make a path worse
-/// or invalid. Every path a step checks and costs counts as an evaluation of the search, within its budget
-/// (WaypointSearch::takePath).
+/// (`simplify`) and the corners rounded to the objective's turning radius (`fillet`). So no step
+/// can make a path worse or invalid. Every path a step checks and costs counts as an evaluation
+/// of the search, within its budget (WaypointSearch::takePath).
 
 #include <functional>
 
