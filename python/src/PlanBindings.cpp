@@ -1,5 +1,7 @@
 // Worlds as scenarios and every planner of the factory in Python: Scenario, planners(), plan().
 #include <memory>
+#include <optional>
+#include <string>
 
 #include <ompl/base/GenericParam.h>
 #include <ompl/util/Console.h>
@@ -29,11 +31,13 @@ namespace ompl_mcoa::python
         }
 
         /// A scenario by name or file; a malformed or missing file is bad input (ValueError).
-        worlds::ScenarioPtr makeScenario(const std::string &spec, py::handle start, py::handle goal)
+        worlds::ScenarioPtr makeScenario(const std::string &spec, py::handle start, py::handle goal,
+                                         std::optional<std::string> objective)
         {
             worlds::ScenarioOptions o;
             o.start = coordinates(start, "start");
             o.goal = coordinates(goal, "goal");
+            o.objective = std::move(objective);
             try
             {
                 return worlds::makeScenario(spec, o);
@@ -84,9 +88,11 @@ namespace ompl_mcoa::python
                 m, "Scenario",
                 "A ready-to-solve world, as the programs' --scenario names it: 'uav' (the paper's world), a UAV "
                 "world file (.yaml/.yml/.json), 'grid20'/'grid40'/'grid60', a MovingAI .map or a .ppm/.pgm/.png "
-                "image. start/goal: x, y[, z] (UAV: z above the terrain) or a grid cell (c, r).")
+                "image. start/goal: x, y[, z] (UAV: z above the terrain) or a grid cell (c, r). objective: whole-path "
+                "terms added to the world's objective, as mcoa_plan --objective takes them "
+                "('turn/limit=45/leg=1/share=0.3+curvature/radius=1/hard'; docs/objectives.md).")
                 .def(py::init(&makeScenario), py::arg("spec") = "uav", py::arg("start") = py::none(),
-                     py::arg("goal") = py::none())
+                     py::arg("goal") = py::none(), py::arg("objective") = py::none())
                 .def_property_readonly("name", &worlds::Scenario::name)
                 .def_property_readonly("kind", &worlds::Scenario::kind, "'uav' or 'grid'.")
                 .def_property_readonly(

@@ -107,6 +107,25 @@ def test_score_path_reports_a_broken_hard_limit_and_refuses_bad_paths():
 
 
 
+def test_a_scenarios_objective_is_mcoa_plans_and_its_turning_radius_is_met_by_rounding():
+    # The objective mcoa_plan --objective adds, on grid20 (deterministic: a line start, one
+    # schedule); the rounding (fillet) is what meets the radius there.
+    spec, exe = "curvature/radius=1/hard", program("MCOA_PLAN_EXE")
+    out, _ = run(exe, "--scenario", "grid20", "--objective", spec, "--planner", "MCOA/warm_start=line",
+                 "--iterations", 30, "--seed", 2, "--json")
+    theirs = json.loads(out)
+    sc = om.Scenario("grid20", objective=spec)
+    r = om.plan(sc, "MCOA/warm_start=line", iterations=30, seed=2)
+    assert np.array_equal(r.path, np.array(theirs["waypoints"])) and r.cost == theirs["cost"]
+    assert theirs["within_limits"] and r.quality["within_limits"] and len(r.path) > 10
+    assert not om.plan(sc, "MCOA/warm_start=line/fillet=0", iterations=30, seed=2).quality["within_limits"]
+    assert sc.score_path(r.path)["within_limits"] and om.Scenario("grid20").score_path(r.path)["path_terms"] == {}
+    _, err = run(exe, "--scenario", "grid20", "--objective", "curvature/radius=-1/hard", expect=2)
+    with pytest.raises(ValueError) as e:
+        om.Scenario("grid20", objective="curvature/radius=-1/hard")
+    assert str(e.value) == message(err, "mcoa_plan")
+
+
 def test_path_neighbourhood_counts_every_try(monkeypatch, capsys, tmp_path):
     """benchmark/analysis/path_neighbourhood.py (RESULTS.md's reading of a stuck run) on a
     straight path: each row's four counts add up to the tries."""
