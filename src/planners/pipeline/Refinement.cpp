@@ -118,14 +118,7 @@ namespace ompl_mcoa
         og::PathSimplifier simplifier(path.getSpaceInformation(), ob::GoalPtr(), opt);
         simplifier.smoothBSpline(candidate, kSmoothSteps, candidate.length() / 100.0);
         candidate = greedyShortcut(candidate, ptc);
-        if (!candidate.check())
-            return false;
-        const ob::Cost c = search.problem().pathCost(candidate);
-        if (!opt->isCostBetterThan(c, cost))
-            return false;
-        path = candidate;
-        cost = c;
-        return true;
+        return adoptIfBetter(search, opt, candidate, path, cost);
     }
 
     bool Refinement::fillet(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
@@ -135,7 +128,15 @@ namespace ompl_mcoa
         if (!settings_.fillet || !spec.active() || ptc() || path.getStateCount() < 3)
             return false;
         og::PathGeometric candidate(path);
-        if (filletCorners(candidate, spec, ptc) == 0 || !search.takePath() || !candidate.check())
+        if (filletCorners(candidate, spec, ptc) == 0 || !search.takePath())
+            return false;
+        return adoptIfBetter(search, opt, candidate, path, cost);
+    }
+
+    bool Refinement::adoptIfBetter(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
+                                   const og::PathGeometric &candidate, og::PathGeometric &path, ob::Cost &cost)
+    {
+        if (!candidate.check())
             return false;
         const ob::Cost c = search.problem().pathCost(candidate);
         if (!opt->isCostBetterThan(c, cost))

@@ -110,6 +110,11 @@ namespace ompl_mcoa
         static constexpr std::size_t kFilletReserve = 3;
 
     private:
+        /// \p candidate becomes \p path (and its cost \p cost) when it is valid and better under
+        /// the objective; the caller has counted it (WaypointSearch::takePath).
+        static bool adoptIfBetter(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
+                                  const ompl::geometric::PathGeometric &candidate, ompl::geometric::PathGeometric &path,
+                                  ompl::base::Cost &cost);
         /// The candidate cut taut (tautenPath) when that is better under the objective and fits
         /// \p most states.
         void tautenIfBetter(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
