@@ -2,6 +2,7 @@
 ompl_mcoa_layer(ompl_mcoa_optim
   Problem.cpp
   Rng.cpp
+  Turns.cpp
   Params.cpp
   Evaluator.cpp
   Algorithm.cpp
@@ -31,3 +32,6 @@ ompl_mcoa_layer(ompl_mcoa_optim
 # pagmo2 (libpagmo-dev): CMA-ES, xNES and SaDE behind algorithms/Pagmo.h, whose header does not
 # include pagmo's (hence PRIVATE; a static library still passes the link on to its users).
 target_link_libraries(ompl_mcoa_optim PUBLIC Threads::Threads PRIVATE Pagmo::pagmo)
+# Every clone of the turn polynomials does the same operations: no fused multiply-adds, so the
+# AVX-512, AVX2 and baseline builds give the same bits (Turns.h).
+set_source_files_properties(Turns.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -1,6 +1,8 @@
 #include "ompl_mcoa/optim/Rng.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -43,6 +45,30 @@ namespace ompl_mcoa::optim
                 out[i] = z;
             }
         }
+
+        /// out[i] = (w[i] >> 11) 2^-53, exactly as uniform() converts it, in a loop without a
+        /// 64-bit integer conversion (which AVX2 and AVX-512F lack): the 53 bits as a high part
+        /// below 2^21 and a low one below 2^32, each made a double by setting the exponent of
+        /// 2^52 and subtracting 2^52; their sum is exact.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__) &&               \
+    !defined(__SANITIZE_THREAD__)
+        __attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+        void
+        toUnitDoubles(const std::uint64_t *w, std::size_t n, double *out)
+        {
+            constexpr std::uint64_t kExponent = 0x4330000000000000ULL;  // the bits of 2^52
+            constexpr double kTwo52 = 0x1.0p52;
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const std::uint64_t v = w[i] >> 11;
+                const std::uint64_t hiBits = (v >> 32) | kExponent, loBits = (v & 0xFFFFFFFFULL) | kExponent;
+                double hi, lo;
+                std::memcpy(&hi, &hiBits, sizeof hi);
+                std::memcpy(&lo, &loBits, sizeof lo);
+                out[i] = ((hi - kTwo52) * 0x1.0p32 + (lo - kTwo52)) * 0x1.0p-53;
+            }
+        }
     }  // namespace
 
     void Rng::seed(std::uint64_t s)
@@ -52,6 +78,20 @@ namespace ompl_mcoa::optim
             state_[i] = 6364136223846793005ULL * (state_[i - 1] ^ (state_[i - 1] >> 62)) + i;
         pos_ = kWords;
         hasSpare_ = false;
+    }
+
+    void Rng::uniform(double *out, std::size_t n)
+    {
+        while (n > 0)
+        {
+            if (pos_ == kWords)
+                refill();
+            const std::size_t m = std::min(n, kWords - pos_);
+            toUnitDoubles(block_ + pos_, m, out);
+            pos_ += m;
+            out += m;
+            n -= m;
+        }
     }
 
     void Rng::refill()

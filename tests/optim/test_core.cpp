@@ -419,6 +419,34 @@ TEST(Rng, IsTheStreamOfStdMt19937_64)
     }
 }
 
+TEST(Rng, BulkUniformIsTheStreamOfSingleDraws)
+{
+    // uniform(out, n) must give the values of n calls to uniform(), in order, whatever the
+    // position in the block (runs that end on, cross and span several refills), and leave the
+    // stream where n calls would; extreme words test the conversion's high and low parts.
+    for (std::size_t offset : {0u, 1u, 311u, 312u, 500u})
+        for (std::size_t n : {0u, 1u, 7u, 312u, 313u, 1000u})
+        {
+            Rng bulk(11), single(11);
+            for (std::size_t i = 0; i < offset; ++i)
+                ASSERT_EQ(bulk.next(), single.next());
+            std::vector<double> out(n + 1, -1.0);
+            bulk.uniform(out.data(), n);
+            for (std::size_t i = 0; i < n; ++i)
+                ASSERT_EQ(out[i], single.uniform()) << "offset " << offset << ", draw " << i;
+            EXPECT_EQ(out[n], -1.0) << "wrote past n";
+            EXPECT_EQ(bulk.next(), single.next()) << "offset " << offset << ", n " << n;
+        }
+    Rng r(3);
+    double out[4000];
+    r.uniform(out, 4000);
+    for (double u : out)
+    {
+        ASSERT_GE(u, 0.0);
+        ASSERT_LT(u, 1.0);
+    }
+}
+
 TEST(Rng, DistributionsAndSubsets)
 {
     Rng r(7);

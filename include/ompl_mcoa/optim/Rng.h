@@ -34,6 +34,10 @@ namespace ompl_mcoa::optim
             return static_cast<double>(next() >> 11) * 0x1.0p-53;
         }
 
+        /// n draws of uniform() into out, in order: the stream of n calls, read from the block in
+        /// runs (a vectorisable loop instead of a bounds test per draw).
+        void uniform(double *out, std::size_t n);
+
         /// U[a, b).
         double uniform(double a, double b)
         {

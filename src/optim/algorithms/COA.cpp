@@ -1,5 +1,7 @@
 #include "ompl_mcoa/optim/algorithms/COA.h"
 
+#include "ompl_mcoa/optim/Turns.h"
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -75,8 +77,9 @@ namespace ompl_mcoa::optim
     void COA::explore(Context &ctx, std::size_t i, double C, double *out)
     {
         const double *x = pop_.row(i);
+        ctx.rng.uniform(out, ctx.dim);
         for (std::size_t j = 0; j < ctx.dim; ++j)
-            out[j] = x[j] + C * ctx.rng.uniform() * (shade_[j] - x[j]);
+            out[j] = x[j] + C * out[j] * (shade_[j] - x[j]);
     }
 
     void COA::compete(Context &ctx, std::size_t i, double *out)
@@ -105,17 +108,18 @@ namespace ompl_mcoa::optim
             const double shrink = std::exp(-1.0 / Q);
             for (auto &v : food_)
                 v *= shrink;
+            turnDraws_.resize(2 * d);
+            ctx.rng.uniform(turnDraws_.data(), 2 * d);
+            turns_.resize(d);
+            cosMinusSinOfTurns(turnDraws_.data(), d, turns_.data());
             for (std::size_t j = 0; j < d; ++j)
-            {
-                const double a = std::cos(2.0 * kPi * ctx.rng.uniform());
-                const double b = std::sin(2.0 * kPi * ctx.rng.uniform());
-                out[j] = x[j] + (a - b) * food_[j] * p;
-            }
+                out[j] = x[j] + turns_[j] * food_[j] * p;
         }
         else
         {
+            ctx.rng.uniform(out, d);
             for (std::size_t j = 0; j < d; ++j)
-                out[j] = (x[j] - food_[j]) * p + p * ctx.rng.uniform() * x[j];
+                out[j] = (x[j] - food_[j]) * p + p * out[j] * x[j];
         }
     }
 

@@ -47,8 +47,9 @@ namespace ompl_mcoa::optim
             const double a = *std::max_element(x, x + d);
             const double b = *std::min_element(x, x + d);
             double *o = opp_.data() + oppRows_.size() * d;
+            ctx.rng.uniform(o, d);
             for (std::size_t j = 0; j < d; ++j)
-                o[j] = ctx.rng.uniform() * (a + b) - x[j];
+                o[j] = o[j] * (a + b) - x[j];
             clamp(o, ctx.lower, ctx.upper);
             oppRows_.push_back(i);
         }
@@ -87,8 +88,9 @@ namespace ompl_mcoa::optim
             return COA::explore(ctx, i, C, out);
         const double *e = elite_.data() + ctx.rng.index(6) * ctx.dim;
         const double *x = pop_.row(i);
+        ctx.rng.uniform(out, ctx.dim);
         for (std::size_t j = 0; j < ctx.dim; ++j)
-            out[j] = x[j] + C * ctx.rng.uniform() * (e[j] - x[j]);
+            out[j] = x[j] + C * out[j] * (e[j] - x[j]);
     }
 
     void MCOA::compete(Context &ctx, std::size_t i, double *out)

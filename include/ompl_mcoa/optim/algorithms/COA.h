@@ -39,6 +39,11 @@
 ///   Xfood unchanged). Measured on Schwefel 2.26 against the reference in Octave: only
 ///   `reference` is statistically equal to it (benchmark/RESULTS.md).
 ///   A NaN ratio (inf / inf) falls into the Q <= 2 branch in all three.
+/// - cos(2 pi rand) and sin(2 pi rand) of the foraging move come from Turns.h (the quarter
+///   turn taken off exactly, then polynomials, within 2 ulp of the exact value) instead of
+///   MATLAB's cos and sin of the rounded product 2 pi rand: a row at once, vectorised, where
+///   the C library's calls were 70 % of the core's time on a fitness that changes sign. The
+///   draws and their order are the reference's; a candidate's bits can differ in the last place.
 /// - With every value +inf at initialisation, XG is the first individual (the reference
 ///   would use the zero vector, which may lie outside the bounds).
 /// The best point ever evaluated is what the run returns (Evaluator), whatever XG is.
@@ -110,6 +115,7 @@ namespace ompl_mcoa::optim
         FoodRatio foodRatio_{FoodRatio::Reference};
         void forage(Context &ctx, std::size_t i, double p, double *out);
         std::vector<double> xnew_, fnew_, foodEval_;
+        std::vector<double> turnDraws_, turns_;  // foraging: the 2 D draws and cos - sin of them
     };
 
     /// The temperature-dependent intake p(temp) of the reference (Eq. 4).
