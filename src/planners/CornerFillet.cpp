@@ -285,8 +285,21 @@ namespace ompl_mcoa
             return qa;
         }
 
-        /// Two corners that share a leg too short for both arcs become one, where their outer legs
-        /// meet, when those continued legs are valid: one arc then turns through both.
+        /// The corner that stands for corners \p i and i + 1 (sharing a leg too short for both
+        /// arcs), with valid legs: where their outer legs meet when the two turn the same way; else
+        /// (a kink, turning one way and back) corner i + 1 or corner i alone, the other dropped.
+        std::optional<Point> mergedCorner(const std::vector<Point> &points, std::size_t i, Motions &motions)
+        {
+            if (const auto meet = legsMeet(points, i))
+                return motions.valid({points[i - 1], *meet, points[i + 2]}) ? meet : std::nullopt;
+            for (const std::size_t kept : {i + 1, i})
+                if (motions.valid({points[i - 1], points[kept], points[i + 2]}))
+                    return points[kept];
+            return std::nullopt;
+        }
+
+        /// Two corners that share a leg too short for both arcs become one (mergedCorner): one
+        /// arc then turns through both.
         void mergeCrowded(std::vector<Point> &points, double radius, Motions &motions,
                           const ob::PlannerTerminationCondition &ptc)
         {
@@ -295,10 +308,10 @@ namespace ompl_mcoa
             for (std::size_t i = 1; i + 2 < points.size() && !ptc();)
             {
                 const double leg = direction(points[i], points[i + 1], unit);
-                const auto meet = want[i] + want[i + 1] > leg ? legsMeet(points, i) : std::nullopt;
-                if (meet && motions.valid({points[i - 1], *meet, points[i + 2]}))
+                const auto merged = want[i] + want[i + 1] > leg ? mergedCorner(points, i, motions) : std::nullopt;
+                if (merged)
                 {
-                    points[i] = *meet;
+                    points[i] = *merged;
                     points.erase(points.begin() + static_cast<std::ptrdiff_t>(i) + 1);
                     want = wants(points, radius);  // the merged corner may crowd its next one
                 }

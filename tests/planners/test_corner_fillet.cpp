@@ -279,3 +279,24 @@ TEST(CornerFillet, AnEvaluationBudgetKeepsTheRoundingsEvaluations)
     EXPECT_TRUE(within);
     EXPECT_LE(evaluations, 3000u);
 }
+
+TEST(CornerFillet, AKinkOnAShortLegBecomesOneCorner)
+{
+    // Two corners 0.03 apart that turn opposite ways (a kink a search's small moves leave): no
+    // meeting point of the outer legs exists, so one of them is dropped and one arc turns.
+    const auto freeRounded =
+        roundedWithinLimits(plane({}), {{-10, 2}, {0, 0}, {0.03, -0.0024}, {5, -5}}, "curvature/radius=1/hard");
+    EXPECT_GT(freeRounded.getStateCount(), 4u);
+    // The same at the entrance of a one-cell passage between two blocks' corners (a crop of
+    // fresh map 10 of issue 25's study, map seed 33001, cells shifted by (-30, -2); the goal's
+    // row ends at the map's edge): MCOA's path there met the radius only once the kink went.
+    const char *rows[] = {"@....@@@@.....", ".....@@@@.@@..", "@@@.......@@@@", "..........@@@@",
+                          "@@@..@@...@@@@", "@@@..@@...@@@@", "@@@..@@...@@@@", "@@@..@@......."};
+    testworlds::Obstacles cells{{}, {{8.0, -20.0, 20.0, 20.0}, {-20.0, -20.0, 20.0, -2.0}}};
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 14; ++x)
+            if (rows[y][x] == '@')
+                cells.boxes.push_back({x - 6.0, y - 2.0, x - 5.0, y - 1.0});
+    roundedWithinLimits(plane(cells), {{-3, 6}, {-1, 2}, {3, 0}, {3.0305, -0.0024}, {3.9968, -1.0011}, {7.5, -1.5}},
+                        "curvature/radius=1/hard");
+}

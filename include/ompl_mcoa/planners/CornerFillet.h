@@ -11,7 +11,8 @@
 /// to what each asks; a corner that gets less turns on a smaller arc (still a smaller violation
 /// than the corner's). The arc lies inside the corner, so it may leave the free space. Before the
 /// arcs are drawn, such corners are remedied where the motion validator allows: two corners on a
-/// leg too short for both arcs merge where their outer legs meet; a corner whose arc cuts into
+/// leg too short for both arcs merge where their outer legs meet (when they turn opposite ways,
+/// a kink, one of them is dropped instead); a corner whose arc cuts into
 /// an obstacle moves out along its bisector (a detour between points on its legs, or with its
 /// whole legs); a corner in a gap between two obstacles' corners is split in two, so that the
 /// path crosses the gap straight. A corner none of this helps is kept sharp. Real-vector spaces
