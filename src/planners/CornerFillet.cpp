@@ -50,6 +50,14 @@ namespace ompl_mcoa
         /// Turns below this are straight (no arc); above pi minus it, a reversal (no arc either:
         /// the arc's plane is undefined).
         constexpr double kStraight = 1e-9;
+        /// Turns below this need no arc: a hundredth of the turn the limit allows within one
+        /// window (about chord / radius), so that even many such corners in one window stay
+        /// within it. An arc there would only move the points of a path taut against obstacles'
+        /// corners off the lines its motions were checked on.
+        double negligibleTurn(const FilletSpec &spec)
+        {
+            return 0.01 * spec.chord / spec.radius;
+        }
         /// A moved corner goes this much further than its arc's depth (the arc then clears the
         /// obstacle corner it touched instead of grazing it).
         constexpr double kRoomMargin = 1.1;
@@ -101,7 +109,7 @@ namespace ompl_mcoa
                                  const FilletSpec &spec)
     {
         const CornerFrame f = cornerFrame(a, p, b);
-        if (!spec.active() || !f.round() || !(allowance > 0.0))
+        if (!spec.active() || !f.round() || f.theta < negligibleTurn(spec) || !(allowance > 0.0))
             return {};
         const double half = std::tan(f.theta / 2.0);
         const double d = std::min(spec.radius * half, allowance);
@@ -133,7 +141,7 @@ namespace ompl_mcoa
     double arcDepth(const Point &a, const Point &p, const Point &b, double allowance, const FilletSpec &spec)
     {
         const CornerFrame f = cornerFrame(a, p, b);
-        if (!spec.active() || !f.round() || !(allowance > 0.0))
+        if (!spec.active() || !f.round() || f.theta < negligibleTurn(spec) || !(allowance > 0.0))
             return 0.0;
         const double half = std::tan(f.theta / 2.0);
         const double r = std::min(spec.radius * half, allowance) / half;
@@ -160,24 +168,25 @@ namespace ompl_mcoa
             return points;
         }
 
-        /// The tangent length each corner's radius asks (0 at the path's ends and where it turns
-        /// back on itself).
-        std::vector<double> wants(const std::vector<Point> &points, double radius)
+        /// The tangent length each corner's radius asks (0 at the path's ends, where it turns back
+        /// on itself and where it turns less than negligibleTurn).
+        std::vector<double> wants(const std::vector<Point> &points, const FilletSpec &spec)
         {
             std::vector<double> want(points.size(), 0.0);
             for (std::size_t i = 1; i + 1 < points.size(); ++i)
             {
                 const double theta = turnAngle(points[i - 1], points[i], points[i + 1]);
-                want[i] = theta < M_PI - kStraight ? radius * std::tan(theta / 2.0) : 0.0;
+                const bool arc = theta >= negligibleTurn(spec) && theta < M_PI - kStraight;
+                want[i] = arc ? spec.radius * std::tan(theta / 2.0) : 0.0;
             }
             return want;
         }
 
         /// The tangent length each interior corner may use: what its radius asks, or its share of
         /// a leg it shares with a neighbour asking too much.
-        std::vector<double> allowances(const std::vector<Point> &points, double radius)
+        std::vector<double> allowances(const std::vector<Point> &points, const FilletSpec &spec)
         {
-            const std::vector<double> want = wants(points, radius);
+            const std::vector<double> want = wants(points, spec);
             std::vector<double> allow(want);
             Point unit;
             for (std::size_t i = 0; i + 1 < points.size(); ++i)
@@ -210,14 +219,22 @@ namespace ompl_mcoa
             /// Whether every motion along \p chain is valid (false for an empty chain).
             bool valid(const std::vector<Point> &chain)
             {
+                std::vector<const Point *> points;
+                points.reserve(chain.size());
+                for (const Point &q : chain)
+                    points.push_back(&q);
+                return valid(points);
+            }
+            bool valid(const std::vector<const Point *> &chain)
+            {
                 if (chain.empty())
                     return false;
                 const auto &space = si_->getStateSpace();
                 ob::State *x = x_, *y = y_;
-                space->copyFromReals(x, chain.front());
+                space->copyFromReals(x, *chain.front());
                 for (std::size_t i = 1; i < chain.size(); ++i)
                 {
-                    space->copyFromReals(y, chain[i]);
+                    space->copyFromReals(y, *chain[i]);
                     if (!si_->checkMotion(x, y))
                         return false;
                     std::swap(x, y);
@@ -300,11 +317,11 @@ namespace ompl_mcoa
 
         /// Two corners that share a leg too short for both arcs become one (mergedCorner): one
         /// arc then turns through both.
-        void mergeCrowded(std::vector<Point> &points, double radius, Motions &motions,
+        void mergeCrowded(std::vector<Point> &points, const FilletSpec &spec, Motions &motions,
                           const ob::PlannerTerminationCondition &ptc)
         {
             Point unit;
-            std::vector<double> want = wants(points, radius);
+            std::vector<double> want = wants(points, spec);
             for (std::size_t i = 1; i + 2 < points.size() && !ptc();)
             {
                 const double leg = direction(points[i], points[i + 1], unit);
@@ -313,7 +330,7 @@ namespace ompl_mcoa
                 {
                     points[i] = *merged;
                     points.erase(points.begin() + static_cast<std::ptrdiff_t>(i) + 1);
-                    want = wants(points, radius);  // the merged corner may crowd its next one
+                    want = wants(points, spec);  // the merged corner may crowd its next one
                 }
                 else
                     ++i;
@@ -368,7 +385,7 @@ namespace ompl_mcoa
         /// the new corners' arcs.
         bool fits(const std::vector<Point> &local, const FilletSpec &spec, Motions &motions)
         {
-            const std::vector<double> want = wants(local, spec.radius), allow = allowances(local, spec.radius);
+            const std::vector<double> want = wants(local, spec), allow = allowances(local, spec);
             for (std::size_t j = 1; j + 1 < local.size(); ++j)
                 if (allow[j] < want[j] * (1.0 - 1e-9))
                     return false;
@@ -412,7 +429,7 @@ namespace ompl_mcoa
         void makeRoom(std::vector<Point> &points, const FilletSpec &spec, Motions &motions,
                       const ob::PlannerTerminationCondition &ptc)
         {
-            std::vector<double> allow = allowances(points, spec.radius);
+            std::vector<double> allow = allowances(points, spec);
             Point unit;
             for (std::size_t i = 1; i + 1 < points.size() && !ptc(); ++i)
             {
@@ -427,7 +444,7 @@ namespace ompl_mcoa
                 points.erase(points.begin() + static_cast<std::ptrdiff_t>(i));
                 points.insert(points.begin() + static_cast<std::ptrdiff_t>(i), d.begin(), d.end());
                 i += d.size() - 1;
-                allow = allowances(points, spec.radius);
+                allow = allowances(points, spec);
             }
         }
 
@@ -459,9 +476,9 @@ namespace ompl_mcoa
         if (points.size() < 3)
             return 0;
         Motions motions(si);
-        mergeCrowded(points, spec.radius, motions, ptc);
+        mergeCrowded(points, spec, motions, ptc);
         makeRoom(points, spec, motions, ptc);
-        const std::vector<double> allow = allowances(points, spec.radius);
+        const std::vector<double> allow = allowances(points, spec);
         std::vector<Point> out{points.front()};
         std::size_t rounded = 0;
         for (std::size_t i = 1; i + 1 < points.size(); ++i)
@@ -478,8 +495,15 @@ namespace ompl_mcoa
                 out.push_back(points[i]);
         }
         out.push_back(points.back());
-        if (rounded > 0)
-            path = motions.path(distinct(out, 1e-9 * spec.chord));
+        if (rounded == 0)
+            return 0;
+        // Dropping a repeat within 1e-9 chords makes a motion no step checked; where that motion
+        // is invalid (a path taut through obstacles' corners, valid to the last bits, whose
+        // waypoints met), only exact repeats are dropped.
+        std::vector<const Point *> kept = distinct(out, 1e-9 * spec.chord);
+        if (!motions.valid(kept))
+            kept = distinct(out, 0.0);
+        path = motions.path(kept);
         return rounded;
     }
 }  // namespace ompl_mcoa

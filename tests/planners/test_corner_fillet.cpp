@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 
 #include "TestWorlds.h"
@@ -299,4 +300,79 @@ TEST(CornerFillet, AKinkOnAShortLegBecomesOneCorner)
                 cells.boxes.push_back({x - 6.0, y - 2.0, x - 5.0, y - 1.0});
     roundedWithinLimits(plane(cells), {{-3, 6}, {-1, 2}, {3, 0}, {3.0305, -0.0024}, {3.9968, -1.0011}, {7.5, -1.5}},
                         "curvature/radius=1/hard");
+}
+
+TEST(CornerFillet, ANearlyStraightCornerOfATautPathStaysSharp)
+{
+    // A path taut through two blocks' corners, (25, 41) and (29, 39), to the last bits, as an
+    // optimizer leaves it (fresh map 1 of map seed 36001, the cells of rows 34..46 and columns
+    // 17..38). Its corner at (29.00015, 38.99992) turns by 0.002 degrees, which meets any limit;
+    // an arc there moved the path off the line through the corners and made it invalid, so the
+    // whole rounding was refused and the path kept its sharp corners elsewhere too.
+    const char *rows[] = {"...................@.@", "@@@@...............@..", "@@@@...............@..",
+                          "@.......@@@@..........", "@.......@@@@..@@@.....", "@.............@@@.....",
+                          "......................", "........@.@...........", "..........@...........",
+                          "..........@...........", "..........@...........", "......................"};
+    testworlds::Obstacles cells;
+    for (int y = 0; y < 12; ++y)
+        for (int x = 0; x < 22; ++x)
+            if (rows[y][x] == '@')
+                cells.boxes.push_back({x + 17.0, y + 34.0, x + 18.0, y + 35.0});
+    auto si = plane(cells, 60.0);
+    roundedWithinLimits(si,
+                        {{13.000000001446262, 46.999999999518934},
+                         {19.00000000073665, 43.9999999997527},
+                         {25.00000000002704, 40.99999999998648},
+                         {25.00000000013006, 40.99999999993498},
+                         {29.000150408096687, 38.99992479595166},
+                         {30.999999998477506, 38.000000000253415},
+                         {37.00000000015255, 36.99999999997497}},
+                        "curvature/radius=1/hard");
+}
+
+namespace
+{
+    /// Every motion valid but one, from \p from to \p to exactly: a world whose motions are
+    /// decided by their last bits (a line through two obstacles' corners).
+    class AllButOneMotion : public ob::MotionValidator
+    {
+    public:
+        AllButOneMotion(const ob::SpaceInformationPtr &si, std::vector<double> from, std::vector<double> to)
+          : ob::MotionValidator(si), from_(std::move(from)), to_(std::move(to))
+        {
+        }
+        bool checkMotion(const ob::State *s1, const ob::State *s2) const override
+        {
+            std::vector<double> a, b;
+            si_->getStateSpace()->copyToReals(a, s1);
+            si_->getStateSpace()->copyToReals(b, s2);
+            return !(a == from_ && b == to_);
+        }
+        bool checkMotion(const ob::State *s1, const ob::State *s2, std::pair<ob::State *, double> &) const override
+        {
+            return checkMotion(s1, s2);
+        }
+
+    private:
+        std::vector<double> from_, to_;
+    };
+}  // namespace
+
+TEST(CornerFillet, AWaypointRepeatIsKeptWhereDroppingItBreaksAMotion)
+{
+    // Waypoints 1e-10 apart (where a search's waypoints met) on a straight run, then a corner to
+    // round; in this world the motion past the dropped repeat is invalid, so the rounding must
+    // keep the repeat rather than report a motion it did not check.
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    space->setBounds(-20.0, 20.0);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State *) { return true; });
+    const Points pts{{-10, 0}, {0, 0}, {1e-10, 0}, {5, 0}, {10, 0}, {10, 10}};
+    si->setMotionValidator(std::make_shared<AllButOneMotion>(si, pts[1], pts[3]));
+    si->setup();
+    const auto rounded = roundedWithinLimits(si, pts, "curvature/radius=1/hard");
+    bool repeatKept = false;
+    for (std::size_t i = 0; i < rounded.getStateCount(); ++i)
+        repeatKept = repeatKept || at(rounded, i) == pts[2];
+    EXPECT_TRUE(repeatKept);
 }
