@@ -4,20 +4,21 @@
 /// waypoint path needs to meet a curvature limit (objectives::TermKind::Curvature), which no
 /// polyline with corners sharper than about 14 degrees meets (docs/objectives.md, the window).
 ///
-/// Each corner p between the legs a-p and p-b becomes the arc of radius r tangent to both legs,
-/// at distance r tan(theta / 2) from p on each (theta: the turn), sampled so that consecutive
-/// points are at most a chord apart: the windowed curvature of the rounded path is then 1 / r on
-/// the arc and less where it meets the legs. A leg shared by two corners is shared in proportion
-/// to what each asks; a corner that gets less turns on a smaller arc (still a smaller violation
-/// than the corner's). The arc lies inside the corner, so it may leave the free space. Before the
-/// arcs are drawn, such corners are remedied where the motion validator allows: two corners on a
-/// leg too short for both arcs merge where their outer legs meet (when they turn opposite ways,
-/// a kink, one of them is dropped instead); a corner whose arc cuts into
-/// an obstacle moves out along its bisector (a detour between points on its legs, or with its
-/// whole legs); a corner in a gap between two obstacles' corners is split in two, so that the
-/// path crosses the gap straight. A corner none of this helps is kept sharp. Real-vector spaces
-/// only (a straight motion there is the segment itself); the arc of a corner lies in the plane
-/// of its legs, so any dimension works.
+/// Each corner p between the legs a-p and p-b becomes the arc of radius r tangent to both legs, at
+/// distance r tan(theta / 2) from p on each (theta: the turn), sampled so that consecutive points
+/// are at most a chord apart: the windowed curvature of the rounded path is then 1 / r on the arc
+/// and less where it meets the legs. A leg shared by two corners is shared in proportion to what
+/// each asks; a corner that gets less turns on a smaller arc (still a smaller violation than the
+/// corner's). The arc lies inside the corner, so it may leave the free space. Before the arcs are
+/// drawn, such corners are remedied where the motion validator allows: two corners on a leg too
+/// short for both arcs merge where their outer legs meet (when they turn opposite ways, a kink, one
+/// of them is dropped instead); a corner whose arc cuts into an obstacle moves out along its
+/// bisector (a detour between points on its legs, or with its whole legs); a corner in a gap
+/// between two obstacles' corners is split in two, so that the path crosses the gap straight. A
+/// corner none of this helps is kept sharp, and so is one that turns too little to break the limit
+/// (an arc there would only move a taut path off the lines its motions were checked on).
+/// Real-vector spaces only (a straight motion there is the segment itself); the arc of a corner
+/// lies in the plane of its legs, so any dimension works.
 
 #include <cstddef>
 #include <vector>
