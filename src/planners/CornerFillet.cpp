@@ -448,6 +448,39 @@ namespace ompl_mcoa
             }
         }
 
+        /// How many corners of \p points have an arc the motion validator refuses.
+        std::size_t blockedArcs(const std::vector<Point> &points, const FilletSpec &spec, Motions &motions)
+        {
+            const std::vector<double> allow = allowances(points, spec);
+            std::size_t blocked = 0;
+            for (std::size_t i = 1; i + 1 < points.size(); ++i)
+            {
+                const auto arc = cornerArc(points[i - 1], points[i], points[i + 1], allow[i], spec);
+                blocked += !arc.empty() && !motions.valid(arc) ? 1 : 0;
+            }
+            return blocked;
+        }
+
+        /// makeRoom() from the start and, where that leaves arcs blocked, from the end: two corners
+        /// that both need a remedy compete for the leg between them, and the first one served may
+        /// leave the other too little. The order with fewer blocked arcs is kept.
+        void makeRoomEitherWay(std::vector<Point> &points, const FilletSpec &spec, Motions &motions,
+                               const ob::PlannerTerminationCondition &ptc)
+        {
+            std::vector<Point> ahead(points);
+            makeRoom(ahead, spec, motions, ptc);
+            const std::size_t blocked = blockedArcs(ahead, spec, motions);
+            if (blocked > 0 && !ptc())
+            {
+                std::vector<Point> back(points.rbegin(), points.rend());
+                makeRoom(back, spec, motions, ptc);
+                std::reverse(back.begin(), back.end());
+                if (blockedArcs(back, spec, motions) < blocked)
+                    ahead = std::move(back);
+            }
+            points = std::move(ahead);
+        }
+
         /// The points, a repeat dropped (where two arcs share a leg's whole length, or an arc
         /// ends at an end of the path); the path's own ends kept exactly.
         std::vector<const Point *> distinct(const std::vector<Point> &out, double near)
@@ -477,7 +510,7 @@ namespace ompl_mcoa
             return 0;
         Motions motions(si);
         mergeCrowded(points, spec, motions, ptc);
-        makeRoom(points, spec, motions, ptc);
+        makeRoomEitherWay(points, spec, motions, ptc);
         const std::vector<double> allow = allowances(points, spec);
         std::vector<Point> out{points.front()};
         std::size_t rounded = 0;

@@ -330,49 +330,65 @@ TEST(CornerFillet, ANearlyStraightCornerOfATautPathStaysSharp)
                         "curvature/radius=1/hard");
 }
 
+TEST(CornerFillet, TwoCornersThatBothNeedRoomShareTheirLeg)
+{
+    // Corners at (21, 79) and (23, 78), each at a block's corner, 2.2 apart (a crop of fresh map
+    // 3 of map seed 37001: rows 70..86, columns 14..31). Served first, the corner at (21, 79)
+    // takes the shared leg up to 0.24 before the second one, which leaves that one no room for
+    // its own detour; served from the other end, both fit.
+    const char *rows[] = {"....@@............", "....@@............", "..................", "..................",
+                          ".....@@@@....@....", ".....@@@@....@....", ".....@@@@....@....", ".....@@@@....@....",
+                          "@...........@@....", "@......@@.........", "@@@....@@@........", "@@@......@........",
+                          "@@@......@........", "@@@....@@@@.......", ".......@@@@.......", ".......@@@@.......",
+                          ".......@@@@......."};
+    testworlds::Obstacles cells;
+    for (int y = 0; y < 17; ++y)
+        for (int x = 0; x < 18; ++x)
+            if (rows[y][x] == '@')
+                cells.boxes.push_back({x + 14.0, y + 70.0, x + 15.0, y + 71.0});
+    roundedWithinLimits(plane(cells, 100.0), {{17, 84}, {21, 79}, {23, 78}, {27, 74}, {30.5, 71}},
+                        "curvature/radius=1/hard");
+}
+
 namespace
 {
-    /// Every motion valid but one, from \p from to \p to exactly: a world whose motions are
-    /// decided by their last bits (a line through two obstacles' corners).
-    class AllButOneMotion : public ob::MotionValidator
+    /// Every motion valid but those that pass over the gap [0, 1e-10] in x without stopping at
+    /// both its ends: a world whose motions are decided by their last bits (a line through an
+    /// obstacle's corner).
+    class KnifeEdge : public ob::MotionValidator
     {
     public:
-        AllButOneMotion(const ob::SpaceInformationPtr &si, std::vector<double> from, std::vector<double> to)
-          : ob::MotionValidator(si), from_(std::move(from)), to_(std::move(to))
-        {
-        }
+        using ob::MotionValidator::MotionValidator;
         bool checkMotion(const ob::State *s1, const ob::State *s2) const override
         {
-            std::vector<double> a, b;
-            si_->getStateSpace()->copyToReals(a, s1);
-            si_->getStateSpace()->copyToReals(b, s2);
-            return !(a == from_ && b == to_);
+            const double x1 = s1->as<ob::RealVectorStateSpace::StateType>()->values[0];
+            const double x2 = s2->as<ob::RealVectorStateSpace::StateType>()->values[0];
+            const double lo = std::min(x1, x2), hi = std::max(x1, x2);
+            return !((lo < 0.0 && hi >= kGap) || (lo <= 0.0 && hi > kGap));
         }
         bool checkMotion(const ob::State *s1, const ob::State *s2, std::pair<ob::State *, double> &) const override
         {
             return checkMotion(s1, s2);
         }
-
-    private:
-        std::vector<double> from_, to_;
+        static constexpr double kGap = 1e-10;
     };
 }  // namespace
 
 TEST(CornerFillet, AWaypointRepeatIsKeptWhereDroppingItBreaksAMotion)
 {
     // Waypoints 1e-10 apart (where a search's waypoints met) on a straight run, then a corner to
-    // round; in this world the motion past the dropped repeat is invalid, so the rounding must
-    // keep the repeat rather than report a motion it did not check.
+    // round; in this world a motion past either of them is invalid, so the rounding must keep
+    // both rather than report a motion it did not check.
     auto space = std::make_shared<ob::RealVectorStateSpace>(2);
     space->setBounds(-20.0, 20.0);
     auto si = std::make_shared<ob::SpaceInformation>(space);
     si->setStateValidityChecker([](const ob::State *) { return true; });
-    const Points pts{{-10, 0}, {0, 0}, {1e-10, 0}, {5, 0}, {10, 0}, {10, 10}};
-    si->setMotionValidator(std::make_shared<AllButOneMotion>(si, pts[1], pts[3]));
+    si->setMotionValidator(std::make_shared<KnifeEdge>(si));
     si->setup();
+    const Points pts{{-10, 0}, {0, 0}, {KnifeEdge::kGap, 0}, {5, 0}, {10, 0}, {10, 10}};
     const auto rounded = roundedWithinLimits(si, pts, "curvature/radius=1/hard");
-    bool repeatKept = false;
+    int kept = 0;
     for (std::size_t i = 0; i < rounded.getStateCount(); ++i)
-        repeatKept = repeatKept || at(rounded, i) == pts[2];
-    EXPECT_TRUE(repeatKept);
+        kept += at(rounded, i) == pts[1] || at(rounded, i) == pts[2] ? 1 : 0;
+    EXPECT_EQ(kept, 2);
 }
