@@ -14,7 +14,9 @@
 /// short for both arcs merge where their outer legs meet (when they turn opposite ways, a kink, one
 /// of them is dropped instead); a corner whose arc cuts into an obstacle moves out along its
 /// bisector (a detour between points on its legs, or with its whole legs); a corner in a gap
-/// between two obstacles' corners is split in two, so that the path crosses the gap straight. A
+/// between two obstacles' corners is split in two, so that the path crosses the gap straight. The
+/// corners are remedied from the path's start and, where arcs stay blocked, from its end (two
+/// corners that both need room compete for their leg); the order that blocks fewer arcs is kept. A
 /// corner none of this helps is kept sharp, and so is one that turns too little to break the limit
 /// (an arc there would only move a taut path off the lines its motions were checked on).
 /// Real-vector spaces only (a straight motion there is the segment itself); the arc of a corner
