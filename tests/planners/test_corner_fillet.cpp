@@ -75,6 +75,17 @@ namespace
         return std::sqrt(s);
     }
 
+    /// The blocked cells ('@') of a map crop as unit boxes added to \p o, row y's cell x at
+    /// (x0 + x, y0 + y).
+    template <std::size_t N>
+    void addCells(testworlds::Obstacles &o, const char *const (&rows)[N], double x0, double y0)
+    {
+        for (std::size_t y = 0; y < N; ++y)
+            for (std::size_t x = 0; rows[y][x] != '\0'; ++x)
+                if (rows[y][x] == '@')
+                    o.boxes.push_back({x0 + x, y0 + y, x0 + x + 1.0, y0 + y + 1.0});
+    }
+
     /// Rounds \p pts under \p spec and expects the result valid, within the limit, with its ends
     /// unchanged; returns it.
     og::PathGeometric roundedWithinLimits(const ob::SpaceInformationPtr &si, const Points &pts, const std::string &spec)
@@ -294,10 +305,7 @@ TEST(CornerFillet, AKinkOnAShortLegBecomesOneCorner)
     const char *rows[] = {"@....@@@@.....", ".....@@@@.@@..", "@@@.......@@@@", "..........@@@@",
                           "@@@..@@...@@@@", "@@@..@@...@@@@", "@@@..@@...@@@@", "@@@..@@......."};
     testworlds::Obstacles cells{{}, {{8.0, -20.0, 20.0, 20.0}, {-20.0, -20.0, 20.0, -2.0}}};
-    for (int y = 0; y < 8; ++y)
-        for (int x = 0; x < 14; ++x)
-            if (rows[y][x] == '@')
-                cells.boxes.push_back({x - 6.0, y - 2.0, x - 5.0, y - 1.0});
+    addCells(cells, rows, -6.0, -2.0);
     roundedWithinLimits(plane(cells), {{-3, 6}, {-1, 2}, {3, 0}, {3.0305, -0.0024}, {3.9968, -1.0011}, {7.5, -1.5}},
                         "curvature/radius=1/hard");
 }
@@ -314,10 +322,7 @@ TEST(CornerFillet, ANearlyStraightCornerOfATautPathStaysSharp)
                           "......................", "........@.@...........", "..........@...........",
                           "..........@...........", "..........@...........", "......................"};
     testworlds::Obstacles cells;
-    for (int y = 0; y < 12; ++y)
-        for (int x = 0; x < 22; ++x)
-            if (rows[y][x] == '@')
-                cells.boxes.push_back({x + 17.0, y + 34.0, x + 18.0, y + 35.0});
+    addCells(cells, rows, 17.0, 34.0);
     auto si = plane(cells, 60.0);
     roundedWithinLimits(si,
                         {{13.000000001446262, 46.999999999518934},
@@ -342,10 +347,7 @@ TEST(CornerFillet, TwoCornersThatBothNeedRoomShareTheirLeg)
                           "@@@......@........", "@@@....@@@@.......", ".......@@@@.......", ".......@@@@.......",
                           ".......@@@@......."};
     testworlds::Obstacles cells;
-    for (int y = 0; y < 17; ++y)
-        for (int x = 0; x < 18; ++x)
-            if (rows[y][x] == '@')
-                cells.boxes.push_back({x + 14.0, y + 70.0, x + 15.0, y + 71.0});
+    addCells(cells, rows, 14.0, 70.0);
     roundedWithinLimits(plane(cells, 100.0), {{17, 84}, {21, 79}, {23, 78}, {27, 74}, {30.5, 71}},
                         "curvature/radius=1/hard");
 }
