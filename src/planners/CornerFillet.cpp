@@ -17,15 +17,17 @@ namespace ompl_mcoa
     {
         using Point = std::vector<double>;
 
-        /// The unit vector from \p from to \p to and the distance between them.
-        double direction(const Point &from, const Point &to, Point &unit)
+        /// The distance from \p from to \p to in the first \p dim coordinates, and the change of
+        /// every coordinate per unit of it (in those coordinates, the unit vector).
+        double direction(const Point &from, const Point &to, Point &unit, std::size_t dim)
         {
             unit.resize(from.size());
             double len2 = 0.0;
             for (std::size_t k = 0; k < from.size(); ++k)
             {
                 unit[k] = to[k] - from[k];
-                len2 += unit[k] * unit[k];
+                if (k < dim)
+                    len2 += unit[k] * unit[k];
             }
             const double len = std::sqrt(len2);
             if (len > 0.0)
@@ -34,15 +36,15 @@ namespace ompl_mcoa
             return len;
         }
 
-        /// The turn at \p p between the legs a-p and p-b (radians, [0, pi]); 0 when a leg has no
-        /// length.
-        double turnAngle(const Point &a, const Point &p, const Point &b)
+        /// The turn at \p p between the legs a-p and p-b in the first \p dim coordinates (radians,
+        /// [0, pi]); 0 when a leg has no length there.
+        double turnAngle(const Point &a, const Point &p, const Point &b, std::size_t dim)
         {
             Point u, v;
-            if (direction(a, p, u) <= 0.0 || direction(p, b, v) <= 0.0)
+            if (direction(a, p, u, dim) <= 0.0 || direction(p, b, v, dim) <= 0.0)
                 return 0.0;
             double c = 0.0;
-            for (std::size_t k = 0; k < u.size(); ++k)
+            for (std::size_t k = 0; k < dim; ++k)
                 c += u[k] * v[k];
             return std::acos(std::clamp(c, -1.0, 1.0));
         }
@@ -62,7 +64,14 @@ namespace ompl_mcoa
         /// obstacle corner it touched instead of grazing it).
         constexpr double kRoomMargin = 1.1;
 
-        /// A corner's directions: u along a-p, v along p-b, \p in the unit bisector into the turn.
+        /// How many leading coordinates the arcs' plane has for points of \p size coordinates.
+        std::size_t planeOf(const FilletSpec &spec, std::size_t size)
+        {
+            return spec.plane > 0 && spec.plane < size ? spec.plane : size;
+        }
+
+        /// A corner's directions in the first dim coordinates (direction()): u along a-p, v along
+        /// p-b, \p in the unit bisector into the turn.
         struct CornerFrame
         {
             double theta{0};
@@ -72,18 +81,19 @@ namespace ompl_mcoa
                 return theta >= kStraight && theta <= M_PI - kStraight;
             }
         };
-        CornerFrame cornerFrame(const Point &a, const Point &p, const Point &b)
+        CornerFrame cornerFrame(const Point &a, const Point &p, const Point &b, std::size_t dim)
         {
             CornerFrame f;
-            f.theta = turnAngle(a, p, b);
-            direction(a, p, f.u);
-            direction(p, b, f.v);
+            f.theta = turnAngle(a, p, b, dim);
+            direction(a, p, f.u, dim);
+            direction(p, b, f.v, dim);
             f.in.resize(p.size());
             double norm = 0.0;
             for (std::size_t k = 0; k < p.size(); ++k)
             {
                 f.in[k] = f.v[k] - f.u[k];
-                norm += f.in[k] * f.in[k];
+                if (k < dim)
+                    norm += f.in[k] * f.in[k];
             }
             norm = std::sqrt(norm);
             if (norm > 0.0)
@@ -100,15 +110,16 @@ namespace ompl_mcoa
         if (!path)
             return spec;
         for (const auto &t : path->terms())
-            if (t.kind == objectives::TermKind::Curvature && !t.horizontal)
-                spec = {t.limit * kFilletMargin, t.effectiveWindow()};
+            if (t.kind == objectives::TermKind::Curvature)
+                spec = {t.limit * kFilletMargin, t.effectiveWindow(), t.horizontal ? std::size_t{2} : std::size_t{0}};
         return spec;
     }
 
     std::vector<Point> cornerArc(const Point &a, const Point &p, const Point &b, double allowance,
                                  const FilletSpec &spec)
     {
-        const CornerFrame f = cornerFrame(a, p, b);
+        const std::size_t dim = planeOf(spec, p.size());
+        const CornerFrame f = cornerFrame(a, p, b, dim);
         if (!spec.active() || !f.round() || f.theta < negligibleTurn(spec) || !(allowance > 0.0))
             return {};
         const double half = std::tan(f.theta / 2.0);
@@ -124,7 +135,8 @@ namespace ompl_mcoa
             to[k] = p[k] + f.v[k] * d - centre[k];
         }
         // The arc from the first tangent point to the second spans the turn's angle; a point at
-        // fraction s is the spherical interpolation of the two radii.
+        // fraction t is the spherical interpolation of the two radii in the plane, the linear one
+        // of the tangent points outside it.
         const auto pieces = static_cast<std::size_t>(std::max(1.0, std::ceil(r * f.theta / spec.chord)));
         std::vector<Point> arc(pieces + 1, Point(p.size()));
         const double s = std::sin(f.theta);
@@ -132,15 +144,17 @@ namespace ompl_mcoa
         {
             const double t = static_cast<double>(i) / static_cast<double>(pieces);
             const double wa = std::sin((1.0 - t) * f.theta) / s, wb = std::sin(t * f.theta) / s;
-            for (std::size_t k = 0; k < p.size(); ++k)
+            for (std::size_t k = 0; k < dim; ++k)
                 arc[i][k] = centre[k] + wa * from[k] + wb * to[k];
+            for (std::size_t k = dim; k < p.size(); ++k)
+                arc[i][k] = (1.0 - t) * (p[k] - f.u[k] * d) + t * (p[k] + f.v[k] * d);
         }
         return arc;
     }
 
     double arcDepth(const Point &a, const Point &p, const Point &b, double allowance, const FilletSpec &spec)
     {
-        const CornerFrame f = cornerFrame(a, p, b);
+        const CornerFrame f = cornerFrame(a, p, b, planeOf(spec, p.size()));
         if (!spec.active() || !f.round() || f.theta < negligibleTurn(spec) || !(allowance > 0.0))
             return 0.0;
         const double half = std::tan(f.theta / 2.0);
@@ -175,7 +189,8 @@ namespace ompl_mcoa
             std::vector<double> want(points.size(), 0.0);
             for (std::size_t i = 1; i + 1 < points.size(); ++i)
             {
-                const double theta = turnAngle(points[i - 1], points[i], points[i + 1]);
+                const double theta =
+                    turnAngle(points[i - 1], points[i], points[i + 1], planeOf(spec, points[i].size()));
                 const bool arc = theta >= negligibleTurn(spec) && theta < M_PI - kStraight;
                 want[i] = arc ? spec.radius * std::tan(theta / 2.0) : 0.0;
             }
@@ -191,7 +206,8 @@ namespace ompl_mcoa
             Point unit;
             for (std::size_t i = 0; i + 1 < points.size(); ++i)
             {
-                const double leg = direction(points[i], points[i + 1], unit), asked = want[i] + want[i + 1];
+                const double leg = direction(points[i], points[i + 1], unit, planeOf(spec, points[i].size()));
+                const double asked = want[i] + want[i + 1];
                 if (asked <= leg)
                     continue;
                 allow[i] = std::min(allow[i], leg * want[i] / asked);
@@ -275,17 +291,18 @@ namespace ompl_mcoa
     namespace
     {
         /// Where the leg into corner \p i, continued, meets the leg out of corner i + 1, continued
-        /// backwards; empty when they do not meet ahead of both (they turn opposite ways, or
-        /// are not in one plane).
-        std::optional<Point> legsMeet(const std::vector<Point> &points, std::size_t i)
+        /// backwards, in the first \p dim coordinates (the others: the first leg's, continued);
+        /// empty when they do not meet ahead of both (they turn opposite ways, or are not in one
+        /// plane).
+        std::optional<Point> legsMeet(const std::vector<Point> &points, std::size_t i, std::size_t dim)
         {
             Point dA, dB, gap;
-            direction(points[i - 1], points[i], dA);
-            direction(points[i + 2], points[i + 1], dB);
+            direction(points[i - 1], points[i], dA, dim);
+            direction(points[i + 2], points[i + 1], dB, dim);
             const Point &A = points[i], &B = points[i + 1];
-            const double span = direction(A, B, gap);
+            const double span = direction(A, B, gap, dim);
             double ab = 0.0, ga = 0.0, gb = 0.0;
-            for (std::size_t k = 0; k < A.size(); ++k)
+            for (std::size_t k = 0; k < dim; ++k)
             {
                 ab += dA[k] * dB[k];
                 ga += gap[k] * span * dA[k];
@@ -297,7 +314,7 @@ namespace ompl_mcoa
                 return std::nullopt;
             const double s = (ab * gb - ga) / det, t = (gb - ab * ga) / det;
             const Point qa = along(A, dA, s), qb = along(B, dB, t);
-            if (!(s > 0.0 && t > 0.0) || direction(qa, qb, gap) > 1e-9 * (1.0 + span))
+            if (!(s > 0.0 && t > 0.0) || direction(qa, qb, gap, dim) > 1e-9 * (1.0 + span))
                 return std::nullopt;
             return qa;
         }
@@ -305,9 +322,10 @@ namespace ompl_mcoa
         /// The corner that stands for corners \p i and i + 1 (sharing a leg too short for both
         /// arcs), with valid legs: where their outer legs meet when the two turn the same way; else
         /// (a kink, turning one way and back) corner i + 1 or corner i alone, the other dropped.
-        std::optional<Point> mergedCorner(const std::vector<Point> &points, std::size_t i, Motions &motions)
+        std::optional<Point> mergedCorner(const std::vector<Point> &points, std::size_t i, std::size_t dim,
+                                          Motions &motions)
         {
-            if (const auto meet = legsMeet(points, i))
+            if (const auto meet = legsMeet(points, i, dim))
                 return motions.valid({points[i - 1], *meet, points[i + 2]}) ? meet : std::nullopt;
             for (const std::size_t kept : {i + 1, i})
                 if (motions.valid({points[i - 1], points[kept], points[i + 2]}))
@@ -322,10 +340,11 @@ namespace ompl_mcoa
         {
             Point unit;
             std::vector<double> want = wants(points, spec);
+            const std::size_t dim = planeOf(spec, points.front().size());
             for (std::size_t i = 1; i + 2 < points.size() && !ptc();)
             {
-                const double leg = direction(points[i], points[i + 1], unit);
-                const auto merged = want[i] + want[i + 1] > leg ? mergedCorner(points, i, motions) : std::nullopt;
+                const double leg = direction(points[i], points[i + 1], unit, dim);
+                const auto merged = want[i] + want[i + 1] > leg ? mergedCorner(points, i, dim, motions) : std::nullopt;
                 if (merged)
                 {
                     points[i] = *merged;
@@ -349,7 +368,7 @@ namespace ompl_mcoa
         std::vector<Point> detour(const Point &a, const Point &p, const Point &b, double reach, double allowance,
                                   const FilletSpec &spec, double push)
         {
-            const CornerFrame f = cornerFrame(a, p, b);
+            const CornerFrame f = cornerFrame(a, p, b, planeOf(spec, p.size()));
             const bool whole = !(reach > 0.0);
             const Point q1 = whole ? a : along(p, f.u, -reach), q2 = whole ? b : along(p, f.v, reach);
             const double allow = whole ? allowance : reach / 2.0;
@@ -369,14 +388,14 @@ namespace ompl_mcoa
         /// Corner p of a-p-b split into two at \p reach before and after it on the line through p
         /// halfway between its legs: the path then runs straight through p (a gap between two
         /// obstacles' corners, where no arc fits) and turns half as much at each new corner.
-        std::vector<Point> split(const Point &a, const Point &p, const Point &b, double reach)
+        std::vector<Point> split(const Point &a, const Point &p, const Point &b, double reach, std::size_t dim)
         {
-            const CornerFrame f = cornerFrame(a, p, b);
+            const CornerFrame f = cornerFrame(a, p, b, dim);
             Point mean(p.size());
             for (std::size_t k = 0; k < p.size(); ++k)
                 mean[k] = f.u[k] + f.v[k];
             Point unit;
-            direction(Point(p.size(), 0.0), mean, unit);
+            direction(Point(p.size(), 0.0), mean, unit, dim);
             return {along(p, unit, -reach), p, along(p, unit, reach)};
         }
 
@@ -413,8 +432,8 @@ namespace ompl_mcoa
                     const double reach = scale * std::max(allow, spec.chord);
                     if ((scale > 0.0 && reach >= room) || (push == 0.0 && scale == 0.0))
                         continue;
-                    std::vector<Point> d =
-                        push > 0.0 ? detour(a, p, b, reach, allow, spec, push) : split(a, p, b, reach);
+                    std::vector<Point> d = push > 0.0 ? detour(a, p, b, reach, allow, spec, push) :
+                                                        split(a, p, b, reach, planeOf(spec, p.size()));
                     std::vector<Point> local{a};
                     local.insert(local.end(), d.begin(), d.end());
                     local.push_back(b);
@@ -436,8 +455,9 @@ namespace ompl_mcoa
                 const Point a = points[i - 1], p = points[i], b = points[i + 1];
                 if (allow[i] <= 0.0 || motions.valid(cornerArc(a, p, b, allow[i], spec)))
                     continue;
+                const std::size_t dim = planeOf(spec, p.size());
                 const double room =
-                    std::min(direction(a, p, unit) - allow[i - 1], direction(p, b, unit) - allow[i + 1]);
+                    std::min(direction(a, p, unit, dim) - allow[i - 1], direction(p, b, unit, dim) - allow[i + 1]);
                 const std::vector<Point> d = remedy(a, p, b, allow[i], room, spec, motions);
                 if (d.empty())
                     continue;
@@ -489,7 +509,7 @@ namespace ompl_mcoa
             Point gap;
             for (std::size_t j = 0; j < out.size(); ++j)
             {
-                const bool repeat = !kept.empty() && direction(*kept.back(), out[j], gap) <= near;
+                const bool repeat = !kept.empty() && direction(*kept.back(), out[j], gap, out[j].size()) <= near;
                 if (repeat && j + 1 == out.size() && kept.size() > 1)
                     kept.back() = &out[j];
                 else if (!repeat)

@@ -111,11 +111,13 @@ TEST(CornerFillet, TheSpecComesFromTheObjectivesCurvatureTerms)
     EXPECT_DOUBLE_EQ(spec("curvature/radius=2/hard").chord, 0.5);  // the window, radius / 4
     EXPECT_DOUBLE_EQ(spec("curvature/radius=2/window=0.2/weight=1").chord, 0.2);
     EXPECT_DOUBLE_EQ(spec("turn/limit=30/weight=1+curvature/radius=3/hard").radius, 3.0 * ompl_mcoa::kFilletMargin);
-    // Nothing to round: a horizontal curvature (its arcs would lie in the x-y plane only), a
-    // turn limit, an objective that is not a PathObjective.
+    // A horizontal curvature: arcs in the x-y plane (the first two coordinates).
     const auto space3 = testworlds::plane({}, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0})->getSpaceInformation();
-    EXPECT_FALSE(ompl_mcoa::filletSpec(*objective(space3, "curvature/radius=2/horizontal/hard")).active());
-    EXPECT_TRUE(ompl_mcoa::filletSpec(*objective(space3, "curvature/radius=2/hard")).active());
+    const auto horizontal = ompl_mcoa::filletSpec(*objective(space3, "curvature/radius=2/horizontal/hard"));
+    EXPECT_TRUE(horizontal.active());
+    EXPECT_EQ(horizontal.plane, 2u);
+    EXPECT_EQ(ompl_mcoa::filletSpec(*objective(space3, "curvature/radius=2/hard")).plane, 0u);
+    // Nothing to round: a turn limit, an objective that is not a PathObjective.
     EXPECT_FALSE(spec("turn/limit=45/leg=1/hard").active());
     EXPECT_FALSE(ompl_mcoa::filletSpec(ob::PathLengthOptimizationObjective(si)).active());
 }
@@ -152,6 +154,56 @@ TEST(CornerFillet, TheArcIsTangentToBothLegsAtTheRadius)
     EXPECT_TRUE(ompl_mcoa::cornerArc({0, 0}, {1, 0}, {0, 0}, 100.0, spec).empty());
     EXPECT_TRUE(ompl_mcoa::cornerArc({1, 0}, {1, 0}, {2, 5}, 100.0, spec).empty());
     EXPECT_TRUE(ompl_mcoa::cornerArc({0, 0}, {10, 0}, {10, 10}, 0.0, spec).empty());
+}
+
+TEST(CornerFillet, AHorizontalArcLiesInTheXyPlaneWithTheAltitudeAlongTheLegs)
+{
+    // A right-angle corner that climbs 0.1 per unit on its first leg and 0.2 on its second.
+    const FilletSpec spec{2.0, 0.1, 2};
+    const auto arc = ompl_mcoa::cornerArc({0, 0, 0}, {10, 0, 1}, {10, 10, 3}, 100.0, spec);
+    ASSERT_EQ(arc.size(), 33u);                               // the x-y plane's quarter circle of radius 2, as in 2-D
+    EXPECT_NEAR(dist(arc.front(), {8, 0, 0.8}), 0.0, 1e-12);  // on the first leg, 2 before the corner
+    EXPECT_NEAR(dist(arc.back(), {10, 2, 1.4}), 0.0, 1e-12);  // on the second, 2 after it
+    for (std::size_t i = 0; i < arc.size(); ++i)
+    {
+        EXPECT_NEAR(dist({arc[i][0], arc[i][1]}, {8, 2}), 2.0, 1e-12);
+        EXPECT_NEAR(arc[i][2], 0.8 + 0.6 * static_cast<double>(i) / 32.0, 1e-12);  // linear along the arc
+    }
+    // The corner's depth is the x-y plane's, whatever the climb.
+    EXPECT_NEAR(ompl_mcoa::arcDepth({0, 0, 0}, {10, 0, 1}, {10, 10, 3}, 100.0, spec), 2.0 * (std::sqrt(2.0) - 1.0),
+                1e-12);
+    // A corner only in altitude turns nothing in the x-y plane: no arc.
+    EXPECT_TRUE(ompl_mcoa::cornerArc({0, 0, 5}, {10, 0, 5}, {20, 0, 15}, 100.0, spec).empty());
+}
+
+TEST(CornerFillet, ClimbingPolylinesMeetAHorizontalCurvatureLimitOnceRounded)
+{
+    // Random 3-D polylines (legs of 10 to 30 in x-y, turns below 150 degrees, climbs within 0.5
+    // per unit): after rounding the x-y plane's curvature is within the limit, the ends are
+    // kept, and the path still climbs all the way (the altitude follows the legs).
+    auto ss = testworlds::plane({}, {0.0, 0.0, 0.0}, {1.0, 1.0, 1.0});
+    auto si = ss->getSpaceInformation();
+    si->getStateSpace()->as<ob::RealVectorStateSpace>()->setBounds(-300.0, 300.0);
+    si->setup();
+    std::mt19937 rng(26);
+    std::uniform_real_distribution<double> leg(10.0, 30.0), turn(-150.0, 150.0), climb(0.0, 0.5);
+    for (int trial = 0; trial < 50; ++trial)
+    {
+        Points pts{{0.0, 0.0, 0.0}};
+        double heading = 0.0;
+        for (int k = 0; k < 6; ++k)
+        {
+            const double l = leg(rng);
+            pts.push_back({pts.back()[0] + l * std::cos(heading), pts.back()[1] + l * std::sin(heading),
+                           pts.back()[2] + l * climb(rng)});
+            heading += turn(rng) * M_PI / 180.0;
+        }
+        const auto rounded = roundedWithinLimits(si, pts, "curvature/radius=1/horizontal/hard");
+        for (std::size_t i = 1; i < rounded.getStateCount(); ++i)
+        {
+            EXPECT_GE(at(rounded, i)[2], at(rounded, i - 1)[2]);  // every leg climbs, so does the path
+        }
+    }
 }
 
 TEST(CornerFillet, RandomPolylinesMeetTheCurvatureLimitOnceRounded)

@@ -20,7 +20,12 @@
 /// corner none of this helps is kept sharp, and so is one that turns too little to break the limit
 /// (an arc there would only move a taut path off the lines its motions were checked on).
 /// Real-vector spaces only (a straight motion there is the segment itself); the arc of a corner
-/// lies in the plane of its legs, so any dimension works.
+/// lies in the plane of its legs, so any dimension works. For a horizontal limit (a 3-D path's
+/// curvature in the x-y plane) the geometry is that of the first two coordinates: the arc is
+/// drawn in the x-y plane, and the other coordinates (the altitude) follow the legs, changing
+/// linearly along the arc from one tangent point to the other. The arc is shorter than the
+/// corner it replaces, so there the path climbs a little more steeply (by 2 tan(theta / 2) /
+/// theta, 1.27 at a right angle).
 
 #include <cstddef>
 #include <vector>
@@ -34,8 +39,9 @@ namespace ompl_mcoa
     /// The arcs a fillet draws.
     struct FilletSpec
     {
-        double radius{0};  ///< the arcs' radius (0: nothing to round)
-        double chord{0};   ///< the longest distance between consecutive points of an arc
+        double radius{0};      ///< the arcs' radius (0: nothing to round)
+        double chord{0};       ///< the longest distance between consecutive points of an arc
+        std::size_t plane{0};  ///< the arcs' plane: the first `plane` coordinates (0: all)
 
         bool active() const
         {
@@ -44,9 +50,9 @@ namespace ompl_mcoa
     };
 
     /// The objective's fillet: the minimum radius of its curvature term times kFilletMargin (so
-    /// that a sampled arc meets the limit with its tolerance), the term's window as the chord;
-    /// inactive without such a term, when the term is horizontal (its limit is on the x-y plane's
-    /// curvature alone) or when the objective is not an objectives::PathObjective.
+    /// that a sampled arc meets the limit with its tolerance), the term's window as the chord, the
+    /// x-y plane (plane 2) for a horizontal term; inactive without such a term or when the
+    /// objective is not an objectives::PathObjective.
     FilletSpec filletSpec(const ompl::base::OptimizationObjective &objective);
     /// How much larger than the objective's minimum radius the arcs are.
     constexpr double kFilletMargin = 1.05;
