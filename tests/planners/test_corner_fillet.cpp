@@ -304,10 +304,11 @@ TEST(CornerFillet, LeavesAloneWhatItCannotOrNeedNotRound)
 
 namespace
 {
-    /// MCOA over a tall box between start and goal with a curvature limit, \p budget as its
-    /// planner parameters (from the straight line: deterministic for the seed). Returns whether
-    /// its path meets the limit, and its evaluations.
-    std::pair<bool, std::size_t> overTheBox(const std::vector<std::pair<const char *, const char *>> &budget)
+    using Params = std::vector<std::pair<const char *, const char *>>;
+
+    /// MCOA (seed 3) over a tall box between start and goal with a curvature limit, \p params
+    /// as its planner parameters, set up to solve.
+    std::pair<og::SimpleSetupPtr, ob::PlannerPtr> boxProblem(const Params &params)
     {
         const testworlds::Obstacles box{{}, {{3.0, 2.0, 7.0, 8.0}}};
         testworlds::reseed(3);
@@ -315,10 +316,19 @@ namespace
         ss->setOptimizationObjective(objective(ss->getSpaceInformation(), "curvature/radius=1/hard"));
         auto planner = ompl_mcoa::makePlanner("MCOA", ss->getSpaceInformation());
         EXPECT_TRUE(planner->params().setParam("seed", "3"));
-        EXPECT_TRUE(planner->params().setParam("warm_start", "line"));
-        for (const auto &[k, v] : budget)
+        for (const auto &[k, v] : params)
             EXPECT_TRUE(planner->params().setParam(k, v)) << k;
         ss->setPlanner(planner);
+        return {ss, planner};
+    }
+
+    /// boxProblem() from the straight line (deterministic for the seed), \p budget as more
+    /// parameters. Returns whether its path meets the limit, and its evaluations.
+    std::pair<bool, std::size_t> overTheBox(const Params &budget)
+    {
+        Params params{{"warm_start", "line"}};
+        params.insert(params.end(), budget.begin(), budget.end());
+        const auto [ss, planner] = boxProblem(params);
         EXPECT_TRUE(ss->solve(60.0));
         EXPECT_TRUE(ss->getSolutionPath().check());
         const auto *obj = dynamic_cast<const PathObjective *>(ss->getOptimizationObjective().get());
@@ -342,6 +352,27 @@ TEST(CornerFillet, AnEvaluationBudgetKeepsTheRoundingsEvaluations)
     const auto [within, evaluations] = overTheBox({{"max_evaluations", "3000"}});
     EXPECT_TRUE(within);
     EXPECT_LE(evaluations, 3000u);
+}
+
+TEST(CornerFillet, AFoundPathIsRoundedBeforeItIsReported)
+{
+    // MCOA with its first-path planners (the straight line crosses the box): their path goes
+    // round the box with sharp corners. It is rounded before it becomes the best path, so the
+    // first solution the planner reports already meets the limit; with fillet=0 it does not
+    // (so the world needs the rounding).
+    const auto firstReported = [](const char *fillet)
+    {
+        const auto [ss, planner] = boxProblem({{"fillet", fillet}, {"max_evaluations", "2000"}});
+        std::vector<double> costs;
+        ss->getProblemDefinition()->setIntermediateSolutionCallback(
+            [&costs](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost &c)
+            { costs.push_back(c.value()); });
+        EXPECT_TRUE(ss->solve(60.0));
+        EXPECT_FALSE(costs.empty());
+        return costs.empty() ? PathObjective::kHardLimitCost : costs.front();
+    };
+    EXPECT_TRUE(PathObjective::withinLimits(ob::Cost(firstReported("1"))));
+    EXPECT_FALSE(PathObjective::withinLimits(ob::Cost(firstReported("0"))));
 }
 
 TEST(CornerFillet, AKinkOnAShortLegBecomesOneCorner)

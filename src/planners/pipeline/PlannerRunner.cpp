@@ -40,10 +40,10 @@ namespace ompl_mcoa
             ws.setExplorer(allocator(s.explorer), ctx.name + ": " + s.explorer, ctx.counted()->counter);
         // Each path is reported as found, then again once reduced and improved (when better).
         ws.setOnFound(
-            [&ctx](const og::PathGeometric &q)
+            [&ctx, &ptc](const og::PathGeometric &q)
             {
                 if (q.check())
-                    ctx.offer(onSpaceInformation(q, ctx.si), ctx.pathCost(q), BestPath::Source::Planner);
+                    ctx.offerRounded(onSpaceInformation(q, ctx.si), ctx.pathCost(q), BestPath::Source::Planner, ptc);
             });
         const auto improve = [&ctx, &ptc](og::PathGeometric &q)
         {
@@ -53,7 +53,8 @@ namespace ompl_mcoa
             // Reported at once: an exact solution exists from here on, whatever the deadline
             // leaves of the rest.
             if (changed || q.check())
-                ctx.offer(onSpaceInformation(q, ctx.si), changed ? c : ctx.pathCost(q), BestPath::Source::Planner);
+                ctx.offerRounded(onSpaceInformation(q, ctx.si), changed ? c : ctx.pathCost(q),
+                                 BestPath::Source::Planner, ptc);
         };
         const WaypointProblem &problem = ctx.search->problem();
         Runs out;

@@ -7,6 +7,7 @@
 #include "ompl_mcoa/planners/CornerFillet.h"
 #include "ompl_mcoa/planners/PathPolish.h"
 #include "ompl_mcoa/planners/ValidatedParam.h"
+#include "ompl_mcoa/planners/objectives/PathObjective.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -118,7 +119,17 @@ namespace ompl_mcoa
         og::PathSimplifier simplifier(path.getSpaceInformation(), ob::GoalPtr(), opt);
         simplifier.smoothBSpline(candidate, kSmoothSteps, candidate.length() / 100.0);
         candidate = greedyShortcut(candidate, ptc);
-        return adoptIfBetter(search, opt, candidate, path, cost);
+        if (!candidate.check())
+            return false;
+        // A shortcut that turns sharper than a turning radius allows is judged as the path it
+        // becomes once rounded.
+        ob::Cost c = search.problem().pathCost(candidate);
+        roundToLimits(search, opt, candidate, c, ptc);
+        if (!opt->isCostBetterThan(c, cost))
+            return false;
+        path = candidate;
+        cost = c;
+        return true;
     }
 
     bool Refinement::fillet(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
@@ -131,6 +142,13 @@ namespace ompl_mcoa
         if (filletCorners(candidate, spec, ptc) == 0 || !search.takePath())
             return false;
         return adoptIfBetter(search, opt, candidate, path, cost);
+    }
+
+    bool Refinement::roundToLimits(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
+                                   og::PathGeometric &path, ob::Cost &cost,
+                                   const ob::PlannerTerminationCondition &ptc) const
+    {
+        return !objectives::PathObjective::withinLimits(cost) && fillet(search, opt, path, cost, ptc);
     }
 
     bool Refinement::adoptIfBetter(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,

@@ -206,7 +206,7 @@ namespace ompl_mcoa
                     continue;
                 cost = ctx.pathCost(p);
             }
-            ctx.offer(p, cost, BestPath::Source::Planner);
+            ctx.offerRounded(p, cost, BestPath::Source::Planner, ptc);
             routes.add(ctx.si, *ctx.opt, std::move(p), cost);
         }
     }

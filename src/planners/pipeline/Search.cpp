@@ -141,7 +141,7 @@ namespace ompl_mcoa
         if (ctx.refinement->settings().localRefinement &&
             ctx.refinement->refine(*ctx.search, ctx.opt, refined, cost, ptc))
         {
-            ctx.offer(refined, cost, BestPath::Source::Refinement);
+            ctx.offerRounded(refined, cost, BestPath::Source::Refinement, ptc);
             routes.improve(r, *ctx.opt, refined, cost);
         }
         // New routes: the roadmap's (within its share of the time), the first-path planner's;
@@ -209,7 +209,7 @@ namespace ompl_mcoa
             og::PathGeometric refined(*best);
             if (ctx.refinement->settings().localRefinement &&
                 ctx.refinement->refine(*ctx.search, ctx.opt, refined, cost, ptc))
-                ctx.offer(refined, cost, BestPath::Source::Refinement);
+                ctx.offerRounded(refined, cost, BestPath::Source::Refinement, ptc);
             paths.push_back(std::move(refined));
         }
         // A new route from the first-path planner (when the mode uses one), so that a restart

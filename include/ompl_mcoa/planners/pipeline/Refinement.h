@@ -8,8 +8,9 @@
 /// and greedyShortcut, on the search's waypoints), a world's own refiner
 /// (MetaheuristicPlanner::setPathRefiner), and before the report OMPL's B-spline smoothing
 /// (`simplify`) and the corners rounded to the objective's turning radius (`fillet`). So no step
-/// can make a path worse or invalid. Every path a step checks and costs counts as an evaluation
-/// of the search, within its budget (WaypointSearch::takePath).
+/// can make a path worse or invalid. A found path that breaks a hard limit is rounded before it
+/// is offered as the best (roundToLimits, SearchContext::offerRounded). Every path a step checks and costs counts as an
+/// evaluation of the search, within its budget (WaypointSearch::takePath).
 
 #include <functional>
 
@@ -83,7 +84,8 @@ namespace ompl_mcoa
 
         /// OMPL's B-spline smoothing (PathSimplifier::smoothBSpline, as simplifySolution() ends
         /// with) and the greedy shortcut, kept when valid and better (the final polish; with
-        /// `simplify`). The path may then have more states than the search's waypoints.
+        /// `simplify`); a result that breaks a hard limit is judged rounded (roundToLimits). The
+        /// path may then have more states than the search's waypoints.
         bool simplify(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
                       ompl::geometric::PathGeometric &path, ompl::base::Cost &cost,
                       const ompl::base::PlannerTerminationCondition &ptc) const;
@@ -94,6 +96,13 @@ namespace ompl_mcoa
         bool fillet(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
                     ompl::geometric::PathGeometric &path, ompl::base::Cost &cost,
                     const ompl::base::PlannerTerminationCondition &ptc) const;
+
+        /// fillet() for a path that breaks a hard limit (PathObjective::withinLimits): what a
+        /// found path gets before it is offered as the best, so that under a curvature limit a
+        /// path is a solution as soon as its corners can be rounded, not only at the report.
+        bool roundToLimits(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
+                           ompl::geometric::PathGeometric &path, ompl::base::Cost &cost,
+                           const ompl::base::PlannerTerminationCondition &ptc) const;
 
         /// What the best path goes through before the report: rounded (fillet), improved,
         /// rounded, smoothed (simplify), rounded; each step keeps only what is better. Under an

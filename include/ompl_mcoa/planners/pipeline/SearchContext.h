@@ -91,6 +91,14 @@ namespace ompl_mcoa
         {
             return best->offer(std::make_shared<ompl::geometric::PathGeometric>(path), cost, source);
         }
+        /// offer() of a found path, its corners rounded first when it breaks a hard limit and
+        /// the rounding makes it better (Refinement::roundToLimits).
+        bool offerRounded(ompl::geometric::PathGeometric path, ompl::base::Cost cost, BestPath::Source source,
+                          const ompl::base::PlannerTerminationCondition &ptc)
+        {
+            refinement->roundToLimits(*search, opt, path, cost, ptc);
+            return offer(path, cost, source);
+        }
 
     private:
         std::shared_ptr<const CountedSpace> counted_;
