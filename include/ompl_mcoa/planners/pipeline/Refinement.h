@@ -9,8 +9,8 @@
 /// (MetaheuristicPlanner::setPathRefiner), and before the report OMPL's B-spline smoothing
 /// (`simplify`) and the corners rounded to the objective's turning radius (`fillet`). So no step
 /// can make a path worse or invalid. A found path that breaks a hard limit is rounded before it
-/// is offered as the best (roundToLimits, SearchContext::offerRounded). Every path a step checks and costs counts as an
-/// evaluation of the search, within its budget (WaypointSearch::takePath).
+/// is offered as the best (roundToLimits, SearchContext::offerRounded). Every path a step checks
+/// and costs counts as an evaluation of the search, within its budget (WaypointSearch::takePath).
 
 #include <functional>
 
