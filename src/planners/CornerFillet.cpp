@@ -517,6 +517,17 @@ namespace ompl_mcoa
             }
             return kept;
         }
+
+        /// Whether the motions distinct() made by dropping points of \p out (between kept points
+        /// that are not neighbours there) are valid. The others are out's own: arcs checked as
+        /// they were drawn, and straight pieces of legs (the caller checks the whole path).
+        bool bridgesValid(const std::vector<const Point *> &kept, Motions &motions)
+        {
+            for (std::size_t j = 1; j < kept.size(); ++j)
+                if (kept[j] != kept[j - 1] + 1 && !motions.valid(std::vector<const Point *>{kept[j - 1], kept[j]}))
+                    return false;
+            return true;
+        }
     }  // namespace
 
     std::size_t filletCorners(og::PathGeometric &path, const FilletSpec &spec,
@@ -554,7 +565,7 @@ namespace ompl_mcoa
         // is invalid (a path taut through obstacles' corners, valid to the last bits, whose
         // waypoints met), only exact repeats are dropped.
         std::vector<const Point *> kept = distinct(out, 1e-9 * spec.chord);
-        if (!motions.valid(kept))
+        if (!bridgesValid(kept, motions))
             kept = distinct(out, 0.0);
         path = motions.path(kept);
         return rounded;

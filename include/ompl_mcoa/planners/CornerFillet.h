@@ -70,7 +70,10 @@ namespace ompl_mcoa
 
     /// Every corner of \p path rounded (see the file comment) whose arc the motion validator
     /// accepts; the others kept. Stops rounding once \p ptc is true. Returns the number of
-    /// corners rounded (0: the path is unchanged). Does nothing outside real-vector spaces.
+    /// corners rounded (0: the path is unchanged). Does nothing outside real-vector spaces. The
+    /// arcs and the motions that replace dropped points are checked; the straight pieces between
+    /// arcs lie on the legs and are not checked again, so a caller checks the result
+    /// (PathGeometric::check) as it would any path it did not make valid itself.
     std::size_t filletCorners(ompl::geometric::PathGeometric &path, const FilletSpec &spec,
                               const ompl::base::PlannerTerminationCondition &ptc);
 }  // namespace ompl_mcoa

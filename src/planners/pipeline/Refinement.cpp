@@ -1,6 +1,7 @@
 #include "ompl_mcoa/planners/pipeline/Refinement.h"
 
 #include <algorithm>
+#include <utility>
 
 #include <ompl/geometric/PathSimplifier.h>
 
@@ -118,18 +119,9 @@ namespace ompl_mcoa
         og::PathGeometric candidate(path);
         og::PathSimplifier simplifier(path.getSpaceInformation(), ob::GoalPtr(), opt);
         simplifier.smoothBSpline(candidate, kSmoothSteps, candidate.length() / 100.0);
-        candidate = greedyShortcut(candidate, ptc);
-        if (!candidate.check())
-            return false;
         // A shortcut that turns sharper than a turning radius allows is judged as the path it
         // becomes once rounded.
-        ob::Cost c = search.problem().pathCost(candidate);
-        roundToLimits(search, opt, candidate, c, ptc);
-        if (!opt->isCostBetterThan(c, cost))
-            return false;
-        path = candidate;
-        cost = c;
-        return true;
+        return adoptIfBetter(search, opt, greedyShortcut(candidate, ptc), path, cost, &ptc);
     }
 
     bool Refinement::fillet(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
@@ -141,7 +133,7 @@ namespace ompl_mcoa
         og::PathGeometric candidate(path);
         if (filletCorners(candidate, spec, ptc) == 0 || !search.takePath())
             return false;
-        return adoptIfBetter(search, opt, candidate, path, cost);
+        return adoptIfBetter(search, opt, std::move(candidate), path, cost, nullptr);
     }
 
     bool Refinement::roundToLimits(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
@@ -152,14 +144,17 @@ namespace ompl_mcoa
     }
 
     bool Refinement::adoptIfBetter(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
-                                   const og::PathGeometric &candidate, og::PathGeometric &path, ob::Cost &cost)
+                                   og::PathGeometric candidate, og::PathGeometric &path, ob::Cost &cost,
+                                   const ob::PlannerTerminationCondition *roundWithin) const
     {
         if (!candidate.check())
             return false;
-        const ob::Cost c = search.problem().pathCost(candidate);
+        ob::Cost c = search.problem().pathCost(candidate);
+        if (roundWithin)
+            roundToLimits(search, opt, candidate, c, *roundWithin);
         if (!opt->isCostBetterThan(c, cost))
             return false;
-        path = candidate;
+        path = std::move(candidate);
         cost = c;
         return true;
     }

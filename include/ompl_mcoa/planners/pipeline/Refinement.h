@@ -120,10 +120,12 @@ namespace ompl_mcoa
 
     private:
         /// \p candidate becomes \p path (and its cost \p cost) when it is valid and better under
-        /// the objective; the caller has counted it (WaypointSearch::takePath).
-        static bool adoptIfBetter(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
-                                  const ompl::geometric::PathGeometric &candidate, ompl::geometric::PathGeometric &path,
-                                  ompl::base::Cost &cost);
+        /// the objective; the caller has counted it (WaypointSearch::takePath). With
+        /// \p roundWithin, a candidate that breaks a hard limit is judged rounded
+        /// (roundToLimits, under that condition).
+        bool adoptIfBetter(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
+                           ompl::geometric::PathGeometric candidate, ompl::geometric::PathGeometric &path,
+                           ompl::base::Cost &cost, const ompl::base::PlannerTerminationCondition *roundWithin) const;
         /// The candidate cut taut (tautenPath) when that is better under the objective and fits
         /// \p most states.
         void tautenIfBetter(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
