@@ -71,7 +71,7 @@ namespace ompl_mcoa
             if (ptc())
                 break;  // interrupted: the rest (encoding, checking) is not worth the overshoot
             if (settings_.tauten)
-                tautenIfBetter(search, opt, candidate, most);
+                tautenIfBetter(search, opt, candidate, most, ptc);
             // Represented on the search's waypoints (longest segments split: same geometry), so
             // that a refined path can be written back exactly and a reported path keeps the
             // waypoint count a user asked for. A seed with more states keeps them: the search's
@@ -96,15 +96,24 @@ namespace ompl_mcoa
 namespace ompl_mcoa
 {
     void Refinement::tautenIfBetter(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
-                                    og::PathGeometric &candidate, std::size_t most) const
+                                    og::PathGeometric &candidate, std::size_t most,
+                                    const ob::PlannerTerminationCondition &ptc) const
     {
         og::PathGeometric taut(candidate);
         if (!tautenPath(candidate.getSpaceInformation(), taut, kTautenRounds) || taut.getStateCount() > most ||
-            !search.takePath())
+            !search.takePath() || !candidate.check())
             return;
         // Shorter, but the objective decides (a cost that is not the length may prefer the bend).
-        if (candidate.check() &&
-            opt->isCostBetterThan(search.problem().pathCost(taut), search.problem().pathCost(candidate)))
+        // Under a hard turning radius both are judged rounded, as every found path is offered: a
+        // taut path may meet the limit with corners on an obstacle that a costly term (a threat,
+        // a clearance band) punishes, where the bend breaks the limit only until it is rounded.
+        const auto judged = [&](og::PathGeometric p)
+        {
+            ob::Cost c = search.problem().pathCost(p);
+            roundToLimits(search, opt, p, c, ptc);
+            return c;
+        };
+        if (opt->isCostBetterThan(judged(taut), judged(candidate)))
             candidate = taut;
     }
 

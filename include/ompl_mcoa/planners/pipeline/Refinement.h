@@ -127,9 +127,11 @@ namespace ompl_mcoa
                            ompl::geometric::PathGeometric candidate, ompl::geometric::PathGeometric &path,
                            ompl::base::Cost &cost, const ompl::base::PlannerTerminationCondition *roundWithin) const;
         /// The candidate cut taut (tautenPath) when that is better under the objective and fits
-        /// \p most states.
+        /// \p most states; where either breaks a hard limit, both are judged rounded
+        /// (roundToLimits, under \p ptc).
         void tautenIfBetter(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
-                            ompl::geometric::PathGeometric &candidate, std::size_t most) const;
+                            ompl::geometric::PathGeometric &candidate, std::size_t most,
+                            const ompl::base::PlannerTerminationCondition &ptc) const;
         /// Rounds of tautenPath's corner cuts per refinement.
         static constexpr unsigned kTautenRounds = 5;
         /// Sweeps of slideVertices per refinement.
