@@ -16,8 +16,10 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 
 #include "TestWorlds.h"
+#include "ompl_mcoa/optim/Registry.h"
 #include "ompl_mcoa/planners/CornerFillet.h"
 #include "ompl_mcoa/planners/PlannerFactory.h"
+#include "ompl_mcoa/planners/pipeline/Refinement.h"
 #include "ompl_mcoa/planners/objectives/PathObjective.h"
 #include "ompl_mcoa/planners/objectives/PathTerms.h"
 
@@ -373,6 +375,41 @@ TEST(CornerFillet, AFoundPathIsRoundedBeforeItIsReported)
     };
     EXPECT_TRUE(PathObjective::withinLimits(ob::Cost(firstReported("1"))));
     EXPECT_FALSE(PathObjective::withinLimits(ob::Cost(firstReported("0"))));
+}
+
+TEST(CornerFillet, TheRefinementJudgesABendThatBreaksARadiusRounded)
+{
+    // A bend over a disc whose 56-degree corners break a hard radius; a clearance band charges
+    // what comes near the disc. The local refinement's slides and taut cuts hug the disc in many
+    // small corners, which meet the radius at a high clearance cost; the bend breaks the radius
+    // only until it is rounded. Judged as found paths are offered (rounded), the refinement
+    // keeps the bend: the refined path, rounded, is no costlier than the bend rounded. Judged
+    // by their own costs, the path within the limit won at 104 against 11.
+    const testworlds::Obstacles disc{{{5.0, 5.0, 2.0}}, {}};
+    auto ss = testworlds::plane(disc, {1.0, 5.0}, {9.0, 5.0});
+    auto si = ss->getSpaceInformation();
+    si->setup();
+    const auto opt = objective(si, "curvature/radius=1/hard+clearance/band=1/weight=20");
+    auto pso = ompl_mcoa::optim::createAlgorithm("PSO");
+    ompl_mcoa::WaypointSearch search(*pso, {}, ompl_mcoa::Frame::Line);
+    const og::PathGeometric bend = pathOf(si, {{1, 5}, {3, 8}, {7, 8}, {9, 5}});
+    search.setProblem(std::make_unique<ompl_mcoa::WaypointProblem>(si, opt, bend.getState(0), bend.getState(3), 2));
+    const auto rounded = [&](const ompl_mcoa::Refinement &r, og::PathGeometric p, bool refined)
+    {
+        ob::Cost c = search.problem().pathCost(p);
+        EXPECT_FALSE(PathObjective::withinLimits(c));
+        if (refined)
+            r.refine(search, opt, p, c, never, true);
+        r.roundToLimits(search, opt, p, c, never);
+        EXPECT_TRUE(p.check());
+        return c.value();
+    };
+    ompl_mcoa::Refinement refinement, slack;
+    slack.settings().tauten = false;
+    const double asIs = rounded(refinement, bend, false);
+    EXPECT_TRUE(PathObjective::withinLimits(ob::Cost(asIs)));
+    EXPECT_LE(rounded(refinement, bend, true), asIs);
+    EXPECT_LE(rounded(refinement, bend, true), rounded(slack, bend, true));
 }
 
 TEST(CornerFillet, AKinkOnAShortLegBecomesOneCorner)

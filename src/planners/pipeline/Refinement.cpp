@@ -62,6 +62,7 @@ namespace ompl_mcoa
         const std::size_t fits = search.waypoints() + 2;
         const std::size_t most = seed ? std::max<std::size_t>(fits, settings_.maxWaypoints + 2) : fits;
         bool changed = false;
+        ob::Cost bar = judged(search, opt, path, cost, ptc);
         for (int round = 0; round < 2 && !ptc(); ++round)
         {
             og::PathGeometric candidate(path);
@@ -83,10 +84,12 @@ namespace ompl_mcoa
             if (!search.takePath() || !candidate.check())
                 break;
             const ob::Cost c = search.problem().pathCost(candidate);
-            if (!opt->isCostBetterThan(c, cost))
+            const ob::Cost j = judged(search, opt, candidate, c, ptc);
+            if (!opt->isCostBetterThan(j, bar))
                 break;
             path = candidate;
             cost = c;
+            bar = j;
             changed = true;
         }
         return changed;
@@ -104,17 +107,17 @@ namespace ompl_mcoa
             !search.takePath() || !candidate.check())
             return;
         // Shorter, but the objective decides (a cost that is not the length may prefer the bend).
-        // Under a hard turning radius both are judged rounded, as every found path is offered: a
-        // taut path may meet the limit with corners on an obstacle that a costly term (a threat,
-        // a clearance band) punishes, where the bend breaks the limit only until it is rounded.
-        const auto judged = [&](og::PathGeometric p)
-        {
-            ob::Cost c = search.problem().pathCost(p);
-            roundToLimits(search, opt, p, c, ptc);
-            return c;
-        };
-        if (opt->isCostBetterThan(judged(taut), judged(candidate)))
+        const auto cost = [&](const og::PathGeometric &p)
+        { return judged(search, opt, p, search.problem().pathCost(p), ptc); };
+        if (opt->isCostBetterThan(cost(taut), cost(candidate)))
             candidate = taut;
+    }
+
+    ob::Cost Refinement::judged(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
+                                og::PathGeometric path, ob::Cost cost, const ob::PlannerTerminationCondition &ptc) const
+    {
+        roundToLimits(search, opt, path, cost, ptc);
+        return cost;
     }
 
     bool Refinement::simplify(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,

@@ -126,9 +126,16 @@ namespace ompl_mcoa
         bool adoptIfBetter(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
                            ompl::geometric::PathGeometric candidate, ompl::geometric::PathGeometric &path,
                            ompl::base::Cost &cost, const ompl::base::PlannerTerminationCondition *roundWithin) const;
-        /// The candidate cut taut (tautenPath) when that is better under the objective and fits
-        /// \p most states; where either breaks a hard limit, both are judged rounded
-        /// (roundToLimits, under \p ptc).
+        /// The cost \p path (of cost \p cost) is judged by in the local refinement: its own, or
+        /// where it breaks a hard limit, its rounding's (roundToLimits), as every found path is
+        /// offered. So a taut cut that meets a turning radius with corners on an obstacle, which
+        /// a costly term (a threat, a clearance band) punishes, does not win over a bend that
+        /// breaks the radius only until it is rounded.
+        ompl::base::Cost judged(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
+                                ompl::geometric::PathGeometric path, ompl::base::Cost cost,
+                                const ompl::base::PlannerTerminationCondition &ptc) const;
+        /// The candidate cut taut (tautenPath) when that is better under the objective (judged())
+        /// and fits \p most states.
         void tautenIfBetter(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
                             ompl::geometric::PathGeometric &candidate, std::size_t most,
                             const ompl::base::PlannerTerminationCondition &ptc) const;
