@@ -383,8 +383,9 @@ TEST(CornerFillet, TheRefinementJudgesABendThatBreaksARadiusRounded)
     // what comes near the disc. The local refinement's slides and taut cuts hug the disc in many
     // small corners, which meet the radius at a high clearance cost; the bend breaks the radius
     // only until it is rounded. Judged as found paths are offered (rounded), the refinement
-    // keeps the bend: the refined path, rounded, is no costlier than the bend rounded. Judged
-    // by their own costs, the path within the limit won at 104 against 11.
+    // keeps the bend: the refined path, rounded, is no costlier than the bend rounded, also when
+    // the bend comes uncosted. Judged by their own costs, the path within the limit won at 104
+    // against 11.
     const testworlds::Obstacles disc{{{5.0, 5.0, 2.0}}, {}};
     auto ss = testworlds::plane(disc, {1.0, 5.0}, {9.0, 5.0});
     auto si = ss->getSpaceInformation();
@@ -394,11 +395,21 @@ TEST(CornerFillet, TheRefinementJudgesABendThatBreaksARadiusRounded)
     ompl_mcoa::WaypointSearch search(*pso, {}, ompl_mcoa::Frame::Line);
     const og::PathGeometric bend = pathOf(si, {{1, 5}, {3, 8}, {7, 8}, {9, 5}});
     search.setProblem(std::make_unique<ompl_mcoa::WaypointProblem>(si, opt, bend.getState(0), bend.getState(3), 2));
-    const auto rounded = [&](const ompl_mcoa::Refinement &r, og::PathGeometric p, bool refined)
+    // refined: through the local refinement first, with the bend's cost or, uncosted, as a
+    // planner's path comes (an infinite cost: any valid refinement may replace it).
+    enum How
+    {
+        AsIs,
+        Refined,
+        Uncosted
+    };
+    const auto rounded = [&](const ompl_mcoa::Refinement &r, og::PathGeometric p, How how)
     {
         ob::Cost c = search.problem().pathCost(p);
         EXPECT_FALSE(PathObjective::withinLimits(c));
-        if (refined)
+        if (how == Uncosted)
+            c = opt->infiniteCost();
+        if (how != AsIs)
             r.refine(search, opt, p, c, never, true);
         r.roundToLimits(search, opt, p, c, never);
         EXPECT_TRUE(p.check());
@@ -406,10 +417,11 @@ TEST(CornerFillet, TheRefinementJudgesABendThatBreaksARadiusRounded)
     };
     ompl_mcoa::Refinement refinement, slack;
     slack.settings().tauten = false;
-    const double asIs = rounded(refinement, bend, false);
+    const double asIs = rounded(refinement, bend, AsIs);
     EXPECT_TRUE(PathObjective::withinLimits(ob::Cost(asIs)));
-    EXPECT_LE(rounded(refinement, bend, true), asIs);
-    EXPECT_LE(rounded(refinement, bend, true), rounded(slack, bend, true));
+    EXPECT_LE(rounded(refinement, bend, Refined), asIs);
+    EXPECT_LE(rounded(refinement, bend, Uncosted), asIs);
+    EXPECT_LE(rounded(refinement, bend, Refined), rounded(slack, bend, Refined));
 }
 
 TEST(CornerFillet, AKinkOnAShortLegBecomesOneCorner)

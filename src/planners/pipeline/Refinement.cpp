@@ -116,6 +116,17 @@ namespace ompl_mcoa
     ob::Cost Refinement::judged(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
                                 og::PathGeometric path, ob::Cost cost, const ob::PlannerTerminationCondition &ptc) const
     {
+        if (!opt->isFinite(cost))
+        {
+            // Not costed yet (a planner's path, which any valid refinement may replace): costed
+            // here only to learn whether it breaks a hard limit; if not, it stays uncosted.
+            if (!search.takePath() || !path.check())
+                return cost;
+            const ob::Cost own = search.problem().pathCost(path);
+            if (objectives::PathObjective::withinLimits(own))
+                return cost;
+            cost = own;
+        }
         roundToLimits(search, opt, path, cost, ptc);
         return cost;
     }

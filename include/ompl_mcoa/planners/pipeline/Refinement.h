@@ -9,7 +9,8 @@
 /// (MetaheuristicPlanner::setPathRefiner), and before the report OMPL's B-spline smoothing
 /// (`simplify`) and the corners rounded to the objective's turning radius (`fillet`). So no step
 /// can make a path worse or invalid. A found path that breaks a hard limit is rounded before it
-/// is offered as the best (roundToLimits, SearchContext::offerRounded). Every path a step checks
+/// is offered as the best (roundToLimits, SearchContext::offerRounded), and the local refinement
+/// judges such a path by its rounding's cost (judged()). Every path a step checks
 /// and costs counts as an evaluation of the search, within its budget (WaypointSearch::takePath).
 
 #include <functional>
@@ -128,9 +129,10 @@ namespace ompl_mcoa
                            ompl::base::Cost &cost, const ompl::base::PlannerTerminationCondition *roundWithin) const;
         /// The cost \p path (of cost \p cost) is judged by in the local refinement: its own, or
         /// where it breaks a hard limit, its rounding's (roundToLimits), as every found path is
-        /// offered. So a taut cut that meets a turning radius with corners on an obstacle, which
-        /// a costly term (a threat, a clearance band) punishes, does not win over a bend that
-        /// breaks the radius only until it is rounded.
+        /// offered. An infinite \p cost (a path not costed yet, which any valid refinement may
+        /// replace) stays infinite unless the path breaks a hard limit. So a taut cut that meets a turning radius with
+        /// corners on an obstacle, which a costly term (a threat, a clearance band) punishes, does not win over a bend
+        /// that breaks the radius only until it is rounded.
         ompl::base::Cost judged(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
                                 ompl::geometric::PathGeometric path, ompl::base::Cost cost,
                                 const ompl::base::PlannerTerminationCondition &ptc) const;
