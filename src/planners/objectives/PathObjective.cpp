@@ -268,4 +268,10 @@ namespace ompl_mcoa::objectives
         }
         return terms;
     }
+
+    bool PathObjective::hasHardLimit(const ob::OptimizationObjective &objective)
+    {
+        const auto *path = dynamic_cast<const PathObjective *>(&objective);
+        return path && std::any_of(path->terms_.begin(), path->terms_.end(), [](const PathTerm &t) { return t.hard; });
+    }
 }  // namespace ompl_mcoa::objectives

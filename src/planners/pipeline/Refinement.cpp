@@ -119,8 +119,10 @@ namespace ompl_mcoa
         if (!opt->isFinite(cost))
         {
             // Not costed yet (a planner's path, which any valid refinement may replace): costed
-            // here only to learn whether it breaks a hard limit; if not, it stays uncosted.
-            if (!search.takePath() || !path.check())
+            // here only to learn whether it breaks a hard limit it could be rounded to; if not,
+            // it stays uncosted.
+            if (!settings_.fillet || !filletSpec(*opt).active() || !objectives::PathObjective::hasHardLimit(*opt) ||
+                !search.takePath() || !path.check())
                 return cost;
             const ob::Cost own = search.problem().pathCost(path);
             if (objectives::PathObjective::withinLimits(own))

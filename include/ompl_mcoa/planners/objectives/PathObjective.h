@@ -88,6 +88,9 @@ namespace ompl_mcoa::objectives
             return c.value() < kHardLimitCost;
         }
 
+        /// True when \p objective is a PathObjective with at least one hard limit.
+        static bool hasHardLimit(const ompl::base::OptimizationObjective &objective);
+
         const std::vector<PathTerm> &terms() const
         {
             return terms_;
