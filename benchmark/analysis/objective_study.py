@@ -38,7 +38,7 @@ BEGIN = "<!-- BEGIN benchmark/experiments/objective-study.sh -->"
 END = "<!-- END benchmark/experiments/objective-study.sh -->"
 REF = "MCOA"
 OMPL = {"InformedRRTstar", "BITstar", "kBITstar", "AITstar", "RRTstar", "DubinsRRTstar", "OwenRRTstar", "OwenBITstar"}
-CLASSES = ("random", "game", "uav")
+CLASSES = ("random", "game", "uav", "fresh-uav")
 
 
 def scenario_class(scenario):
@@ -47,6 +47,8 @@ def scenario_class(scenario):
         return "random"
     if base.startswith("hog2-"):
         return "game"
+    if base.startswith("fresh-uav-"):  # benchmark/experiments/uav_worlds.py
+        return "fresh-uav"
     if base.endswith(".yaml") or base == "uav":
         return "uav"
     return "other"
@@ -267,7 +269,7 @@ def anytime_plots(time_cells, out):
                             color=colours[2 * i % 20 + 2 * i // 20 % 2], ls="--" if is_ompl(label) else "-")
             ax.set_xscale("log")
             ax.set_xlabel("time limit (s)")
-            ax.set_ylabel("median cost / shortest path" if cls != "uav" else "median cost")
+            ax.set_ylabel("median cost" if cls.endswith("uav") else "median cost / shortest path")
             ax.set_title(f"{obj}: {cls}")
         if axes[0][-1].get_legend_handles_labels()[0]:
             axes[0][-1].legend(fontsize=6, loc="upper right")

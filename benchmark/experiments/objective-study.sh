@@ -11,7 +11,7 @@
 # them and writes the tables, the Wilcoxon tests with Holm's correction and the anytime plots.
 #
 #   benchmark/experiments/objective-study.sh [--quick] [--build DIR] [--out DIR] [--jobs N]
-#       [--seeds N] [--uav-seeds N] [--maps N] [--limits "0.1 1 5"] [--evals N] [--objectives LIST]
+#       [--seeds N] [--uav-seeds N] [--uav-worlds N] [--maps N] [--limits "0.1 1 5"] [--evals N] [--objectives LIST]
 #       [--planners LIST] [--cold LIST] [--long-seeds N] [--long-optimisers LIST] [--parts time,evals]
 #       [--also LIST] [--results FILE] [--estimate]
 #
@@ -20,6 +20,8 @@
 #   --seeds N     runs (seeds 1..N) per planner, scenario, objective and limit (default 20)
 #   --uav-seeds N   the same in the UAV world (default: --seeds; one scenario needs more seeds for
 #                 a paired test to reach p < 0.01 after Holm's correction)
+#   --uav-worlds N  also N seeded random UAV worlds (uav_worlds.py, world seed $OBJ_MAP_SEED) under
+#                 the hard limits, a class of their own (fresh-uav), with --seeds each (default 0)
 #   --maps N      random block maps (default 20; mcoa_route_maps, map seed $OBJ_MAP_SEED, default 4201)
 #   --limits L    time limits, seconds (default "0.1 1 5")
 #   --evals N     the equal-evaluation budget of the optimisers (default 20000; part "evals")
@@ -49,7 +51,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 PYTHON="${PYTHON:-/usr/bin/python3}"
 quick=0; build="$root/build"; out=""; jobs="$(nproc 2>/dev/null || echo 2)"
-seeds=20; uav_seeds=""; nmaps=20; cold=""; long_seeds=""; long_optimisers=""; limits="0.1 1 5"; evals=20000; objectives=""; groups="seeded,cold,ompl,curved"
+seeds=20; uav_seeds=""; uav_worlds=0; nmaps=20; cold=""; long_seeds=""; long_optimisers=""; limits="0.1 1 5"; evals=20000; objectives=""; groups="seeded,cold,ompl,curved"
 parts="time,evals"; results=""; estimate=0; also=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -59,6 +61,7 @@ while [[ $# -gt 0 ]]; do
     --jobs) jobs="$2"; shift ;;
     --seeds) seeds="$2"; shift ;;
     --uav-seeds) uav_seeds="$2"; shift ;;
+    --uav-worlds) uav_worlds="$2"; shift ;;
     --cold) cold="$2"; shift ;;
     --long-seeds) long_seeds="$2"; shift ;;
     --long-optimisers) long_optimisers="$2"; shift ;;
@@ -71,7 +74,7 @@ while [[ $# -gt 0 ]]; do
     --results) results="$2"; shift ;;
     --also) also="$2"; shift ;;
     --estimate) estimate=1 ;;
-    -h|--help) sed -n '2,43p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,45p' "$0"; exit 0 ;;
     *) echo "objective-study.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -80,6 +83,8 @@ uav_seeds="${uav_seeds:-$seeds}"; long_seeds="${long_seeds:-$seeds}"
 for n in "$seeds" "$uav_seeds" "$long_seeds" "$nmaps" "$jobs" "$evals"; do
   [[ "$n" =~ ^[1-9][0-9]*$ ]] || { echo "objective-study.sh: '$n' is not a positive integer" >&2; exit 2; }
 done
+[[ "$uav_worlds" =~ ^[0-9]+$ ]] && (( uav_worlds <= 1000 )) ||
+  { echo "objective-study.sh: --uav-worlds '$uav_worlds' is not an integer in 0..1000" >&2; exit 2; }
 build="$(cd "$build" && pwd)"
 bench="$build/benchmark/mcoa_benchmark"
 mapgen="$build/benchmark/mcoa_route_maps"
@@ -118,6 +123,10 @@ mkdir -p "$out"
 out="$(cd "$out" && pwd)"
 "$mapgen" --count "$nmaps" --seed "${OBJ_MAP_SEED:-4201}" "${map_args[@]}" --out "$out/maps" > /dev/null
 random_maps="$(ls "$out"/maps/random-*.map)"
+fresh_uav=""
+if (( uav_worlds > 0 )); then
+  fresh_uav="$("$PYTHON" "$here/uav_worlds.py" --seed "${OBJ_MAP_SEED:-4201}" --count "$uav_worlds" --out "$out/uav-worlds")"
+fi
 
 # The planners of an objective: the optimisers seeded from the planner's first path (the default
 # warm start) and cold (warm_start=off), OMPL's peers on the additive part, the curved-space peers.
@@ -166,7 +175,9 @@ for entry in "${OBJECTIVES[@]}"; do
   IFS='|' read -r name cls spec <<< "$entry"
   [[ -z "$objectives" || ",$objectives," == *",$name,"* ]] || continue
   if [[ $cls == grid ]]; then scens="$random_maps $game_maps"; sp=$spec; n=$seeds; else scens=$spec; sp=""; n=$uav_seeds; fi
+  [[ $name == uav-limits-hard ]] && scens+=" $fresh_uav"
   for s in $scens; do
+    [[ $s == */fresh-uav-* ]] && n=$seeds
     if [[ ",$parts," == *",time,"* ]]; then
       for t in $limits; do
         m=$n
