@@ -129,10 +129,11 @@ namespace ompl_mcoa
                            ompl::base::Cost &cost, const ompl::base::PlannerTerminationCondition *roundWithin) const;
         /// The cost \p path (of cost \p cost) is judged by in the local refinement: its own, or
         /// where it breaks a hard limit, its rounding's (roundToLimits), as every found path is
-        /// offered. An infinite \p cost (a path not costed yet, which any valid refinement may
-        /// replace) stays infinite unless the path breaks a hard limit. So a taut cut that meets a turning radius with
-        /// corners on an obstacle, which a costly term (a threat, a clearance band) punishes, does not win over a bend
-        /// that breaks the radius only until it is rounded.
+        /// offered. So a taut cut that meets a turning radius with corners on an obstacle, which
+        /// a costly term (a threat, a clearance band) punishes, does not win over a bend that
+        /// breaks the radius only until it is rounded. An infinite \p cost (a path not costed
+        /// yet, which any valid refinement may replace) stays infinite unless the path breaks a
+        /// hard limit that the rounding serves.
         ompl::base::Cost judged(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
                                 ompl::geometric::PathGeometric path, ompl::base::Cost cost,
                                 const ompl::base::PlannerTerminationCondition &ptc) const;
