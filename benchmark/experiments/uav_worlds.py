@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Seeded random UAV worlds with a fixed-wing's hard limits, for measuring on worlds nobody tuned on.
 
-Each world is data/worlds/uav-limits-hard.yaml (the paper's terrain, altitude band, weights and
-the hard limits `curvature/radius=100/horizontal/hard+climb/limit=15/hard`) with its own threats
-and mission: 8 to 12 cylinders of radius 30 to 70 whose centres lie in [100, 900]^2 and whose
+Each world is data/worlds/uav-limits-hard.yaml, read as the template (the paper's terrain,
+altitude band, weights and the hard limits `curvature/radius=100/horizontal/hard+climb/limit=15/hard`;
+every setting but its name, threats, start and goal), with its own threats and mission: 8 to 12 cylinders of radius 30 to 70 whose centres lie in [100, 900]^2 and whose
 danger bands (radius + drone radius + danger margin) do not overlap each other or the start and
 goal; a start within 150 of one side of the map and a goal within 150 of the opposite side (which
 pair of sides, and which way, drawn too), at least 700 apart. Same seed, same worlds.
@@ -18,7 +18,22 @@ import os
 import random
 import sys
 
-BAND = 1 + 10  # drone_radius + danger_margin of the template, below
+TEMPLATE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data", "worlds",
+                        "uav-limits-hard.yaml")
+# The template's keys a world replaces; every other setting line is kept as it is.
+REPLACED = ("name:", "threats:", "  - ", "start:", "goal:")
+
+
+def template():
+    """The template's setting lines (no comments) and its danger band, drone_radius + danger_margin."""
+    with open(TEMPLATE) as f:
+        lines = [l.rstrip("\n") for l in f if l.strip() and not l.startswith("#")]
+    value = {l.split(":")[0]: l.split(":", 1)[1].strip() for l in lines if not l.startswith(" ")}
+    kept = [l for l in lines if not l.startswith(REPLACED)]
+    return kept, float(value["drone_radius"]) + float(value["danger_margin"])
+
+
+KEPT, BAND = template()
 
 
 def mission(rng):
@@ -49,26 +64,11 @@ def threats(rng, ends):
 
 def world(name, rng):
     start, goal = mission(rng)
-    lines = [
-        f"# A seeded random UAV world (benchmark/experiments/uav_worlds.py): {name}.",
-        f"name: {name}",
-        "bounds: {x: [1, 1000], y: [1, 1000]}",
-        "terrain: {type: peaks, scale: 30}",
-        "threats:",
-    ]
+    lines = [f"# A seeded random UAV world (benchmark/experiments/uav_worlds.py): {name}.", f"name: {name}"]
+    lines += KEPT
+    lines.append("threats:")
     lines += [f"  - {{x: {x:.3f}, y: {y:.3f}, radius: {r:.3f}}}" for x, y, r in threats(rng, (start, goal))]
-    lines += [
-        f"start: [{start[0]:.3f}, {start[1]:.3f}, 50]",
-        f"goal: [{goal[0]:.3f}, {goal[1]:.3f}, 150]",
-        "altitude: {min: 100, max: 200}",
-        "drone_radius: 1",
-        "danger_margin: 10",
-        "terrain_clearance: 1",
-        "weights: {length: 5, threat: 1, altitude: 10, smoothness: 0}",
-        "j_inf: 1.0e7",
-        "paper_cost: {waypoints: 8, uavs: 5}",
-        'path_objective: "curvature/radius=100/horizontal/hard+climb/limit=15/hard"',
-    ]
+    lines += [f"start: [{start[0]:.3f}, {start[1]:.3f}, 50]", f"goal: [{goal[0]:.3f}, {goal[1]:.3f}, 150]"]
     return "\n".join(lines) + "\n"
 
 

@@ -121,8 +121,7 @@ namespace ompl_mcoa
             // Not costed yet (a planner's path, which any valid refinement may replace): costed
             // here only to learn whether it breaks a hard limit it could be rounded to; if not,
             // it stays uncosted.
-            if (!settings_.fillet || !filletSpec(*opt).active() || !objectives::PathObjective::hasHardLimit(*opt) ||
-                !search.takePath() || !path.check())
+            if (!rounds(*opt) || !objectives::PathObjective::hasHardLimit(*opt) || !search.takePath() || !path.check())
                 return cost;
             const ob::Cost own = search.problem().pathCost(path);
             if (objectives::PathObjective::withinLimits(own))
@@ -215,7 +214,12 @@ namespace ompl_mcoa
 
     std::size_t Refinement::reserve(const ob::OptimizationObjective &opt) const
     {
-        return settings_.fillet && filletSpec(opt).active() ? kFilletReserve : 0;
+        return rounds(opt) ? kFilletReserve : 0;
+    }
+
+    bool Refinement::rounds(const ob::OptimizationObjective &opt) const
+    {
+        return settings_.fillet && filletSpec(opt).active();
     }
 
     void Refinement::declareParams(ob::ParamSet &params, const std::string &)

@@ -116,6 +116,9 @@ namespace ompl_mcoa
         /// Evaluations the search keeps back for the final roundings under an evaluation budget:
         /// kFilletReserve when `fillet` is on and the objective has a curvature radius, else 0.
         std::size_t reserve(const ompl::base::OptimizationObjective &opt) const;
+        /// Whether fillet() can round a path under \p opt: `fillet` on and the objective has a
+        /// curvature radius.
+        bool rounds(const ompl::base::OptimizationObjective &opt) const;
         /// One per rounding of finish().
         static constexpr std::size_t kFilletReserve = 3;
 
