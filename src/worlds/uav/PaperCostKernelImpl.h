@@ -56,14 +56,24 @@ namespace ompl_mcoa::worlds::uav::kernel::detail
         alignas(64) std::int64_t idx[kMaxPoints * W];
         terrainIndex<A>(rows, cols, x, y, idx);
         const V xmin(s.xmin), xmax(s.xmax), ymin(s.ymin), ymax(s.ymax), zmin(s.altMin), zmax(s.altMax);
+        // The sines and cosines first, in a loop of their own: independent of one another, they
+        // overlap there; inside the chain of positions they did not (about 5 % of the batch).
+        alignas(64) double SC[4 * (kMaxPoints - 2) * W];
         for (std::size_t i = 0; i < n; ++i)
         {
-            const V r = V::load_aligned(T + i * W), psi = V::load_aligned(T + (n + i) * W);
-            const V phi = V::load_aligned(T + (2 * n + i) * W);
-            const auto p = xsimd::sincos(psi), f = xsimd::sincos(phi);  // (sin, cos)
-            x = clampRef(x + r * p.second * f.first, xmin, xmax);
-            y = clampRef(y + r * p.second * f.second, ymin, ymax);
-            z = clampRef(z + r * p.first, zmin, zmax);
+            const auto p = xsimd::sincos(V::load_aligned(T + (n + i) * W));  // psi: (sin, cos)
+            const auto f = xsimd::sincos(V::load_aligned(T + (2 * n + i) * W));  // phi
+            p.first.store_aligned(SC + 4 * i * W), p.second.store_aligned(SC + (4 * i + 1) * W);
+            f.first.store_aligned(SC + (4 * i + 2) * W), f.second.store_aligned(SC + (4 * i + 3) * W);
+        }
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const V r = V::load_aligned(T + i * W), sinPsi = V::load_aligned(SC + 4 * i * W);
+            const V cosPsi = V::load_aligned(SC + (4 * i + 1) * W), sinPhi = V::load_aligned(SC + (4 * i + 2) * W);
+            const V cosPhi = V::load_aligned(SC + (4 * i + 3) * W);
+            x = clampRef(x + r * cosPsi * sinPhi, xmin, xmax);
+            y = clampRef(y + r * cosPsi * cosPhi, ymin, ymax);
+            z = clampRef(z + r * sinPsi, zmin, zmax);
             x.store_aligned(L.px + (i + 1) * W), y.store_aligned(L.py + (i + 1) * W),
                 z.store_aligned(L.pz + (i + 1) * W);
             terrainIndex<A>(rows, cols, x, y, idx + (i + 1) * W);
