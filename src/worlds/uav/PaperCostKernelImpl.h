@@ -61,7 +61,7 @@ namespace ompl_mcoa::worlds::uav::kernel::detail
         alignas(64) double SC[4 * (kMaxPoints - 2) * W];
         for (std::size_t i = 0; i < n; ++i)
         {
-            const auto p = xsimd::sincos(V::load_aligned(T + (n + i) * W));  // psi: (sin, cos)
+            const auto p = xsimd::sincos(V::load_aligned(T + (n + i) * W));      // psi: (sin, cos)
             const auto f = xsimd::sincos(V::load_aligned(T + (2 * n + i) * W));  // phi
             p.first.store_aligned(SC + 4 * i * W), p.second.store_aligned(SC + (4 * i + 1) * W);
             f.first.store_aligned(SC + (4 * i + 2) * W), f.second.store_aligned(SC + (4 * i + 3) * W);
