@@ -5,6 +5,7 @@ ompl_mcoa_layer(ompl_mcoa_planners
   WaypointProblemCache.cpp
   SegmentCache.cpp
   CornerFillet.cpp
+  ClimbLimit.cpp
   PathPolish.cpp
   OmplPlanners.cpp
   SerialPRMstar.cpp

@@ -5,6 +5,7 @@
 
 #include <ompl/geometric/PathSimplifier.h>
 
+#include "ompl_mcoa/planners/ClimbLimit.h"
 #include "ompl_mcoa/planners/CornerFillet.h"
 #include "ompl_mcoa/planners/PathPolish.h"
 #include "ompl_mcoa/planners/ValidatedParam.h"
@@ -121,7 +122,8 @@ namespace ompl_mcoa
             // Not costed yet (a planner's path, which any valid refinement may replace): costed
             // here only to learn whether it breaks a hard limit it could be rounded to; if not,
             // it stays uncosted.
-            if (!rounds(*opt) || !objectives::PathObjective::hasHardLimit(*opt) || !search.takePath() || !path.check())
+            if (!(rounds(*opt) || lifts(*opt)) || !objectives::PathObjective::hasHardLimit(*opt) ||
+                !search.takePath() || !path.check())
                 return cost;
             const ob::Cost own = search.problem().pathCost(path);
             if (objectives::PathObjective::withinLimits(own))
@@ -164,7 +166,21 @@ namespace ompl_mcoa
                                    og::PathGeometric &path, ob::Cost &cost,
                                    const ob::PlannerTerminationCondition &ptc) const
     {
-        return !objectives::PathObjective::withinLimits(cost) && fillet(search, opt, path, cost, ptc);
+        if (objectives::PathObjective::withinLimits(cost))
+            return false;
+        const bool rounded = fillet(search, opt, path, cost, ptc);
+        return lift(search, opt, path, cost) || rounded;
+    }
+
+    bool Refinement::lift(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
+                          og::PathGeometric &path, ob::Cost &cost) const
+    {
+        if (!lifts(*opt) || objectives::PathObjective::withinLimits(cost))
+            return false;
+        og::PathGeometric candidate(path);
+        if (!liftToClimbLimit(candidate, hardClimbLimit(*opt)) || !search.takePath())
+            return false;
+        return adoptIfBetter(search, opt, std::move(candidate), path, cost, nullptr);
     }
 
     bool Refinement::adoptIfBetter(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
@@ -193,11 +209,19 @@ namespace ompl_mcoa
             if (budget > 0)
                 search.setBudget(budget - std::min(held, budget));
         };
-        const auto round = [&]
+        const auto release = [&]
         {
             held -= held > 0 ? 1 : 0;
             hold();
-            return fillet(search, opt, path, cost, ptc);
+        };
+        const auto round = [&]
+        {
+            if (rounds(*opt))
+                release();
+            const bool rounded = fillet(search, opt, path, cost, ptc);
+            if (lifts(*opt))
+                release();
+            return lift(search, opt, path, cost) || rounded;
         };
         // Rounded first (cheap, and what a curvature limit needs most), then after the
         // improvement and after the smoothing (either may change a corner).
@@ -214,7 +238,12 @@ namespace ompl_mcoa
 
     std::size_t Refinement::reserve(const ob::OptimizationObjective &opt) const
     {
-        return rounds(opt) ? kFilletReserve : 0;
+        return (rounds(opt) ? kFilletReserve : 0) + (lifts(opt) ? kFilletReserve : 0);
+    }
+
+    bool Refinement::lifts(const ob::OptimizationObjective &opt) const
+    {
+        return settings_.lift && hardClimbLimit(opt) > 0.0;
     }
 
     bool Refinement::rounds(const ob::OptimizationObjective &opt) const
@@ -231,5 +260,6 @@ namespace ompl_mcoa
         params.add(makeFieldParam("simplify", s.simplify));
         params.add(makeFieldParam("tauten", s.tauten));
         params.add(makeFieldParam("fillet", s.fillet));
+        params.add(makeFieldParam("lift", s.lift));
     }
 }  // namespace ompl_mcoa

@@ -42,6 +42,10 @@ namespace ompl_mcoa
             /// radius (CornerFillet.h; objectives with a curvature term only), kept when valid
             /// and better (fillet).
             bool fillet{true};
+            /// A path that breaks a hard climb limit gets the least altitudes above its own that
+            /// meet it (ClimbLimit.h), kept when valid and better, wherever a path is rounded to
+            /// the limits (lift).
+            bool lift{true};
         };
         /// A world's refiner: may change the path in place, returns whether it did; should stop
         /// soon once the condition is true.
@@ -98,15 +102,22 @@ namespace ompl_mcoa
                     ompl::geometric::PathGeometric &path, ompl::base::Cost &cost,
                     const ompl::base::PlannerTerminationCondition &ptc) const;
 
-        /// fillet() for a path that breaks a hard limit (PathObjective::withinLimits): what a
-        /// found path gets before it is offered as the best, so that under a curvature limit a
-        /// path is a solution as soon as its corners can be rounded, not only at the report.
+        /// The path's altitudes lifted to meet the objective's hard climb limit
+        /// (liftToClimbLimit), kept when valid and better; only for a path that breaks a hard
+        /// limit (with `lift`).
+        bool lift(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
+                  ompl::geometric::PathGeometric &path, ompl::base::Cost &cost) const;
+
+        /// fillet(), then lift(), for a path that breaks a hard limit (PathObjective::withinLimits):
+        /// what a found path gets before it is offered as the best, so that under a curvature or
+        /// a climb limit a path is a solution as soon as it can be rounded or lifted, not only at
+        /// the report.
         bool roundToLimits(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
                            ompl::geometric::PathGeometric &path, ompl::base::Cost &cost,
                            const ompl::base::PlannerTerminationCondition &ptc) const;
 
-        /// What the best path goes through before the report: rounded (fillet), improved,
-        /// rounded, smoothed (simplify), rounded; each step keeps only what is better. Under an
+        /// What the best path goes through before the report: rounded (fillet, then lift),
+        /// improved, rounded, smoothed (simplify), rounded; each step keeps only what is better. Under an
         /// evaluation budget the search has kept reserve() evaluations back: each rounding
         /// releases one, the other steps run without them.
         bool finish(WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
@@ -114,11 +125,14 @@ namespace ompl_mcoa
                     const ompl::base::PlannerTerminationCondition &ptc) const;
 
         /// Evaluations the search keeps back for the final roundings under an evaluation budget:
-        /// kFilletReserve when `fillet` is on and the objective has a curvature radius, else 0.
+        /// kFilletReserve for each of fillet() and lift() that can act (rounds(), lifts()).
         std::size_t reserve(const ompl::base::OptimizationObjective &opt) const;
         /// Whether fillet() can round a path under \p opt: `fillet` on and the objective has a
         /// curvature radius.
         bool rounds(const ompl::base::OptimizationObjective &opt) const;
+        /// Whether lift() can lift a path under \p opt: `lift` on and the objective has a hard
+        /// climb limit.
+        bool lifts(const ompl::base::OptimizationObjective &opt) const;
         /// One per rounding of finish().
         static constexpr std::size_t kFilletReserve = 3;
 
