@@ -108,18 +108,18 @@ namespace ompl_mcoa
         bool lift(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
                   ompl::geometric::PathGeometric &path, ompl::base::Cost &cost) const;
 
-        /// fillet(), then lift(), for a path that breaks a hard limit (PathObjective::withinLimits):
-        /// what a found path gets before it is offered as the best, so that under a curvature or
-        /// a climb limit a path is a solution as soon as it can be rounded or lifted, not only at
-        /// the report.
+        /// fillet(), then lift(), for a path that breaks a hard limit
+        /// (PathObjective::withinLimits): what a found path gets before it is offered as the
+        /// best, so that under a curvature or a climb limit a path is a solution as soon as it
+        /// can be rounded or lifted, not only at the report.
         bool roundToLimits(const WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
                            ompl::geometric::PathGeometric &path, ompl::base::Cost &cost,
                            const ompl::base::PlannerTerminationCondition &ptc) const;
 
         /// What the best path goes through before the report: rounded (fillet, then lift),
-        /// improved, rounded, smoothed (simplify), rounded; each step keeps only what is better. Under an
-        /// evaluation budget the search has kept reserve() evaluations back: each rounding
-        /// releases one, the other steps run without them.
+        /// improved, rounded, smoothed (simplify), rounded; each step keeps only what is better.
+        /// Under an evaluation budget the search has kept reserve() evaluations back: each
+        /// rounding and each lift releases one, the other steps run without them.
         bool finish(WaypointSearch &search, const ompl::base::OptimizationObjectivePtr &opt,
                     ompl::geometric::PathGeometric &path, ompl::base::Cost &cost,
                     const ompl::base::PlannerTerminationCondition &ptc) const;
