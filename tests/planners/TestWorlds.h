@@ -239,6 +239,29 @@ namespace testworlds
     }
 
     /// Independent fine check of a path: every segment sampled at 1e-3.
+    /// A path through \p points, each a state's coordinates (StateSpace::copyFromReals).
+    inline og::PathGeometric pathOf(const ob::SpaceInformationPtr &si, const std::vector<std::vector<double>> &points)
+    {
+        og::PathGeometric p(si);
+        ob::State *s = si->allocState();
+        for (const auto &q : points)
+        {
+            si->getStateSpace()->copyFromReals(s, q);
+            p.append(s);
+        }
+        si->freeState(s);
+        return p;
+    }
+
+    /// The coordinates of every state of \p p (StateSpace::copyToReals).
+    inline std::vector<std::vector<double>> pointsOf(const og::PathGeometric &p)
+    {
+        std::vector<std::vector<double>> out(p.getStateCount());
+        for (std::size_t i = 0; i < out.size(); ++i)
+            p.getSpaceInformation()->getStateSpace()->copyToReals(out[i], p.getState(static_cast<unsigned>(i)));
+        return out;
+    }
+
     inline bool pathValidFine(const og::PathGeometric &p, const Obstacles &o)
     {
         const auto &space = *p.getSpaceInformation()->getStateSpace();

@@ -26,6 +26,8 @@ namespace og = ompl::geometric;
 using ompl_mcoa::liftToClimbLimit;
 using ompl_mcoa::objectives::PathObjective;
 using Points = std::vector<std::vector<double>>;
+using testworlds::pathOf;
+using testworlds::pointsOf;
 
 namespace
 {
@@ -52,27 +54,6 @@ namespace
         si->setStateValidityCheckingResolution(0.001);
         si->setup();
         return si;
-    }
-
-    og::PathGeometric pathOf(const ob::SpaceInformationPtr &si, const Points &pts)
-    {
-        og::PathGeometric p(si);
-        ob::State *s = si->allocState();
-        for (const auto &q : pts)
-        {
-            si->getStateSpace()->copyFromReals(s, q);
-            p.append(s);
-        }
-        si->freeState(s);
-        return p;
-    }
-
-    Points pointsOf(const og::PathGeometric &p)
-    {
-        Points out(p.getStateCount());
-        for (std::size_t i = 0; i < out.size(); ++i)
-            p.getSpaceInformation()->getStateSpace()->copyToReals(out[i], p.getState(i));
-        return out;
     }
 
     /// The profile by its definition, O(n^2): each interior state at the highest of every state's

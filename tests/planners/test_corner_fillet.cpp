@@ -28,6 +28,7 @@ namespace og = ompl::geometric;
 using ompl_mcoa::FilletSpec;
 using ompl_mcoa::objectives::PathObjective;
 using Points = std::vector<std::vector<double>>;
+using testworlds::pathOf;
 
 namespace
 {
@@ -42,19 +43,6 @@ namespace
         si->getStateSpace()->as<ob::RealVectorStateSpace>()->setBounds(-size, size);
         si->setup();
         return si;
-    }
-
-    og::PathGeometric pathOf(const ob::SpaceInformationPtr &si, const Points &pts)
-    {
-        og::PathGeometric p(si);
-        ob::State *s = si->allocState();
-        for (const auto &q : pts)
-        {
-            si->getStateSpace()->copyFromReals(s, q);
-            p.append(s);
-        }
-        si->freeState(s);
-        return p;
     }
 
     std::shared_ptr<PathObjective> objective(const ob::SpaceInformationPtr &si, const std::string &spec)

@@ -16,6 +16,7 @@
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include "TestWorlds.h"
 #include "ompl_mcoa/planners/WaypointProblem.h"
 #include "ompl_mcoa/planners/objectives/PathGeometry.h"
 #include "ompl_mcoa/planners/objectives/PathObjective.h"
@@ -24,6 +25,7 @@
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using namespace ompl_mcoa::objectives;
+using testworlds::pathOf;
 
 namespace
 {
@@ -37,20 +39,6 @@ namespace
         si->setStateValidityChecker([](const ob::State *) { return true; });
         si->setup();
         return si;
-    }
-
-    og::PathGeometric pathOf(const ob::SpaceInformationPtr &si, const std::vector<std::vector<double>> &pts)
-    {
-        og::PathGeometric p(si);
-        ob::State *s = si->allocState();
-        for (const auto &q : pts)
-        {
-            for (std::size_t k = 0; k < q.size(); ++k)
-                s->as<ob::RealVectorStateSpace::StateType>()->values[k] = q[k];
-            p.append(s);
-        }
-        si->freeState(s);
-        return p;
     }
 
     std::vector<const ob::State *> statesOf(const og::PathGeometric &p)
