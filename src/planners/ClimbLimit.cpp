@@ -15,10 +15,10 @@ namespace ompl_mcoa
 {
     namespace
     {
-        constexpr double kPi = 3.14159265358979323846;
         /// The slope is taken this much below the limit's, so that rounding leaves no segment
         /// above it (the hard limit's own tolerance is 1e-3 of it).
         constexpr double kSlopeMargin = 1e-9;
+        constexpr double kHalfPi = 1.57079632679489661923;
     }  // namespace
 
     double hardClimbLimit(const ob::OptimizationObjective &objective)
@@ -28,22 +28,21 @@ namespace ompl_mcoa
             return 0.0;
         for (const auto &t : path->terms())
             if (t.kind == objectives::TermKind::Climb && t.hard)
-                return t.limit;
+                return t.limitValue();
         return 0.0;
     }
 
-    bool liftToClimbLimit(og::PathGeometric &path, double limitDeg)
+    bool liftToClimbLimit(og::PathGeometric &path, double limit)
     {
         const auto &space = path.getSpaceInformation()->getStateSpace();
         const std::size_t n = path.getStateCount();
-        if (!(limitDeg > 0.0 && limitDeg < 90.0) || n < 3 || space->getType() != ob::STATE_SPACE_REAL_VECTOR ||
+        if (!(limit > 0.0 && limit < kHalfPi) || n < 3 || space->getType() != ob::STATE_SPACE_REAL_VECTOR ||
             space->getDimension() < 3)
             return false;
-        const auto z = [&](std::size_t i) -> double &
-        { return path.getState(static_cast<unsigned>(i))->as<ob::RealVectorStateSpace::StateType>()->values[2]; };
         const auto xy = [&](std::size_t i)
         { return path.getState(static_cast<unsigned>(i))->as<ob::RealVectorStateSpace::StateType>()->values; };
-        const double slope = std::tan(limitDeg * kPi / 180.0) * (1.0 - kSlopeMargin);
+        const auto z = [&](std::size_t i) -> double & { return xy(i)[2]; };
+        const double slope = std::tan(limit) * (1.0 - kSlopeMargin);
         std::vector<double> h(n - 1), s(n, 0.0), lifted(n);
         for (std::size_t i = 0; i + 1 < n; ++i)
         {

@@ -34,6 +34,7 @@ namespace
     const testworlds::LogLevel quiet(ompl::msg::LOG_ERROR);
     const ob::PlannerTerminationCondition never([] { return false; });
     const double kPi = 3.14159265358979323846;
+    const double kDeg = kPi / 180.0;  // the lift takes radians, as the climb term does
 
     /// A 3-D box [0, 100]^2 x [0, 50] whose ground is z >= ground(x) (every state above it valid).
     ob::SpaceInformationPtr air(std::function<double(double)> ground = [](double) { return -1.0; })
@@ -84,7 +85,7 @@ TEST(ClimbLimit, AKnownAnswer)
     // is within it.
     const auto si = air();
     og::PathGeometric p = pathOf(si, {{0, 0, 0}, {10, 0, 0}, {20, 0, 10}, {30, 0, 0}, {40, 0, 0}});
-    ASSERT_TRUE(liftToClimbLimit(p, 30.0));
+    ASSERT_TRUE(liftToClimbLimit(p, 30.0 * kDeg));
     const Points q = pointsOf(p);
     const double t = std::tan(30.0 * kPi / 180.0);
     EXPECT_NEAR(q[1][2], 10.0 - 10.0 * t, 1e-6);
@@ -102,7 +103,7 @@ TEST(ClimbLimit, AStateBeyondTheStartsReachComesDown)
     // down to the start's reach, tan(30) above it.
     const auto si = air();
     og::PathGeometric p = pathOf(si, {{0, 0, 0}, {1, 0, 10}, {20, 0, 0}});
-    ASSERT_TRUE(liftToClimbLimit(p, 30.0));
+    ASSERT_TRUE(liftToClimbLimit(p, 30.0 * kDeg));
     EXPECT_NEAR(pointsOf(p)[1][2], std::tan(30.0 * kPi / 180.0), 1e-9);
 }
 
@@ -111,19 +112,19 @@ TEST(ClimbLimit, WhatItLeavesAlone)
     const auto si = air();
     const Points within{{0, 0, 0}, {10, 0, 5}, {20, 0, 0}};
     og::PathGeometric p = pathOf(si, within);
-    EXPECT_FALSE(liftToClimbLimit(p, 30.0));  // already within the limit
+    EXPECT_FALSE(liftToClimbLimit(p, 30.0 * kDeg));  // already within the limit
     EXPECT_EQ(pointsOf(p), within);
     // A goal 40 above a start 10 away: no altitudes meet 30 degrees on these positions.
     const Points beyond{{0, 0, 0}, {5, 0, 30}, {10, 0, 40}};
     og::PathGeometric far = pathOf(si, beyond);
-    EXPECT_FALSE(liftToClimbLimit(far, 30.0));
+    EXPECT_FALSE(liftToClimbLimit(far, 30.0 * kDeg));
     EXPECT_EQ(pointsOf(far), beyond);
     // Limits outside (0, 90), two states, a plane.
     og::PathGeometric steep = pathOf(si, {{0, 0, 0}, {10, 0, 20}, {20, 0, 0}});
-    EXPECT_FALSE(liftToClimbLimit(steep, 0.0));
-    EXPECT_FALSE(liftToClimbLimit(steep, 90.0));
+    EXPECT_FALSE(liftToClimbLimit(steep, 0.0 * kDeg));
+    EXPECT_FALSE(liftToClimbLimit(steep, 90.0 * kDeg));
     og::PathGeometric two = pathOf(si, {{0, 0, 0}, {1, 0, 0.9}});
-    EXPECT_FALSE(liftToClimbLimit(two, 30.0));
+    EXPECT_FALSE(liftToClimbLimit(two, 30.0 * kDeg));
     auto se2 = std::make_shared<ob::SE2StateSpace>();
     ob::RealVectorBounds b(2);
     b.setLow(-10);
@@ -133,7 +134,7 @@ TEST(ClimbLimit, WhatItLeavesAlone)
     si2->setStateValidityChecker([](const ob::State *) { return true; });
     si2->setup();
     og::PathGeometric flat = pathOf(si2, {{0, 0, 0}, {1, 0, 3}, {2, 0, 0}});
-    EXPECT_FALSE(liftToClimbLimit(flat, 30.0));
+    EXPECT_FALSE(liftToClimbLimit(flat, 30.0 * kDeg));
 }
 
 TEST(ClimbLimit, RandomPathsGetTheLeastProfileWithinTheSlope)
@@ -151,7 +152,7 @@ TEST(ClimbLimit, RandomPathsGetTheLeastProfileWithinTheSlope)
         // The lift takes the slope 1e-9 of itself below the limit's (ClimbLimit.cpp).
         const double lim = limit(rng), slope = std::tan(lim * kPi / 180.0) * (1.0 - 1e-9);
         og::PathGeometric p = pathOf(si, pts);
-        if (!liftToClimbLimit(p, lim))
+        if (!liftToClimbLimit(p, lim * kDeg))
             continue;
         ++changed;
         const Points q = pointsOf(p);
@@ -197,7 +198,7 @@ TEST(ClimbLimit, TheRefinementLiftsAPathOverARidgeToAHardLimit)
     };
     EXPECT_TRUE(limited(true));
     EXPECT_FALSE(limited(false));
-    EXPECT_GT(ompl_mcoa::hardClimbLimit(*opt), 29.9);
+    EXPECT_DOUBLE_EQ(ompl_mcoa::hardClimbLimit(*opt), 30.0 * kDeg);  // radians, as the term's
     const auto soft =
         std::make_shared<PathObjective>(si, nullptr, ompl_mcoa::objectives::parsePathTerms("climb/limit=30/weight=1"));
     EXPECT_EQ(ompl_mcoa::hardClimbLimit(*soft), 0.0);  // a soft term is no limit to lift to

@@ -18,14 +18,15 @@
 
 namespace ompl_mcoa
 {
-    /// The limit of the objective's hard climb term, degrees; 0 when it has none (or is not an
-    /// objectives::PathObjective).
+    /// The limit of the objective's hard climb term in radians (PathTerm::limitValue()); 0 when
+    /// it has none (or is not an objectives::PathObjective).
     double hardClimbLimit(const ompl::base::OptimizationObjective &objective);
 
     /// Sets the altitudes (the third coordinate) of \p path's interior states to the profile of
-    /// the file comment for a limit of \p limitDeg degrees, in (0, 90). Returns whether the path
+    /// the file comment for a limit of \p limit radians, in (0, pi / 2), the slope tan(limit) as
+    /// in the climb term (objectives::climbExcess). Returns whether the path
     /// changed; false, with the path unchanged, when it already meets the limit, outside
     /// real-vector spaces of at least 3 dimensions, or when the goal is beyond the start's reach
     /// (then no altitudes meet the limit on these horizontal positions).
-    bool liftToClimbLimit(ompl::geometric::PathGeometric &path, double limitDeg);
+    bool liftToClimbLimit(ompl::geometric::PathGeometric &path, double limit);
 }  // namespace ompl_mcoa
