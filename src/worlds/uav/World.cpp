@@ -95,6 +95,15 @@ namespace ompl_mcoa::worlds::uav
                   << ")";
                 bad(f, s.str());
             }
+            if (zabs > zCeiling())
+            {
+                // Above the state space's top (the highest terrain point plus altitude.max): no
+                // state there is valid, so a planner could only report no solution.
+                std::ostringstream s;
+                s << "lies above the world's ceiling (absolute altitude " << zabs << " > " << zCeiling()
+                  << ", the highest terrain point plus altitude.max)";
+                bad(f, s.str());
+            }
             for (std::size_t i = 0; i < threats.size(); ++i)
             {
                 const auto &c = threats[i];

@@ -240,6 +240,12 @@ TEST(UavWorldFile, ParsesAndReportsFieldAndLine)
     EXPECT_EQ(e.line(), 7);
     EXPECT_NE(std::string(e.what()).find("under the terrain"), std::string::npos) << e.what();
 
+    e = errorOf(replace(validWorld, "start: [5, 5, 20]", "start: [5, 5, 31]"));  // 5 + 31 > 5 + 30
+    EXPECT_EQ(e.field(), "start");
+    EXPECT_EQ(e.line(), 6);
+    EXPECT_NE(std::string(e.what()).find("above the world's ceiling (absolute altitude 36 > 35"), std::string::npos)
+        << e.what();
+
     e = errorOf(replace(validWorld, "drone_radius: 1", "drone_radius: abc"));
     EXPECT_EQ(e.field(), "drone_radius");
     EXPECT_EQ(e.line(), 9);
