@@ -43,6 +43,26 @@ using nlohmann::json;
 
 namespace
 {
+    /// A length over an optimum, or "-" for an optimum of 0 (the start is the goal): no ratio.
+    std::string ratioOf(double length, double optimum)
+    {
+        std::ostringstream s;
+        if (optimum > 0)
+            s << length / optimum;
+        else
+            s << "-";
+        return s.str();
+    }
+
+    /// ", ratio R" of a found path's length (nothing without a path).
+    std::string ratioText(double length, double optimum)
+    {
+        if (!std::isfinite(length))
+            return "";
+        return ", ratio " + ratioOf(length, optimum) +
+               (optimum > 0 ? "" : " (the optimum is 0: the start is the goal)");
+    }
+
     std::vector<double> parseCoordinates(const std::string &option, const std::string &text)
     {
         std::vector<double> v;
@@ -100,9 +120,9 @@ namespace
             if (!r.exact)
                 std::cout << "no solution\n";
             else
-                std::cout << "length " << r.length << ", ratio " << r.length / r.query.octileOptimum
+                std::cout << "length " << r.length << ", ratio " << ratioOf(r.length, r.query.octileOptimum)
                           << " to the stored octile optimum " << r.query.octileOptimum
-                          << " (8-connected, no corner cutting), ratio " << r.length / r.optimum
+                          << " (8-connected, no corner cutting), ratio " << ratioOf(r.length, r.optimum)
                           << " to the exact any-angle optimum " << r.optimum << "\n";
         };
         const auto results =
@@ -407,7 +427,7 @@ namespace
         if (!std::isnan(r.optimum))
         {
             r.out["optimum"] = r.optimum;
-            r.out["ratio"] = std::isfinite(r.length) ? json(r.length / r.optimum) : json(nullptr);
+            r.out["ratio"] = std::isfinite(r.length) && r.optimum > 0 ? json(r.length / r.optimum) : json(nullptr);
         }
         else if (!optimumNote.empty())
         {
@@ -456,8 +476,7 @@ namespace
         std::cout << "  time " << run.elapsed << " s, evaluations " << r.effort.evaluations << ", iterations "
                   << r.effort.iterations << "\n";
         if (!std::isnan(r.optimum))
-            std::cout << "  optimum " << r.optimum
-                      << (std::isfinite(r.length) ? ", ratio " + std::to_string(r.length / r.optimum) : "") << "\n";
+            std::cout << "  optimum " << r.optimum << ratioText(r.length, r.optimum) << "\n";
     }
 
     /// Reports the run (JSON or text, and the picture); returns the exit code.

@@ -224,7 +224,7 @@ namespace ompl_mcoa::programs
         using nlohmann::json;
         json qs = json::array();
         double sumOct = 0.0, sumOpt = 0.0;
-        std::size_t solved = 0, withOpt = 0;
+        std::size_t solved = 0, withOct = 0, withOpt = 0;  // a query whose start is its goal has no ratio
         auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
         for (const auto &r : results)
         {
@@ -234,7 +234,10 @@ namespace ompl_mcoa::programs
             {
                 ++solved;
                 if (std::isfinite(ro))
+                {
                     sumOct += ro;
+                    ++withOct;
+                }
                 if (std::isfinite(ra))
                 {
                     sumOpt += ra;
@@ -262,7 +265,7 @@ namespace ompl_mcoa::programs
                     "optimum under the same validity model";
         j["count"] = results.size();
         j["solved"] = solved;
-        j["mean_ratio_octile"] = solved ? json(sumOct / static_cast<double>(solved)) : json(nullptr);
+        j["mean_ratio_octile"] = withOct ? json(sumOct / static_cast<double>(withOct)) : json(nullptr);
         j["mean_ratio"] = withOpt ? json(sumOpt / static_cast<double>(withOpt)) : json(nullptr);
         j["queries"] = qs;
         return j;

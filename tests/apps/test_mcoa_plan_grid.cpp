@@ -93,6 +93,22 @@ TEST(GridMcoaPlan, StartGoalCellsOnAMapFile)
     EXPECT_NEAR(j["optimum"].get<double>(), std::sqrt(2.5) + std::sqrt(6.5), 1e-9);
 }
 
+TEST(GridMcoaPlan, AStartThatIsTheGoalHasNoRatio)
+{
+    // The optimum is 0: the text says there is no ratio (it printed "-nan"), the JSON has null.
+    const std::string args =
+        "--scenario " + kData + "/small.map --start 0,0 --goal 0,0 --planner RRTConnect --time 0.2";
+    const PlanRun text = run(args);
+    ASSERT_EQ(text.rc, 0) << text.err;
+    EXPECT_NE(text.out.find("optimum 0, ratio - (the optimum is 0: the start is the goal)"), std::string::npos)
+        << text.out;
+    const PlanRun r = run(args + " --json");
+    ASSERT_EQ(r.rc, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["optimum"].get<double>(), 0.0);
+    EXPECT_TRUE(j["ratio"].is_null());
+}
+
 TEST(GridMcoaPlan, BadInputExitsTwoNamingFileAndLine)
 {
     PlanRun r = run("--scenario " + kData + "/wide-row.map --json");

@@ -73,6 +73,18 @@ TEST(GridScen, RunsAPlannerOverTheQueriesAndReportsBothRatios)
     EXPECT_EQ(j["solved"].get<int>(), 2);
     EXPECT_NE(j["note"].get<std::string>().find("octile"), std::string::npos);
     EXPECT_NEAR(j["queries"][0]["ratio_octile"].get<double>(), results[0].length / 5.0, 1e-12);
+    // A query whose start is its goal (stored optimum 0) has no ratio and leaves both means alone.
+    auto withZero = results;
+    withZero.push_back(results[0]);
+    withZero.back().query.octileOptimum = 0.0;
+    withZero.back().optimum = 0.0;
+    withZero.back().length = 0.0;
+    const auto z = scenReport(scen, withZero);
+    EXPECT_EQ(z["solved"].get<int>(), 3);
+    EXPECT_TRUE(z["queries"][2]["ratio_octile"].is_null());
+    EXPECT_TRUE(z["queries"][2]["ratio"].is_null());
+    EXPECT_DOUBLE_EQ(z["mean_ratio_octile"].get<double>(), j["mean_ratio_octile"].get<double>());
+    EXPECT_DOUBLE_EQ(z["mean_ratio"].get<double>(), j["mean_ratio"].get<double>());
     EXPECT_EQ(runScen(
                   scen,
                   [](const ompl_mcoa::worlds::Scenario &, const ompl::base::SpaceInformationPtr &si)
