@@ -28,6 +28,11 @@ if(OMPL_MCOA_BUILD_BENCHMARKS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_objective_quick.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/objective-quick)
   set_tests_properties(benchmark.objective_study_quick PROPERTIES TIMEOUT 300)
+  # benchmark/analysis/paired_logs.py on two worlds' logs of MCOA and the null optimizer (about 3 s).
+  add_test(NAME benchmark.paired_logs
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_paired_logs.py
+                   $<TARGET_FILE:mcoa_benchmark> ${CMAKE_CURRENT_BINARY_DIR}/paired-logs)
+  set_tests_properties(benchmark.paired_logs PROPERTIES TIMEOUT 120)
   # benchmark/cluster/ on a private one-node Slurm cluster the test starts and stops itself
   # (slurm_cluster.py; skipped when not root). Select them with `ctest -L slurm`. An array =
   # a single process (about 16 s); a task killed by scancel and one failed at start, then
