@@ -4,6 +4,7 @@
 the means those of the runs' own costs, the pairs split into lower / higher / equal; and its
 refusals (no log, an unknown reference) with exit code 1 and a message.
 Usage: test_paired_logs.py MCOA_BENCHMARK WORK_DIR"""
+import glob
 import os
 import re
 import shutil
@@ -31,7 +32,7 @@ if set(rows) != {"MCOA", "Random"}:
 else:
     costs = {}
     for world in ("grid20", "grid40"):
-        for path in __import__("glob").glob(os.path.join(work, world, "*.log")):
+        for path in glob.glob(os.path.join(work, world, "*.log")):
             e = bench_tables.from_log(path)
             for label in e.planners:
                 costs.setdefault(label, []).extend(r["raw_cost"] for r in e.runs[label])
