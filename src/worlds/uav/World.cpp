@@ -30,6 +30,40 @@ namespace ompl_mcoa::worlds::uav
             if (!std::isfinite(v))
                 bad(field, "must be a finite number");
         }
+        /// A start or goal: inside the bounds, above the terrain by its clearance, below the
+        /// ceiling, outside every (inflated) threat.
+        void checkEndpoint(const World &w, const char *f, const std::array<double, 3> &p)
+        {
+            for (double v : p)
+                finite(f, v);
+            if (p[0] < w.xmin || p[0] > w.xmax || p[1] < w.ymin || p[1] > w.ymax)
+                bad(f, "lies outside the map bounds");
+            const double h = w.terrain->height(p[0], p[1]);
+            const double zabs = p[2] + h;
+            if (p[2] < w.terrainClearance)
+            {
+                std::ostringstream s;
+                s << "lies under the terrain (altitude above ground " << p[2] << " < clearance " << w.terrainClearance
+                  << ")";
+                bad(f, s.str());
+            }
+            if (zabs > w.zCeiling())
+            {
+                // Above the state space's top (the highest terrain point plus altitude.max): no
+                // state there is valid, so a planner could only report no solution.
+                std::ostringstream s;
+                s << "lies above the world's ceiling (absolute altitude " << zabs << " > " << w.zCeiling()
+                  << ", the highest terrain point plus altitude.max)";
+                bad(f, s.str());
+            }
+            for (std::size_t i = 0; i < w.threats.size(); ++i)
+            {
+                const auto &c = w.threats[i];
+                const double d = std::hypot(p[0] - c.x, p[1] - c.y);
+                if (d < c.radius + w.droneRadius && zabs >= c.zmin - w.droneRadius && zabs <= c.zmax + w.droneRadius)
+                    bad(f, "lies inside threat " + std::to_string(i) + " (inflated by the drone radius)");
+            }
+        }
     }  // namespace
 
     void World::validate() const
@@ -80,39 +114,7 @@ namespace ompl_mcoa::worlds::uav
             if (std::isnan(c.zmin) || std::isnan(c.zmax) || !(c.zmax >= c.zmin))
                 bad(f + ".z", "needs min <= max");
         }
-        auto checkPoint = [&](const char *f, const std::array<double, 3> &p)
-        {
-            for (double v : p)
-                finite(f, v);
-            if (p[0] < xmin || p[0] > xmax || p[1] < ymin || p[1] > ymax)
-                bad(f, "lies outside the map bounds");
-            const double h = terrain->height(p[0], p[1]);
-            const double zabs = p[2] + h;
-            if (p[2] < terrainClearance)
-            {
-                std::ostringstream s;
-                s << "lies under the terrain (altitude above ground " << p[2] << " < clearance " << terrainClearance
-                  << ")";
-                bad(f, s.str());
-            }
-            if (zabs > zCeiling())
-            {
-                // Above the state space's top (the highest terrain point plus altitude.max): no
-                // state there is valid, so a planner could only report no solution.
-                std::ostringstream s;
-                s << "lies above the world's ceiling (absolute altitude " << zabs << " > " << zCeiling()
-                  << ", the highest terrain point plus altitude.max)";
-                bad(f, s.str());
-            }
-            for (std::size_t i = 0; i < threats.size(); ++i)
-            {
-                const auto &c = threats[i];
-                const double d = std::hypot(p[0] - c.x, p[1] - c.y);
-                if (d < c.radius + droneRadius && zabs >= c.zmin - droneRadius && zabs <= c.zmax + droneRadius)
-                    bad(f, "lies inside threat " + std::to_string(i) + " (inflated by the drone radius)");
-            }
-        };
-        checkPoint("start", start);
-        checkPoint("goal", goal);
+        checkEndpoint(*this, "start", start);
+        checkEndpoint(*this, "goal", goal);
     }
 }  // namespace ompl_mcoa::worlds::uav
