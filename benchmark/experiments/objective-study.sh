@@ -21,7 +21,8 @@
 #   --uav-seeds N   the same in the UAV world (default: --seeds; one scenario needs more seeds for
 #                 a paired test to reach p < 0.01 after Holm's correction)
 #   --uav-worlds N  also N seeded random UAV worlds (uav_worlds.py, world seed $OBJ_MAP_SEED) under
-#                 the hard limits, a class of their own (fresh-uav), with --seeds each (default 0)
+#                 the hard limits and, for the objective uav-limits, the soft terms of
+#                 uav-limits.yaml: a class of their own (fresh-uav), with --seeds each (default 0)
 #   --maps N      random block maps (default 20; mcoa_route_maps, map seed $OBJ_MAP_SEED, default 4201)
 #   --limits L    time limits, seconds (default "0.1 1 5")
 #   --evals N     the equal-evaluation budget of the optimisers (default 20000; part "evals")
@@ -153,6 +154,10 @@ optimisers_only() {
   echo "$list"
 }
 
+soft_terms() {  # a UAV world file's path_objective
+  sed -n 's/^path_objective: *"\(.*\)" *$/\1/p' "$1"
+}
+
 jobsfile="$out/jobs.txt"; : > "$jobsfile"; : > "$out/cost.txt"
 q() { printf '%q' "$1"; }
 tag() { local b; b="$(basename "$1")"; b="${b%.map}"; echo "${b%.yaml}"; }
@@ -175,20 +180,24 @@ for entry in "${OBJECTIVES[@]}"; do
   IFS='|' read -r name cls spec <<< "$entry"
   [[ -z "$objectives" || ",$objectives," == *",$name,"* ]] || continue
   if [[ $cls == grid ]]; then scens="$random_maps $game_maps"; sp=$spec; n=$seeds; else scens=$spec; sp=""; n=$uav_seeds; fi
-  [[ $name == uav-limits-hard ]] && scens+=" $fresh_uav"
+  # The fresh worlds carry the hard limits; under the soft objective they get its terms instead
+  # (the path_objective of uav-limits.yaml, the one source of its weights).
+  [[ $name == uav-limits-hard || $name == uav-limits ]] && scens+=" $fresh_uav"
   for s in $scens; do
+    ssp=$sp
     [[ $s == */fresh-uav-* ]] && n=$seeds
+    [[ $s == */fresh-uav-* && $name == uav-limits ]] && ssp="$(soft_terms "$spec")"
     if [[ ",$parts," == *",time,"* ]]; then
       for t in $limits; do
         m=$n
         [[ $cls == grid ]] && long "$t" && m=$long_seeds
-        add time "$name" "$s" "$sp" "$t" "$(planners_for "$cls" "$name" "$t")" time "$m"
+        add time "$name" "$s" "$ssp" "$t" "$(planners_for "$cls" "$name" "$t")" time "$m"
       done
     fi
     if [[ ",$parts," == *",evals,"* ]]; then
       # The equal-evaluation budget: the optimisers only (OMPL's planners count no evaluations),
       # each stopping at --evals evaluations (a 60 s cap that no run should reach).
-      add evals "$name" "$s" "$sp" 60 "$(optimisers_only)" "evals=$evals" "$n"
+      add evals "$name" "$s" "$ssp" 60 "$(optimisers_only)" "evals=$evals" "$n"
     fi
   done
 done

@@ -36,6 +36,15 @@ gen="$src/benchmark/experiments/uav_worlds.py"
 /usr/bin/python3 "$gen" --seed 4202 --count 1 --out "$work/other" > /dev/null
 cmp -s "$work/out/uav-worlds/fresh-uav-01.yaml" "$work/again/fresh-uav-01.yaml" || { echo "FAIL: world seed 4201 gave another world"; fail=1; }
 cmp -s "$work/again/fresh-uav-01.yaml" "$work/other/fresh-uav-01.yaml" && { echo "FAIL: world seeds 4201 and 4202 gave the same world"; fail=1; }
+# Under the soft objective the fresh worlds are planned with uav-limits.yaml's soft terms, the
+# paper-derived world with its own (the plan only: --estimate runs nothing).
+"$src/benchmark/experiments/objective-study.sh" --estimate --objectives uav-limits --uav-worlds 1 --maps 1 \
+  --build "$build" --out "$work/soft" > /dev/null 2>&1 || { echo "FAIL: the soft plan did not build"; fail=1; }
+soft="$(sed -n 's/^path_objective: *"\(.*\)" *$/\1/p' "$src/data/worlds/uav-limits.yaml")"
+grep -qF "fresh-uav-01.yaml --objective $soft " "$work/soft/jobs.txt" ||
+  { echo "FAIL: the fresh world is not planned with the soft terms '$soft'"; fail=1; }
+grep -qF "uav-limits.yaml  --planners" "$work/soft/jobs.txt" ||
+  { echo "FAIL: uav-limits.yaml is not planned with its own objective"; fail=1; }
 grep -qF "stale" "$results" && { echo "FAIL: the old block was not replaced"; fail=1; }
 for s in "# kept above" "# kept below" "## Path objectives (issue 25)"; do
   grep -qF -- "$s" "$results" || { echo "FAIL: '$s' missing from $results"; fail=1; }
