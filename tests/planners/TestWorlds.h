@@ -238,7 +238,20 @@ namespace testworlds
         return plane(Obstacles{{}, {Box{4.5, -1.0, 5.5, 11.0}}}, {1.0, 5.0}, {9.0, 5.0});
     }
 
-    /// Independent fine check of a path: every segment sampled at 1e-3.
+    /// An SE(2) space over [-half, half]^2 where every state is valid, set up.
+    inline ob::SpaceInformationPtr freeSe2(double half)
+    {
+        auto se2 = std::make_shared<ob::SE2StateSpace>();
+        ob::RealVectorBounds b(2);
+        b.setLow(-half);
+        b.setHigh(half);
+        se2->setBounds(b);
+        auto si = std::make_shared<ob::SpaceInformation>(se2);
+        si->setStateValidityChecker([](const ob::State *) { return true; });
+        si->setup();
+        return si;
+    }
+
     /// A path through \p points, each a state's coordinates (StateSpace::copyFromReals).
     inline og::PathGeometric pathOf(const ob::SpaceInformationPtr &si, const std::vector<std::vector<double>> &points)
     {
@@ -262,6 +275,7 @@ namespace testworlds
         return out;
     }
 
+    /// Independent fine check of a path: every segment sampled at 1e-3.
     inline bool pathValidFine(const og::PathGeometric &p, const Obstacles &o)
     {
         const auto &space = *p.getSpaceInformation()->getStateSpace();

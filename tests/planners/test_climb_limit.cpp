@@ -125,14 +125,7 @@ TEST(ClimbLimit, WhatItLeavesAlone)
     EXPECT_FALSE(liftToClimbLimit(steep, 90.0 * kDeg));
     og::PathGeometric two = pathOf(si, {{0, 0, 0}, {1, 0, 0.9}});
     EXPECT_FALSE(liftToClimbLimit(two, 30.0 * kDeg));
-    auto se2 = std::make_shared<ob::SE2StateSpace>();
-    ob::RealVectorBounds b(2);
-    b.setLow(-10);
-    b.setHigh(10);
-    se2->setBounds(b);
-    auto si2 = std::make_shared<ob::SpaceInformation>(se2);
-    si2->setStateValidityChecker([](const ob::State *) { return true; });
-    si2->setup();
+    const auto si2 = testworlds::freeSe2(10);
     og::PathGeometric flat = pathOf(si2, {{0, 0, 0}, {1, 0, 3}, {2, 0, 0}});
     EXPECT_FALSE(liftToClimbLimit(flat, 30.0 * kDeg));
 }

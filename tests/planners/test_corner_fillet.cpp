@@ -280,14 +280,7 @@ TEST(CornerFillet, LeavesAloneWhatItCannotOrNeedNotRound)
     EXPECT_EQ(path.getStateCount(), 3u);
     EXPECT_EQ(at(path, 1), pts[1]);
     // SE(2): a straight motion there is not a segment of positions and headings.
-    auto se2 = std::make_shared<ob::SE2StateSpace>();
-    ob::RealVectorBounds b(2);
-    b.setLow(-20);
-    b.setHigh(20);
-    se2->setBounds(b);
-    auto sse = std::make_shared<ob::SpaceInformation>(se2);
-    sse->setStateValidityChecker([](const ob::State *) { return true; });
-    sse->setup();
+    const auto sse = testworlds::freeSe2(20);
     og::PathGeometric turned = pathOf(sse, {{0, 0, 0}, {10, 0, 0}, {10, 10, 1.5}});
     EXPECT_EQ(ompl_mcoa::filletCorners(turned, spec, never), 0u);
 }
