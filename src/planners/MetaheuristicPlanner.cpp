@@ -13,6 +13,7 @@
 #include "ompl_mcoa/optim/Registry.h"
 #include "ompl_mcoa/optim/Strings.h"
 #include "ompl_mcoa/planners/ValidatedParam.h"
+#include "ompl_mcoa/planners/objectives/PathObjective.h"
 #include "ompl_mcoa/planners/pipeline/Endpoints.h"
 
 namespace ob = ompl::base;
@@ -438,11 +439,20 @@ namespace ompl_mcoa
             ob::PlannerSolution sol(std::make_shared<og::PathGeometric>(*best));
             sol.setPlannerName(getName());
             sol.setOptimized(opt_, cost, opt_->isSatisfied(cost));
+            // A valid path that breaks a hard limit of the objective is no solution: it is
+            // reported as the closest approximation, its difference how far it is from the limits.
+            const double broken = objectives::PathObjective::limitViolation(*opt_, *best);
+            if (broken > 0)
+                sol.setApproximate(broken);
             pdef_->addSolutionPath(sol);
             const auto &r = algorithm_->result();
             OMPL_INFORM("%s: best cost %.6g after %zu evaluations, %zu iterations (%s)", getName().c_str(),
                         cost.value(), evaluations_.load(), r.iterations, optim::toString(r.reason));
-            return ob::PlannerStatus(true, false);
+            if (broken > 0)
+                OMPL_WARN("%s: the best valid path breaks a hard limit of the objective (violation %.3g): an "
+                          "approximate solution",
+                          getName().c_str(), broken);
+            return ob::PlannerStatus(true, broken > 0);
         }
         // When the first-path planners or the rescue took the whole time, the straight line
         // (evaluated before they ran) stands in for the candidate the optimizer did not get to

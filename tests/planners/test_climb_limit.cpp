@@ -156,8 +156,10 @@ TEST(ClimbLimit, RandomPathsGetTheLeastProfileWithinTheSlope)
             EXPECT_EQ(q[i][1], pts[i][1]);
             EXPECT_NEAR(q[i][2], want[i], 1e-9 * (1.0 + std::fabs(want[i]))) << "trial " << trial << ", state " << i;
             if (i + 1 < n)
+            {
                 EXPECT_LE(std::fabs(q[i + 1][2] - q[i][2]),
                           slope * std::hypot(q[i + 1][0] - q[i][0], q[i + 1][1] - q[i][1]) + 1e-9);
+            }
         }
     }
     EXPECT_GT(changed, 100u);  // most random paths are steep and within the goal's reach

@@ -247,6 +247,25 @@ TEST(PathObjective, CalibrationGivesTheShareOnTheReference)
     EXPECT_NEAR(calibrateTerms(si, base, parsePathTerms("turn/share=0.5"), statesOf(straight))[0].weight, 5.0, 1e-12);
 }
 
+TEST(PathObjective, APathBreakingAHardLimitNeverSatisfiesTheObjective)
+{
+    auto si = plane();
+    const auto obj = objective(si, "turn/limit=45/leg=1/hard");
+    obj->setCostThreshold(obj->infiniteCost());  // "any path will do"
+    const auto corner = pathOf(si, kL), straight = pathOf(si, {{0, 0}, {10, 10}});
+    EXPECT_FALSE(obj->isSatisfied(obj->pathCost(statesOf(corner))));
+    EXPECT_TRUE(obj->isSatisfied(obj->pathCost(statesOf(straight))));
+    obj->setCostThreshold(ob::Cost(10.0));  // the base's threshold still holds: sqrt(200) > 10
+    EXPECT_FALSE(obj->isSatisfied(obj->pathCost(statesOf(straight))));
+    // How far a path is from the limits: the evaluation's violation, 0 within them or without any.
+    const double v = PathObjective::limitViolation(*obj, corner);
+    EXPECT_GT(v, 0.0);
+    EXPECT_DOUBLE_EQ(v, obj->evaluate(corner).violation);
+    EXPECT_EQ(PathObjective::limitViolation(*obj, straight), 0.0);
+    EXPECT_EQ(PathObjective::limitViolation(*objective(si, "turn/limit=45/leg=1/weight=1"), corner), 0.0);
+    EXPECT_EQ(PathObjective::limitViolation(ob::PathLengthOptimizationObjective(si), corner), 0.0);
+}
+
 TEST(PathObjective, WaypointProblemMinimisesTheWholeObjective)
 {
     auto si = plane();
@@ -371,6 +390,17 @@ TEST(CurvedSpacePlanner, DubinsRRTstarMeetsTheObjectivesTurningRadius)
     const double *first = path.getState(0)->as<ob::RealVectorStateSpace::StateType>()->values;
     EXPECT_DOUBLE_EQ(first[0], 2.0);
     EXPECT_DOUBLE_EQ(first[1], 3.0);
+    // A hard limit the space does not meet by construction (a clearance band, where this world's
+    // checker gives clearance 0 everywhere): the path is no solution, so it is approximate.
+    auto banded = freeSetup(2, 20, "curvature/radius=2/hard+clearance/band=1/hard");
+    banded->setPlanner(ompl_mcoa::makePlanner("dubinsrrtstar", banded->getSpaceInformation()));
+    const auto bandedPdef = banded->getProblemDefinition();
+    EXPECT_EQ(banded->solve(ob::plannerOrTerminationCondition(
+                  ob::PlannerTerminationCondition([&] { return bandedPdef->hasSolution(); }),
+                  ob::timedPlannerTerminationCondition(60.0))),
+              ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_TRUE(bandedPdef->hasApproximateSolution());
+    EXPECT_GT(bandedPdef->getSolutionDifference(), 0.0);
 }
 
 TEST(CurvedSpacePlanner, RefusesAProblemWithoutARadiusOrOfTheWrongDimension)
@@ -442,4 +472,41 @@ TEST(CurvedSpacePlanner, OwenRRTstarMeetsTheRadiusAndTheClimbLimit)
     const auto *obj = dynamic_cast<const PathObjective *>(ss->getOptimizationObjective().get());
     const auto e = obj->evaluate(ss->getSolutionPath());
     EXPECT_TRUE(e.withinLimits) << e.values[0] << " " << e.values[1];
+}
+
+TEST(MetaheuristicPlanner, APathBreakingAHardLimitIsAnApproximateSolution)
+{
+    // Every path of this free square is within 0.5 of an obstacle by the given clearance, so a
+    // band of 1 cannot be met: the planner's best path (valid, reaching the goal) is reported as
+    // approximate, its difference how far it is from the limit. With a clearance of 10 the same
+    // problem is solved exactly.
+    for (const double clearance : {0.5, 10.0})
+    {
+        auto ss = freeSetup(2, 20, "");
+        const auto si = ss->getSpaceInformation();
+        ss->setOptimizationObjective(
+            std::make_shared<PathObjective>(si, nullptr, parsePathTerms("clearance/band=1/hard"),
+                                            [clearance](const ob::State *, double) { return clearance; }));
+        auto planner = ompl_mcoa::makePlanner("MCOA", si);
+        planner->params().setParam("max_evaluations", "300");
+        ss->setPlanner(planner);
+        const ob::PlannerStatus status = ss->solve(60.0);
+        const auto pdef = ss->getProblemDefinition();
+        ASSERT_TRUE(pdef->hasSolution()) << "clearance " << clearance;
+        EXPECT_TRUE(ss->getSolutionPath().check());
+        EXPECT_TRUE(pdef->getGoal()->isSatisfied(ss->getSolutionPath().getStates().back()));
+        if (clearance < 1.0)
+        {
+            EXPECT_EQ(status, ob::PlannerStatus::APPROXIMATE_SOLUTION);
+            EXPECT_TRUE(pdef->hasApproximateSolution());
+            EXPECT_DOUBLE_EQ(pdef->getSolutionDifference(),
+                             PathObjective::limitViolation(*ss->getOptimizationObjective(), ss->getSolutionPath()));
+            EXPECT_GT(pdef->getSolutionDifference(), 0.0);
+        }
+        else
+        {
+            EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+            EXPECT_FALSE(pdef->hasApproximateSolution());
+        }
+    }
 }

@@ -372,16 +372,21 @@ namespace ompl_mcoa::objectives
             return ob::PlannerStatus::TIMEOUT;
         const auto innerPath = std::dynamic_pointer_cast<og::PathGeometric>(innerPdef_->getSolutionPath());
         auto path = std::make_shared<og::PathGeometric>(convert(*innerPath));
-        const bool approximate = innerPdef_->hasApproximateSolution() || !path->check();
-        report(path, approximate);
+        const bool approximate = report(path, innerPdef_->hasApproximateSolution() || !path->check());
         return ob::PlannerStatus(true, approximate);
     }
 
-    void CurvedSpacePlanner::report(const std::shared_ptr<og::PathGeometric> &path, bool approximate)
+    bool CurvedSpacePlanner::report(const std::shared_ptr<og::PathGeometric> &path, bool approximate)
     {
         double distance = 0.0;
         pdef_->getGoal()->isSatisfied(path->getState(path->getStateCount() - 1), &distance);
-        pdef_->addSolutionPath(path, approximate, approximate ? distance : 0.0, getName());
+        // A path that breaks one of the objective's hard limits (the radius is met by the space,
+        // a clearance band or a climb limit may not be) is no solution either.
+        const auto &objective = pdef_->getOptimizationObjective();
+        const double broken = objective ? PathObjective::limitViolation(*objective, *path) : 0.0;
+        approximate = approximate || broken > 0;
+        pdef_->addSolutionPath(path, approximate, !approximate ? 0.0 : distance > 0 ? distance : broken, getName());
+        return approximate;
     }
 
     void CurvedSpacePlanner::forwardImprovements()

@@ -274,4 +274,17 @@ namespace ompl_mcoa::objectives
         const auto *path = dynamic_cast<const PathObjective *>(&objective);
         return path && std::any_of(path->terms_.begin(), path->terms_.end(), [](const PathTerm &t) { return t.hard; });
     }
+
+    double PathObjective::limitViolation(const ob::OptimizationObjective &objective, const og::PathGeometric &path)
+    {
+        if (!hasHardLimit(objective))
+            return 0.0;
+        const PathEvaluation e = static_cast<const PathObjective &>(objective).evaluate(path);
+        return e.withinLimits ? 0.0 : e.violation;
+    }
+
+    bool PathObjective::isSatisfied(ob::Cost c) const
+    {
+        return withinLimits(c) && ob::OptimizationObjective::isSatisfied(c);
+    }
 }  // namespace ompl_mcoa::objectives

@@ -97,7 +97,9 @@ namespace ompl_mcoa::objectives
         void resolveLimits();
         void buildInner();
         bool startInner(const ompl::base::PlannerTerminationCondition &ptc);
-        void report(const std::shared_ptr<ompl::geometric::PathGeometric> &path, bool approximate);
+        /// Adds \p path to the problem, approximate when \p approximate or when it breaks a hard
+        /// limit of the objective; returns whether it was added as approximate.
+        bool report(const std::shared_ptr<ompl::geometric::PathGeometric> &path, bool approximate);
         /// An inner planner's intermediate path, start to goal, with its start and goal.
         ompl::geometric::PathGeometric completed(const std::vector<const ompl::base::State *> &states) const;
         void freeEnds();

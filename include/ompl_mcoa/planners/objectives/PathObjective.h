@@ -91,6 +91,16 @@ namespace ompl_mcoa::objectives
         /// True when \p objective is a PathObjective with at least one hard limit.
         static bool hasHardLimit(const ompl::base::OptimizationObjective &objective);
 
+        /// How far \p path is from the hard limits of \p objective (PathEvaluation::violation):
+        /// 0 when it meets them all or \p objective has none. A planner reports a path above 0
+        /// as an approximate solution with this difference (docs/objectives.md).
+        static double limitViolation(const ompl::base::OptimizationObjective &objective,
+                                     const ompl::geometric::PathGeometric &path);
+
+        /// The base's threshold, and never by a path that breaks a hard limit: such a path is no
+        /// solution whatever the threshold (an infinite one included).
+        bool isSatisfied(ompl::base::Cost c) const override;
+
         const std::vector<PathTerm> &terms() const
         {
             return terms_;
