@@ -43,11 +43,15 @@ using nlohmann::json;
 
 namespace
 {
-    /// A length over an optimum, or "-" for an optimum of 0 (the start is the goal): no ratio.
+    /// What an infinite optimum means: the world knows that no path exists.
+    constexpr const char *kNoPath = "no path exists: the goal cannot be reached from the start";
+
+    /// A length over an optimum, or "-" for an optimum of 0 (the start is the goal) or an
+    /// infinite one (no path exists): no ratio.
     std::string ratioOf(double length, double optimum)
     {
         std::ostringstream s;
-        if (optimum > 0)
+        if (optimum > 0 && std::isfinite(optimum))
             s << length / optimum;
         else
             s << "-";
@@ -60,7 +64,9 @@ namespace
         if (!std::isfinite(length))
             return "";
         return ", ratio " + ratioOf(length, optimum) +
-               (optimum > 0 ? "" : " (the optimum is 0: the start is the goal)");
+               (!(optimum > 0)          ? " (the optimum is 0: the start is the goal)" :
+                !std::isfinite(optimum) ? " (" + std::string(kNoPath) + ")" :
+                                          "");
     }
 
     std::vector<double> parseCoordinates(const std::string &option, const std::string &text)
@@ -427,7 +433,10 @@ namespace
         if (!std::isnan(r.optimum))
         {
             r.out["optimum"] = r.optimum;
-            r.out["ratio"] = std::isfinite(r.length) && r.optimum > 0 ? json(r.length / r.optimum) : json(nullptr);
+            const bool ratio = std::isfinite(r.length) && r.optimum > 0 && std::isfinite(r.optimum);
+            r.out["ratio"] = ratio ? json(r.length / r.optimum) : json(nullptr);
+            if (std::isinf(r.optimum))
+                r.out["optimum_note"] = kNoPath;
         }
         else if (!optimumNote.empty())
         {
@@ -484,9 +493,9 @@ namespace
     {
         Result r = describe(rq, run);
         addOptimum(rq, *run.scenario, r);
-        int rc = run.interrupted            ? pr::kExitInterrupted :
-                 r.solved && r.withinLimits ? pr::kExitOk :
-                                              pr::kExitNoSolution;
+        // An approximate solution does not reach the goal (or breaks a hard limit): no solution,
+        // as a .scen query counts it; its path is reported all the same.
+        int rc = run.interrupted ? pr::kExitInterrupted : r.exact && r.withinLimits ? pr::kExitOk : pr::kExitNoSolution;
         if (!rq.plotFile.empty())
             rc = plot(rq, run, r, rc);
         if (rq.json)

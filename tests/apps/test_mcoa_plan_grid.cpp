@@ -109,6 +109,30 @@ TEST(GridMcoaPlan, AStartThatIsTheGoalHasNoRatio)
     EXPECT_TRUE(j["ratio"].is_null());
 }
 
+TEST(GridMcoaPlan, AGoalBehindAWallIsAnApproximateSolutionAndExitsOne)
+{
+    // walled.map: a full column of blocked cells between start and goal. The planner reports the
+    // best candidate's valid part (an approximate solution), which is no solution: exit 1, as
+    // for a .scen query. The optimum is infinite: no ratio (it printed "ratio 0"), the reason.
+    const std::string args = "--scenario " + kData + "/walled.map --start 0,1 --goal 4,1 --planner MCOA --time 0.2";
+    const PlanRun r = run(args + " --json");
+    EXPECT_EQ(r.rc, 1) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(j["solved"].get<bool>());
+    EXPECT_FALSE(j["exact"].get<bool>());
+    EXPECT_TRUE(j["optimum"].is_null());
+    EXPECT_TRUE(j["ratio"].is_null());
+    EXPECT_EQ(j["optimum_note"], "no path exists: the goal cannot be reached from the start");
+    ASSERT_GE(j["waypoints"].size(), 1u);
+    EXPECT_EQ(j["waypoints"].front(), (nlohmann::json{0.5, 1.5}));
+    EXPECT_LE(j["waypoints"].back()[0].get<double>(), 2.0);  // not past the wall
+    const PlanRun text = run(args);
+    EXPECT_EQ(text.rc, 1) << text.err;
+    EXPECT_NE(text.out.find("approximate solution"), std::string::npos) << text.out;
+    EXPECT_NE(text.out.find("ratio - (no path exists: the goal cannot be reached from the start)"), std::string::npos)
+        << text.out;
+}
+
 TEST(GridMcoaPlan, BadInputExitsTwoNamingFileAndLine)
 {
     PlanRun r = run("--scenario " + kData + "/wide-row.map --json");
