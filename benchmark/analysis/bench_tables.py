@@ -46,7 +46,8 @@ class Experiment:
         self.source = ""
 
 
-def _float(text):
+def as_float(text):
+    """A log's value as a float; NaN for a missing or non-numeric one (the other scripts use it too)."""
     try:
         v = float(text)
         return v
@@ -62,12 +63,12 @@ def from_log(path):
     e.params["time_limit"] = log.max_time
     for p in log.planners:
         e.planners.append(p.label)
-        e.runs[p.label] = [{norm(k): _float(v) for k, v in run.items()} for run in p.runs]
+        e.runs[p.label] = [{norm(k): as_float(v) for k, v in run.items()} for run in p.runs]
         series = []
         if p.progress_names:
             names = [norm(n) for n in p.progress_names]
             for samples in p.progress:
-                cols = {n: np.array([_float(s[i]) if i < len(s) else math.nan for s in samples])
+                cols = {n: np.array([as_float(s[i]) if i < len(s) else math.nan for s in samples])
                         for i, n in enumerate(names)}
                 series.append(cols)
         e.progress[p.label] = series
@@ -95,10 +96,10 @@ def from_db(path):
             runs, series = [], []
             for row in c.execute("SELECT * FROM runs WHERE experimentid=? AND plannerid=? ORDER BY id",
                                  (eid, pid)).fetchall():
-                d = {k: (math.nan if v is None else _float(v)) for k, v in zip(rcols, row)}
+                d = {k: (math.nan if v is None else as_float(v)) for k, v in zip(rcols, row)}
                 runs.append(d)
                 prog = c.execute("SELECT * FROM progress WHERE runid=? ORDER BY time", (d["id"],)).fetchall()
-                series.append({k: np.array([_float(r[i]) for r in prog]) for i, k in enumerate(pcols)})
+                series.append({k: np.array([as_float(r[i]) for r in prog]) for i, k in enumerate(pcols)})
             e.runs[label] = runs
             e.progress[label] = series
         exps.append(e)
@@ -375,7 +376,7 @@ def main():
         out.append(f"**{args.title or e.name}** ({e.params.get('scenario', '?')}, budget "
                    f"{e.params.get('budget', '?')}, time limit {e.params.get('time_limit', '?')} s, "
                    f"{e.params.get('run_range', '?')} runs; cost shown: **{args.cost}**"
-                   + (f"; exact optimum {fmt(_float(e.params.get('optimum')), 6)}" if grid else "") + ")")
+                   + (f"; exact optimum {fmt(as_float(e.params.get('optimum')), 6)}" if grid else "") + ")")
         out.append("")
         out += cost_table(e, args.ref, args.cost, grid)
         if not args.no_quality:

@@ -91,7 +91,7 @@ def load(out, part):
         e = bench_tables.from_log(path)
         obj = os.path.basename(os.path.dirname(path))
         scen = e.params.get("scenario", "?")
-        optimum = bench_tables._float(e.params.get("optimum", "nan"))
+        optimum = bench_tables.as_float(e.params.get("optimum", "nan"))
         scale = optimum if math.isfinite(optimum) and optimum > 0 else 1.0
         limit = float(e.params["time_limit"]) if part == "time" else 0.0
         for label in e.planners:

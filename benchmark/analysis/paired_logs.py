@@ -27,7 +27,7 @@ def load(folders):
         for path in sorted(glob.glob(os.path.join(folder, "**", "*.log"), recursive=True)):
             e = bench_tables.from_log(path)
             scen = e.params.get("scenario", "?")
-            optimum = bench_tables._float(e.params.get("optimum", "nan"))  # grids: the cost over it
+            optimum = bench_tables.as_float(e.params.get("optimum", "nan"))  # grids: the cost over it
             scale = optimum if math.isfinite(optimum) and optimum > 0 else 1.0
             for label in e.planners:
                 runs += [study.Run("time", "", scen, 0.0, label, r, scale) for r in e.runs[label]]

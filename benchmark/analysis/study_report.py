@@ -146,7 +146,7 @@ def section2(a, lines):
             if os.path.exists(f):
                 exps.append(bt.from_log(f))
         c = combine(exps, g)
-        opt = bt._float(c.params.get("optimum"))
+        opt = bt.as_float(c.params.get("optimum"))
         pm = PAPER_GRID.get(g)
         lines += [f"### {g} (exact optimum {opt:.4f})", ""]
         for part in ("meta", "ompl"):
