@@ -175,10 +175,11 @@ namespace ompl_mcoa
     bool Refinement::lift(const WaypointSearch &search, const ob::OptimizationObjectivePtr &opt,
                           og::PathGeometric &path, ob::Cost &cost) const
     {
-        if (!lifts(*opt) || objectives::PathObjective::withinLimits(cost))
+        const double limit = liftLimit(*opt);
+        if (!(limit > 0.0) || objectives::PathObjective::withinLimits(cost))
             return false;
         og::PathGeometric candidate(path);
-        if (!liftToClimbLimit(candidate, hardClimbLimit(*opt)) || !search.takePath())
+        if (!liftToClimbLimit(candidate, limit) || !search.takePath())
             return false;
         return adoptIfBetter(search, opt, std::move(candidate), path, cost, nullptr);
     }
@@ -241,9 +242,14 @@ namespace ompl_mcoa
         return (rounds(opt) ? kFilletReserve : 0) + (lifts(opt) ? kFilletReserve : 0);
     }
 
+    double Refinement::liftLimit(const ob::OptimizationObjective &opt) const
+    {
+        return settings_.lift ? hardClimbLimit(opt) : 0.0;
+    }
+
     bool Refinement::lifts(const ob::OptimizationObjective &opt) const
     {
-        return settings_.lift && hardClimbLimit(opt) > 0.0;
+        return liftLimit(opt) > 0.0;
     }
 
     bool Refinement::rounds(const ob::OptimizationObjective &opt) const

@@ -133,6 +133,8 @@ namespace ompl_mcoa
         /// Whether lift() can lift a path under \p opt: `lift` on and the objective has a hard
         /// climb limit.
         bool lifts(const ompl::base::OptimizationObjective &opt) const;
+        /// The hard climb limit lift() lifts to, radians: 0 without one or with `lift` off.
+        double liftLimit(const ompl::base::OptimizationObjective &opt) const;
         /// One per rounding of finish().
         static constexpr std::size_t kFilletReserve = 3;
 
