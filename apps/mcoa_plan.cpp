@@ -1,9 +1,9 @@
 // mcoa_plan: plan a path in a world with MCOA (or any optimizer of the core, or an OMPL
 // planner) and report it as text, JSON (--json) or a picture (--plot). See docs/uav.md.
 //
-// Exit codes: 0 solved, 1 no solution found (or the plot failed), 2 bad input (unknown
-// planner, bad option value, malformed world file), 130 interrupted by SIGINT (the best path
-// found so far is reported). With --json, stdout carries exactly one JSON object or nothing;
+// Exit codes: 0 solved exactly, 1 no solution or an approximate one (or the plot failed), 2
+// bad input (unknown planner, bad option value, malformed world file), 130 interrupted by
+// SIGINT (the best path found so far is reported). With --json, stdout carries exactly one JSON object or nothing;
 // every message goes to stderr.
 #include <chrono>
 #include <cmath>
@@ -201,7 +201,8 @@ namespace
             "start", po::value(&o.startText), "start x,y[,z] (UAV: z above the terrain; grid: cell c,r)")(
             "goal", po::value(&o.goalText), "goal x,y[,z]")("json", po::bool_switch(&rq.json),
                                                             "print exactly one JSON object on stdout")(
-            "plot", po::value(&rq.plotFile), "write a picture (PNG) of the world, the path and the convergence")(
+            "plot", po::value(&rq.plotFile),
+            "write a picture (.png, .pdf or .svg) of the world, the path and the convergence")(
             "no-world-refiner", po::bool_switch(&o.noRefiner),
             "do not give the optimizers the world's path refiner (grids: refinement through wall corners)")(
             "list-planners", "list the planners and exit")(
@@ -246,6 +247,8 @@ namespace
             rq.options.goal = parseCoordinates("goal", o.goalText);
         if (!rq.plotFile.empty())
         {
+            if (const std::string problem = pr::pictureNameProblem(rq.plotFile); !problem.empty())
+                throw pr::BadInput("--plot: " + problem);
             std::ofstream probe(rq.plotFile, std::ios::app);
             if (!probe)
                 throw pr::BadInput("--plot: cannot write '" + rq.plotFile + "'");

@@ -1,6 +1,8 @@
 // Plotting a result with the scenario's script (Plot.h).
 #include "ompl_mcoa/programs/Plot.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 
@@ -57,5 +59,17 @@ namespace ompl_mcoa::programs
         if (st != 0)
             return script + " exited with " + std::to_string(st);
         return "";
+    }
+
+    std::string pictureNameProblem(const std::string &file)
+    {
+        const std::size_t dot = file.find_last_of('.');
+        const std::size_t slash = file.find_last_of('/');
+        std::string ext =
+            dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : file.substr(dot + 1);
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+        if (ext == "png" || ext == "pdf" || ext == "svg")
+            return "";
+        return "'" + file + "' names no picture format (accepted: .png, .pdf, .svg)";
     }
 }  // namespace ompl_mcoa::programs

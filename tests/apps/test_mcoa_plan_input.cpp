@@ -83,6 +83,8 @@ namespace
          "--objective: path term 'turn' has no parameter 'speed' (known: weight, share, hard, tolerance, limit, leg, horizontal)"},
         {"--objective climb/limit=10/weight=1",
          "--objective: path term 'climb' needs a 3-D position; the grid worlds are 2-D"},
+        {"--plot /nonexistent-dir/x.png", "--plot: cannot write '/nonexistent-dir/x.png'"},
+        {"--plot picture.txt", "--plot: 'picture.txt' names no picture format (accepted: .png, .pdf, .svg)"},
     };
 }  // namespace
 

@@ -20,4 +20,9 @@ namespace ompl_mcoa::programs
     /// script's output goes to stderr (stdout may carry JSON). Returns "" on success, else what
     /// failed.
     std::string plotResult(const worlds::Scenario &scenario, nlohmann::json data, const std::string &png);
+
+    /// What is wrong with \p file as a picture's name: "" when it ends in one of the formats
+    /// the plot scripts write (.png, .pdf, .svg; matplotlib takes the format from the name),
+    /// else a message naming them.
+    std::string pictureNameProblem(const std::string &file);
 }  // namespace ompl_mcoa::programs
