@@ -130,6 +130,8 @@ def cmd_plan(a):
             fail(f"'{x}' after '--': submit.sh sets --runs, --run-range, --name and --out itself")
         if "\t" in x or "\n" in x:
             fail(f"argument {x!r}: tabs and newlines cannot be passed to the array tasks")
+    if "/" in a.name or not a.name:
+        fail(f"--name '{a.name}' is not a file name (no '/'; the files go to --out)")
     planners, seed = option(args, "--planners"), option(args, "--seed")
     if planners is None or seed is None:
         dp, ds = defaults(a.bench)

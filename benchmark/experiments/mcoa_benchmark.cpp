@@ -208,6 +208,8 @@ namespace
         rq.budgetText = o.budgetText;
         rq.out = o.out;
         rq.name = o.name;
+        if (rq.name.find('/') != std::string::npos)
+            throw pr::BadInput("--name: '" + rq.name + "' is not a file name (no '/'; the files go to --out)");
         rq.quiet = o.quiet;
         rq.noDb = o.noDb;
         rq.runs = static_cast<unsigned>(pr::parseInteger("--runs", o.runsText, 1, 100000));

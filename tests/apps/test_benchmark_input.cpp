@@ -69,6 +69,7 @@ TEST(BenchmarkInput, McoaBenchmarkRefusesBadValues)
             {"--planners MCOA/population_size=-5",
              "MCOA: parameter 'population_size': -5 is outside {population_size}"},
             {"--planners MCOA,MCOA", "planner 'MCOA' is listed twice"},
+            {"--name ../x", "--name: '../x' is not a file name (no '/'; the files go to --out)"},
             {"--planners MCOA,RRTstar/range=1/range=2",
              "planner spec 'RRTstar/range=1/range=2': parameter 'range' is given twice"},
             {"--planners ,", "--planners names no planner"},
