@@ -109,8 +109,11 @@ namespace
             rq.specs = pr::parseOptimizerSpecs(algorithms, "--algorithms");
             for (const auto &spec : rq.specs)
             {
+                // A bad parameter or a population below the optimizer's minimum is refused before
+                // anything runs.
                 auto a = createAlgorithm(spec.name);
-                pr::applyParams(*a, spec);  // refuses a bad parameter before anything runs
+                pr::applyParams(*a, spec);
+                pr::checkMinimumPopulation(*a, spec, rq.pop);
             }
         }
         catch (const std::exception &e)

@@ -110,9 +110,7 @@ namespace
                 // anything is written.
                 auto a = createAlgorithm(spec.name);
                 pr::applyParams(*a, spec);
-                if (rq.pop < a->minPopulationSize())
-                    throw pr::BadInput(spec.text + ": --population " + popText + " is below its minimum " +
-                                       std::to_string(a->minPopulationSize()));
+                pr::checkMinimumPopulation(*a, spec, rq.pop);
             }
         }
         catch (const std::exception &e)

@@ -371,8 +371,11 @@ int main(int argc, char **argv)
         const worlds::uav::PaperCost problem(world, rq.uavs);
         for (const auto &spec : rq.specs)
         {
-            // Refuses a bad parameter or a population too large before anything is written.
-            pr::checkPopulationMemory(make(spec, rq.population, rq.seed)->populationSize(), problem.dimension());
+            // Refuses a bad parameter or a population too small or too large before anything is
+            // written.
+            const auto a = make(spec, rq.population, rq.seed);
+            pr::checkMinimumPopulation(*a, spec, a->populationSize());
+            pr::checkPopulationMemory(a->populationSize(), problem.dimension());
         }
         Outputs files(rq, world, problem);
         runAll(rq, problem, files);

@@ -268,6 +268,13 @@ namespace ompl_mcoa::programs
             applyParam(algorithm, k, v);
     }
 
+    void checkMinimumPopulation(const optim::Algorithm &algorithm, const PlannerSpec &spec, std::uint64_t population)
+    {
+        if (population < algorithm.minPopulationSize())
+            throw BadInput(spec.text + ": population size " + std::to_string(population) + " is below its minimum " +
+                           std::to_string(algorithm.minPopulationSize()));
+    }
+
     std::string metaheuristicParamRange(const std::string &param)
     {
         static std::mutex m;

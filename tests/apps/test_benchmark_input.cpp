@@ -91,6 +91,9 @@ TEST(BenchmarkInput, PaperUavRefusesBadValues)
             {"--population -5", "--population: -5 is outside [1, 1000000] (the optimizer parameter 'population_size')"},
             {"--iterations 0", "--iterations: 0 is outside [1, 1000000]"},
             {"--uavs 0", "--uavs: 0 is outside [1, 50]"},
+            {"--algorithms MCOA --population 1", "MCOA: population size 1 is below its minimum 2"},
+            {"--algorithms MCOA/population_size=1", "MCOA/population_size=1: population size 1 is below its minimum 2"},
+            {"--algorithms CMAES --population 4", "CMAES: population size 4 is below its minimum 5"},
             {"--history-points nan", "--history-points: 'nan' is not an integer in [1, 1000000]"},
             {"--budget evals=x", "--budget evals: 'x' is not an integer in [1, 1000000000000]"},
             {"--algorithms MCOA/opposition=sometimes",
@@ -114,6 +117,7 @@ TEST(BenchmarkInput, Cec2014RefusesBadValues)
                       {"--first 0", "--first: 0 is outside [1, 30]"},
                       {"--first 5 --last 4", "--last: 4 is outside [5, 30]"},
                       {"--population 100000", "--population: 100000 is not below the budget of 10000 x 10 evaluations"},
+                      {"--algorithms MCOA --population 1", "MCOA: population size 1 is below its minimum 2"},
                   });
     const auto r = ompl_mcoa::testing::runCommand(std::string(CEC2014_EXE) + " --algorithms MCOA/nosuch=1");
     EXPECT_EQ(r.rc, 2);
@@ -139,6 +143,7 @@ TEST(BenchmarkInput, ClassicFunctionsRefusesBadValues)
             {"--algorithms MCOA/opposition=sometimes",
              "MCOA: parameter 'opposition': 'sometimes' is not one of every, init, off"},
             {"--bogus 1", "unrecognised option '--bogus'"},
+            {"--algorithms MCOA --population 1", "MCOA: population size 1 is below its minimum 2"},
         });
 }
 

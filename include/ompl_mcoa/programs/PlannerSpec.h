@@ -72,6 +72,11 @@ namespace ompl_mcoa::programs
                     const std::string &context = "");
     void applyParams(optim::Algorithm &algorithm, const PlannerSpec &spec);
 
+    /// Throws BadInput when \p population is below what \p algorithm accepts
+    /// (Algorithm::minPopulationSize; start() would refuse it only after the output began):
+    /// "SPEC: population size N is below its minimum M".
+    void checkMinimumPopulation(const optim::Algorithm &algorithm, const PlannerSpec &spec, std::uint64_t population);
+
     /// The range MetaheuristicPlanner declares for \p param ("lo:step:hi" or a choice list), so a
     /// program option that stands for the parameter (--population for population_size) can be
     /// checked before any planner exists. Empty when the parameter declares none.
