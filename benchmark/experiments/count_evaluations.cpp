@@ -62,8 +62,22 @@ namespace
     }
 }  // namespace
 
-int main()
+int main(int argc, char **argv)
 {
+    // No options: --help says what the program prints; anything else is bad input (exit 2).
+    if (argc > 1)
+    {
+        const std::string a = argv[1];
+        if (argc == 2 && (a == "--help" || a == "-h"))
+        {
+            std::printf("mcoa_count_evaluations: prints, as a Markdown table, the evaluations each optimizer spends "
+                        "under the paper's budget (N = %zu, T = %zu, D = %zu); it takes no options\n",
+                        kPop, kIters, kDim);
+            return 0;
+        }
+        std::fprintf(stderr, "mcoa_count_evaluations: takes no options ('%s' given; --help)\n", a.c_str());
+        return 2;
+    }
     const auto p = makeTestProblem(TestFunction::Sphere, kDim, -100.0, 100.0, testShift(kDim, 40.0));
     std::printf("| algorithm | parameters | evaluations (N = %zu, T = %zu, D = %zu) |\n", kPop, kIters, kDim);
     std::printf("|---|---|---:|\n");

@@ -17,8 +17,9 @@ if(OMPL_MCOA_BUILD_BENCHMARKS)
   ompl_mcoa_test(test_benchmark_input test_benchmark_input.cpp LIBS ompl_mcoa_programs)
   target_compile_definitions(test_benchmark_input PRIVATE
     MCOA_BENCHMARK_EXE="$<TARGET_FILE:mcoa_benchmark>" PAPER_UAV_EXE="$<TARGET_FILE:paper_uav>"
-    MCOA_CLASSIC_EXE="$<TARGET_FILE:mcoa_classic>" MCOA_ROUTE_MAPS_EXE="$<TARGET_FILE:mcoa_route_maps>")
-  add_dependencies(test_benchmark_input mcoa_benchmark paper_uav mcoa_classic mcoa_route_maps)
+    MCOA_CLASSIC_EXE="$<TARGET_FILE:mcoa_classic>" MCOA_ROUTE_MAPS_EXE="$<TARGET_FILE:mcoa_route_maps>"
+    MCOA_COUNT_EVALUATIONS_EXE="$<TARGET_FILE:mcoa_count_evaluations>")
+  add_dependencies(test_benchmark_input mcoa_benchmark paper_uav mcoa_classic mcoa_route_maps mcoa_count_evaluations)
   find_package(pagmo QUIET)  # benchmark/ builds mcoa_cec2014 only with pagmo
   if(pagmo_FOUND)
     target_compile_definitions(test_benchmark_input PRIVATE CEC2014_EXE="$<TARGET_FILE:mcoa_cec2014>")

@@ -147,6 +147,16 @@ TEST(BenchmarkInput, ClassicFunctionsRefusesBadValues)
         });
 }
 
+TEST(BenchmarkInput, CountEvaluationsTakesNoOptions)
+{
+    // An argument is refused at once instead of being ignored by a run of the whole table (minutes).
+    expectRefused(MCOA_COUNT_EVALUATIONS_EXE, "mcoa_count_evaluations", "",
+                  {{"--runs 3", "takes no options ('--runs' given; --help)"}});
+    const auto help = ompl_mcoa::testing::runCommand(std::string(MCOA_COUNT_EVALUATIONS_EXE) + " --help");
+    EXPECT_EQ(help.rc, 0);
+    EXPECT_NE(help.out.find("it takes no options"), std::string::npos) << help.out;
+}
+
 TEST(BenchmarkInput, RouteMapsRefusesBadValuesAndWritesNothing)
 {
     const std::string out = ::testing::TempDir() + "/route_maps_input";
