@@ -81,9 +81,9 @@ while [[ $# -gt 0 ]]; do
   shift
 done
 uav_seeds="${uav_seeds:-$seeds}"; long_seeds="${long_seeds:-$seeds}"
-for n in "$seeds" "$uav_seeds" "$long_seeds" "$nmaps" "$jobs" "$evals"; do
-  [[ "$n" =~ ^[1-9][0-9]*$ ]] || { echo "objective-study.sh: '$n' is not a positive integer" >&2; exit 2; }
-done
+study_prog=objective-study.sh
+source "$here/study-args.sh"
+check_counts "$seeds" "$uav_seeds" "$long_seeds" "$nmaps" "$jobs" "$evals"
 [[ "$uav_worlds" =~ ^[0-9]+$ ]] && (( uav_worlds <= 1000 )) ||
   { echo "objective-study.sh: --uav-worlds '$uav_worlds' is not an integer in 0..1000" >&2; exit 2; }
 build="$(cd "$build" && pwd)"
@@ -105,6 +105,10 @@ OBJECTIVES=(
   "uav-limits-hard|uav|$root/data/worlds/uav-limits-hard.yaml"
 )
 OPTIMISERS="MCOA CMAES xNES SaDE STOMP COA GWO PSO Random"
+check_one_of --parts "$parts" time evals
+check_one_of --planners "$groups" seeded cold ompl curved
+[[ -z $objectives ]] || check_one_of --objectives "$objectives" $(for e in "${OBJECTIVES[@]}"; do echo "${e%%|*}"; done)
+check_limits "$limits"
 owen="" dubins=""
 "$bench" --list | grep -q '^OwenRRTstar' && owen="OwenRRTstar,OwenBITstar"
 "$bench" --list | grep -q '^DubinsRRTstar' && dubins=1  # OMPL >= 1.7 (OmplCompat.h)

@@ -62,9 +62,11 @@ while [[ $# -gt 0 ]]; do
   esac
   shift
 done
-for n in "$seeds" "$long_seeds" "$nmaps" "$jobs" "$long_maps" "$abl_maps"; do
-  [[ "$n" =~ ^[1-9][0-9]*$ ]] || { echo "route-study.sh: '$n' is not a positive integer" >&2; exit 2; }
-done
+study_prog=route-study.sh
+source "$here/study-args.sh"
+check_counts "$seeds" "$long_seeds" "$nmaps" "$jobs" "$long_maps" "$abl_maps"
+check_one_of --parts "$parts" main ablation
+check_limits "$limits"
 build="$(cd "$build" && pwd)"
 bench="$build/benchmark/mcoa_benchmark"
 mapgen="$build/benchmark/mcoa_route_maps"

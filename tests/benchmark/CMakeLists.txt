@@ -28,6 +28,11 @@ if(OMPL_MCOA_BUILD_BENCHMARKS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_objective_quick.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/objective-quick)
   set_tests_properties(benchmark.objective_study_quick PROPERTIES TIMEOUT 300)
+  # The study scripts' bad arguments: exit 2, the option named, nothing written (about 1 s).
+  add_test(NAME benchmark.study_args
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_study_args.py ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/study-args)
+  set_tests_properties(benchmark.study_args PROPERTIES TIMEOUT 120)
   # benchmark/analysis/paired_logs.py on two worlds' logs of MCOA and the null optimizer (about 3 s).
   add_test(NAME benchmark.paired_logs
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_paired_logs.py
