@@ -21,7 +21,12 @@ import ompl_mcoa as om
 
 
 def classify(scenario, path, base_cost):
-    s = scenario.score_path(path)
+    try:
+        s = scenario.score_path(path)
+    except ValueError as e:  # a move out of the world: score_path refuses it, no state of the world
+        if "outside the world's bounds" not in str(e):
+            raise
+        return "invalid"
     if not s["correct"]:
         return "invalid"
     if not s["within_limits"]:

@@ -235,6 +235,18 @@ namespace ompl_mcoa::python
         const auto P = rowsArg(points, "points", space->getDimension());
         if (P.shape(0) < 2)
             throw py::value_error("points: a path needs at least 2 states, got " + std::to_string(P.shape(0)));
+        // A point outside the world is no state of it; a far one would also make the re-check's
+        // walk along the segment endless.
+        const ob::RealVectorBounds &b = space->getBounds();
+        const auto text = [](double v) { return py::str(py::float_(v)).cast<std::string>(); };
+        for (py::ssize_t i = 0; i < P.shape(0); ++i)
+            for (unsigned k = 0; k < space->getDimension(); ++k)
+                if (const double v = P.at(i, k); !(v >= b.low[k] && v <= b.high[k]))
+                    throw py::value_error(
+                        "points: row " + std::to_string(i) + ", coordinate " + std::to_string(k) + " = " + text(v) +
+                        (std::isfinite(v) ?
+                             " is outside the world's bounds [" + text(b.low[k]) + ", " + text(b.high[k]) + "]" :
+                             " is not a finite number"));
         og::PathGeometric path(si);
         ob::State *state = si->allocState();
         for (py::ssize_t i = 0; i < P.shape(0); ++i)

@@ -104,6 +104,16 @@ def test_score_path_reports_a_broken_hard_limit_and_refuses_bad_paths():
         sc.score_path(np.array([start]))
     with pytest.raises(ValueError, match=r"points: expected shape \(n, 3\)"):
         sc.score_path(np.zeros((4, 2)))
+    # A point outside the world, or not a number, is no state of it (a far one made the
+    # re-check's walk endless).
+    grid = om.Scenario("grid20")
+    with pytest.raises(ValueError, match=r"^points: row 1, coordinate 0 = -1000000000.0 is outside the world's "
+                                         r"bounds \[0.0, 20.0\]$"):
+        grid.score_path([[0.5, 19.5], [-1e9, 5]])
+    with pytest.raises(ValueError, match=r"^points: row 0, coordinate 1 = nan is not a finite number$"):
+        grid.score_path([[0.5, float("nan")], [3, 5]])
+    with pytest.raises(ValueError, match=r"coordinate 2 = 1e\+300 is outside the world's bounds"):
+        sc.score_path(np.array([start, goal + [0, 0, 1e300]]))
 
 
 
