@@ -239,6 +239,8 @@ namespace
         rq.settings.worldRefiner = !o.noRefiner;
         rq.scenCount = pr::parseInteger("--scen-count", o.scenCountText, 0, 10000000);
         rq.spec = pr::parsePlannerSpec(o.plannerText);
+        if (rq.settings.iterations)
+            pr::refuseForOmplPlanner(rq.spec, "--iterations", "--time");
         if (vm.count("objective"))
             rq.options.objective = o.objectiveText;
         if (vm.count("start"))

@@ -20,10 +20,11 @@ def plan(scenario="uav", planner="MCOA", *, time_limit=1.0, iterations=None, max
 
     time_limit       seconds, (0, 86400]: every planner's budget
     iterations       a budget of one schedule of this many iterations (mcoa_plan --iterations:
-                     deterministic for a seed); metaheuristics only
+                     deterministic for a seed); metaheuristics only (ValueError for OMPL's)
     max_evaluations  the equal-evaluation budget (mcoa_benchmark --budget evals=N): at most this
                      many evaluations, the schedule T set to end with them (T from ``iterations``
                      when given, else the paper's 1000 as the pilot's); metaheuristics only
+                     (ValueError for OMPL's, as for warm_start)
     population, waypoints, seed, warm_start ('off', 'line', 'auto', 'planner'): the
                      metaheuristics' settings (seed also seeds OMPL's generator)
     world_refiner    give the metaheuristics the world's path refiner (grids: through corners)

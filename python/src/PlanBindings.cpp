@@ -165,6 +165,13 @@ namespace ompl_mcoa::python
             }
             rq.settings.worldRefiner = worldRefiner;
             rq.settings.warmStart = warmStart;
+            rq.settings.warmStartOption = "warm_start";
+            if (!iterations.is_none())
+                pr::refuseForOmplPlanner(rq.spec, "iterations", "time_limit");
+            if (!maxEvaluations.is_none())
+                pr::refuseForOmplPlanner(rq.spec, "max_evaluations", "time_limit");
+            if (!warmStart.empty())
+                pr::refuseForOmplPlanner(rq.spec, "warm_start", "time_limit");
             return rq;
         }
 

@@ -75,6 +75,15 @@ def test_bad_input_raises_value_error_with_mcoa_plan_message():
         om.plan("grid20", population=1)
     with pytest.raises(ValueError, match=r"seed: 0 is outside \[1, 4294967295\]"):
         om.plan("grid20", seed=0)
+    # A budget or warm start only the metaheuristics have, given to one of OMPL's planners, is
+    # refused rather than ignored; the names are plan()'s own.
+    for kwargs in ({"iterations": 5}, {"max_evaluations": 100}, {"warm_start": "line"}):
+        name = next(iter(kwargs))
+        with pytest.raises(ValueError, match=f"^{name} applies to the metaheuristics only; RRTstar is an OMPL "
+                                             r"planner \(its budget is time_limit\)$"):
+            om.plan("grid20", "RRTstar", **kwargs)
+    with pytest.raises(ValueError, match="^warm_start: 'maybe' is not one of off, line, auto, planner$"):
+        om.plan("grid20", "MCOA", warm_start="maybe")
 
 
 def test_ctrl_c_stops_the_planner_with_its_best_path():

@@ -40,7 +40,7 @@ namespace ompl_mcoa::programs
             if (settings.seed)
                 mh->setSeed(static_cast<unsigned long>(*settings.seed));
             if (!settings.warmStart.empty())
-                applyParam(*planner, "warm_start", settings.warmStart, "--warm-start");
+                applyParam(*planner, "warm_start", settings.warmStart, settings.warmStartOption);
             if (settings.worldRefiner)
                 if (auto refiner = scenario.pathRefiner())
                     mh->setPathRefiner(std::move(refiner));
@@ -58,6 +58,13 @@ namespace ompl_mcoa::programs
             checkSearchMemory(mh->getPopulationSize(), mh->getWaypoints(), si->getStateSpace()->getDimension());
         }
         return planner;
+    }
+
+    void refuseForOmplPlanner(const PlannerSpec &spec, const std::string &option, const std::string &budget)
+    {
+        if (!spec.metaheuristic)
+            throw BadInput(option + " applies to the metaheuristics only; " + spec.name +
+                           " is an OMPL planner (its budget is " + budget + ")");
     }
 
     void checkSearchMemory(std::uint64_t population, std::uint64_t waypoints, std::uint64_t dimension)

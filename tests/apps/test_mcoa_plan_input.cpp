@@ -85,6 +85,8 @@ namespace
          "--objective: path term 'climb' needs a 3-D position; the grid worlds are 2-D"},
         {"--plot /nonexistent-dir/x.png", "--plot: cannot write '/nonexistent-dir/x.png'"},
         {"--plot picture.txt", "--plot: 'picture.txt' names no picture format (accepted: .png, .pdf, .svg)"},
+        {"--planner RRTstar --iterations 5",
+         "--iterations applies to the metaheuristics only; RRTstar is an OMPL planner (its budget is --time)"},
     };
 }  // namespace
 

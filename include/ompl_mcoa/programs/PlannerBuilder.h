@@ -23,9 +23,10 @@ namespace ompl_mcoa::programs
         /// schedules: 1 under an iteration budget (the run ends after `iterations`); unset: the
         /// planner's default (as many as the time allows).
         std::optional<unsigned> schedules;
-        std::optional<unsigned> waypoints;  ///< waypoints
-        std::optional<std::uint64_t> seed;  ///< the optimizer's seed
-        std::string warmStart;              ///< warm_start; empty: the planner's default
+        std::optional<unsigned> waypoints;            ///< waypoints
+        std::optional<std::uint64_t> seed;            ///< the optimizer's seed
+        std::string warmStart;                        ///< warm_start; empty: the planner's default
+        std::string warmStartOption{"--warm-start"};  ///< how the caller names warmStart in messages
         /// Install the scenario's path refiner (Scenario::pathRefiner(), e.g. the grids' corner
         /// refinement), as mcoa_plan does by default (docs/grid.md).
         bool worldRefiner{false};
@@ -34,6 +35,11 @@ namespace ompl_mcoa::programs
         std::size_t evaluationBudget{0};
         std::size_t paperIterations{1000};
     };
+
+    /// Throws BadInput when \p spec is one of OMPL's planners and \p option (a setting only the
+    /// metaheuristics have: an iteration or evaluation budget, a warm start) was given:
+    /// "OPTION applies to the metaheuristics only; NAME is an OMPL planner (its budget is BUDGET)".
+    void refuseForOmplPlanner(const PlannerSpec &spec, const std::string &option, const std::string &budget);
 
     /// Builds spec.name for \p si: the settings first, then the spec's parameters (so a spec
     /// overrides an option), then the evaluation budget's schedule, then the memory check of
