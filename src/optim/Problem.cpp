@@ -1,6 +1,7 @@
 #include "ompl_mcoa/optim/Problem.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -41,6 +42,14 @@ namespace ompl_mcoa::optim
             if (lo[j] > hi[j])
             {
                 s << "lower bound " << lo[j] << " > upper bound " << hi[j] << " in dimension " << j;
+                fail(s.str());
+            }
+            // Every algorithm samples lo + r (hi - lo): a width that overflows gives points at
+            // infinity, outside the box.
+            if (!std::isfinite(hi[j] - lo[j]))
+            {
+                s << "the box of dimension " << j << " is too wide [" << lo[j] << ", " << hi[j]
+                  << "]: its width overflows (at most " << std::numeric_limits<double>::max() << ")";
                 fail(s.str());
             }
         }

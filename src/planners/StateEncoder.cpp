@@ -45,11 +45,13 @@ namespace ompl_mcoa
             for (std::size_t i = 0; i < n; ++i)
             {
                 const double lo = b.low.at(i), hi = b.high.at(i);
-                if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi)
+                // A width that overflows is as good as unbounded: every sample would be infinite.
+                if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi || !std::isfinite(hi - lo))
                 {
                     std::ostringstream m;
-                    m << "state space '" << s->getName() << "' is unbounded or has reversed bounds in dimension " << i
-                      << " ([" << lo << ", " << hi << "]); a waypoint planner needs finite bounds";
+                    m << "state space '" << s->getName()
+                      << "' is unbounded, too wide or has reversed bounds in dimension " << i << " ([" << lo << ", "
+                      << hi << "]); a waypoint planner needs finite bounds whose width is finite";
                     throw std::invalid_argument(m.str());
                 }
                 lower_.push_back(lo);

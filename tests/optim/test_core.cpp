@@ -75,6 +75,15 @@ TEST(Problem, ValidationNamesTheDefect)
                   .find("bounds have"),
               std::string::npos);
     EXPECT_NO_THROW(FunctionProblem({0, 3}, {1, 3}, f).validate());  // a zero-width dimension is allowed
+    // Finite ends whose width overflows: every sample lo + r (hi - lo) would be infinite.
+    const double big = std::numeric_limits<double>::max();
+    EXPECT_EQ(thrownMessage(
+                  [&] {
+                      FunctionProblem({0, -big}, {1, big}, f).validate();
+                  }),
+              "invalid problem 'function': the box of dimension 1 is too wide [-1.79769e+308, 1.79769e+308]: its "
+              "width overflows (at most 1.79769e+308)");
+    EXPECT_NO_THROW(FunctionProblem({-big / 2}, {big / 2}, f).validate());
 }
 
 TEST(Algorithm, BadProblemThrowsBeforeEvaluating)

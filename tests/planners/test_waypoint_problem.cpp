@@ -144,6 +144,18 @@ TEST(StateEncoder, RefusesUnsupportedSpacesNamingThem)
         EXPECT_NE(std::string(e.what()).find("MyUnboundedPlane"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("unbounded"), std::string::npos) << e.what();
     }
+    // Finite bounds whose width overflows: as good as unbounded.
+    auto wide = std::make_shared<ob::RealVectorStateSpace>(1);
+    wide->setBounds(-std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
+    try
+    {
+        StateEncoder e(wide);
+        FAIL() << "accepted a space of infinite width";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("too wide"), std::string::npos) << e.what();
+    }
     auto discrete = std::make_shared<ob::DiscreteStateSpace>(0, 5);
     discrete->setName("Cells");
     setUp(discrete);
