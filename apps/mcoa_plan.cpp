@@ -3,8 +3,8 @@
 //
 // Exit codes: 0 solved exactly, 1 no solution or an approximate one (or the plot failed), 2
 // bad input (unknown planner, bad option value, malformed world file), 130 interrupted by
-// SIGINT (the best path found so far is reported). With --json, stdout carries exactly one JSON object or nothing;
-// every message goes to stderr.
+// SIGINT (the best path found so far is reported). With --json, stdout carries exactly one
+// JSON object or nothing; every message goes to stderr.
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
