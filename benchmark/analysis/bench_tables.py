@@ -76,6 +76,8 @@ def from_log(path):
 
 
 def from_db(path):
+    if not os.path.isfile(path):  # sqlite3 would create an empty database there
+        raise FileNotFoundError(f"{path}: no such database")
     con = sqlite3.connect(path)
     c = con.cursor()
     exps = []
@@ -371,7 +373,11 @@ def main():
     ap.add_argument("--no-quality", action="store_true", help="only the cost table")
     args = ap.parse_args()
     out = []
-    for e in load(args.inputs):
+    try:
+        experiments = load(args.inputs)
+    except (OSError, ValueError, sqlite3.Error) as err:  # a missing, unreadable or malformed input
+        sys.exit(f"bench_tables.py: {err}")
+    for e in experiments:
         grid = e.params.get("scenario_kind", "") == "grid"
         out.append(f"**{args.title or e.name}** ({e.params.get('scenario', '?')}, budget "
                    f"{e.params.get('budget', '?')}, time limit {e.params.get('time_limit', '?')} s, "

@@ -79,7 +79,7 @@ def main():
     ap.add_argument("--out", required=True, help="folder to write the worlds into (created)")
     a = ap.parse_args()
     if not 1 <= a.count <= 1000:
-        sys.exit(f"uav_worlds.py: --count {a.count} is outside 1..1000")
+        ap.error(f"--count {a.count} is outside 1..1000")  # exit code 2, as for the other bad input
     os.makedirs(a.out, exist_ok=True)
     rng = random.Random(a.seed)
     for i in range(1, a.count + 1):

@@ -2,7 +2,8 @@
 """benchmark/analysis/paired_logs.py on real logs: two worlds' folders of mcoa_benchmark runs
 (MCOA and the null optimizer, 6 seeds each at 0.05 s on grid20, 3 on grid40), every run counted,
 the means those of the runs' own costs, the pairs split into lower / higher / equal; and its
-refusals (no log, an unknown reference) with exit code 1 and a message.
+refusals (no log, an unknown reference) with exit code 1 and a message, and those of
+bench_tables.py (a missing log or database).
 Usage: test_paired_logs.py MCOA_BENCHMARK WORK_DIR"""
 import glob
 import os
@@ -50,5 +51,13 @@ for args, words in (([os.path.join(work, "none")], "no mcoa_benchmark log"), ([w
     r = subprocess.run(["/usr/bin/python3", script] + args, capture_output=True, text=True)
     if r.returncode != 1 or words not in r.stderr:
         fail.append(f"{args}: exit {r.returncode}, stderr {r.stderr!r}, expected 1 and '{words}'")
+# bench_tables.py, which paired_logs.py builds on, on inputs that are not there: a message and
+# exit 1, not a traceback, and no empty database left where sqlite3 would have created one.
+tables = os.path.join(os.path.dirname(script), "bench_tables.py")
+for missing in (os.path.join(work, "missing.log"), os.path.join(work, "missing.db")):
+    r = subprocess.run(["/usr/bin/python3", tables, missing], capture_output=True, text=True)
+    if r.returncode != 1 or not r.stderr.startswith("bench_tables.py: ") or "Traceback" in r.stderr \
+            or os.path.exists(missing):
+        fail.append(f"bench_tables.py {missing}: exit {r.returncode}, stderr {r.stderr[-300:]!r}")
 print("\n".join(fail) if fail else "paired_logs.py: OK")
 sys.exit(1 if fail else 0)
