@@ -127,7 +127,7 @@ namespace ompl_mcoa::worlds::uav::kernel::detail
         Vec<A> r = xsimd::select(c - a > Vec<A>(0.5), c - Vec<A>(1.0), c);
         r = xsimd::select(r < Vec<A>(1.0), Vec<A>(1.0), r);
         r = xsimd::select(r > Vec<A>(n), Vec<A>(n), r);
-        r = xsimd::select(u != u, Vec<A>(1.0), r);
+        r = xsimd::select(xsimd::isnan(u), Vec<A>(1.0), r);  // (u != u is an ordered compare in xsimd: false)
         return r - Vec<A>(1.0);
     }
 

@@ -128,6 +128,42 @@ TEST(PaperCostKernels, Avx2AndAvx512GiveTheSameBits)
     EXPECT_EQ(fa, fb);
 }
 
+TEST(PaperCostKernels, ANonFiniteCoordinateIsNoCrashAndEveryKernelAgreesOnTheFitness)
+{
+    // No optimizer of the core proposes such a point (they stay in the bounds), but a caller of
+    // fitness() may. A NaN grid coordinate reads terrain cell 0 in every kernel; the vector
+    // kernels' NaN test had been an ordered compare, which let a NaN index through (a crash).
+    PaperCost scalar(World::paper());
+    scalar.setKernel(PaperCostKernel::Scalar);
+    const std::size_t n = 60, d = scalar.dimension();
+    auto X = points(scalar, n, 21);
+    std::mt19937_64 rng(5);
+    const double kinds[] = {std::nan(""), INFINITY, -INFINITY};
+    for (std::size_t i = 0; i < n; ++i)
+        for (int k = 0; k < 1 + static_cast<int>(i % 3); ++k)
+            X[i * d + rng() % d] = kinds[rng() % 3];
+    std::vector<double> want(n);
+    scalar.batchFitness(X.data(), n, want.data());
+    for (PaperCostKernel kernel : vectorKernels())
+    {
+        PaperCost vec(World::paper());
+        vec.setKernel(kernel);
+        std::vector<double> got(n);
+        vec.batchFitness(X.data(), n, got.data());
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (std::isnan(want[i]))
+            {
+                EXPECT_TRUE(std::isnan(got[i])) << toString(kernel) << ", point " << i << ": " << got[i];
+            }
+            else
+            {
+                EXPECT_EQ(got[i], want[i]) << toString(kernel) << ", point " << i;
+            }
+        }
+    }
+}
+
 TEST(PaperCostKernels, BatchEqualsPointByPointBitForBit)
 {
     for (PaperCostKernel k : {PaperCostKernel::Scalar, PaperCostKernel::Avx2, PaperCostKernel::Avx512})
