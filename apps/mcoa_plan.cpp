@@ -50,9 +50,10 @@ namespace
     /// infinite one (no path exists): no ratio.
     std::string ratioOf(double length, double optimum)
     {
+        const double ratio = pr::lengthRatio(length, optimum);
         std::ostringstream s;
-        if (optimum > 0 && std::isfinite(optimum))
-            s << length / optimum;
+        if (!std::isnan(ratio))
+            s << ratio;
         else
             s << "-";
         return s.str();
@@ -438,8 +439,8 @@ namespace
         if (!std::isnan(r.optimum))
         {
             r.out["optimum"] = r.optimum;
-            const bool ratio = std::isfinite(r.length) && r.optimum > 0 && std::isfinite(r.optimum);
-            r.out["ratio"] = ratio ? json(r.length / r.optimum) : json(nullptr);
+            const double ratio = pr::lengthRatio(r.length, r.optimum);
+            r.out["ratio"] = std::isfinite(ratio) ? json(ratio) : json(nullptr);
             if (std::isinf(r.optimum))
                 r.out["optimum_note"] = kNoPath;
         }

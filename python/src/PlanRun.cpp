@@ -205,7 +205,7 @@ namespace ompl_mcoa::python
             d["properties"] = props;
             d["optimum"] = out.optimum;
             d["optimum_note"] = out.optimumNote;
-            d["ratio"] = out.hasPath && std::isfinite(out.optimum) ? out.quality.length / out.optimum : kNaN;
+            d["ratio"] = out.hasPath ? programs::lengthRatio(out.quality.length, out.optimum) : kNaN;
             const auto points = static_cast<py::ssize_t>(out.curve.size() / 3);
             d["convergence"] = toArray(std::move(out.curve), {points, 3});
             return d;

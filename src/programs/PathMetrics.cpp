@@ -75,9 +75,7 @@ namespace ompl_mcoa::programs
         q.cost = pathCost(objective, path);
         q.additiveCost = objective ? path.cost(objective).value() : path.length();
         q.length = scenario_->pathLength(path);
-        const double optimum = scenario_->optimum();
-        if (std::isfinite(optimum) && optimum > 0)
-            q.ratio = q.length / optimum;
+        q.ratio = lengthRatio(q.length, scenario_->optimum());
 
         std::vector<std::vector<double>> pts;
         for (std::size_t i = 0; i < path.getStateCount(); ++i)
@@ -117,6 +115,11 @@ namespace ompl_mcoa::programs
         q.correct = ok;
         q.clearance = std::isfinite(clearance) ? clearance : PathQuality::nan;
         return q;
+    }
+
+    double lengthRatio(double length, double optimum)
+    {
+        return optimum > 0 && std::isfinite(optimum) ? length / optimum : PathQuality::nan;
     }
 
     double turningDegrees(const std::vector<std::vector<double>> &pts)

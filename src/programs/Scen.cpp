@@ -15,6 +15,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 
 #include "ompl_mcoa/optim/Params.h"
+#include "ompl_mcoa/programs/PathMetrics.h"
 #include "ompl_mcoa/worlds/Image.h"
 
 namespace ompl_mcoa::programs
@@ -228,8 +229,8 @@ namespace ompl_mcoa::programs
         auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
         for (const auto &r : results)
         {
-            const double ro = r.exact && r.query.octileOptimum > 0 ? r.length / r.query.octileOptimum : NAN;
-            const double ra = r.exact && r.optimum > 0 ? r.length / r.optimum : NAN;
+            const double ro = r.exact ? lengthRatio(r.length, r.query.octileOptimum) : NAN;
+            const double ra = r.exact ? lengthRatio(r.length, r.optimum) : NAN;
             if (r.exact)
             {
                 ++solved;

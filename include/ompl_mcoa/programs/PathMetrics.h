@@ -63,6 +63,10 @@ namespace ompl_mcoa::programs
         double step_;
     };
 
+    /// A path's length over the world's optimum; NaN where there is no ratio: an optimum of 0 (the
+    /// start is the goal), an infinite one (no path exists) or an unknown one (NaN).
+    double lengthRatio(double length, double optimum);
+
     /// Sum of the angles between consecutive non-zero segments of a polyline, in degrees.
     double turningDegrees(const std::vector<std::vector<double>> &points);
 }  // namespace ompl_mcoa::programs
